@@ -1,0 +1,53 @@
+#pragma once
+// Topic names and the type that travels on each: the one table every process and tool reads.
+#include <array>
+#include <string_view>
+
+#include "walk_msgs.h"
+#include "walk_msgsPubSubTypes.h"
+
+namespace walk::topics {
+
+inline constexpr const char* kSensorState = "walk/sensor/state";
+inline constexpr const char* kGroundTruth = "walk/sim/ground_truth";
+inline constexpr const char* kGaitReference = "walk/planner/reference";
+inline constexpr const char* kWalkCommand = "walk/planner/command";
+inline constexpr const char* kCorrection = "walk/control/correction";
+inline constexpr const char* kJointCommand = "walk/commander/joint_command";
+inline constexpr const char* kNodeStatus = "walk/node/status";
+inline constexpr const char* kRequest = "walk/node/request";
+inline constexpr const char* kReply = "walk/node/reply";
+inline constexpr const char* kLauncherStatus = "walk/launcher/status";
+
+// Name the launcher answers to on walk/node/request.
+inline constexpr const char* kLauncherName = "launcher";
+
+struct TopicInfo {
+  std::string_view topic;
+  std::string_view type_name;  // fully qualified IDL name, as registered with DDS
+  bool latched;                // RELIABLE + TRANSIENT_LOCAL state topic
+};
+
+// Every topic of the system, for the recorder and walkctl.
+const std::array<TopicInfo, 10>& all();
+const TopicInfo* find(std::string_view topic);
+
+}  // namespace walk::topics
+
+namespace walk::msg {
+// Maps a message type to its generated Fast DDS type support.
+template <class T> struct TypeSupportOf;
+#define WALK_TYPE_SUPPORT(T) \
+  template <> struct TypeSupportOf<T> { using type = T##PubSubType; };
+WALK_TYPE_SUPPORT(SensorState)
+WALK_TYPE_SUPPORT(GroundTruth)
+WALK_TYPE_SUPPORT(GaitReference)
+WALK_TYPE_SUPPORT(WalkCommand)
+WALK_TYPE_SUPPORT(Correction)
+WALK_TYPE_SUPPORT(JointCommand)
+WALK_TYPE_SUPPORT(NodeStatus)
+WALK_TYPE_SUPPORT(Request)
+WALK_TYPE_SUPPORT(Reply)
+WALK_TYPE_SUPPORT(LauncherStatus)
+#undef WALK_TYPE_SUPPORT
+}  // namespace walk::msg

@@ -1,0 +1,28 @@
+#include "walk_interfaces/topics.hpp"
+
+namespace walk::topics {
+
+const std::array<TopicInfo, 10>& all() {
+  static const std::array<TopicInfo, 10> table{{
+      {kSensorState, "walk::msg::SensorState", false},
+      {kGroundTruth, "walk::msg::GroundTruth", false},
+      {kGaitReference, "walk::msg::GaitReference", false},
+      {kWalkCommand, "walk::msg::WalkCommand", true},
+      {kCorrection, "walk::msg::Correction", false},
+      {kJointCommand, "walk::msg::JointCommand", false},
+      {kNodeStatus, "walk::msg::NodeStatus", true},
+      {kRequest, "walk::msg::Request", false},
+      {kReply, "walk::msg::Reply", false},
+      {kLauncherStatus, "walk::msg::LauncherStatus", true},
+  }};
+  return table;
+}
+
+const TopicInfo* find(std::string_view topic) {
+  for (const auto& info : all()) {
+    if (info.topic == topic) return &info;
+  }
+  return nullptr;
+}
+
+}  // namespace walk::topics

@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "walk_interfaces/idl_text.hpp"
+#include "walk_interfaces/topics.hpp"
+
+namespace {
+
+template <class T> std::string registered_name() {
+  typename walk::msg::TypeSupportOf<T>::type support;
+  return support.getName();
+}
+
+TEST(Interfaces, TopicTableNamesTheRegisteredTypes) {
+  EXPECT_EQ(walk::topics::find(walk::topics::kSensorState)->type_name, registered_name<walk::msg::SensorState>());
+  EXPECT_EQ(walk::topics::find(walk::topics::kCorrection)->type_name, registered_name<walk::msg::Correction>());
+  EXPECT_EQ(walk::topics::find(walk::topics::kNodeStatus)->type_name, registered_name<walk::msg::NodeStatus>());
+  EXPECT_EQ(walk::topics::find("walk/no/such"), nullptr);
+}
+
+TEST(Interfaces, EveryTopicTypeIsInTheEmbeddedIdl) {
+  const std::string idl = walk::msg::idl_text();
+  for (const auto& info : walk::topics::all()) {
+    const std::string type(info.type_name);
+    const std::string shortname = type.substr(type.rfind(':') + 1);
+    EXPECT_NE(idl.find("struct " + shortname + " {"), std::string::npos) << shortname;
+  }
+}
+
+TEST(Interfaces, ControlLoopTypesArePlainForDataSharing) {
+  EXPECT_TRUE(walk::msg::SensorStatePubSubType().is_plain());
+  EXPECT_TRUE(walk::msg::GaitReferencePubSubType().is_bounded());
+  EXPECT_TRUE(walk::msg::JointCommandPubSubType().is_plain());
+}
+
+TEST(Interfaces, SerializedRoundTripKeepsValues) {
+  walk::msg::SensorState in;
+  in.stamp().tick(42);
+  in.joint_position()[3] = 0.5;
+  in.feet()[1].bump_compression_m()[2] = 0.013;
+  walk::msg::SensorStatePubSubType support;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(support.m_typeSize);
+  ASSERT_TRUE(support.serialize(&in, &payload));
+  walk::msg::SensorState out;
+  ASSERT_TRUE(support.deserialize(&payload, &out));
+  EXPECT_EQ(out.stamp().tick(), 42u);
+  EXPECT_DOUBLE_EQ(out.joint_position()[3], 0.5);
+  EXPECT_DOUBLE_EQ(out.feet()[1].bump_compression_m()[2], 0.013);
+}
+
+}  // namespace
