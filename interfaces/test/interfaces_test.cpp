@@ -30,7 +30,7 @@ TEST(Interfaces, EveryTopicTypeIsInTheEmbeddedIdl) {
 
 TEST(Interfaces, ControlLoopTypesArePlainForDataSharing) {
   EXPECT_TRUE(walk::msg::SensorStatePubSubType().is_plain());
-  EXPECT_TRUE(walk::msg::GaitReferencePubSubType().is_bounded());
+  EXPECT_TRUE(walk::msg::GaitReferencePubSubType().is_plain());
   EXPECT_TRUE(walk::msg::JointCommandPubSubType().is_plain());
 }
 
