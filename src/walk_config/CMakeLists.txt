@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_config CXX)
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+find_package(yaml-cpp REQUIRED)
+walk_add_library(walk_config src/config_reader.cpp src/overrides.cpp DEPS yaml-cpp)
+walk_add_gtest(walk_config_test test/config_reader_test.cpp DEPS walk_config)
+walk_export_package(DEPENDENCIES yaml-cpp)

@@ -1,0 +1,2 @@
+name: x
+gains: {kp: [1, 2}
