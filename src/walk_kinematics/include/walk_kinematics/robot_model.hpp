@@ -1,0 +1,74 @@
+#pragma once
+// Kinematic and inertial description of the robot, loaded once from the URDF (config/robot/surena_v.urdf).
+
+#include "walk_kinematics/joint_layout.hpp"
+#include "walk_kinematics/leg_chain.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace walk_kinematics {
+
+struct JointLimits {
+  double lower_rad = 0.0;
+  double upper_rad = 0.0;
+  double velocity_rad_s = 0.0;
+  double effort_nm = 0.0;
+};
+
+/// Every URDF link is a frame. Frames are stored parents-first, so a single forward pass computes all poses.
+struct Frame {
+  std::string name;
+  int parent = -1;                                       ///< -1 only for the root (pelvis)
+  Eigen::Isometry3d parent_T_joint = Eigen::Isometry3d::Identity();  ///< URDF joint origin
+  Eigen::Vector3d axis_in_joint = Eigen::Vector3d::UnitZ();          ///< unit axis, revolute only
+  int joint_index = -1;                                  ///< 0..11 for the actuated joints, -1 for fixed
+  double mass_kg = 0.0;
+  Eigen::Vector3d com_in_frame = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_at_com_in_frame = Eigen::Matrix3d::Zero();  ///< [kg m^2]
+};
+
+/// Loads and validates the URDF: the 12 joints of docs/conventions.md with their names, order, revolute
+/// type and a serial chain per leg from `pelvis` to `<prefix>foot`; the fixed frames sole, ft, bump A..D
+/// per foot and imu; physically valid inertials. Throws std::runtime_error naming the file and what is
+/// wrong (configuration time only).
+class RobotModel {
+ public:
+  static RobotModel loadUrdfFile(const std::string& urdf_path);
+
+  int frameCount() const { return static_cast<int>(frames_.size()); }
+  const Frame& frame(int index) const { return frames_.at(static_cast<std::size_t>(index)); }
+  const std::vector<Frame>& frames() const { return frames_; }
+  std::optional<int> findFrame(const std::string& name) const;
+  /// Like findFrame, but throws std::runtime_error naming the frame and the file when it is absent.
+  int requireFrame(const std::string& name) const;
+
+  const JointLimits& jointLimits(int joint_index) const {
+    return limits_.at(static_cast<std::size_t>(joint_index));
+  }
+  /// Frame index of the child link of each actuated joint (the link the joint moves).
+  int jointChildFrame(int joint_index) const {
+    return joint_child_frame_.at(static_cast<std::size_t>(joint_index));
+  }
+  const LegChain& legChain(Leg leg) const { return leg_chains_[static_cast<std::size_t>(leg)]; }
+  /// Frame index of the foot link (ankle frame) of a leg.
+  int footFrame(Leg leg) const { return foot_frame_[static_cast<std::size_t>(leg)]; }
+  double totalMassKg() const { return total_mass_kg_; }
+  const std::string& sourcePath() const { return source_path_; }
+
+ private:
+  friend class RobotModelBuilder;
+  std::string source_path_;
+  std::vector<Frame> frames_;
+  std::array<JointLimits, kJointCount> limits_{};
+  std::array<int, kJointCount> joint_child_frame_{};
+  std::array<LegChain, 2> leg_chains_{};
+  std::array<int, 2> foot_frame_{};
+  double total_mass_kg_ = 0.0;
+};
+
+}  // namespace walk_kinematics

@@ -1,0 +1,123 @@
+#include "walk_kinematics/leg_ik.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace walk_kinematics {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kReachSlackM = 1e-9;  // round-off slack on the reach test only
+constexpr double kNewtonDampingSq = 1e-12;
+
+double wrapToPi(double angle_rad) { return std::remainder(angle_rad, 2.0 * kPi); }
+
+void measureResidual(const LegChain& chain, const Eigen::Isometry3d& target, LegIkResult& result,
+                     Vector6d& error_in_pelvis) {
+  const Eigen::Isometry3d reached = ankleInPelvis(chain, result.q);
+  const Eigen::AngleAxisd rotation_error(target.linear() * reached.linear().transpose());
+  error_in_pelvis.head<3>() = target.translation() - reached.translation();
+  error_in_pelvis.tail<3>() = rotation_error.angle() * rotation_error.axis();
+  result.position_residual_m = error_in_pelvis.head<3>().norm();
+  result.orientation_residual_rad = std::abs(rotation_error.angle());
+}
+
+}  // namespace
+
+LegIk::LegIk(const RobotModel& model) : LegIk(model, Options{}) {}
+
+LegIk::LegIk(const RobotModel& model, const Options& options) : options_(options) {
+  for (const Leg leg : {Leg::right, Leg::left}) {
+    LegData& data = legs_[static_cast<std::size_t>(leg)];
+    data.chain = model.legChain(leg);
+    // Ideal geometry: the hip axes meet at the sum of the yaw, roll and pitch joint offsets.
+    data.hip_in_pelvis = data.chain.parent_T_joint[hip_yaw].translation() +
+                         data.chain.parent_T_joint[hip_roll].translation() +
+                         data.chain.parent_T_joint[hip_pitch].translation();
+    for (int k = 0; k < kLegJointCount; ++k) {
+      const JointLimits& limits = model.jointLimits(firstJointOf(leg) + k);
+      data.lower_rad[static_cast<std::size_t>(k)] = limits.lower_rad;
+      data.upper_rad[static_cast<std::size_t>(k)] = limits.upper_rad;
+    }
+  }
+  thigh_m_ = legs_[0].chain.parent_T_joint[knee].translation().norm();
+  shank_m_ = legs_[0].chain.parent_T_joint[ankle_pitch].translation().norm();
+}
+
+LegIkResult LegIk::solve(Leg leg, const Eigen::Isometry3d& ankle_in_pelvis) const {
+  const LegData& data = legs_[static_cast<std::size_t>(leg)];
+  LegIkResult result;
+  bool reachable = true;
+  result.q = analyticSolution(data, ankle_in_pelvis, reachable);
+  if (!reachable) {
+    Vector6d error;
+    measureResidual(data.chain, ankle_in_pelvis, result, error);
+    result.status = LegIkStatus::unreachable;
+    return result;
+  }
+  refineWithNewton(data, ankle_in_pelvis, result);
+  checkLimits(data, result);
+  return result;
+}
+
+LegJointVector LegIk::analyticSolution(const LegData& leg, const Eigen::Isometry3d& ankle_in_pelvis,
+                                       bool& reachable) const {
+  const Eigen::Matrix3d& rotation = ankle_in_pelvis.linear();
+  const Eigen::Vector3d hip_in_ankle = rotation.transpose() * (leg.hip_in_pelvis - ankle_in_pelvis.translation());
+  const double a = thigh_m_;
+  const double b = shank_m_;
+  const double distance = hip_in_ankle.norm();
+  reachable = distance <= a + b + kReachSlackM && distance >= std::abs(a - b) - kReachSlackM;
+  // Clamping the cosine is a geometric guard: out of reach gives the straight (or folded) leg, flagged above.
+  const double cos_inner = std::clamp((a * a + b * b - distance * distance) / (2.0 * a * b), -1.0, 1.0);
+
+  LegJointVector q;
+  q(knee) = kPi - std::acos(cos_inner);
+  q(ankle_roll) = std::atan2(hip_in_ankle.y(), hip_in_ankle.z());
+  q(ankle_pitch) = std::atan2(-a * std::sin(q(knee)), a * std::cos(q(knee)) + b) -
+                   std::atan2(hip_in_ankle.x(), std::hypot(hip_in_ankle.y(), hip_in_ankle.z()));
+  const Eigen::Matrix3d hip_rotation =
+      rotation * rotationAbout(Eigen::Vector3d::UnitX(), -q(ankle_roll)) *
+      rotationAbout(Eigen::Vector3d::UnitY(), -(q(knee) + q(ankle_pitch)));
+  // hip_rotation = Rz(yaw) Rx(roll) Ry(pitch)
+  q(hip_roll) = std::asin(std::clamp(hip_rotation(2, 1), -1.0, 1.0));
+  q(hip_yaw) = std::atan2(-hip_rotation(0, 1), hip_rotation(1, 1));
+  q(hip_pitch) = std::atan2(-hip_rotation(2, 0), hip_rotation(2, 2));
+  return q;
+}
+
+void LegIk::refineWithNewton(const LegData& leg, const Eigen::Isometry3d& target, LegIkResult& result) const {
+  Vector6d error;
+  measureResidual(leg.chain, target, result, error);
+  for (int iteration = 0; iteration < options_.max_newton_iterations; ++iteration) {
+    if (result.position_residual_m < options_.tolerance_m &&
+        result.orientation_residual_rad < options_.tolerance_m) {
+      return;
+    }
+    const Matrix6d jacobian = ankleJacobianInPelvis(leg.chain, result.q);
+    const Matrix6d damped = jacobian * jacobian.transpose() + kNewtonDampingSq * Matrix6d::Identity();
+    result.q += jacobian.transpose() * damped.ldlt().solve(error);
+    for (int k = 0; k < kLegJointCount; ++k) {
+      result.q(k) = wrapToPi(result.q(k));
+    }
+    measureResidual(leg.chain, target, result, error);
+  }
+}
+
+void LegIk::checkLimits(const LegData& leg, LegIkResult& result) const {
+  for (int k = 0; k < kLegJointCount; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (result.q(k) < leg.lower_rad[i] - options_.limit_tolerance_rad ||
+        result.q(k) > leg.upper_rad[i] + options_.limit_tolerance_rad) {
+      result.status = LegIkStatus::joint_limit;
+      result.joint = k;
+      return;
+    }
+  }
+  result.status = LegIkStatus::ok;
+}
+
+}  // namespace walk_kinematics
