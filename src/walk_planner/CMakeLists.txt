@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_planner CXX)
+
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+walk_add_library(walk_planner
+  src/gait_config.cpp
+  src/footstep_plan.cpp
+  src/polynomial2d.cpp
+  src/dcm_segment.cpp
+  src/dcm_transition.cpp
+  src/dcm_planner.cpp
+  src/swing_foot.cpp
+  src/force_split.cpp
+  src/walking_pattern.cpp
+  DEPS Eigen3::Eigen)
+
+walk_add_gtest(walk_planner_test
+  test/gait_config_test.cpp
+  test/footstep_plan_test.cpp
+  test/dcm_planner_test.cpp
+  test/swing_foot_test.cpp
+  test/force_split_test.cpp
+  test/walking_pattern_test.cpp
+  test/walk_command_test.cpp
+  test/sample_allocation_test.cpp
+  DEPS walk_planner)
+
+walk_add_benchmark(planner_bench bench/planner_bench.cpp DEPS walk_planner)
+
+walk_export_package(DEPENDENCIES Eigen3)

@@ -1,0 +1,67 @@
+#include "walk_planner/gait_config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace walk_planner {
+
+std::string ConfigError::message() const {
+  std::ostringstream text;
+  text << "GaitConfig." << field << " = " << value << ": expected " << expected;
+  return text.str();
+}
+
+namespace {
+
+/// One rule: the field is acceptable when `ok` holds (and the value is finite).
+struct Rule {
+  const char* field;
+  double value;
+  bool ok;
+  const char* expected;
+};
+
+}  // namespace
+
+std::optional<ConfigError> validate(const GaitConfig& c) {
+  const double single_support_s = c.step_time_s - c.double_support_s;
+  const Rule rules[] = {
+      {"step_length_m", c.step_length_m, c.step_length_m >= 0.0 && c.step_length_m <= kMaxStepLength_m,
+       "in [0, 0.40] m"},
+      {"step_width_m", c.step_width_m, c.step_width_m >= kMinStepWidth_m && c.step_width_m <= kMaxStepWidth_m,
+       "in [0.17, 0.40] m (0.17 = sole width)"},
+      {"step_time_s", c.step_time_s, c.step_time_s > 0.0, "> 0 s"},
+      {"double_support_s", c.double_support_s, c.double_support_s > 0.0, "> 0 s"},
+      {"double_support_s", c.double_support_s, single_support_s > 0.0, "< step_time_s"},
+      {"num_steps", static_cast<double>(c.num_steps), c.num_steps >= 1 && c.num_steps <= kMaxSteps,
+       "an integer in [1, 1000]"},
+      {"com_height_m", c.com_height_m, c.com_height_m > 0.0, "> 0 m"},
+      {"initial_com_height_m", c.initial_com_height_m, c.initial_com_height_m > 0.0, "> 0 m"},
+      {"com_lowering_s", c.com_lowering_s, c.com_lowering_s > 0.0, "> 0 s"},
+      {"swing_height_m", c.swing_height_m, c.swing_height_m >= 0.0 && c.swing_height_m <= kMaxSwingHeight_m,
+       "in [0, 0.20] m"},
+      {"initial_transfer_s", c.initial_transfer_s, c.initial_transfer_s > 0.0, "> 0 s"},
+      {"final_transfer_s", c.final_transfer_s, c.final_transfer_s > 0.0, "> 0 s"},
+      {"total_mass_kg", c.total_mass_kg, c.total_mass_kg > 0.0, "> 0 kg"},
+      {"ankle_height_m", c.ankle_height_m, c.ankle_height_m >= 0.0, ">= 0 m"},
+      {"gravity_mps2", c.gravity_mps2, c.gravity_mps2 > 0.0, "> 0 m/s^2"},
+  };
+  for (const Rule& rule : rules) {
+    if (!std::isfinite(rule.value)) {
+      return ConfigError{rule.field, "a finite number", rule.value};
+    }
+    if (!rule.ok) {
+      return ConfigError{rule.field, rule.expected, rule.value};
+    }
+  }
+  return std::nullopt;
+}
+
+void validate_or_throw(const GaitConfig& config) {
+  if (const auto error = validate(config)) {
+    throw std::invalid_argument(error->message());
+  }
+}
+
+}  // namespace walk_planner
