@@ -1,0 +1,121 @@
+#pragma once
+// Typed writer and reader over one topic, on the participant's QoS profiles. A Reader hands every
+// valid sample to a callback on the DDS listener thread: callbacks only copy into an Inbox and wake
+// the process's EventLoop, so all node logic runs on one thread.
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "walk_interfaces/topics.hpp"
+#include "walk_runtime/participant.hpp"
+
+namespace walk::runtime {
+
+template <class T> eprosima::fastdds::dds::TypeSupport type_support() {
+  return eprosima::fastdds::dds::TypeSupport(new typename walk::msg::TypeSupportOf<T>::type());
+}
+
+template <class T> class Writer : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  Writer(Participant& participant, const std::string& topic, QosProfile profile) : participant_(participant) {
+    writer_ = participant.create_writer(participant.topic(topic, type_support<T>()), profile, this);
+  }
+  ~Writer() override { participant_.delete_writer(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  bool write(const T& message) { return writer_->write(const_cast<T*>(&message)); }
+  int matched() const { return matched_.load(); }
+  // Waits until at least `count` readers matched; false on timeout.
+  bool wait_for_readers(int count, double timeout_s) const {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (matched_.load() < count) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+  // Waits until every matched reader acknowledged what was written (before a tool exits).
+  bool wait_for_acks(double timeout_s) {
+    const auto s = static_cast<int32_t>(timeout_s);
+    return writer_->wait_for_acknowledgments({s, static_cast<uint32_t>((timeout_s - s) * 1e9)}) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& status) override {
+    matched_ = status.current_count;
+  }
+
+ private:
+  Participant& participant_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::atomic<int> matched_{0};
+};
+
+template <class T> class Reader : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using OnSample = std::function<void(const T&)>;
+  // Called with the key fields filled when an instance lost all its writers (keyed types only).
+  using OnGone = std::function<void(const T&)>;
+
+  Reader(Participant& participant, const std::string& topic, QosProfile profile, OnSample on_sample,
+         OnGone on_gone = {})
+      : participant_(participant), on_sample_(std::move(on_sample)), on_gone_(std::move(on_gone)) {
+    reader_ = participant.create_reader(participant.topic(topic, type_support<T>()), profile, this);
+  }
+  ~Reader() override {
+    reader_->set_listener(nullptr);
+    participant_.delete_reader(reader_);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  int matched() const { return matched_.load(); }
+  int alive_writers() const { return alive_writers_.load(); }
+  unsigned long missed_deadlines() const { return missed_deadlines_.load(); }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        on_sample_(sample_);
+      } else if (on_gone_ && info.instance_state != eprosima::fastdds::dds::ALIVE_INSTANCE_STATE) {
+        T key;
+        if (reader->get_key_value(&key, info.instance_handle) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+          on_gone_(key);
+        }
+      }
+    }
+  }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
+    matched_ = status.current_count;
+  }
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
+    alive_writers_ = status.alive_count;
+  }
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
+    ++missed_deadlines_;
+  }
+
+ private:
+  Participant& participant_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  OnSample on_sample_;
+  OnGone on_gone_;
+  T sample_;  // reused: no allocation per sample for bounded types
+  std::atomic<int> matched_{0};
+  std::atomic<int> alive_writers_{0};
+  std::atomic<unsigned long> missed_deadlines_{0};
+};
+
+}  // namespace walk::runtime

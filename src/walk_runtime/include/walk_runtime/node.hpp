@@ -1,0 +1,92 @@
+#pragma once
+// What every process of the stack is: a named node with a lifecycle, live parameters, a status
+// heartbeat and a request handler, running its logic on one EventLoop thread.
+//
+// Lifecycle (after ros2_control): UNCONFIGURED -> configure() -> INACTIVE <-> ACTIVE; a fault -> ERROR.
+// `walkctl enable/disable NAME` moves between INACTIVE and ACTIVE. What "inactive" means is the node's
+// own: a controller keeps publishing with its error forced to zero, so its output decays smoothly.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "walk_config/config_reader.hpp"
+#include "walk_interfaces/topics.hpp"
+#include "walk_runtime/dds_io.hpp"
+#include "walk_runtime/event_loop.hpp"
+#include "walk_runtime/inbox.hpp"
+#include "walk_runtime/node_args.hpp"
+#include "walk_runtime/parameters.hpp"
+
+namespace walk::runtime {
+
+using walk::msg::NodeState;
+
+class NodeRuntime {
+ public:
+  explicit NodeRuntime(NodeOptions options);
+  ~NodeRuntime();  // publishes FINALIZED, then the participant removes its shared memory
+  NodeRuntime(const NodeRuntime&) = delete;
+  NodeRuntime& operator=(const NodeRuntime&) = delete;
+
+  const std::string& name() const { return options_.name; }
+  Participant& dds() { return *participant_; }
+  EventLoop& loop() { return loop_; }
+  ParameterTable& parameters() { return parameters_; }
+
+  // The node's config file with its --set overrides, or an empty mapping named after the node.
+  config::ConfigReader load_config() const;
+
+  // Lifecycle. Hooks run on the loop thread; a hook that throws puts the node in ERROR with its message.
+  void on_activate(std::function<void()> hook) { on_activate_ = std::move(hook); }
+  void on_deactivate(std::function<void()> hook) { on_deactivate_ = std::move(hook); }
+  // Marks configuration done: INACTIVE, then ACTIVE unless started with --inactive.
+  void configured();
+  bool active() const { return state_ == NodeState::STATE_ACTIVE; }
+  NodeState state() const { return state_; }
+  void fail(const std::string& message);
+
+  // Telemetry shown by `walkctl list` and recorded with every run.
+  void record_tick(std::uint64_t tick);
+  void count_rejected_input() { ++rejected_inputs_; }
+  void count_missed_deadline() { ++missed_deadlines_; }
+  void count_fault() { ++faults_; }
+  void set_message(const std::string& message) { message_ = message; }
+
+  // Runs until SIGINT/SIGTERM or request_stop(): on every wake (data, request, or `idle_period_s`
+  // without either) it handles requests, calls `on_wake`, and sends the heartbeat when due. Returns the
+  // process exit code (0 on a signal-requested stop).
+  int spin(const std::function<void()>& on_wake, double idle_period_s = 0.1);
+
+ private:
+  void handle_request(const walk::msg::Request& request);
+  void reply(const walk::msg::Request& request, bool ok, const std::string& message);
+  void transition(NodeState next);
+  void publish_status();
+  std::string describe_parameters() const;
+
+  NodeOptions options_;
+  EventLoop loop_;  // first: blocks signals before DDS starts its threads
+  std::unique_ptr<Participant> participant_;
+  ParameterTable parameters_;
+  std::unique_ptr<Writer<walk::msg::NodeStatus>> status_writer_;
+  std::unique_ptr<Writer<walk::msg::Reply>> reply_writer_;
+  Inbox<walk::msg::Request> requests_;
+  std::unique_ptr<Reader<walk::msg::Request>> request_reader_;
+  std::function<void()> on_activate_;
+  std::function<void()> on_deactivate_;
+
+  NodeState state_ = NodeState::STATE_UNCONFIGURED;
+  std::string message_;
+  std::uint64_t last_tick_ = 0;
+  std::uint64_t ticks_in_window_ = 0;
+  double rate_hz_ = 0.0;
+  unsigned long rejected_inputs_ = 0;
+  unsigned long missed_deadlines_ = 0;
+  unsigned long faults_ = 0;
+  std::chrono::steady_clock::time_point window_start_;
+  std::chrono::steady_clock::time_point next_heartbeat_;
+};
+
+}  // namespace walk::runtime

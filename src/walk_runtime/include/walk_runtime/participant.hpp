@@ -1,0 +1,48 @@
+#pragma once
+// One DDS participant per process, with the topic registry and QoS profiles of the system.
+#include <map>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "walk_runtime/qos.hpp"
+
+namespace walk::runtime {
+
+// Domain id from the WALK_DOMAIN_ID environment variable (default 0): tests isolate themselves by it.
+int domain_id_from_env();
+
+class Participant {
+ public:
+  Participant(const std::string& name, int domain_id);
+  ~Participant();  // deletes every entity, which also removes this process's shared-memory segments
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  // Registers `type` (once per type name) and returns the topic (once per topic name).
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::DataWriter* create_writer(eprosima::fastdds::dds::Topic* topic, QosProfile profile,
+                                                    eprosima::fastdds::dds::DataWriterListener* listener);
+  eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::Topic* topic, QosProfile profile,
+                                                    eprosima::fastdds::dds::DataReaderListener* listener);
+  void delete_writer(eprosima::fastdds::dds::DataWriter* writer);
+  void delete_reader(eprosima::fastdds::dds::DataReader* reader);
+  eprosima::fastdds::dds::DomainParticipant* raw() { return participant_; }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile);
+eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile);
+
+}  // namespace walk::runtime

@@ -1,0 +1,22 @@
+#pragma once
+// The three QoS profiles of the system; writers and readers of a topic always use the same one, so
+// they always match (a reader asking for more than a writer offers would silently never connect).
+namespace walk::runtime {
+
+enum class QosProfile {
+  // Per-tick data (sensor state, reference, corrections, joint command): RELIABLE, KEEP_LAST 1,
+  // VOLATILE, a deadline, AUTOMATIC liveliness so a dead writer is noticed within the lease.
+  kControlLoop,
+  // Latched state (node status, launcher status): RELIABLE + TRANSIENT_LOCAL on both ends, so a late
+  // joiner (walkctl, the recorder) gets the current value at once.
+  kState,
+  // One-off events (requests, replies, walk commands): RELIABLE, VOLATILE, a deep queue.
+  kEvent,
+};
+
+// Control-loop deadline and liveliness lease [s]: generous, because a lockstep simulation may run
+// slower than real time on a loaded machine; the commander's own per-tick deadline is separate.
+inline constexpr double kControlDeadline_s = 1.0;
+inline constexpr double kLivelinessLease_s = 0.5;
+
+}  // namespace walk::runtime

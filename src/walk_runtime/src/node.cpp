@@ -1,0 +1,179 @@
+#include "walk_runtime/node.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace walk::runtime {
+namespace {
+
+constexpr double kHeartbeatPeriod_s = 0.5;
+
+const char* state_text(NodeState state) {
+  switch (state) {
+    case NodeState::STATE_UNCONFIGURED: return "unconfigured";
+    case NodeState::STATE_INACTIVE: return "inactive";
+    case NodeState::STATE_ACTIVE: return "active";
+    case NodeState::STATE_ERROR: return "error";
+    case NodeState::STATE_FINALIZED: return "finalized";
+  }
+  return "?";
+}
+
+}  // namespace
+
+NodeRuntime::NodeRuntime(NodeOptions options)
+    : options_(std::move(options)),
+      participant_(std::make_unique<Participant>(options_.name, domain_id_from_env())) {
+  status_writer_ = std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus, QosProfile::kState);
+  reply_writer_ = std::make_unique<Writer<walk::msg::Reply>>(*participant_, topics::kReply, QosProfile::kEvent);
+  request_reader_ = std::make_unique<Reader<walk::msg::Request>>(
+      *participant_, topics::kRequest, QosProfile::kEvent, [this](const walk::msg::Request& request) {
+        if (request.target() == options_.name) {
+          requests_.push(request);
+          loop_.notify();
+        }
+      });
+  window_start_ = next_heartbeat_ = std::chrono::steady_clock::now();
+  publish_status();
+}
+
+NodeRuntime::~NodeRuntime() {
+  state_ = NodeState::STATE_FINALIZED;
+  publish_status();
+  status_writer_->wait_for_acks(0.2);
+  request_reader_.reset();
+  reply_writer_.reset();
+  status_writer_.reset();
+  participant_.reset();
+}
+
+config::ConfigReader NodeRuntime::load_config() const {
+  if (options_.config_path.empty()) {
+    YAML::Node root(YAML::NodeType::Map);
+    config::apply_overrides(root, options_.overrides, "--set");
+    return config::ConfigReader(root, options_.name + " (no --config)");
+  }
+  return config::ConfigReader::load(options_.config_path, options_.overrides);
+}
+
+void NodeRuntime::configured() {
+  transition(NodeState::STATE_INACTIVE);
+  if (options_.start_active) transition(NodeState::STATE_ACTIVE);
+}
+
+void NodeRuntime::fail(const std::string& message) {
+  ++faults_;
+  message_ = message;
+  std::fprintf(stderr, "[%s] error: %s\n", options_.name.c_str(), message.c_str());
+  state_ = NodeState::STATE_ERROR;
+  publish_status();
+}
+
+void NodeRuntime::transition(NodeState next) {
+  if (next == state_) return;
+  try {
+    if (next == NodeState::STATE_ACTIVE && on_activate_) on_activate_();
+    if (state_ == NodeState::STATE_ACTIVE && next == NodeState::STATE_INACTIVE && on_deactivate_) on_deactivate_();
+  } catch (const std::exception& e) {
+    fail(std::string("transition to ") + state_text(next) + " failed: " + e.what());
+    return;
+  }
+  state_ = next;
+  publish_status();
+}
+
+void NodeRuntime::record_tick(std::uint64_t tick) {
+  last_tick_ = tick;
+  ++ticks_in_window_;
+}
+
+void NodeRuntime::publish_status() {
+  walk::msg::NodeStatus status;
+  status.name(options_.name);
+  status.state(state_);
+  status.last_tick(last_tick_);
+  status.rate_hz(rate_hz_);
+  status.rejected_inputs(rejected_inputs_);
+  status.missed_deadlines(missed_deadlines_);
+  status.faults(faults_);
+  status.message(message_.substr(0, 95));
+  for (const auto& entry : parameters_.entries()) {
+    if (status.parameters().size() >= 24) break;
+    walk::msg::ParameterValue value;
+    value.name(entry.spec.name.substr(0, 31));
+    value.value(entry.get());
+    value.min(entry.spec.min);
+    value.max(entry.spec.max);
+    value.live(entry.spec.live);
+    status.parameters().push_back(value);
+  }
+  status_writer_->write(status);
+}
+
+std::string NodeRuntime::describe_parameters() const {
+  std::ostringstream out;
+  for (const auto& entry : parameters_.entries()) {
+    out << entry.spec.name << "=" << entry.get() << " ";
+  }
+  return out.str();
+}
+
+void NodeRuntime::reply(const walk::msg::Request& request, bool ok, const std::string& message) {
+  walk::msg::Reply answer;
+  answer.id(request.id());
+  answer.client(request.client());
+  answer.target(options_.name);
+  answer.ok(ok);
+  answer.message(message.substr(0, 127));
+  reply_writer_->write(answer);
+}
+
+void NodeRuntime::handle_request(const walk::msg::Request& request) {
+  using walk::msg::RequestKind;
+  switch (request.kind()) {
+    case RequestKind::REQUEST_ENABLE:
+    case RequestKind::REQUEST_DISABLE: {
+      if (state_ == NodeState::STATE_UNCONFIGURED || state_ == NodeState::STATE_ERROR) {
+        reply(request, false, std::string("cannot switch a node that is ") + state_text(state_));
+        return;
+      }
+      const bool enable = request.kind() == RequestKind::REQUEST_ENABLE;
+      transition(enable ? NodeState::STATE_ACTIVE : NodeState::STATE_INACTIVE);
+      reply(request, state_ == (enable ? NodeState::STATE_ACTIVE : NodeState::STATE_INACTIVE),
+            std::string("state ") + state_text(state_));
+      return;
+    }
+    case RequestKind::REQUEST_SET_PARAMETER: {
+      const std::string error = parameters_.set(request.parameter().to_string(), request.value(), active());
+      if (error.empty()) publish_status();
+      reply(request, error.empty(), error.empty() ? "set " + request.parameter().to_string() : error);
+      return;
+    }
+    case RequestKind::REQUEST_GET:
+      publish_status();
+      reply(request, true, std::string("state ") + state_text(state_) + "; " + describe_parameters());
+      return;
+    default:
+      reply(request, false, "this request is for the launcher, not a node");
+  }
+}
+
+int NodeRuntime::spin(const std::function<void()>& on_wake, double idle_period_s) {
+  while (loop_.wait(idle_period_s)) {
+    requests_.drain([this](const walk::msg::Request& request) { handle_request(request); });
+    on_wake();
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_heartbeat_) {
+      const double window_s = std::chrono::duration<double>(now - window_start_).count();
+      rate_hz_ = window_s > 0.0 ? static_cast<double>(ticks_in_window_) / window_s : 0.0;
+      ticks_in_window_ = 0;
+      window_start_ = now;
+      next_heartbeat_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(kHeartbeatPeriod_s));
+      publish_status();
+    }
+  }
+  return 0;
+}
+
+}  // namespace walk::runtime

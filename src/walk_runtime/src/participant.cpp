@@ -1,0 +1,117 @@
+#include "walk_runtime/participant.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+namespace walk::runtime {
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+namespace {
+
+Duration_t seconds(double s) {
+  const auto whole = static_cast<int32_t>(s);
+  return Duration_t(whole, static_cast<uint32_t>((s - whole) * 1e9));
+}
+
+// Shared by both ends of a topic, so that writer and reader QoS of a profile always match.
+template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
+  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  switch (profile) {
+    case QosProfile::kControlLoop:
+      qos.history().depth = 1;
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      qos.deadline().period = seconds(kControlDeadline_s);
+      qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+      qos.liveliness().lease_duration = seconds(kLivelinessLease_s);
+      break;
+    case QosProfile::kState:
+      qos.history().depth = 1;
+      qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+      qos.liveliness().lease_duration = seconds(kLivelinessLease_s);
+      break;
+    case QosProfile::kEvent:
+      qos.history().depth = 64;
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      break;
+  }
+}
+
+}  // namespace
+
+int domain_id_from_env() {
+  const char* text = std::getenv("WALK_DOMAIN_ID");
+  if (text == nullptr || *text == '\0') return 0;
+  char* end = nullptr;
+  const long id = std::strtol(text, &end, 10);
+  if (*end != '\0' || id < 0 || id > 232) {
+    throw std::runtime_error(std::string("WALK_DOMAIN_ID: expected an integer in [0, 232], got \"") + text + "\"");
+  }
+  return static_cast<int>(id);
+}
+
+dds::DataWriterQos writer_qos(QosProfile profile) {
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  apply_profile(qos, profile);
+  if (profile == QosProfile::kControlLoop) {
+    qos.liveliness().announcement_period = seconds(kLivelinessLease_s / 3.0);
+  }
+  if (profile == QosProfile::kState) {
+    qos.liveliness().announcement_period = seconds(kLivelinessLease_s / 3.0);
+  }
+  return qos;
+}
+
+dds::DataReaderQos reader_qos(QosProfile profile) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  apply_profile(qos, profile);
+  return qos;
+}
+
+Participant::Participant(const std::string& name, int domain_id) {
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(domain_id, qos);
+  if (participant_ == nullptr) throw std::runtime_error(name + ": cannot create the DDS participant");
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw std::runtime_error(name + ": cannot create the DDS publisher/subscriber");
+  }
+}
+
+Participant::~Participant() {
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Participant::topic(const std::string& name, dds::TypeSupport type) {
+  auto found = topics_.find(name);
+  if (found != topics_.end()) return found->second;
+  if (participant_->find_type(type.get_type_name()).empty()) type.register_type(participant_);
+  dds::Topic* created = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (created == nullptr) throw std::runtime_error("cannot create topic " + name);
+  topics_[name] = created;
+  return created;
+}
+
+dds::DataWriter* Participant::create_writer(dds::Topic* topic, QosProfile profile, dds::DataWriterListener* listener) {
+  dds::DataWriter* writer = publisher_->create_datawriter(topic, writer_qos(profile), listener);
+  if (writer == nullptr) throw std::runtime_error("cannot create a writer on " + topic->get_name());
+  return writer;
+}
+
+dds::DataReader* Participant::create_reader(dds::Topic* topic, QosProfile profile, dds::DataReaderListener* listener) {
+  dds::DataReader* reader = subscriber_->create_datareader(topic, reader_qos(profile), listener);
+  if (reader == nullptr) throw std::runtime_error("cannot create a reader on " + topic->get_name());
+  return reader;
+}
+
+void Participant::delete_writer(dds::DataWriter* writer) { publisher_->delete_datawriter(writer); }
+void Participant::delete_reader(dds::DataReader* reader) { subscriber_->delete_datareader(reader); }
+
+}  // namespace walk::runtime
