@@ -1,0 +1,130 @@
+#include "walk_kinematics/forward_kinematics.hpp"
+
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace walk_kinematics {
+namespace {
+
+using test::surenaModel;
+
+constexpr double kTolM = 1e-12;
+constexpr double kHalfPi = 1.57079632679489661923;
+
+class ForwardKinematicsTest : public ::testing::Test {
+ protected:
+  Eigen::Vector3d positionOf(const std::string& frame) const {
+    return fk_.worldPose(surenaModel().requireFrame(frame)).translation();
+  }
+  Eigen::Matrix3d rotationOf(const std::string& frame) const {
+    return fk_.worldPose(surenaModel().requireFrame(frame)).linear();
+  }
+  ForwardKinematics fk_{surenaModel()};
+  JointVector q_ = JointVector::Zero();
+};
+
+TEST_F(ForwardKinematicsTest, ZeroPoseStraightLegs) {
+  fk_.update(Eigen::Isometry3d::Identity(), q_);
+  EXPECT_TRUE(positionOf("r_foot").isApprox(Eigen::Vector3d(0, -0.0975, -0.71), kTolM));
+  EXPECT_TRUE(positionOf("r_ft").isApprox(Eigen::Vector3d(0, -0.0975, -0.71), kTolM));
+  EXPECT_TRUE(positionOf("l_sole").isApprox(Eigen::Vector3d(0, 0.0975, -0.765), kTolM));
+  EXPECT_TRUE(positionOf("r_bump_A").isApprox(Eigen::Vector3d(0.165, -0.0225, -0.765), kTolM));
+  EXPECT_TRUE(positionOf("l_bump_C").isApprox(Eigen::Vector3d(-0.085, 0.0225, -0.765), kTolM));
+  EXPECT_TRUE(positionOf("l_hip_yaw_link").isApprox(Eigen::Vector3d(0, 0.0975, 0.11), kTolM));
+  EXPECT_LT(positionOf("imu").norm(), kTolM);
+  EXPECT_TRUE(rotationOf("l_foot").isIdentity(kTolM));
+}
+
+TEST_F(ForwardKinematicsTest, KneeAtNinetyDegreesPutsTheShankHorizontalBackwards) {
+  q_(knee) = kHalfPi;
+  fk_.update(Eigen::Isometry3d::Identity(), q_);
+  EXPECT_TRUE(positionOf("r_foot").isApprox(Eigen::Vector3d(-0.35, -0.0975, -0.36), kTolM));
+  Eigen::Matrix3d ry90;
+  ry90 << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+  EXPECT_TRUE(rotationOf("r_foot").isApprox(ry90, kTolM));
+  // The foot z axis now points along world +x, so the sole (at foot -z) is 0.055 m behind the ankle.
+  EXPECT_TRUE(positionOf("r_sole").isApprox(Eigen::Vector3d(-0.405, -0.0975, -0.36), kTolM));
+}
+
+TEST_F(ForwardKinematicsTest, PositiveHipRollSwingsTheLegToward_PlusY) {
+  q_(hip_roll) = 0.2;
+  fk_.update(Eigen::Isometry3d::Identity(), q_);
+  const Eigen::Vector3d expected(0.0, -0.0975 + 0.71 * std::sin(0.2), -0.71 * std::cos(0.2));
+  EXPECT_TRUE(positionOf("r_foot").isApprox(expected, kTolM));
+}
+
+TEST_F(ForwardKinematicsTest, HipYawTurnsTheFootAboutTheLegAxis) {
+  q_(firstJointOf(Leg::left) + hip_yaw) = 0.2;
+  fk_.update(Eigen::Isometry3d::Identity(), q_);
+  EXPECT_TRUE(positionOf("l_foot").isApprox(Eigen::Vector3d(0, 0.0975, -0.71), kTolM));
+  const double c = std::cos(0.2), s = std::sin(0.2);
+  const Eigen::Vector3d bump_a(0.165 * c - 0.075 * s, 0.0975 + 0.165 * s + 0.075 * c, -0.765);
+  EXPECT_TRUE(positionOf("l_bump_A").isApprox(bump_a, kTolM));
+}
+
+TEST_F(ForwardKinematicsTest, FloatingBasePoseComposes) {
+  Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
+  world_T_pelvis.translation() << 1.0, 2.0, 0.7;
+  world_T_pelvis.linear() = Eigen::AngleAxisd(kHalfPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  fk_.update(world_T_pelvis, q_);
+  // Pelvis +x points along world +y: the right hip (pelvis -y) lies at world +x.
+  EXPECT_TRUE(positionOf("r_foot").isApprox(Eigen::Vector3d(1.0975, 2.0, -0.01), kTolM));
+}
+
+TEST_F(ForwardKinematicsTest, ZeroPoseComMatchesHandSum) {
+  fk_.update(Eigen::Isometry3d::Identity(), q_);
+  // Link masses [kg] and their CoM in pelvis at zero pose [m], from the URDF's comment block.
+  const double leg_z = 3.17 * 0.055 + 2.44 * 0.0 + 5.4 * -0.18 + 2.24 * -0.535 + 0.19 * -0.71 + 1.81 * -0.74;
+  const double leg_x = 1.81 * 0.035;
+  const Eigen::Vector3d expected(2.0 * leg_x / 43.75, 0.0, (13.25 * 0.10 + 2.0 * leg_z) / 43.75);
+  EXPECT_TRUE(fk_.comInWorld().isApprox(expected, 1e-12)) << fk_.comInWorld().transpose();
+
+  Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
+  world_T_pelvis.translation() << 0.3, -0.1, 0.8;
+  world_T_pelvis.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  fk_.update(world_T_pelvis, q_);
+  EXPECT_TRUE(fk_.comInWorld().isApprox(world_T_pelvis * expected, 1e-12));
+}
+
+TEST_F(ForwardKinematicsTest, LegChainAgreesWithWholeBodyFk) {
+  std::mt19937 rng(7);
+  for (int sample = 0; sample < 50; ++sample) {
+    q_.head<6>() = test::randomLegJoints(surenaModel(), Leg::right, rng, 0.0);
+    q_.tail<6>() = test::randomLegJoints(surenaModel(), Leg::left, rng, 0.0);
+    fk_.update(Eigen::Isometry3d::Identity(), q_);
+    for (const Leg leg : {Leg::right, Leg::left}) {
+      const Eigen::Isometry3d chain = ankleInPelvis(surenaModel().legChain(leg), q_.segment<6>(firstJointOf(leg)));
+      EXPECT_TRUE(chain.isApprox(fk_.worldPose(surenaModel().footFrame(leg)), 1e-12));
+    }
+  }
+}
+
+TEST(LegJacobian, MatchesCentralFiniteDifferences) {
+  constexpr double kStep = 1e-6;
+  constexpr double kTol = 1e-7;  // central differences: O(h^2) truncation plus round-off ~1e-10
+  std::mt19937 rng(11);
+  for (const Leg leg : {Leg::right, Leg::left}) {
+    const LegChain& chain = surenaModel().legChain(leg);
+    for (int sample = 0; sample < 100; ++sample) {
+      const LegJointVector q = test::randomLegJoints(surenaModel(), leg, rng, 0.0);
+      const Matrix6d jacobian = ankleJacobianInPelvis(chain, q);
+      for (int k = 0; k < kLegJointCount; ++k) {
+        LegJointVector plus = q, minus = q;
+        plus(k) += kStep;
+        minus(k) -= kStep;
+        const Eigen::Isometry3d a = ankleInPelvis(chain, plus), b = ankleInPelvis(chain, minus);
+        const Eigen::Vector3d linear = (a.translation() - b.translation()) / (2.0 * kStep);
+        const Eigen::AngleAxisd delta(a.linear() * b.linear().transpose());
+        const Eigen::Vector3d angular = delta.angle() * delta.axis() / (2.0 * kStep);
+        EXPECT_LT((jacobian.block<3, 1>(0, k) - linear).norm(), kTol) << "joint " << k;
+        EXPECT_LT((jacobian.block<3, 1>(3, k) - angular).norm(), kTol) << "joint " << k;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace walk_kinematics

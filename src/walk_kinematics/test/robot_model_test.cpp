@@ -1,0 +1,163 @@
+#include "test_support.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace walk_kinematics {
+namespace {
+
+using test::degToRad;
+using test::surenaModel;
+
+constexpr double kTolRad = 1e-6;  // URDF limits are written with 6 decimals
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Writes the project URDF with one substring replaced and returns the new file's path.
+std::string writeModifiedUrdf(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = readFile(test::kUrdfPath);
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the URDF";
+  if (at != std::string::npos) {
+    text.replace(at, from.size(), to);
+  }
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string loadError(const std::string& path) {
+  try {
+    RobotModel::loadUrdfFile(path);
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(RobotModel, JointsAreInConventionOrderOnTheExpectedLinks) {
+  const RobotModel& model = surenaModel();
+  const char* children[] = {"hip_yaw_link", "hip_roll_link", "thigh", "shank", "ankle_pitch_link", "foot"};
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                  Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
+  for (int j = 0; j < kJointCount; ++j) {
+    const Frame& child = model.frame(model.jointChildFrame(j));
+    const std::string prefix = j < kLegJointCount ? "r_" : "l_";
+    EXPECT_EQ(child.joint_index, j);
+    EXPECT_EQ(child.name, prefix + children[j % kLegJointCount]);
+    EXPECT_TRUE(child.axis_in_joint.isApprox(axes[j % kLegJointCount], 1e-12)) << child.name;
+  }
+  EXPECT_EQ(model.frame(model.footFrame(Leg::left)).name, "l_foot");
+}
+
+TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
+  const RobotModel& model = surenaModel();
+  const double right_deg[6][2] = {{-15.8, 9.6}, {-32.7, 11.7}, {-30.5, 32.1}, {0.0, 83.5}, {-50.0, 40.0}, {-21.0, 19.0}};
+  const bool mirrored[6] = {true, true, false, false, false, true};
+  for (int k = 0; k < kLegJointCount; ++k) {
+    const JointLimits& right = model.jointLimits(k);
+    const JointLimits& left = model.jointLimits(kLegJointCount + k);
+    EXPECT_NEAR(right.lower_rad, degToRad(right_deg[k][0]), kTolRad) << kJointNames[k];
+    EXPECT_NEAR(right.upper_rad, degToRad(right_deg[k][1]), kTolRad) << kJointNames[k];
+    EXPECT_NEAR(left.lower_rad, mirrored[k] ? -right.upper_rad : right.lower_rad, 1e-12) << kJointNames[6 + k];
+    EXPECT_NEAR(left.upper_rad, mirrored[k] ? -right.lower_rad : right.upper_rad, 1e-12) << kJointNames[6 + k];
+    EXPECT_DOUBLE_EQ(right.velocity_rad_s, 6.0);
+    EXPECT_GT(right.effort_nm, 0.0);
+  }
+}
+
+TEST(RobotModel, MassesMatchTheBrief) {
+  const RobotModel& model = surenaModel();
+  EXPECT_NEAR(model.totalMassKg(), 43.75, 1e-9);
+  EXPECT_DOUBLE_EQ(model.frame(model.requireFrame("pelvis")).mass_kg, 13.25);
+  const std::pair<const char*, double> per_leg[] = {{"hip_yaw_link", 3.17}, {"hip_roll_link", 2.44}, {"thigh", 5.4},
+                                                    {"shank", 2.24}, {"ankle_pitch_link", 0.19}, {"foot", 1.81}};
+  for (const char* prefix : {"r_", "l_"}) {
+    for (const auto& [link, mass] : per_leg) {
+      EXPECT_DOUBLE_EQ(model.frame(model.requireFrame(std::string(prefix) + link)).mass_kg, mass) << link;
+    }
+  }
+}
+
+TEST(RobotModel, FixedFramesSitWhereTheConventionsSay) {
+  const RobotModel& model = surenaModel();
+  const std::pair<const char*, Eigen::Vector3d> in_foot[] = {
+      {"sole", {0.0, 0.0, -0.055}},        {"ft", {0.0, 0.0, 0.0}},
+      {"bump_A", {0.165, 0.075, -0.055}},  {"bump_B", {0.165, -0.075, -0.055}},
+      {"bump_C", {-0.085, -0.075, -0.055}}, {"bump_D", {-0.085, 0.075, -0.055}}};
+  for (const Leg leg : {Leg::right, Leg::left}) {
+    for (const auto& [name, position] : in_foot) {
+      const Frame& frame = model.frame(model.requireFrame(std::string(prefixOf(leg)) + name));
+      EXPECT_EQ(frame.parent, model.footFrame(leg)) << frame.name;
+      EXPECT_EQ(frame.joint_index, -1) << frame.name;
+      EXPECT_TRUE(frame.parent_T_joint.translation().isApprox(position, 1e-12)) << frame.name;
+      EXPECT_TRUE(frame.parent_T_joint.linear().isIdentity(1e-12)) << frame.name;
+    }
+  }
+  const Frame& imu = model.frame(model.requireFrame("imu"));
+  EXPECT_EQ(model.frame(imu.parent).name, "pelvis");
+  EXPECT_TRUE(imu.parent_T_joint.isApprox(Eigen::Isometry3d::Identity(), 1e-12));
+}
+
+TEST(RobotModel, MissingFileErrorNamesTheFile) {
+  const std::string message = loadError("/nonexistent/robot.urdf");
+  EXPECT_NE(message.find("/nonexistent/robot.urdf"), std::string::npos) << message;
+}
+
+TEST(RobotModel, RenamedJointIsReportedWithTheFile) {
+  const std::string path = writeModifiedUrdf("renamed_joint.urdf", "joint name=\"l_knee\"", "joint name=\"l_kneee\"");
+  const std::string message = loadError(path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("l_kneee"), std::string::npos) << message;
+}
+
+TEST(RobotModel, MissingFixedFrameIsNamed) {
+  std::string path = writeModifiedUrdf("no_bump.urdf", "<link name=\"l_bump_C\"/>", "<link name=\"l_bump_X\"/>");
+  std::string text = readFile(path);
+  const std::size_t at = text.find("<child link=\"l_bump_C\"/>");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("<child link=\"l_bump_C\"/>").size(), "<child link=\"l_bump_X\"/>");
+  std::ofstream(path) << text;
+  const std::string message = loadError(path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("missing fixed frames: l_bump_C"), std::string::npos) << message;
+}
+
+TEST(RobotModel, InertiaViolatingTriangleInequalityIsRejected) {
+  const std::string path = writeModifiedUrdf("bad_inertia.urdf", "ixx=\"0.0624038\"", "ixx=\"1.0\"");
+  const std::string message = loadError(path);
+  EXPECT_NE(message.find("r_thigh"), std::string::npos) << message;
+  EXPECT_NE(message.find("triangle inequality"), std::string::npos) << message;
+}
+
+TEST(RobotModel, EveryInertialIsPhysicallyValid) {
+  for (const Frame& frame : surenaModel().frames()) {
+    if (frame.mass_kg == 0.0) {
+      continue;
+    }
+    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(frame.inertia_at_com_in_frame).eigenvalues();
+    EXPECT_GT(moments.minCoeff(), 0.0) << frame.name;
+    EXPECT_LE(moments.maxCoeff(), moments.sum() - moments.maxCoeff()) << frame.name;
+  }
+}
+
+TEST(RobotModel, UnknownFrameLookupThrowsWithItsName) {
+  try {
+    surenaModel().requireFrame("r_toe");
+    FAIL() << "requireFrame did not throw";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("r_toe"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace walk_kinematics
