@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_sim CXX)
+
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+
+find_package(Eigen3 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(mujoco REQUIRED)
+# Debian's libmujoco-dev 2.2.2 exports /usr/include/libqhull_r/ as an include directory, which
+# exists only with libqhull-dev installed; drop it (MuJoCo's public headers do not need it).
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _mujoco_includes EXCLUDE REGEX "qhull")
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_includes}")
+
+# Physics core: no GL, no I/O beyond reading the URDF at construction.
+walk_add_library(walk_sim
+  src/terrain.cpp
+  src/terrain_mjcf.cpp
+  src/robot_tree_writer.cpp
+  src/mjcf_builder.cpp
+  src/model_loader.cpp
+  src/sensor_readout.cpp
+  src/simulation.cpp
+  src/ground_truth.cpp
+  DEPS urdfdom::urdfdom_model)
+# Private: the public headers only forward-declare mjModel/mjData, so downstream packages do not
+# need to find MuJoCo themselves (and do not meet the include-path problem above).
+target_link_libraries(walk_sim PRIVATE mujoco::mujoco Eigen3::Eigen)
+
+set(WALK_SIM_TEST_DEPS walk_sim mujoco::mujoco Eigen3::Eigen urdfdom::urdfdom_model)
+walk_add_gtest(walk_sim_terrain_test test/terrain_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
+walk_add_gtest(walk_sim_kinematics_test test/mjcf_kinematics_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
+walk_add_gtest(walk_sim_standing_test test/standing_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
+walk_add_gtest(walk_sim_determinism_test test/determinism_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
+
+walk_export_package(DEPENDENCIES urdfdom)

@@ -1,0 +1,64 @@
+#pragma once
+// Plain configuration structs of the simulator, with defaults; the integrator maps YAML onto them.
+#include <array>
+#include <cstdint>
+
+#include "walk_sim/robot_names.hpp"
+#include "walk_sim/terrain.hpp"
+
+namespace walk_sim {
+
+/// Joint-level PD of the motor drivers (finite stiffness: the legs deflect under load).
+/// Actuator torque = kp * (q_target - q) - kd * qdot, clamped to the URDF effort limit.
+struct PdGains {
+  std::array<double, kJointCount> kp_nm_per_rad{4000, 4000, 5000, 5000, 3000, 3000,
+                                                4000, 4000, 5000, 5000, 3000, 3000};
+  std::array<double, kJointCount> kd_nms_per_rad{40, 40, 50, 50, 30, 30, 40, 40, 50, 50, 30, 30};
+};
+
+/// Passive joint properties written into the MJCF.
+struct JointDynamics {
+  /// Reflected rotor inertia of a harmonic drive [kg m^2]; also keeps the explicit PD damping
+  /// term stable at 1 kHz on the light ankle links (kd * dt / inertia << 2).
+  double armature_kgm2 = 0.1;
+  double damping_nms_per_rad = 0.5;  ///< viscous friction of the gearbox
+  bool limit_torque_to_urdf_effort = true;
+};
+
+/// Sole-ground contact, MuJoCo soft-constraint parameters.
+struct ContactParams {
+  double solref_timeconst_s = 0.004;  ///< >= 2 timesteps at 1 kHz (MuJoCo's stability rule)
+  double solref_dampratio = 1.0;      ///< critically damped: no bounce
+  std::array<double, 3> solimp{0.95, 0.99, 0.001};  ///< dmin, dmax, width [m]
+  // Friction comes from the terrain (Terrain::ground_friction, per obstacle): MuJoCo takes the
+  // larger of the two geoms' friction, and the soles carry a negligible one.
+};
+
+/// Measurement errors of the hardware-like SensorSample. Standard deviations; 0 disables.
+struct SensorNoise {
+  double joint_position_rad = 0.0;
+  double joint_velocity_rad_s = 0.0;
+  double force_n = 0.0;
+  double torque_nm = 0.0;
+  double bump_m = 0.0;
+  double bump_quantisation_m = 1.0 / 2800.0;  ///< one encoder count; 0 = continuous
+  double bump_dropout_probability = 0.0;
+  double imu_orientation_rad = 0.0;  ///< small rotation noise (rotation-vector components)
+  double gyro_rad_s = 0.0;
+  double accelerometer_m_s2 = 0.0;
+};
+
+struct SimConfig {
+  double timestep_s = 0.001;
+  PdGains gains;
+  JointDynamics joints;
+  ContactParams contact;
+  SensorNoise noise;
+  /// Unmodelled encoder error: encoder = q_true + offset. The driver servos the encoder onto the
+  /// target, so the true joint settles at target - offset while the reading says target.
+  std::array<double, kJointCount> encoder_offset_rad{};
+  std::uint64_t noise_seed = 1;
+  Terrain terrain;
+};
+
+}  // namespace walk_sim

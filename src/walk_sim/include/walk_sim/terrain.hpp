@@ -1,0 +1,66 @@
+#pragma once
+// Terrain description: a ground plane at the true ground height plus box and wedge obstacles.
+// The controllers plan for z = 0; ground_height_error_m moves the true ground (and every obstacle
+// standing on it) away from that plan.
+#include <cstdint>
+#include <vector>
+
+namespace walk_sim {
+
+/// A flat-topped block standing on the ground.
+struct BoxObstacle {
+  double centre_x_m = 0.0;
+  double centre_y_m = 0.0;
+  double size_x_m = 0.1;  ///< full length along its own x (before yaw)
+  double size_y_m = 0.1;
+  double height_m = 0.02;
+  double yaw_rad = 0.0;
+  double friction = 1.0;
+};
+
+/// Which local axis the incline rises along. Pitched: rises along local +x (a slope about y);
+/// rolled: rises along local +y (a slope about x).
+enum class WedgeRise { AlongX, AlongY };
+
+/// An inclined ramp standing on the ground: its top face rises from 0 at the low edge to height_m
+/// at the high edge over the horizontal run length_m. Built as a thin box rotated by the slope and
+/// sunk so that the low edge of its top face meets the ground. (x, y) is the centre of the ramp's
+/// footprint; the rise direction is the wedge's local +x or +y after yaw.
+struct WedgeObstacle {
+  double centre_x_m = 0.0;
+  double centre_y_m = 0.0;
+  double yaw_rad = 0.0;
+  double length_m = 0.15;  ///< horizontal run along the rise direction
+  double width_m = 0.3;    ///< across the rise direction
+  double height_m = 0.025; ///< height of the high edge above the ground
+  WedgeRise rise = WedgeRise::AlongX;
+  double friction = 1.0;
+
+  double slope_rad() const;
+};
+
+/// A wedge of the given height and slope (the run follows from them).
+WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, double width_m,
+                         double height_m, double slope_rad, WedgeRise rise, double friction = 1.0);
+
+/// Seeded jitter applied once when the terrain is built. Uniform in [-range, +range].
+struct TerrainRandomisation {
+  bool enabled = false;
+  std::uint32_t seed = 0;
+  double position_range_m = 0.0;   ///< on centre x and y
+  double height_range_m = 0.0;     ///< on every obstacle height (kept >= 1 mm)
+  double slope_range_rad = 0.0;    ///< on wedge slopes (height kept, run recomputed)
+};
+
+struct Terrain {
+  double ground_height_error_m = 0.0;  ///< true ground z (the plan assumes 0)
+  double ground_friction = 1.0;
+  std::vector<BoxObstacle> boxes;
+  std::vector<WedgeObstacle> wedges;
+  TerrainRandomisation randomisation;
+};
+
+/// The terrain after its randomisation (a copy; the input is unchanged; identity when disabled).
+Terrain randomised(const Terrain& terrain);
+
+}  // namespace walk_sim

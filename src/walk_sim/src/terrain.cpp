@@ -1,0 +1,56 @@
+#include "walk_sim/terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace walk_sim {
+
+double WedgeObstacle::slope_rad() const { return std::atan2(height_m, length_m); }
+
+WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, double width_m,
+                         double height_m, double slope_rad, WedgeRise rise, double friction) {
+  WedgeObstacle wedge;
+  wedge.centre_x_m = centre_x_m;
+  wedge.centre_y_m = centre_y_m;
+  wedge.yaw_rad = yaw_rad;
+  wedge.width_m = width_m;
+  wedge.height_m = height_m;
+  wedge.length_m = height_m / std::tan(slope_rad);
+  wedge.rise = rise;
+  wedge.friction = friction;
+  return wedge;
+}
+
+namespace {
+constexpr double kMinHeightM = 0.001;
+constexpr double kMinSlopeRad = 0.001;
+constexpr double kMaxSlopeRad = 1.2;
+}  // namespace
+
+Terrain randomised(const Terrain& terrain) {
+  Terrain out = terrain;
+  const TerrainRandomisation& r = terrain.randomisation;
+  if (!r.enabled) return out;
+  std::mt19937 rng(r.seed);
+  auto jitter = [&rng](double range) {
+    if (range <= 0.0) return 0.0;
+    return std::uniform_real_distribution<double>(-range, range)(rng);
+  };
+  for (BoxObstacle& box : out.boxes) {
+    box.centre_x_m += jitter(r.position_range_m);
+    box.centre_y_m += jitter(r.position_range_m);
+    box.height_m = std::max(kMinHeightM, box.height_m + jitter(r.height_range_m));
+  }
+  for (WedgeObstacle& wedge : out.wedges) {
+    wedge.centre_x_m += jitter(r.position_range_m);
+    wedge.centre_y_m += jitter(r.position_range_m);
+    const double slope = std::clamp(wedge.slope_rad() + jitter(r.slope_range_rad), kMinSlopeRad,
+                                    kMaxSlopeRad);
+    wedge.height_m = std::max(kMinHeightM, wedge.height_m + jitter(r.height_range_m));
+    wedge.length_m = wedge.height_m / std::tan(slope);
+  }
+  return out;
+}
+
+}  // namespace walk_sim

@@ -1,0 +1,88 @@
+#include "terrain_mjcf.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "mjcf_text.hpp"
+
+namespace walk_sim {
+namespace {
+
+constexpr double kWedgeThicknessM = 0.05;
+
+std::string contact_attributes(const ContactParams& contact, double friction) {
+  using mjcf::num;
+  using mjcf::nums;
+  return " contype=\"" + std::to_string(kTerrainContype) + "\" conaffinity=\"" +
+         std::to_string(kTerrainConaffinity) + "\" group=\"" + std::to_string(kTerrainGeomGroup) +
+         "\" condim=\"3\" friction=\"" + nums({friction, 0.005, 0.0001}) + "\" solref=\"" +
+         nums({contact.solref_timeconst_s, contact.solref_dampratio}) + "\" solimp=\"" +
+         nums({contact.solimp[0], contact.solimp[1], contact.solimp[2]}) + "\"";
+}
+
+void write_box(std::ostringstream& out, const std::string& name, const BoxObstacle& box,
+               double ground_z, const ContactParams& contact) {
+  using mjcf::nums;
+  out << "    <geom name=\"" << name << "\" type=\"box\" size=\""
+      << nums({box.size_x_m / 2, box.size_y_m / 2, box.height_m / 2}) << "\" pos=\""
+      << nums({box.centre_x_m, box.centre_y_m, ground_z + box.height_m / 2}) << "\" euler=\""
+      << nums({0, 0, box.yaw_rad}) << "\" rgba=\"0.8 0.5 0.3 1\""
+      << contact_attributes(contact, box.friction) << "/>\n";
+}
+
+// The box's top face is the incline: its centre lies at half height over the footprint centre,
+// tilted by the slope about the axis across the rise; the box hangs below it (into the ground).
+// Off the high edge the box's end face leans outward by up to height*tan(slope) at ground level.
+void write_wedge(std::ostringstream& out, const std::string& name, const WedgeObstacle& wedge,
+                 double ground_z, const ContactParams& contact) {
+  using mjcf::nums;
+  const double slope = wedge.slope_rad();
+  const double incline_length = std::hypot(wedge.length_m, wedge.height_m);
+  const double half_t = kWedgeThicknessM / 2;
+  // Box centre = top-face centre moved half a thickness along the box's -z (the incline normal).
+  const double normal_run = -std::sin(slope);  // normal's horizontal component along the rise
+  const double normal_up = std::cos(slope);
+  const double run_offset = -half_t * normal_run;
+  const double z = ground_z + wedge.height_m / 2 - half_t * normal_up;
+  const double c = std::cos(wedge.yaw_rad);
+  const double s = std::sin(wedge.yaw_rad);
+  double local_x = 0, local_y = 0, half_x = 0, half_y = 0, roll = 0, pitch = 0;
+  if (wedge.rise == WedgeRise::AlongX) {
+    local_x = run_offset;
+    half_x = incline_length / 2;
+    half_y = wedge.width_m / 2;
+    pitch = -slope;  // rotating about +y by -slope lifts the +x end
+  } else {
+    local_y = run_offset;
+    half_x = wedge.width_m / 2;
+    half_y = incline_length / 2;
+    roll = slope;  // rotating about +x by +slope lifts the +y end
+  }
+  const double x = wedge.centre_x_m + c * local_x - s * local_y;
+  const double y = wedge.centre_y_m + s * local_x + c * local_y;
+  // MJCF euler defaults to intrinsic xyz: yaw first (about world z), then the tilt in the yawed frame.
+  out << "    <body name=\"" << name << "_frame\" pos=\"" << nums({x, y, z}) << "\" euler=\""
+      << nums({0, 0, wedge.yaw_rad}) << "\">\n      <geom name=\"" << name
+      << "\" type=\"box\" size=\"" << nums({half_x, half_y, half_t}) << "\" euler=\""
+      << nums({roll, pitch, 0}) << "\" rgba=\"0.3 0.6 0.8 1\""
+      << contact_attributes(contact, wedge.friction) << "/>\n    </body>\n";
+}
+
+}  // namespace
+
+void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain,
+                         const ContactParams& contact) {
+  using mjcf::nums;
+  const double ground_z = terrain.ground_height_error_m;
+  out << "    <geom name=\"ground\" type=\"plane\" size=\"20 20 0.1\" pos=\""
+      << nums({0, 0, ground_z}) << "\" material=\"ground_mat\""
+      << contact_attributes(contact, terrain.ground_friction) << "/>\n";
+  for (std::size_t i = 0; i < terrain.boxes.size(); ++i) {
+    write_box(out, "box_" + std::to_string(i), terrain.boxes[i], ground_z, contact);
+  }
+  for (std::size_t i = 0; i < terrain.wedges.size(); ++i) {
+    write_wedge(out, "wedge_" + std::to_string(i), terrain.wedges[i], ground_z, contact);
+  }
+}
+
+}  // namespace walk_sim

@@ -1,0 +1,121 @@
+// The MJCF built from the URDF reproduces the URDF's kinematics: MuJoCo's frames (mj_kinematics)
+// equal the URDF chain composed by hand from urdfdom's joint origins and axes.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
+#include <map>
+#include <random>
+
+#include "test_support.hpp"
+#include "walk_sim/simulation.hpp"
+
+namespace walk_sim {
+namespace {
+
+/// Independent forward kinematics: T(link) = T(parent) * origin(joint) * rotation(axis, q).
+class UrdfComposer {
+ public:
+  explicit UrdfComposer(urdf::ModelInterfaceSharedPtr model) : model_(std::move(model)) {}
+
+  Eigen::Isometry3d link_in_world(const std::string& link, const Eigen::Isometry3d& base,
+                                  const std::map<std::string, double>& q) const {
+    Eigen::Isometry3d chain = Eigen::Isometry3d::Identity();
+    for (auto l = model_->getLink(link); l->parent_joint; l = l->getParent()) {
+      const urdf::Joint& j = *l->parent_joint;
+      const auto& o = j.parent_to_joint_origin_transform;
+      Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+      step.translate(Eigen::Vector3d(o.position.x, o.position.y, o.position.z));
+      step.rotate(Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z));
+      if (j.type != urdf::Joint::FIXED) {
+        step.rotate(Eigen::AngleAxisd(q.at(j.name), Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z)));
+      }
+      chain = step * chain;
+    }
+    return base * chain;
+  }
+
+ private:
+  urdf::ModelInterfaceSharedPtr model_;
+};
+
+Eigen::Matrix3d site_rotation(const mjData* d, int site) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) r(i, k) = d->site_xmat[9 * site + 3 * i + k];
+  return r;
+}
+
+TEST(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
+  Simulation sim(test::urdf_path(), SimConfig{});
+  const mjModel* m = sim.model();
+  mjData* d = mj_makeData(m);
+  auto urdf_model = urdf::parseURDFFile(test::urdf_path());
+  ASSERT_TRUE(urdf_model);
+  UrdfComposer composer(urdf_model);
+
+  std::vector<std::string> frames = {kImuFrame};
+  for (std::size_t f = 0; f < kFootCount; ++f) {
+    frames.push_back(kSoleFrames[f]);
+    frames.push_back(kFtFrames[f]);
+    frames.push_back(kFootLinks[f]);
+    for (const char* corner : kBumpFrames[f]) frames.push_back(corner);
+  }
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst_position = 0.0, worst_rotation = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::map<std::string, double> q;
+    for (const char* name : kJointNames) {
+      const auto limits = urdf_model->getJoint(name)->limits;
+      const double mid = 0.5 * (limits->lower + limits->upper);
+      const double half = 0.5 * (limits->upper - limits->lower);
+      q[name] = mid + half * unit(rng);
+      d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, name)]] = q[name];
+    }
+    const Eigen::Vector3d base_position(unit(rng), unit(rng), 1.0 + 0.2 * unit(rng));
+    const Eigen::Quaterniond base_rotation =
+        Eigen::Quaterniond(1.0, 0.3 * unit(rng), 0.3 * unit(rng), 0.3 * unit(rng)).normalized();
+    for (int i = 0; i < 3; ++i) d->qpos[i] = base_position[i];
+    d->qpos[3] = base_rotation.w();
+    d->qpos[4] = base_rotation.x();
+    d->qpos[5] = base_rotation.y();
+    d->qpos[6] = base_rotation.z();
+    mj_kinematics(m, d);
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translate(base_position);
+    base.rotate(base_rotation);
+    for (const std::string& frame : frames) {
+      const int site = mj_name2id(m, mjOBJ_SITE, frame.c_str());
+      ASSERT_GE(site, 0) << frame;
+      const Eigen::Isometry3d expected = composer.link_in_world(frame, base, q);
+      const Eigen::Vector3d mujoco_position(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                                            d->site_xpos[3 * site + 2]);
+      worst_position = std::max(worst_position, (mujoco_position - expected.translation()).norm());
+      worst_rotation = std::max(
+          worst_rotation, (site_rotation(d, site) - expected.rotation()).cwiseAbs().maxCoeff());
+    }
+  }
+  mj_deleteData(d);
+  EXPECT_LT(worst_position, 1e-9) << "metres";
+  EXPECT_LT(worst_rotation, 1e-9) << "rotation matrix entries";
+}
+
+TEST(MjcfKinematics, MassesAndJointLimitsComeFromTheUrdf) {
+  Simulation sim(test::urdf_path(), SimConfig{});
+  const mjModel* m = sim.model();
+  auto urdf_model = urdf::parseURDFFile(test::urdf_path());
+  for (const char* name : kJointNames) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, name);
+    ASSERT_GE(j, 0) << name;
+    EXPECT_EQ(m->jnt_limited[j], 1) << name;
+    EXPECT_DOUBLE_EQ(m->jnt_range[2 * j], urdf_model->getJoint(name)->limits->lower) << name;
+    EXPECT_DOUBLE_EQ(m->jnt_range[2 * j + 1], urdf_model->getJoint(name)->limits->upper) << name;
+    const auto child = urdf_model->getLink(urdf_model->getJoint(name)->child_link_name);
+    EXPECT_DOUBLE_EQ(m->body_mass[m->jnt_bodyid[j]], child->inertial->mass) << name;
+  }
+}
+
+}  // namespace
+}  // namespace walk_sim
