@@ -49,7 +49,7 @@ TEST_F(ForwardKinematicsTest, KneeAtNinetyDegreesPutsTheShankHorizontalBackwards
   EXPECT_TRUE(positionOf("r_sole").isApprox(Eigen::Vector3d(-0.405, -0.0975, -0.36), kTolM));
 }
 
-TEST_F(ForwardKinematicsTest, PositiveHipRollSwingsTheLegToward_PlusY) {
+TEST_F(ForwardKinematicsTest, PositiveHipRollSwingsTheLegTowardPlusY) {
   q_(hip_roll) = 0.2;
   fk_.update(Eigen::Isometry3d::Identity(), q_);
   const Eigen::Vector3d expected(0.0, -0.0975 + 0.71 * std::sin(0.2), -0.71 * std::cos(0.2));
