@@ -59,8 +59,10 @@ Polynomial2d plan_dcm_transition(const DcmBoundary& begin, const DcmBoundary& en
   Matrix7 a = Matrix7::Zero();
   Rhs7 rhs = Rhs7::Zero();
   fill_boundary_rows(begin, end, duration_s, a, rhs);
-  a(6, 6) = 1.0;  // quintic: the sixth-order coefficient is zero
-  return unscale(a.fullPivLu().solve(rhs), duration_s);
+  // Quintic: six conditions on the first six coefficients, the sixth-order one stays zero.
+  Rhs7 normalised = Rhs7::Zero();
+  normalised.topRows<6>() = a.topLeftCorner<6, 6>().fullPivLu().solve(rhs.topRows<6>());
+  return unscale(normalised, duration_s);
 }
 
 Polynomial2d plan_dcm_stop(const DcmBoundary& begin, const Eigen::Vector2d& com_begin_xy,

@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include "walk_planner/footstep_plan.hpp"
+
+namespace walk_planner {
+namespace {
+
+constexpr double kTol_m = 1e-12;
+
+TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
+  const GaitConfig config;
+  const FootstepPlan plan(config);
+  ASSERT_EQ(plan.size(), 10u);
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    const Footstep& step = plan.step(k);
+    EXPECT_EQ(step.swing_foot, k % 2 == 0 ? Foot::left : Foot::right) << "step " << k;
+    const double lateral_m = step.swing_foot == Foot::left ? config.step_width_m : -config.step_width_m;
+    EXPECT_NEAR(step.swing_to_xy.y() - step.stance_xy.y(), lateral_m, kTol_m) << "step " << k;
+    const double forward_m = k + 1 == plan.size() ? 0.0 : config.step_length_m;
+    EXPECT_NEAR(step.swing_to_xy.x() - step.stance_xy.x(), forward_m, kTol_m) << "step " << k;
+    EXPECT_EQ(step.is_final, k + 1 == plan.size());
+  }
+  // Initial stance side by side at x = 0, final stance side by side at 9 * L.
+  EXPECT_NEAR(plan.step(0).swing_from_xy.x(), 0.0, kTol_m);
+  EXPECT_NEAR(plan.step(0).swing_from_xy.y(), 0.5 * config.step_width_m, kTol_m);
+  EXPECT_NEAR(plan.step(0).stance_xy.y(), -0.5 * config.step_width_m, kTol_m);
+  const Eigen::Vector2d left = plan.foot_before_step_xy(plan.size(), Foot::left);
+  const Eigen::Vector2d right = plan.foot_before_step_xy(plan.size(), Foot::right);
+  EXPECT_NEAR(left.x(), 9 * config.step_length_m, kTol_m);
+  EXPECT_NEAR(right.x(), 9 * config.step_length_m, kTol_m);
+  EXPECT_NEAR(left.y() - right.y(), config.step_width_m, kTol_m);
+  EXPECT_NEAR(plan.final_midpoint_xy().y(), 0.0, kTol_m);
+}
+
+TEST(FootstepPlan, EachStepStartsWhereThePreviousLeftTheFeet) {
+  const FootstepPlan plan(GaitConfig{});
+  for (std::size_t k = 1; k < plan.size(); ++k) {
+    const Footstep& previous = plan.step(k - 1);
+    const Footstep& step = plan.step(k);
+    EXPECT_TRUE(step.stance_xy.isApprox(previous.swing_to_xy)) << "step " << k;
+    EXPECT_TRUE(step.swing_from_xy.isApprox(previous.stance_xy)) << "step " << k;
+  }
+}
+
+TEST(FootstepPlan, RightFirstSwingMirrorsTheStart) {
+  GaitConfig config;
+  config.first_swing = Foot::right;
+  const FootstepPlan plan(config);
+  EXPECT_EQ(plan.step(0).swing_foot, Foot::right);
+  EXPECT_NEAR(plan.step(0).stance_xy.y(), 0.5 * config.step_width_m, kTol_m);
+}
+
+TEST(FootstepPlan, RegenerateChangesOnlyLaterSteps) {
+  const GaitConfig config;
+  FootstepPlan plan(config);
+  const FootstepPlan original(config);
+  plan.regenerate_from(4, 0.1, false);
+  ASSERT_EQ(plan.size(), original.size());
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_TRUE(plan.step(k).swing_to_xy.isApprox(original.step(k).swing_to_xy)) << "step " << k;
+  }
+  EXPECT_NEAR(plan.step(4).swing_to_xy.x() - plan.step(4).stance_xy.x(), 0.1, kTol_m);
+  EXPECT_NEAR(plan.step(4).stance_xy.x(), original.step(4).stance_xy.x(), kTol_m);
+}
+
+TEST(FootstepPlan, StopMakesTheGivenStepTheFinalOne) {
+  FootstepPlan plan(GaitConfig{});
+  plan.regenerate_from(3, 0.25, true);
+  ASSERT_EQ(plan.size(), 4u);
+  EXPECT_TRUE(plan.step(3).is_final);
+  EXPECT_NEAR(plan.step(3).swing_to_xy.x(), plan.step(3).stance_xy.x(), kTol_m);
+  plan.regenerate_from(7, 0.25, true);  // past the end: no-op
+  EXPECT_EQ(plan.size(), 4u);
+}
+
+}  // namespace
+}  // namespace walk_planner
