@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_record LANGUAGES CXX)
+
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
+# --- walk_mcap: the MCAP file format (mcap.dev/spec), no DDS -------------------------------------
+walk_add_library(walk_mcap
+  src/crc32.cpp
+  src/byte_reader.cpp
+  src/byte_writer.cpp
+  src/record_codec.cpp
+  src/compression.cpp
+  src/chunk_builder.cpp
+  src/mcap_assembler.cpp
+  src/mcap_writer.cpp
+  src/file_source.cpp
+  src/chunk_decoder.cpp
+  src/mcap_reader.cpp
+  src/mcap_verify.cpp
+  src/message_cursor.cpp
+  src/recover.cpp)
+# Compression libraries stay private: downstream code sees only walk_mcap's own headers.
+target_link_libraries(walk_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+
+# --- tests ---------------------------------------------------------------------------------------
+walk_add_gtest(walk_mcap_test
+  test/crc32_test.cpp
+  test/round_trip_test.cpp
+  test/crc_mismatch_test.cpp
+  test/recover_test.cpp
+  test/test_files.cpp
+  DEPS walk_mcap)
+
+if(BUILD_TESTING)
+  # Writes a small OMG IDL / XCDR1 file and its expected decoded values, then the official
+  # TypeScript reader (tests/mcap_conformance) checks both.
+  add_executable(conformance_writer test/conformance_writer.cpp)
+  target_link_libraries(conformance_writer PRIVATE walk_mcap)
+  set(WALK_MCAP_CONFORMANCE_DIR "${WALK_SOURCE_ROOT}/tests/mcap_conformance")
+  foreach(compression zstd lz4 none)
+    add_test(NAME mcap_conformance_${compression}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_conformance.sh
+        $<TARGET_FILE:conformance_writer> ${compression}
+        ${CMAKE_CURRENT_BINARY_DIR}/conformance_${compression} ${WALK_MCAP_CONFORMANCE_DIR})
+    set_tests_properties(mcap_conformance_${compression} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+
+# --- benchmarks ----------------------------------------------------------------------------------
+walk_add_benchmark(mcap_bench bench/mcap_bench.cpp DEPS walk_mcap)
+
+# The DDS recorder and player processes (added later) go here, linking walk_mcap.
+
+walk_export_package()

@@ -1,0 +1,148 @@
+#include "walk_record/mcap_writer.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "walk_record/crc32.hpp"
+
+namespace walk_record::mcap {
+namespace {
+
+constexpr std::size_t kMinChunkBytes = std::size_t{1} << 10;
+constexpr std::size_t kMaxChunkBytes = std::size_t{256} << 20;
+
+}  // namespace
+
+McapWriter::McapWriter(WriterOptions options)
+    : options_(std::move(options)), compressor_(options_.compression, options_.zstd_level) {}
+
+McapWriter::~McapWriter() {
+  if (is_open()) {
+    (void)close();
+  }
+}
+
+Status McapWriter::open(const std::string& path) {
+  if (is_open()) {
+    return Status::error("McapWriter::open('" + path + "'): already writing '" + final_path_ + "'");
+  }
+  if (options_.chunk_target_bytes < kMinChunkBytes || options_.chunk_target_bytes > kMaxChunkBytes) {
+    return Status::error("WriterOptions::chunk_target_bytes = " +
+                         std::to_string(options_.chunk_target_bytes) +
+                         " is outside [1 KiB, 256 MiB]");
+  }
+  final_path_ = path;
+  chunk_.reset();
+  channel_known_.clear();
+  next_schema_id_ = 1;
+  next_channel_id_ = 1;
+  assembler_.set_sync_each_chunk(options_.sync_each_chunk);
+  return assembler_.open(temporary_path(path), HeaderRecord{options_.profile, options_.library});
+}
+
+Result<std::uint16_t> McapWriter::add_schema(const std::string& name, const std::string& encoding,
+                                             const std::string& data) {
+  if (next_schema_id_ == 0) {
+    return Status::error("add_schema('" + name + "'): all 65535 schema ids are used");
+  }
+  SchemaRecord schema;
+  schema.id = next_schema_id_;
+  schema.name = name;
+  schema.encoding = encoding;
+  schema.data.assign(data.begin(), data.end());
+  Status added = assembler_.add_schema(schema);
+  if (!added) {
+    return Status::error("add_schema('" + name + "'): " + added.message());
+  }
+  return next_schema_id_++;
+}
+
+Result<std::uint16_t> McapWriter::add_channel(std::uint16_t schema_id, const std::string& topic,
+                                              const std::string& message_encoding,
+                                              const std::map<std::string, std::string>& metadata) {
+  if (next_channel_id_ == 0) {
+    return Status::error("add_channel('" + topic + "'): all 65535 channel ids are used");
+  }
+  ChannelRecord channel;
+  channel.id = next_channel_id_;
+  channel.schema_id = schema_id;
+  channel.topic = topic;
+  channel.message_encoding = message_encoding;
+  channel.metadata = metadata;
+  Status added = assembler_.add_channel(channel);
+  if (!added) {
+    return Status::error("add_channel('" + topic + "'): " + added.message());
+  }
+  if (channel_known_.size() <= channel.id) {
+    channel_known_.resize(static_cast<std::size_t>(channel.id) + 1, false);
+  }
+  channel_known_[channel.id] = true;
+  return next_channel_id_++;
+}
+
+Status McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence,
+                         std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+                         const std::uint8_t* data, std::size_t size) {
+  if (!is_open()) {
+    return Status::error("McapWriter::write: no file is open");
+  }
+  if (channel_id >= channel_known_.size() || !channel_known_[channel_id]) {
+    return Status::error("McapWriter::write: unknown channel id " + std::to_string(channel_id));
+  }
+  chunk_.add_message(MessageView{channel_id, sequence, log_time_ns, publish_time_ns, data, size});
+  if (chunk_.uncompressed_bytes() >= options_.chunk_target_bytes) {
+    return flush_chunk();
+  }
+  return Status::ok();
+}
+
+Status McapWriter::flush_chunk() {
+  if (chunk_.empty()) {
+    return Status::ok();
+  }
+  Status compressed = compressor_.compress(chunk_.records(), chunk_.uncompressed_bytes());
+  if (!compressed) {
+    chunk_.reset();
+    return Status::error("chunk of '" + final_path_ + "' lost: " + compressed.message());
+  }
+  ChunkView chunk;
+  chunk.message_start_time_ns = chunk_.message_start_time_ns();
+  chunk.message_end_time_ns = chunk_.message_end_time_ns();
+  chunk.uncompressed_size = chunk_.uncompressed_bytes();
+  chunk.uncompressed_crc = crc32(chunk_.records(), chunk_.uncompressed_bytes());
+  chunk.compression = compression_name(options_.compression);
+  chunk.records = compressor_.output().data();
+  chunk.records_size = compressor_.output().size();
+
+  index_refs_.clear();
+  for (std::uint16_t channel_id : chunk_.channels()) {
+    index_refs_.push_back({channel_id, &chunk_.sorted_index(channel_id)});
+  }
+  Status written = assembler_.add_chunk(chunk, index_refs_);
+  chunk_.reset();
+  return written;
+}
+
+Status McapWriter::close() {
+  if (!is_open()) {
+    return Status::error("McapWriter::close: no file is open");
+  }
+  Status chunk_written = flush_chunk();
+  Status finished = assembler_.finish();
+  if (!chunk_written) {
+    return chunk_written;
+  }
+  if (!finished) {
+    return finished;
+  }
+  const std::string temporary = temporary_path(final_path_);
+  if (std::rename(temporary.c_str(), final_path_.c_str()) != 0) {
+    return Status::error("cannot rename '" + temporary + "' to '" + final_path_ +
+                         "': " + std::strerror(errno));
+  }
+  return Status::ok();
+}
+
+}  // namespace walk_record::mcap
