@@ -28,11 +28,30 @@ walk_add_library(walk_sim
 # need to find MuJoCo themselves (and do not meet the include-path problem above).
 target_link_libraries(walk_sim PRIVATE mujoco::mujoco Eigen3::Eigen)
 
+# Offscreen snapshots (OSMesa: no X server needed). Optional: skipped when OSMesa is absent.
+find_library(OSMESA_LIBRARY OSMesa)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+if(OSMESA_LIBRARY AND OSMESA_INCLUDE_DIR)
+  walk_add_library(walk_sim_render src/snapshot.cpp src/png_writer.cpp DEPS walk_sim)
+  target_include_directories(walk_sim_render PRIVATE ${OSMESA_INCLUDE_DIR})
+  target_link_libraries(walk_sim_render PRIVATE mujoco::mujoco ${OSMESA_LIBRARY})
+  set(WALK_SIM_HAS_RENDER TRUE)
+else()
+  message(STATUS "OSMesa not found: walk_sim_render is not built")
+endif()
+
 set(WALK_SIM_TEST_DEPS walk_sim mujoco::mujoco Eigen3::Eigen urdfdom::urdfdom_model)
 walk_add_gtest(walk_sim_terrain_test test/terrain_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_kinematics_test test/mjcf_kinematics_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_standing_test test/standing_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_determinism_test test/determinism_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_bump_wedge_test test/bump_wedge_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
+if(WALK_SIM_HAS_RENDER)
+  walk_add_gtest(walk_sim_snapshot_test test/snapshot_test.cpp DEPS walk_sim walk_sim_render)
+endif()
+walk_add_benchmark(walk_sim_bench bench/sim_bench.cpp DEPS walk_sim)
+if(TARGET walk_sim_bench)
+  target_compile_definitions(walk_sim_bench PRIVATE WALK_SOURCE_ROOT="${WALK_SOURCE_ROOT}")
+endif()
 
 walk_export_package(DEPENDENCIES urdfdom)
