@@ -130,6 +130,12 @@ void NodeRuntime::reply(const walk::msg::Request& request, bool ok, const std::s
 
 void NodeRuntime::handle_request(const walk::msg::Request& request) {
   using walk::msg::RequestKind;
+  bool ok = false;
+  std::string message;
+  if (on_request_ && on_request_(request, ok, message)) {
+    reply(request, ok, message);
+    return;
+  }
   switch (request.kind()) {
     case RequestKind::REQUEST_ENABLE:
     case RequestKind::REQUEST_DISABLE: {

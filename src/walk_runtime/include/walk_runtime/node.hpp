@@ -41,6 +41,11 @@ class NodeRuntime {
   // Lifecycle. Hooks run on the loop thread; a hook that throws puts the node in ERROR with its message.
   void on_activate(std::function<void()> hook) { on_activate_ = std::move(hook); }
   void on_deactivate(std::function<void()> hook) { on_deactivate_ = std::move(hook); }
+  // Extra requests a particular node answers (the launcher's start/stop): return true when handled,
+  // filling `ok` and `message` for the reply.
+  using RequestHandler = std::function<bool(const walk::msg::Request&, bool& ok, std::string& message)>;
+  void on_request(RequestHandler handler) { on_request_ = std::move(handler); }
+
   // Marks configuration done: INACTIVE, then ACTIVE unless started with --inactive.
   void configured();
   bool active() const { return state_ == NodeState::STATE_ACTIVE; }
@@ -76,6 +81,7 @@ class NodeRuntime {
   std::unique_ptr<Reader<walk::msg::Request>> request_reader_;
   std::function<void()> on_activate_;
   std::function<void()> on_deactivate_;
+  RequestHandler on_request_;
 
   NodeState state_ = NodeState::STATE_UNCONFIGURED;
   std::string message_;

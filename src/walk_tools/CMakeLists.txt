@@ -1,0 +1,12 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_tools CXX)
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+find_package(walk_runtime REQUIRED)
+walk_add_library(walk_tools src/launch_file.cpp src/process_supervisor.cpp src/tool_client.cpp src/message_text.cpp
+  DEPS walk_runtime::walk_runtime)
+walk_add_executable(walk_launch src/walk_launch_main.cpp DEPS walk_tools)
+walk_add_executable(walkctl src/walkctl_main.cpp DEPS walk_tools)
+walk_add_executable(walk_echo_node test/echo_node_main.cpp DEPS walk_tools)
+walk_add_gtest(walk_tools_test test/launch_file_test.cpp test/process_supervisor_test.cpp DEPS walk_tools)
+walk_export_package(DEPENDENCIES walk_runtime)

@@ -1,0 +1,41 @@
+#pragma once
+// Human-readable text of every message type (walkctl echo), and a dispatch from a topic name to its
+// type, so tools can subscribe to any topic of the system by name.
+#include <string>
+
+#include "walk_interfaces/topics.hpp"
+
+namespace walk::tools {
+
+std::string to_text(const msg::SensorState& m);
+std::string to_text(const msg::GroundTruth& m);
+std::string to_text(const msg::GaitReference& m);
+std::string to_text(const msg::WalkCommand& m);
+std::string to_text(const msg::Correction& m);
+std::string to_text(const msg::JointCommand& m);
+std::string to_text(const msg::NodeStatus& m);
+std::string to_text(const msg::Request& m);
+std::string to_text(const msg::Reply& m);
+std::string to_text(const msg::LauncherStatus& m);
+const char* state_text(msg::NodeState state);
+
+template <class T> struct TypeTag { using type = T; };
+
+// Calls f(TypeTag<T>{}) with the type of `topic`; false when the topic is not one of the system's.
+template <class F> bool with_topic_type(const std::string& topic, F&& f) {
+  using namespace walk::topics;
+  if (topic == kSensorState) f(TypeTag<msg::SensorState>{});
+  else if (topic == kGroundTruth) f(TypeTag<msg::GroundTruth>{});
+  else if (topic == kGaitReference) f(TypeTag<msg::GaitReference>{});
+  else if (topic == kWalkCommand) f(TypeTag<msg::WalkCommand>{});
+  else if (topic == kCorrection) f(TypeTag<msg::Correction>{});
+  else if (topic == kJointCommand) f(TypeTag<msg::JointCommand>{});
+  else if (topic == kNodeStatus) f(TypeTag<msg::NodeStatus>{});
+  else if (topic == kRequest) f(TypeTag<msg::Request>{});
+  else if (topic == kReply) f(TypeTag<msg::Reply>{});
+  else if (topic == kLauncherStatus) f(TypeTag<msg::LauncherStatus>{});
+  else return false;
+  return true;
+}
+
+}  // namespace walk::tools

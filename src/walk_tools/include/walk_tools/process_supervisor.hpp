@@ -1,0 +1,63 @@
+#pragma once
+// Starts, watches, restarts and stops the processes of a launch file. Non-blocking: poll() reaps exits,
+// applies the restart policy and escalates a stop from SIGINT to SIGTERM to SIGKILL, so the launcher's
+// loop keeps answering requests while a process winds down.
+#include <sys/types.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "walk_tools/launch_file.hpp"
+
+namespace walk::tools {
+
+class ProcessSupervisor {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  ProcessSupervisor(std::vector<ProcessSpec> specs, double sigint_timeout_s, double sigterm_timeout_s);
+  ~ProcessSupervisor();  // stops everything still running, blocking
+
+  void start_autostart();
+  // "" on success, else why not (unknown name, already running).
+  std::string start(const std::string& name);
+  std::string stop(const std::string& name);
+  void stop_all();
+  void poll();
+  bool all_stopped() const;
+  // A required process exited and will not be restarted.
+  bool required_exited() const { return required_exited_; }
+
+  struct Status {
+    std::string name;
+    bool running = false;
+    pid_t pid = 0;
+    unsigned restarts = 0;
+    int last_exit_code = 0;  // 128 + signal when killed by one
+  };
+  std::vector<Status> status() const;
+
+ private:
+  enum class Stage { kStopped, kRunning, kSigint, kSigterm, kSigkill, kRestartPending };
+  struct Managed {
+    ProcessSpec spec;
+    Stage stage = Stage::kStopped;
+    pid_t pid = 0;
+    unsigned restarts = 0;
+    int last_exit_code = 0;
+    bool stop_requested = false;
+    Clock::time_point deadline;
+  };
+  Managed* find(const std::string& name);
+  void spawn(Managed& process);
+  void on_exit(Managed& process, int wait_status);
+  void escalate(Managed& process, Clock::time_point now);
+
+  std::vector<Managed> processes_;
+  double sigint_timeout_s_;
+  double sigterm_timeout_s_;
+  bool required_exited_ = false;
+};
+
+}  // namespace walk::tools

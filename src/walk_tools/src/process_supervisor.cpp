@@ -1,0 +1,157 @@
+#include "walk_tools/process_supervisor.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <thread>
+
+namespace walk::tools {
+namespace {
+
+ProcessSupervisor::Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<ProcessSupervisor::Clock::duration>(std::chrono::duration<double>(s));
+}
+
+}  // namespace
+
+ProcessSupervisor::ProcessSupervisor(std::vector<ProcessSpec> specs, double sigint_timeout_s, double sigterm_timeout_s)
+    : sigint_timeout_s_(sigint_timeout_s), sigterm_timeout_s_(sigterm_timeout_s) {
+  for (auto& spec : specs) {
+    Managed process;
+    process.spec = std::move(spec);
+    processes_.push_back(std::move(process));
+  }
+}
+
+ProcessSupervisor::~ProcessSupervisor() {
+  stop_all();
+  while (!all_stopped()) {
+    poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+ProcessSupervisor::Managed* ProcessSupervisor::find(const std::string& name) {
+  for (auto& process : processes_) {
+    if (process.spec.name == name) return &process;
+  }
+  return nullptr;
+}
+
+void ProcessSupervisor::start_autostart() {
+  for (auto& process : processes_) {
+    if (process.spec.autostart) spawn(process);
+  }
+}
+
+std::string ProcessSupervisor::start(const std::string& name) {
+  Managed* process = find(name);
+  if (process == nullptr) return "no process named '" + name + "' in the launch file";
+  if (process->stage != Stage::kStopped && process->stage != Stage::kRestartPending) return name + " is already running";
+  spawn(*process);
+  return "";
+}
+
+std::string ProcessSupervisor::stop(const std::string& name) {
+  Managed* process = find(name);
+  if (process == nullptr) return "no process named '" + name + "' in the launch file";
+  process->stop_requested = true;
+  if (process->stage == Stage::kRestartPending) process->stage = Stage::kStopped;
+  if (process->stage != Stage::kRunning) return process->stage == Stage::kStopped ? name + " is not running" : "";
+  kill(process->pid, SIGINT);
+  process->stage = Stage::kSigint;
+  process->deadline = Clock::now() + seconds(sigint_timeout_s_);
+  return "";
+}
+
+void ProcessSupervisor::stop_all() {
+  for (auto& process : processes_) stop(process.spec.name);
+}
+
+void ProcessSupervisor::spawn(Managed& process) {
+  const auto args = command_line(process.spec);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);  // its own group: the terminal's Ctrl-C reaches the launcher, which stops it in order
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    std::vector<char*> argv;
+    for (const auto& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    std::fprintf(stderr, "[launch] cannot start %s: executable '%s' not found\n", process.spec.name.c_str(), argv[0]);
+    _exit(127);
+  }
+  process.pid = pid;
+  process.stage = Stage::kRunning;
+  process.stop_requested = false;
+  std::fprintf(stderr, "[launch] started %s (pid %d)\n", process.spec.name.c_str(), pid);
+}
+
+void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
+  process.last_exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
+  std::fprintf(stderr, "[launch] %s exited with code %d\n", process.spec.name.c_str(), process.last_exit_code);
+  process.pid = 0;
+  const bool failed = process.last_exit_code != 0;
+  const bool restart = !process.stop_requested &&
+                       (process.spec.restart == RestartPolicy::kAlways ||
+                        (process.spec.restart == RestartPolicy::kOnFailure && failed));
+  if (restart) {
+    process.stage = Stage::kRestartPending;
+    process.deadline = Clock::now() + seconds(process.spec.restart_delay_s);
+    return;
+  }
+  process.stage = Stage::kStopped;
+  if (process.spec.required && !process.stop_requested) required_exited_ = true;
+}
+
+void ProcessSupervisor::escalate(Managed& process, Clock::time_point now) {
+  if (now < process.deadline) return;
+  if (process.stage == Stage::kSigint) {
+    std::fprintf(stderr, "[launch] %s ignored SIGINT; sending SIGTERM\n", process.spec.name.c_str());
+    kill(process.pid, SIGTERM);
+    process.stage = Stage::kSigterm;
+    process.deadline = now + seconds(sigterm_timeout_s_);
+  } else if (process.stage == Stage::kSigterm) {
+    std::fprintf(stderr, "[launch] %s ignored SIGTERM; sending SIGKILL\n", process.spec.name.c_str());
+    kill(process.pid, SIGKILL);
+    process.stage = Stage::kSigkill;
+  }
+}
+
+void ProcessSupervisor::poll() {
+  const auto now = Clock::now();
+  for (auto& process : processes_) {
+    if (process.pid != 0) {
+      int wait_status = 0;
+      if (waitpid(process.pid, &wait_status, WNOHANG) == process.pid) {
+        on_exit(process, wait_status);
+        continue;
+      }
+      escalate(process, now);
+    } else if (process.stage == Stage::kRestartPending && now >= process.deadline) {
+      ++process.restarts;
+      spawn(process);
+    }
+  }
+}
+
+bool ProcessSupervisor::all_stopped() const {
+  for (const auto& process : processes_) {
+    if (process.pid != 0) return false;
+  }
+  return true;
+}
+
+std::vector<ProcessSupervisor::Status> ProcessSupervisor::status() const {
+  std::vector<Status> out;
+  for (const auto& process : processes_) {
+    out.push_back({process.spec.name, process.pid != 0, process.pid, process.restarts, process.last_exit_code});
+  }
+  return out;
+}
+
+}  // namespace walk::tools

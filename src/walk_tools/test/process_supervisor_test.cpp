@@ -1,0 +1,65 @@
+// Real child processes (sh), so the SIGINT -> SIGTERM -> SIGKILL escalation and restarts are real.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <fstream>
+#include <thread>
+
+#include "walk_tools/process_supervisor.hpp"
+
+using namespace walk::tools;
+
+namespace {
+
+// A script file as the executable: it ignores the --name NAME arguments every process is given.
+ProcessSpec shell(const std::string& name, const std::string& script, RestartPolicy restart = RestartPolicy::kNever) {
+  const std::string path = "/tmp/walk_supervisor_test_" + name + ".sh";
+  std::ofstream(path) << "#!/bin/sh\n" << script << "\n";
+  chmod(path.c_str(), 0755);
+  ProcessSpec spec;
+  spec.name = name;
+  spec.executable = path;
+  spec.restart = restart;
+  spec.restart_delay_s = 0.05;
+  return spec;
+}
+
+template <class Pred> bool poll_until(ProcessSupervisor& s, Pred pred, double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    s.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(ProcessSupervisor, EscalatesToSigkillForAProcessIgnoringSignals) {
+  ProcessSupervisor s({shell("stubborn", "trap '' INT TERM; while true; do sleep 0.05; done")}, 0.2, 0.2);
+  s.start_autostart();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(s.stop("stubborn"), "");
+  ASSERT_TRUE(poll_until(s, [&] { return s.all_stopped(); }, 3.0));
+  EXPECT_EQ(s.status()[0].last_exit_code, 128 + 9);
+}
+
+TEST(ProcessSupervisor, SigintStopsAWellBehavedProcess) {
+  ProcessSupervisor s({shell("polite", "trap 'exit 0' INT; while true; do sleep 0.05; done")}, 2.0, 2.0);
+  s.start_autostart();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  s.stop_all();
+  ASSERT_TRUE(poll_until(s, [&] { return s.all_stopped(); }, 1.5));
+  EXPECT_EQ(s.status()[0].last_exit_code, 0);
+}
+
+TEST(ProcessSupervisor, RestartsOnFailureOnlyAndReportsUnknownNames) {
+  ProcessSupervisor s({shell("crashy", "exit 3", RestartPolicy::kOnFailure), shell("clean", "exit 0", RestartPolicy::kOnFailure)}, 1, 1);
+  s.start_autostart();
+  ASSERT_TRUE(poll_until(s, [&] { return s.status()[0].restarts >= 2; }, 3.0));
+  EXPECT_EQ(s.status()[1].restarts, 0u);
+  EXPECT_EQ(s.status()[0].last_exit_code, 3);
+  EXPECT_EQ(s.start("nobody"), "no process named 'nobody' in the launch file");
+}
