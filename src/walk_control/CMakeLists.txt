@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_control CXX)
+
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+walk_add_library(walk_control
+  src/param_table.cpp
+  src/leaky_integrator.cpp
+  src/bump_geometry.cpp
+  src/force_distribution.cpp
+  src/foot_force_controller.cpp
+  src/bump_foot_length_controller.cpp
+  src/ankle_orientation_controller.cpp
+  src/zmp_com_admittance.cpp
+  src/zmp_estimator.cpp
+  src/correction.cpp
+  src/correction_mixer.cpp
+  src/joint_command_limiter.cpp
+  DEPS Eigen3::Eigen)
+
+foreach(t
+    param_table leaky_integrator bump_geometry force_distribution foot_force_controller
+    bump_foot_length_controller ankle_orientation_controller zmp_com_admittance zmp_estimator
+    correction_mixer joint_command_limiter no_allocation)
+  walk_add_gtest(${t}_test test/${t}_test.cpp DEPS walk_control)
+endforeach()
+
+walk_add_benchmark(control_bench bench/control_bench.cpp DEPS walk_control)
+
+walk_export_package(DEPENDENCIES Eigen3)

@@ -1,0 +1,67 @@
+#pragma once
+
+#include "walk_control/bump_sensor_layout.hpp"
+#include "walk_control/param_table.hpp"
+
+namespace walk_control {
+
+/// One foot's four plunger compressions [m], corners A-D; a corner whose sensor reported a fault is !valid.
+struct BumpReading {
+  bump_layout::PerCorner<double> compression_m{};
+  bump_layout::PerCorner<bool> valid{{true, true, true, true}};
+};
+
+/// What the sole's bump sensors say about the ground under it. Angles and heights are in the sole frame.
+struct BumpEstimate {
+  /// Distance from each corner down to the ground: travel - compression, clamped >= 0 [m].
+  bump_layout::PerCorner<double> corner_distance_m{};
+  /// Valid reading strictly inside the travel (compression > threshold): only then is the distance known.
+  bump_layout::PerCorner<bool> corner_in_travel{};
+  int corners_in_travel = 0;
+
+  /// Eq. (4): mean distance over the corners in travel [m]; smallest of them.
+  double mean_height_m = 0.0;
+  double min_distance_m = 0.0;
+  bool height_valid = false;
+
+  /// Rotation of the sole (ankle pitch, then roll, as the joints) that would make it parallel to the
+  /// ground plane through the corner points. Ground rising toward the toe -> pitch < 0 (toe up);
+  /// ground rising to the left -> roll > 0 (docs/conventions.md).
+  double pitch_rad = 0.0;
+  double roll_rad = 0.0;
+  bool plane_valid = false;
+};
+
+/// Tuning of BumpGeometry.
+struct BumpGeometryConfig {
+  double travel_m = bump_layout::kTravel_m;
+  /// A corner counts as in travel when its compression exceeds this [m] (0: strictly > 0, as the brief).
+  double in_travel_threshold_m = 0.0;
+  int min_corners_for_height = 1;
+  int min_corners_for_plane = 3;  ///< 3 or 4
+};
+
+/// Estimator of the sole-to-ground height (paper eq. 4) and sole-ground angles (the quantity behind
+/// eqs. 8-9) from one foot's four bump readings. Instead of the paper's proportional forms it fits the
+/// plane h(x, y) = h0 + gx*x + gy*y through the corner distances (least squares over 3 or 4 corners, exact
+/// for planar ground); the ground in the sole frame is z = -h, its normal is along (gx, gy, 1), and the
+/// joint-order rotation Ry(pitch)*Rx(roll) aligning the sole z with it is
+///   pitch = atan(gx),   roll = atan2(-gy, sqrt(1 + gx^2)).
+class BumpGeometry {
+ public:
+  using Config = BumpGeometryConfig;
+
+  /// Throws std::invalid_argument naming the bad field.
+  explicit BumpGeometry(Config config = Config{});
+
+  BumpEstimate estimate(const BumpReading& reading) const;
+
+  const Config& config() const { return config_; }
+
+ private:
+  void fit_plane(BumpEstimate& estimate) const;
+
+  Config config_;
+};
+
+}  // namespace walk_control

@@ -1,0 +1,79 @@
+#include "walk_control/bump_geometry.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace walk_control {
+
+using bump_layout::kCornerCount;
+using bump_layout::kCornerInAnkle;
+
+BumpGeometry::BumpGeometry(Config config) : config_(config) {
+  if (!(std::isfinite(config.travel_m) && config.travel_m > 0.0 && config.travel_m < 0.1)) {
+    throw std::invalid_argument("bump geometry: travel_m must be in (0, 0.1) m, got " +
+                                std::to_string(config.travel_m));
+  }
+  if (!(std::isfinite(config.in_travel_threshold_m) && config.in_travel_threshold_m >= 0.0 &&
+        config.in_travel_threshold_m < config.travel_m)) {
+    throw std::invalid_argument("bump geometry: in_travel_threshold_m must be in [0, travel_m), got " +
+                                std::to_string(config.in_travel_threshold_m));
+  }
+  if (config.min_corners_for_height < 1 || config.min_corners_for_height > 4) {
+    throw std::invalid_argument("bump geometry: min_corners_for_height must be 1..4, got " +
+                                std::to_string(config.min_corners_for_height));
+  }
+  if (config.min_corners_for_plane < 3 || config.min_corners_for_plane > 4) {
+    throw std::invalid_argument("bump geometry: min_corners_for_plane must be 3 or 4 (a plane needs 3 points), got " +
+                                std::to_string(config.min_corners_for_plane));
+  }
+}
+
+BumpEstimate BumpGeometry::estimate(const BumpReading& reading) const {
+  BumpEstimate out;
+  double sum_m = 0.0;
+  double min_m = config_.travel_m;
+  for (std::size_t i = 0; i < kCornerCount; ++i) {
+    const double compression = reading.compression_m[i];
+    const bool usable = reading.valid[i] && std::isfinite(compression);
+    const double distance = usable ? std::max(0.0, config_.travel_m - compression) : config_.travel_m;
+    out.corner_distance_m[i] = distance;
+    out.corner_in_travel[i] = usable && compression > config_.in_travel_threshold_m;
+    if (out.corner_in_travel[i]) {
+      ++out.corners_in_travel;
+      sum_m += distance;
+      min_m = std::min(min_m, distance);
+    }
+  }
+  if (out.corners_in_travel >= config_.min_corners_for_height) {
+    out.height_valid = true;
+    out.mean_height_m = sum_m / out.corners_in_travel;
+    out.min_distance_m = min_m;
+  }
+  if (out.corners_in_travel >= config_.min_corners_for_plane) fit_plane(out);
+  return out;
+}
+
+void BumpGeometry::fit_plane(BumpEstimate& estimate) const {
+  // Least squares on h_i = h0 + gx*x_i + gy*y_i through the corners in travel (normal equations, 3x3).
+  // Any three corners of the rectangle are non-collinear, so the system is well conditioned.
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < kCornerCount; ++i) {
+    if (!estimate.corner_in_travel[i]) continue;
+    const Eigen::Vector3d row(1.0, kCornerInAnkle[i].x_m, kCornerInAnkle[i].y_m);
+    normal += row * row.transpose();
+    rhs += row * estimate.corner_distance_m[i];
+  }
+  const Eigen::Vector3d coefficients = normal.ldlt().solve(rhs);
+  const double gx = coefficients.y();
+  const double gy = coefficients.z();
+  if (!std::isfinite(gx) || !std::isfinite(gy)) return;
+  estimate.pitch_rad = std::atan(gx);
+  estimate.roll_rad = std::atan2(-gy, std::sqrt(1.0 + gx * gx));
+  estimate.plane_valid = true;
+}
+
+}  // namespace walk_control

@@ -1,0 +1,114 @@
+#include "walk_control/ankle_orientation_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_helpers.hpp"
+
+namespace walk_control {
+namespace {
+
+using bump_layout::Corner;
+constexpr double kDt = 0.005;
+constexpr std::size_t kR = index(Foot::kRight);
+constexpr std::size_t kL = index(Foot::kLeft);
+
+double distance(const BumpEstimate& e, Corner c) { return e.corner_distance_m[static_cast<std::size_t>(c)]; }
+
+AnkleOrientationInput right_foot_on(const BumpReading& reading) {
+  AnkleOrientationInput in;
+  in.bump[kR] = BumpGeometry().estimate(reading);
+  in.bump[kL] = BumpGeometry().estimate(BumpReading{});  // left foot in the air, far from ground
+  return in;
+}
+
+TEST(AnkleOrientationController, GainsAreThePaperCountGainThroughTheCornerGeometry) {
+  const AnkleOrientationParams p;
+  EXPECT_NEAR(p.kp_pitch_per_s, 0.0158 * 1400.0, 1e-12);
+  EXPECT_NEAR(p.kp_roll_per_s, 0.0158 * 840.0, 1e-12);
+  EXPECT_DOUBLE_EQ(p.kr_per_s, 6.0);
+  // The counts-per-radian factors are what the paper's pair differences give for a small angle.
+  const double alpha = 0.01;
+  const BumpEstimate pitched = BumpGeometry().estimate(test::reading_for_angles(0.01, alpha, 0.0));
+  const double pitch_counts = bump_layout::kCountsPerMetre *
+                              ((distance(pitched, Corner::kA) + distance(pitched, Corner::kB)) -
+                               (distance(pitched, Corner::kC) + distance(pitched, Corner::kD)));
+  EXPECT_NEAR(pitch_counts / alpha, AnkleOrientationParams::kPitchCountsPerRad, 1e-3 * 1400.0);
+  const BumpEstimate rolled = BumpGeometry().estimate(test::reading_for_angles(0.01, 0.0, alpha));
+  const double roll_counts = bump_layout::kCountsPerMetre *
+                             ((distance(rolled, Corner::kB) + distance(rolled, Corner::kC)) -
+                              (distance(rolled, Corner::kA) + distance(rolled, Corner::kD)));
+  EXPECT_NEAR(roll_counts / alpha, AnkleOrientationParams::kRollCountsPerRad, 1e-3 * 840.0);
+}
+
+TEST(AnkleOrientationController, GroundRisingUnderTheToeTurnsTheToeUp) {
+  AnkleOrientationController c;
+  const auto in = right_foot_on(test::reading_for_plane(0.01, -std::tan(0.05), 0.0));
+  AnkleOrientationOutput out;
+  for (int k = 0; k < 10; ++k) out = c.update(in, kDt);
+  ASSERT_TRUE(out.active[kR]);
+  EXPECT_LT(out.d_pitch_rad[kR], 0.0);  // negative pitch = toe up
+  EXPECT_NEAR(out.d_roll_rad[kR], 0.0, 1e-12);
+  EXPECT_FALSE(out.active[kL]);
+  EXPECT_DOUBLE_EQ(out.d_pitch_rad[kL], 0.0);
+}
+
+TEST(AnkleOrientationController, GroundRisingToTheLeftRollsPositive) {
+  AnkleOrientationController c;
+  const auto in = right_foot_on(test::reading_for_plane(0.01, 0.0, -std::tan(0.06)));
+  AnkleOrientationOutput out;
+  for (int k = 0; k < 10; ++k) out = c.update(in, kDt);
+  EXPECT_GT(out.d_roll_rad[kR], 0.0);
+  EXPECT_NEAR(out.d_pitch_rad[kR], 0.0, 1e-12);
+}
+
+TEST(AnkleOrientationController, StepResponseMatchesEq11) {
+  AnkleOrientationController c;
+  const double alpha = -0.04;
+  const auto in = right_foot_on(test::reading_for_angles(0.01, alpha, 0.0));
+  const double kp = AnkleOrientationParams{}.kp_pitch_per_s;
+  for (int k = 1; k <= 100; ++k) {
+    const auto out = c.update(in, kDt);
+    ASSERT_NEAR(out.d_pitch_rad[kR], kp * alpha / 6.0 * (1.0 - std::exp(-6.0 * k * kDt)), 1e-12);
+  }
+}
+
+TEST(AnkleOrientationController, InvalidPlaneOrDisabledDecaysWithoutAJump) {
+  AnkleOrientationController c;
+  const auto tilted = right_foot_on(test::reading_for_angles(0.01, 0.03, -0.02));
+  AnkleOrientationOutput out;
+  for (int k = 0; k < 40; ++k) out = c.update(tilted, kDt);
+  const double pitch = out.d_pitch_rad[kR], roll = out.d_roll_rad[kR];
+  out = c.update(right_foot_on(BumpReading{}), kDt);  // foot lifted: no plane
+  EXPECT_FALSE(out.active[kR]);
+  EXPECT_NEAR(out.d_pitch_rad[kR], pitch * std::exp(-6.0 * kDt), 1e-15);
+  EXPECT_NEAR(out.d_roll_rad[kR], roll * std::exp(-6.0 * kDt), 1e-15);
+  auto off = tilted;
+  off.enabled = false;
+  out = c.update(off, kDt);
+  EXPECT_EQ(out.status, UpdateStatus::kDisabled);
+  EXPECT_NEAR(out.d_pitch_rad[kR], pitch * std::exp(-12.0 * kDt), 1e-15);
+}
+
+TEST(AnkleOrientationController, OutputIsClamped) {
+  AnkleOrientationParams p;
+  p.kr_per_s = 0.0;
+  AnkleOrientationController c(p);
+  const auto in = right_foot_on(test::reading_for_angles(0.01, 0.05, 0.05));
+  AnkleOrientationOutput out;
+  for (int k = 0; k < 2000; ++k) out = c.update(in, kDt);
+  EXPECT_DOUBLE_EQ(out.d_pitch_rad[kR], 0.25);
+  EXPECT_DOUBLE_EQ(out.d_roll_rad[kR], 0.25);
+}
+
+TEST(AnkleOrientationController, LiveEditsAreRangeChecked) {
+  AnkleOrientationController c;
+  EXPECT_FALSE(c.set_param("kr", 3.0).has_value());
+  EXPECT_DOUBLE_EQ(c.params().kr_per_s, 3.0);
+  EXPECT_TRUE(c.set_param("kp_pitch", 1000.0).has_value());
+  EXPECT_TRUE(c.set_param("max_angle", 0.1).has_value());
+}
+
+}  // namespace
+}  // namespace walk_control

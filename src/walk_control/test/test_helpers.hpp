@@ -1,0 +1,32 @@
+#pragma once
+// Builders shared by the tests: bump readings for a known ground plane under the sole.
+
+#include <cmath>
+
+#include "walk_control/bump_geometry.hpp"
+
+namespace walk_control::test {
+
+/// Readings for a planar ground whose distance below the sole is h(x, y) = h0 + gx*x + gy*y at each corner.
+inline BumpReading reading_for_plane(double h0_m, double gx, double gy) {
+  BumpReading reading;
+  for (std::size_t i = 0; i < bump_layout::kCornerCount; ++i) {
+    const auto& c = bump_layout::kCornerInAnkle[i];
+    const double distance = h0_m + gx * c.x_m + gy * c.y_m;
+    reading.compression_m[i] = std::max(0.0, bump_layout::kTravel_m - distance);
+  }
+  return reading;
+}
+
+/// Readings for a sole that must rotate by Ry(pitch)*Rx(roll) to lie parallel to the ground, h0_m below the
+/// ankle's sole point: the ground normal in the sole frame is Ry*Rx*e_z = (sin p cos r, -sin r, cos p cos r).
+inline BumpReading reading_for_angles(double h0_m, double pitch_rad, double roll_rad) {
+  const double nx = std::sin(pitch_rad) * std::cos(roll_rad);
+  const double ny = -std::sin(roll_rad);
+  const double nz = std::cos(pitch_rad) * std::cos(roll_rad);
+  return reading_for_plane(h0_m, nx / nz, ny / nz);
+}
+
+inline BumpReading flat_reading(double distance_m) { return reading_for_plane(distance_m, 0.0, 0.0); }
+
+}  // namespace walk_control::test
