@@ -35,6 +35,8 @@ walk_add_gtest(walk_mcap_test
   test/recover_test.cpp
   test/test_files.cpp
   DEPS walk_mcap)
+# Own binary: it replaces the global operator new to count allocations.
+walk_add_gtest(walk_mcap_allocation_test test/allocation_test.cpp test/test_files.cpp DEPS walk_mcap)
 
 if(BUILD_TESTING)
   # Writes a small OMG IDL / XCDR1 file and its expected decoded values, then the official

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "walk_record/crc32.hpp"
 #include "walk_record/mcap_writer.hpp"
 
 namespace {
@@ -84,5 +85,21 @@ BENCHMARK(BM_Write)
                    {static_cast<int>(Compression::kZstd), static_cast<int>(Compression::kLz4),
                     static_cast<int>(Compression::kNone)}})
     ->MinTime(1.0);
+
+}  // namespace
+
+namespace {
+
+// CRC-32 throughput: each chunk is hashed once uncompressed and once more (compressed) for the
+// data-section CRC.
+void BM_Crc32(benchmark::State& state) {
+  std::vector<std::uint8_t> data(std::size_t{1} << 20);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 2654435761u >> 24);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(walk_record::mcap::crc32(data.data(), data.size()));
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * data.size()));
+}
+BENCHMARK(BM_Crc32);
 
 }  // namespace

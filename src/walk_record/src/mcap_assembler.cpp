@@ -45,6 +45,7 @@ void McapAssembler::close_file() {
 Status McapAssembler::open(const std::string& path, const HeaderRecord& header) {
   close_file();
   file_offset_ = 0;
+  write_failed_ = false;
   staging_.clear();
   data_section_crc_.reset();
   schemas_.clear();
@@ -63,29 +64,38 @@ Status McapAssembler::open(const std::string& path, const HeaderRecord& header) 
 }
 
 Status McapAssembler::flush_staging() {
+  Status written = write_to_file(staging_.data(), staging_.size());
+  staging_.clear();
+  return written;
+}
+
+Status McapAssembler::write_to_file(const std::uint8_t* data, std::size_t size) {
   if (fd_ < 0) {
     return Status::error("MCAP file is not open");
   }
-  if (in_data_section_) {
-    data_section_crc_.update(staging_.data(), staging_.size());
+  if (write_failed_) {
+    // A partial record may sit at the end: appending more would hide it mid-file.
+    return Status::error("'" + path_ + "' is unusable after an earlier write failure; recover() "
+                         "can salvage its complete chunks");
   }
-  const std::uint8_t* p = staging_.data();
-  std::size_t left = staging_.size();
-  while (left > 0) {
-    const ssize_t written = ::write(fd_, p, left);
+  if (in_data_section_) {
+    data_section_crc_.update(data, size);
+  }
+  while (size > 0) {
+    const ssize_t written = ::write(fd_, data, size);
     if (written < 0 && errno == EINTR) {
       continue;
     }
     if (written <= 0) {
+      write_failed_ = true;
       const std::string reason = written < 0 ? std::strerror(errno) : "wrote nothing";
       return Status::error("write to '" + path_ + "' at offset " + std::to_string(file_offset_) +
                            " failed: " + reason);
     }
-    p += written;
-    left -= static_cast<std::size_t>(written);
+    data += written;
+    size -= static_cast<std::size_t>(written);
     file_offset_ += static_cast<std::uint64_t>(written);
   }
-  staging_.clear();
   return Status::ok();
 }
 
@@ -133,16 +143,20 @@ Status McapAssembler::add_chunk(const ChunkView& chunk, const std::vector<Channe
   index.compressed_size = chunk.records_size;
   index.uncompressed_size = chunk.uncompressed_size;
 
-  encode_chunk(staging_, chunk);
-  index.chunk_length = staging_.size();
+  // Header, records and indexes go out as three writes so the records are never copied.
+  encode_chunk_header(staging_, chunk);
+  index.chunk_length = staging_.size() + chunk.records_size;
+  Status written = flush_staging();
+  if (written) written = write_to_file(chunk.records, chunk.records_size);
   std::uint64_t message_count = 0;
   for (const ChannelIndexRef& channel : indexes) {
     index.message_index_offsets[channel.channel_id] = file_offset_ + staging_.size();
     encode_message_index(staging_, channel.channel_id, *channel.entries);
     message_count += channel.entries->size();
   }
-  index.message_index_length = staging_.size() - index.chunk_length;
-  Status written = flush_staging();
+  index.message_index_length = staging_.size();
+  if (written) written = flush_staging();
+  staging_.clear();
   if (!written) {
     return written;
   }

@@ -102,19 +102,22 @@ Status McapWriter::flush_chunk() {
   if (chunk_.empty()) {
     return Status::ok();
   }
-  Status compressed = compressor_.compress(chunk_.records(), chunk_.uncompressed_bytes());
-  if (!compressed) {
-    chunk_.reset();
-    return Status::error("chunk of '" + final_path_ + "' lost: " + compressed.message());
+  if (options_.compression != Compression::kNone) {
+    Status compressed = compressor_.compress(chunk_.records(), chunk_.uncompressed_bytes());
+    if (!compressed) {
+      chunk_.reset();
+      return Status::error("chunk of '" + final_path_ + "' lost: " + compressed.message());
+    }
   }
+  const bool raw = options_.compression == Compression::kNone;
   ChunkView chunk;
   chunk.message_start_time_ns = chunk_.message_start_time_ns();
   chunk.message_end_time_ns = chunk_.message_end_time_ns();
   chunk.uncompressed_size = chunk_.uncompressed_bytes();
   chunk.uncompressed_crc = crc32(chunk_.records(), chunk_.uncompressed_bytes());
   chunk.compression = compression_name(options_.compression);
-  chunk.records = compressor_.output().data();
-  chunk.records_size = compressor_.output().size();
+  chunk.records = raw ? chunk_.records() : compressor_.output().data();
+  chunk.records_size = raw ? chunk_.uncompressed_bytes() : compressor_.output().size();
 
   index_refs_.clear();
   for (std::uint16_t channel_id : chunk_.channels()) {

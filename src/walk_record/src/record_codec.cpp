@@ -66,16 +66,20 @@ void encode_message(ByteWriter& out, const MessageView& message) {
   out.raw(message.data, message.size);
 }
 
-void encode_chunk(ByteWriter& out, const ChunkView& chunk) {
-  const std::size_t start = out.begin_record(Opcode::kChunk);
+void encode_chunk_header(ByteWriter& out, const ChunkView& chunk) {
+  out.u8(static_cast<std::uint8_t>(Opcode::kChunk));
+  out.u64(kChunkFixedFieldsBytes + chunk.compression.size() + chunk.records_size);
   out.u64(chunk.message_start_time_ns);
   out.u64(chunk.message_end_time_ns);
   out.u64(chunk.uncompressed_size);
   out.u32(chunk.uncompressed_crc);
   out.string(chunk.compression);
   out.u64(chunk.records_size);
+}
+
+void encode_chunk(ByteWriter& out, const ChunkView& chunk) {
+  encode_chunk_header(out, chunk);
   out.raw(chunk.records, chunk.records_size);
-  out.end_record(start);
 }
 
 void encode_message_index(ByteWriter& out, std::uint16_t channel_id,

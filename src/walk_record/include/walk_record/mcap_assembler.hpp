@@ -22,7 +22,7 @@ struct ChannelIndexRef {
 ///   Magic, Header, data section (Schema, Channel, Chunk + its Message Index records), DataEnd,
 ///   summary (Schema, Channel, Statistics, Chunk Index groups), Summary Offsets, Footer, Magic.
 /// It keeps what the summary needs (schemas, channels, chunk indexes, statistics) and the running
-/// data-section CRC. Every add_* call goes to the file at once (one write() per call), so a
+/// data-section CRC. Every add_* call goes to the file at once (write(), no user-space buffering), so a
 /// crash loses nothing that was handed over. Shared by McapWriter and recover().
 class McapAssembler {
  public:
@@ -53,12 +53,14 @@ class McapAssembler {
 
  private:
   Status flush_staging();
+  Status write_to_file(const std::uint8_t* data, std::size_t size);
   void stage_summary(std::vector<SummaryOffsetRecord>& offsets);
   void close_file();
 
   int fd_ = -1;
   std::string path_;
   bool sync_each_chunk_ = false;
+  bool write_failed_ = false;
   std::uint64_t file_offset_ = 0;  // bytes already written to the file
   ByteWriter staging_;             // bytes of the current call, not yet written
   bool in_data_section_ = false;  // the data-section CRC covers magic, Header, ... up to DataEnd

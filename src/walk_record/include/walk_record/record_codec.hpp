@@ -20,6 +20,9 @@ void encode_schema(ByteWriter& out, const SchemaRecord& schema);
 void encode_channel(ByteWriter& out, const ChannelRecord& channel);
 void encode_message(ByteWriter& out, const MessageView& message);
 void encode_chunk(ByteWriter& out, const ChunkView& chunk);
+/// A Chunk record without its records bytes (which the caller writes right after it), so that a
+/// chunk's data need not be copied into the output buffer.
+void encode_chunk_header(ByteWriter& out, const ChunkView& chunk);
 void encode_message_index(ByteWriter& out, std::uint16_t channel_id,
                           const std::vector<MessageIndexEntry>& entries);
 void encode_chunk_index(ByteWriter& out, const ChunkIndexRecord& index);
@@ -30,6 +33,8 @@ void encode_footer(ByteWriter& out, const FooterRecord& footer);
 
 /// Fixed-size part of a Message record before its payload.
 constexpr std::size_t kMessageFieldsBytes = 2 + 4 + 8 + 8;
+/// Chunk content besides the compression name and the records: times, size, crc, two lengths.
+constexpr std::size_t kChunkFixedFieldsBytes = 8 + 8 + 8 + 4 + 4 + 8;
 
 bool decode_header(ByteReader content, HeaderRecord& header);
 bool decode_schema(ByteReader content, SchemaRecord& schema);
