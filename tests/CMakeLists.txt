@@ -1,0 +1,12 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_system_tests NONE)
+find_package(walk_cmake REQUIRED)
+include(CTest)
+# Each system test runs real processes from the installed workspace (install/bin on PATH, as after
+# `source install/setup.bash`) in its own DDS domain, so tests never hear each other.
+function(walk_system_test name script domain)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/${script}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "WALK_DOMAIN_ID=${domain}" TIMEOUT 300)
+endfunction()
+walk_system_test(runtime_system runtime_system_test.sh 11)

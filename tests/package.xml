@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>walk_system_tests</name>
+  <version>0.1.0</version>
+  <description>System tests: real processes started from launch files, talking over DDS.</description>
+  <maintainer email="walk@example.org">walk team</maintainer>
+  <license>MIT</license>
+  <depend>walk_cmake</depend>
+  <depend>walk_tools</depend>
+  <export><build_type>cmake</build_type></export>
+</package>

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The runtime through real processes: a launch file starts a tick source and a relay; walkctl lists
+# them, disables and re-enables the relay (its corrections follow), sets a parameter live (range
+# checked), stops and restarts the relay through the launcher, and after a SIGKILL the launcher restarts
+# it by policy. At the end nothing of ours is left in /dev/shm.
+source "$(dirname "$0")/lib.sh"
+shm_before=$(fastdds_shm)
+log=$(mktemp)
+walk_launch tests/system/echo_pair.launch.yaml --duration 60 >"$log" 2>&1 &
+launcher=$!
+trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
+
+check "both nodes come up active" eventually "walkctl list | grep -E '^relay +active' && walkctl list | grep -E '^source +active'" 15
+out=$(walkctl list)
+check "source runs near 100 Hz" awk '/^source/ { exit !($3 > 80 && $3 < 120) }' <<<"$out"
+
+check "relay answers ticks with gain * tick" eventually \
+  "walkctl echo walk/control/correction --count 1 | awk '/^stamp/ {gsub(/[,}]/,\"\"); t=\$3} /^right/ {gsub(/[,{}]/,\"\"); exit !(\$3 == t * 0.001)}'" 10
+
+check "disable is acknowledged" contains "$(walkctl disable relay)" "state inactive"
+check "an inactive relay sends zero" eventually "walkctl echo walk/control/correction --count 1 | grep -q 'ankle_dz: 0,'" 5
+check "status reads back inactive" contains "$(walkctl get relay)" "relay: inactive"
+check "enable is acknowledged" contains "$(walkctl enable relay)" "state active"
+
+out=$(walkctl set relay gain 500; echo "rc=$?")
+check "out-of-range set is refused with the range" contains "$out" "gain: 500 is outside \[0, 100\]"
+check "refused set exits non-zero" contains "$out" "rc=1"
+check "live set is applied" contains "$(walkctl set relay gain 0.002)" "set gain"
+check "status shows the new value" contains "$(walkctl get relay)" "gain = 0.002"
+
+out=$(walkctl enable nobody 2>&1; echo "rc=$?")
+check "unknown node: clear message" contains "$out" "no node named 'nobody'"
+check "unknown node: exit 2" contains "$out" "rc=2"
+
+check "stop through the launcher" contains "$(walkctl stop relay)" "stopping relay"
+check "relay is gone from the node list" eventually "! walkctl list | grep -q '^relay '" 10
+check "launcher reports it stopped" contains "$(walkctl list)" "relay            stopped"
+check "start through the launcher" contains "$(walkctl start relay)" "started relay"
+check "relay is back" eventually "walkctl list | grep -E '^relay +active'" 15
+
+relay_pid=$(walkctl list | awk '/^relay +running/ {print $3}')
+kill -KILL "$relay_pid"
+check "a killed relay is restarted by policy" eventually "walkctl list | grep -E '^relay +running +[0-9]+ +1 +137'" 15
+
+kill -INT $launcher
+wait $launcher
+trap - EXIT
+check "launcher stopped its processes in order" grep -q "stopping all processes" "$log"
+shm_after=$(fastdds_shm)
+new_files=$(comm -13 <(echo "$shm_before") <(echo "$shm_after") | grep -v '^$' || true)
+check "no Fast DDS shared memory left behind (even after the SIGKILL)" test -z "$new_files"
+echo "runtime system test passed"
