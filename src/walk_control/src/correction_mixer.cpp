@@ -61,6 +61,14 @@ std::optional<SourceId> CorrectionMixer::find_source(std::string_view name) cons
   return std::nullopt;
 }
 
+void CorrectionMixer::set_alive(SourceId id, bool alive) {
+  if (known(id)) slots_[id.index].alive = alive;
+}
+
+void CorrectionMixer::set_enabled(SourceId id, bool enabled) {
+  if (known(id)) slots_[id.index].enabled = enabled;
+}
+
 SubmitStatus CorrectionMixer::submit(const Correction& correction) {
   const auto id = find_source(correction.source.view());
   if (!id) {
@@ -71,7 +79,7 @@ SubmitStatus CorrectionMixer::submit(const Correction& correction) {
 }
 
 SubmitStatus CorrectionMixer::submit(SourceId id, const Correction& correction) {
-  if (id.index >= count_) {
+  if (!known(id)) {
     ++rejected_;
     return SubmitStatus::kUnknownSource;
   }
@@ -130,6 +138,7 @@ MixOutput CorrectionMixer::mix(double dt_s) {
 }
 
 Correction CorrectionMixer::contribution(SourceId id) const {
+  if (!known(id)) return Correction{};
   Correction c = from_components(slots_[id.index].contribution);
   c.source = slots_[id.index].name;
   return c;

@@ -128,7 +128,10 @@ TEST(CorrectionMixer, RejectsNonFiniteAndUnknownCorrections) {
   bad.foot[index(Foot::kLeft)].d_roll_rad = std::nan("");
   EXPECT_EQ(mixer.submit(bad), SubmitStatus::kRejectedNonFinite);
   EXPECT_EQ(mixer.submit(correction("nobody", 0.01, 0.0)), SubmitStatus::kUnknownSource);
-  EXPECT_EQ(mixer.rejected_count(), 2u);
+  EXPECT_EQ(mixer.submit(SourceId{5}, correction("a", 0.01, 0.0)), SubmitStatus::kUnknownSource);
+  mixer.set_alive(SourceId{99}, false);  // ignored, not out of bounds
+  EXPECT_EQ(mixer.state(SourceId{99}), SourceState::kInactive);
+  EXPECT_EQ(mixer.rejected_count(), 3u);
   const MixOutput out = mixer.mix(kDt);
   EXPECT_EQ(out.live_sources, 0u);
   EXPECT_DOUBLE_EQ(right_dz(out), 0.0);

@@ -58,8 +58,9 @@ class CorrectionMixer {
   std::optional<SourceId> find_source(std::string_view name) const;
 
   /// From liveliness / status: a dead or disabled source decays even if a correction arrives.
-  void set_alive(SourceId id, bool alive) { slots_[id.index].alive = alive; }
-  void set_enabled(SourceId id, bool enabled) { slots_[id.index].enabled = enabled; }
+  /// An id not returned by add_source is ignored (here and in the accessors below, which return defaults).
+  void set_alive(SourceId id, bool alive);
+  void set_enabled(SourceId id, bool enabled);
 
   /// Delivers this tick's correction (the last one delivered before mix() counts).
   SubmitStatus submit(const Correction& correction);  ///< by correction.source
@@ -68,10 +69,10 @@ class CorrectionMixer {
   /// Advances by dt_s and returns the saturated sum; consumes this tick's deliveries.
   MixOutput mix(double dt_s);
 
-  SourceState state(SourceId id) const { return slots_[id.index].state; }
+  SourceState state(SourceId id) const { return known(id) ? slots_[id.index].state : SourceState::kInactive; }
   Correction contribution(SourceId id) const;
   std::size_t source_count() const { return count_; }
-  std::string_view source_name(SourceId id) const { return slots_[id.index].name.view(); }
+  std::string_view source_name(SourceId id) const { return known(id) ? slots_[id.index].name.view() : ""; }
   std::uint64_t rejected_count() const { return rejected_; }
 
  private:
@@ -87,6 +88,7 @@ class CorrectionMixer {
     SourceState state = SourceState::kInactive;
   };
 
+  bool known(SourceId id) const { return id.index < count_; }
   void advance(Slot& slot, double decay) const;
 
   MixerConfig config_;
