@@ -68,6 +68,7 @@ Eigen::Vector2d DcmPlanner::append(const DcmSegment& segment) {
 
 void DcmPlanner::plan_from(double boundary_s, const DcmStepInput* steps, std::size_t count,
                            const Eigen::Vector2d& final_vrp_xy, double final_transfer_s) {
+  segments_.reserve(2 * recursion_.size() + 4);  // no-op, except once in a copy
   keep_before(boundary_s);
   const DcmState handover = evaluate_segment(segments_.back(), boundary_s, omega_);
   DcmBoundary from{handover.dcm_xy, handover.dcm_velocity_xy, handover.dcm_acceleration_xy};

@@ -46,6 +46,7 @@ void FootstepPlan::regenerate_from(std::size_t first_step, double step_length_m,
     swing = steps_[first_step].swing_foot;
   }
   const std::size_t total = stop ? first_step + 1 : planned_steps_;
+  steps_.reserve(planned_steps_);  // no-op, except once in a copy (vector copies drop spare capacity)
   steps_.resize(first_step);
   for (std::size_t index = first_step; index < total; ++index) {
     const Footstep step = next_step(left_xy, right_xy, swing, step_length_m, index + 1 == total);

@@ -179,6 +179,7 @@ WalkingPattern::ReplanPoint WalkingPattern::replan_point(double now_s) const {
 
 void WalkingPattern::plan_dcm_from(double boundary_s, std::size_t first_step) {
   step_inputs_.clear();
+  step_inputs_.reserve(static_cast<std::size_t>(config_.num_steps));  // no-op, except once in a copy
   for (std::size_t k = first_step; k < footsteps_.size(); ++k) {
     DcmStepInput input;
     input.step_index = static_cast<int>(k);

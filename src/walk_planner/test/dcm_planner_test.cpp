@@ -60,6 +60,27 @@ TEST(DcmPlanner, SampledDcmMeetsTheRecursionAtEveryStep) {
   }
 }
 
+TEST(DcmPlanner, DcmVelocityAndAccelerationAreContinuousSoTheZmpRateIs) {
+  // zmp' = xi' - xi''/omega: continuous when the DCM acceleration is. Sampled at t +- 1e-6 s; the DCM
+  // jerk stays below 1000 m/s^3 here, so a continuous acceleration moves < 2e-3 m/s^2 across the gap.
+  const WalkingPattern pattern = started_pattern();
+  const DcmPlanner& dcm = pattern.dcm_planner();
+  double worst_velocity_mps = 0.0;
+  double worst_acceleration_mps2 = 0.0;
+  for (const DcmSegment& segment : dcm.segments()) {
+    if (segment.begin_s <= 0.0) {
+      continue;
+    }
+    const DcmState before = dcm.evaluate(segment.begin_s - 1e-6);
+    const DcmState after = dcm.evaluate(segment.begin_s + 1e-6);
+    worst_velocity_mps = std::max(worst_velocity_mps, (after.dcm_velocity_xy - before.dcm_velocity_xy).norm());
+    worst_acceleration_mps2 =
+        std::max(worst_acceleration_mps2, (after.dcm_acceleration_xy - before.dcm_acceleration_xy).norm());
+  }
+  EXPECT_LT(worst_velocity_mps, 1e-4);
+  EXPECT_LT(worst_acceleration_mps2, 2e-3);
+}
+
 TEST(DcmPlanner, ClosedFormComMatchesNumericalIntegration) {
   // Integrate xdot = -omega (x - xi) with RK4 at 1 kHz on the planned DCM and compare.
   const WalkingPattern pattern = started_pattern();

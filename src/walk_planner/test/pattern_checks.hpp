@@ -23,14 +23,41 @@ inline bool inside_sole(const Eigen::Vector2d& point_xy, const Eigen::Vector2d& 
          std::abs(d.y()) <= kSoleHalfWidth_m + margin_m;
 }
 
-/// Inside the axis-aligned bounding box of both soles (feet have yaw 0).
-inline bool inside_both_soles_box(const Eigen::Vector2d& point_xy, const Eigen::Vector2d& left_xy,
-                                  const Eigen::Vector2d& right_xy) {
-  const double x_min = std::min(left_xy.x(), right_xy.x()) - kSoleBack_m;
-  const double x_max = std::max(left_xy.x(), right_xy.x()) + kSoleFront_m;
-  const double y_min = std::min(left_xy.y(), right_xy.y()) - kSoleHalfWidth_m;
-  const double y_max = std::max(left_xy.y(), right_xy.y()) + kSoleHalfWidth_m;
-  return point_xy.x() >= x_min && point_xy.x() <= x_max && point_xy.y() >= y_min && point_xy.y() <= y_max;
+/// Inside the support polygon of double support: the convex hull of both soles' corners (yaw 0).
+inline bool inside_support_polygon(const Eigen::Vector2d& point_xy, const Eigen::Vector2d& left_xy,
+                                  const Eigen::Vector2d& right_xy, double margin_m = 1e-9) {
+  std::vector<Eigen::Vector2d> corners;
+  for (const Eigen::Vector2d& ankle : {left_xy, right_xy}) {
+    for (const double dx : {kSoleFront_m, -kSoleBack_m}) {
+      for (const double dy : {kSoleHalfWidth_m, -kSoleHalfWidth_m}) {
+        corners.push_back(ankle + Eigen::Vector2d(dx, dy));
+      }
+    }
+  }
+  // Andrew's monotone chain: counter-clockwise hull, then the point must be left of every edge.
+  std::sort(corners.begin(), corners.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * corners.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], corners[i]) <= 0.0) --k;
+    hull[k++] = corners[i];
+  }
+  for (std::size_t i = corners.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], corners[i]) <= 0.0) --k;
+    hull[k++] = corners[i];
+  }
+  for (std::size_t i = 0; i + 1 < k; ++i) {
+    const Eigen::Vector2d edge = hull[i + 1] - hull[i];
+    if (cross(hull[i], hull[i + 1], point_xy) < -margin_m * edge.norm()) {
+      return false;
+    }
+  }
+  return true;
 }
 
 /// Every time at which the pattern switches phase: DCM segment starts and the end of the lowering.
@@ -74,8 +101,8 @@ inline double sweep_end_s(const WalkingPattern& pattern) { return pattern.dcm_pl
 
 namespace walk_planner::test {
 
-/// First sampled time at which the ZMP leaves the stance sole in single support (or the bounding
-/// box of both soles in double support); a negative value when it never does.
+/// First sampled time at which the ZMP leaves the stance sole in single support (or the convex
+/// hull of both soles in double support); a negative value when it never does.
 inline double first_zmp_outside_support_s(const WalkingPattern& pattern, double dt_s) {
   for (double t = 0.0; t < sweep_end_s(pattern); t += dt_s) {
     const GaitSample s = pattern.sample(t);
@@ -83,7 +110,7 @@ inline double first_zmp_outside_support_s(const WalkingPattern& pattern, double 
     const Eigen::Vector2d right = s.right_ankle.position.head<2>();
     const bool ok = s.phase == GaitPhase::single_support
                         ? inside_sole(s.zmp_xy, s.support == SupportFoot::left ? left : right)
-                        : inside_both_soles_box(s.zmp_xy, left, right);
+                        : inside_support_polygon(s.zmp_xy, left, right);
     if (!ok) {
       return t;
     }

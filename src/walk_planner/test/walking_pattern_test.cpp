@@ -8,7 +8,7 @@
 namespace walk_planner {
 namespace {
 
-using test::inside_both_soles_box;
+using test::inside_support_polygon;
 using test::inside_sole;
 using test::max_jump_at_boundaries;
 
@@ -52,7 +52,7 @@ TEST_P(SampledWalk, ZmpStaysInTheStanceSoleAndStepsAreSmall) {
       ASSERT_NEAR(stance_ankle.position.z(), pattern.config().ankle_height_m, 1e-12);
       ASSERT_LT(stance_ankle.velocity.norm(), 1e-12);
     } else {
-      ASSERT_TRUE(inside_both_soles_box(s.zmp_xy, left, right)) << "t = " << t;
+      ASSERT_TRUE(inside_support_polygon(s.zmp_xy, left, right)) << "t = " << t;
     }
     // No jumps at the sampling rate: CoM moves < 1 m/s, ZMP < 5 m/s.
     ASSERT_LT((s.com_position - previous.com_position).norm(), 1.0 * dt_s) << "t = " << t;
@@ -161,6 +161,22 @@ TEST(WalkingPattern, OtherGaitsStayContinuous) {
   EXPECT_LT(max_jump_at_boundaries(pattern, test::zmp_of), kPositionJumpTol_m);
   EXPECT_LT(max_jump_at_boundaries(pattern, test::com_of), kPositionJumpTol_m);
   EXPECT_EQ(pattern.sample(pattern.timeline().single_support_begin_s(0) + 0.1).support, SupportFoot::left);
+}
+
+}  // namespace
+}  // namespace walk_planner
+
+namespace walk_planner {
+namespace {
+
+TEST(PatternChecks, SupportPolygonIsTheHullOfBothSoles) {
+  const Eigen::Vector2d left(0.25, 0.0975);
+  const Eigen::Vector2d right(0.0, -0.0975);
+  EXPECT_TRUE(test::inside_support_polygon(0.5 * (left + right), left, right));
+  EXPECT_TRUE(test::inside_support_polygon(left + Eigen::Vector2d(0.16, 0.085), left, right));
+  // Inside the bounding box but outside the hull: behind the left heel on the left side.
+  EXPECT_FALSE(test::inside_support_polygon(Eigen::Vector2d(-0.08, 0.17), left, right));
+  EXPECT_FALSE(test::inside_support_polygon(Eigen::Vector2d(0.2, 0.2), left, right));
 }
 
 }  // namespace

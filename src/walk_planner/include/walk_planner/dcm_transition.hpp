@@ -18,8 +18,9 @@ DcmBoundary exponential_boundary(const Eigen::Vector2d& dcm_xy, const Eigen::Vec
 
 /// Quintic DCM transition over [0, duration_s] matching position, velocity and acceleration at
 /// both ends: Englsberger et al. 2015, sec. IV-B "continuous double support" (their 'heel-to-toe'
-/// polynomial). Matching the acceleration keeps the ZMP p = xi - xi'/omega continuous, and with it
-/// the CoM acceleration.
+/// polynomial). Matching position and velocity keeps the ZMP p = xi - xi'/omega, and with it the CoM
+/// acceleration omega^2 (x - p), continuous; matching the acceleration also keeps the ZMP rate
+/// continuous (no kink in the ZMP, no step in the CoM jerk).
 Polynomial2d plan_dcm_transition(const DcmBoundary& begin, const DcmBoundary& end, double duration_s);
 
 /// Degree-6 final transition: from `begin` to rest at rest_xy (zero DCM velocity and acceleration)

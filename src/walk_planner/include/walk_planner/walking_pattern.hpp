@@ -34,7 +34,7 @@ const char* to_string(CommandStatus status);
 /// state there (DCM position, velocity, acceleration and CoM): no jump in CoM, DCM or ZMP.
 ///
 /// sample() is const, allocation-free and O(log segments); commands do not allocate either
-/// (every buffer is reserved at construction).
+/// (every buffer is reserved at construction; a copy of a pattern allocates once, at its first command).
 class WalkingPattern {
  public:
   /// Throws std::invalid_argument naming the bad field when the config is invalid.
