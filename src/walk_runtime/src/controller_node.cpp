@@ -1,0 +1,112 @@
+#include "walk_runtime/controller_node.hpp"
+
+#include <cstdio>
+#include <optional>
+
+#include "walk_runtime/input_checks.hpp"
+#include "walk_runtime/node.hpp"
+#include "walk_runtime/tick_buffer.hpp"
+
+namespace walk::runtime {
+namespace {
+
+// The per-tick logic of a controller process, on the loop thread.
+class ControllerLoop {
+ public:
+  ControllerLoop(NodeRuntime& node, ControllerAdapter& adapter)
+      : node_(node), adapter_(adapter),
+        writer_(node.dds(), topics::kCorrection, QosProfile::kControlLoop),
+        sensor_reader_(node.dds(), topics::kSensorState, QosProfile::kControlLoop,
+                       [this](const msg::SensorState& s) { sensors_.push(s), node_.loop().notify(); }),
+        reference_reader_(node.dds(), topics::kGaitReference, QosProfile::kControlLoop,
+                          [this](const msg::GaitReference& r) { references_.push(r), node_.loop().notify(); }) {
+    node.on_activate([this] { needs_reset_ = true; });
+  }
+
+  void on_wake() {
+    references_.drain([this](const msg::GaitReference& r) { reference_by_tick_.put(r.stamp().tick(), r); });
+    sensors_.drain([this](const msg::SensorState& s) { pending_sensor_ = s; });
+    if (pending_sensor_) try_tick(*pending_sensor_);
+  }
+
+ private:
+  void try_tick(const msg::SensorState& sensor) {
+    const std::uint64_t tick = sensor.stamp().tick();
+    if (has_last_ && tick == last_.stamp().tick()) {  // a re-sent tick: answer again
+      writer_.write(last_);
+      pending_sensor_.reset();
+      return;
+    }
+    const msg::GaitReference* reference = reference_by_tick_.find(tick);
+    if (reference == nullptr) return;  // wait for the reference of this tick
+    pending_sensor_.reset();
+    compute(sensor, *reference);
+  }
+
+  void compute(const msg::SensorState& sensor, const msg::GaitReference& reference) {
+    std::string problem = check_sensor_state(sensor);
+    if (problem.empty()) problem = check_gait_reference(reference);
+    msg::Correction out = has_last_ ? last_ : msg::Correction{};
+    if (problem.empty()) {
+      if (needs_reset_) {
+        adapter_.reset(sensor, reference);
+        needs_reset_ = false;
+      }
+      const double dt_s = has_last_ ? sensor.stamp().time_s() - last_time_s_ : 0.0;
+      problem = adapter_.update(sensor, reference, dt_s, node_.active(), out);
+    }
+    if (!problem.empty()) {
+      node_.count_rejected_input();
+      node_.set_message("rejected input: " + problem);
+      out = has_last_ ? last_ : msg::Correction{};
+    }
+    out.stamp(sensor.stamp());
+    out.source(node_.name());
+    writer_.write(out);
+    last_ = out;
+    last_time_s_ = sensor.stamp().time_s();
+    has_last_ = true;
+    node_.record_tick(sensor.stamp().tick());
+  }
+
+  NodeRuntime& node_;
+  ControllerAdapter& adapter_;
+  Inbox<msg::SensorState> sensors_;
+  Inbox<msg::GaitReference> references_;
+  Writer<msg::Correction> writer_;
+  Reader<msg::SensorState> sensor_reader_;
+  Reader<msg::GaitReference> reference_reader_;
+  TickBuffer<msg::GaitReference, 16> reference_by_tick_;
+  std::optional<msg::SensorState> pending_sensor_;
+  msg::Correction last_;
+  double last_time_s_ = 0.0;
+  bool has_last_ = false;
+  bool needs_reset_ = true;
+};
+
+}  // namespace
+
+int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter) {
+  NodeOptions options;
+  try {
+    options = parse_node_args(argc, argv, default_name);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", default_name.c_str(), e.what());
+    return 2;
+  }
+  NodeRuntime node(options);
+  try {
+    const auto cfg = node.load_config();
+    adapter.configure(cfg, node.parameters());
+    cfg.finish();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[%s] configuration failed: %s\n", options.name.c_str(), e.what());
+    node.fail(e.what());
+    return 2;
+  }
+  ControllerLoop loop(node, adapter);
+  node.configured();
+  return node.spin([&] { loop.on_wake(); });
+}
+
+}  // namespace walk::runtime
