@@ -56,6 +56,9 @@ TEST(SampleAllocation, SampleAndCommandsDoNotAllocate) {
 
 TEST(SampleAllocation, SampleIsFarBelowTheTickBudget) {
   // The budget is 50 us per tick; allow it as an upper bound on the mean even on a loaded machine.
+#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "timing is only meaningful in an optimised, uninstrumented build";
+#endif
   WalkingPattern pattern{GaitConfig{}};
   pattern.start(0.0);
   const int samples = 20000;
