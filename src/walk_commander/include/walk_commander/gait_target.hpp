@@ -1,0 +1,31 @@
+#pragma once
+// What the commander places the robot on: the planned CoM and both ankle poses (world), after the
+// controllers' corrections are added. Eq. (3), (7), (12), (15) of the paper all end here:
+//   ankle z      += sum of ankle_dz        (force layer -/+dz/2, bump layer du)
+//   ankle pitch  += sum of d_pitch, ankle roll += sum of d_roll  (orientation layer), applied about
+//                   the ankle's own y then x axes: R = R_planned * Ry(d_pitch) * Rx(d_roll), which is
+//                   eq. (12) exactly for the planned soles (flat: R_planned = Rz(yaw))
+//   CoM          += com_offset             (ZMP-CoM admittance, integrated velocity)
+#include <array>
+
+#include <Eigen/Geometry>
+
+#include "walk_control/correction.hpp"
+
+namespace walk_commander {
+
+struct AnkleTarget {
+  Eigen::Vector3d position_in_world = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation_in_world = Eigen::Matrix3d::Identity();
+  Eigen::Isometry3d pose() const;
+  double yaw_rad() const;  // heading of the ankle's x axis in the world xy plane
+};
+
+struct GaitTarget {
+  Eigen::Vector3d com_in_world = Eigen::Vector3d::Zero();
+  std::array<AnkleTarget, 2> ankle{};  // 0 = right, 1 = left (docs/conventions.md)
+};
+
+GaitTarget apply_correction(const GaitTarget& planned, const walk_control::Correction& correction);
+
+}  // namespace walk_commander

@@ -1,0 +1,65 @@
+#pragma once
+// The IK / joint commander's core: a corrected gait target in, 12 joint position targets out.
+//
+//   1. pelvis placement: the pelvis (upright, yaw between the feet) is placed so that the whole-body
+//      CoM, legs from IK, is at the target CoM (the legs are about 15 kg each: pelvis != CoM);
+//   2. leg IK for both ankle poses relative to the pelvis; a failed IK (unreachable, joint limit) holds
+//      the previous joint targets and is reported;
+//   3. start-up blend: from the measured joints at reset() to the IK solution over blend_time_s, so the
+//      first command never jumps;
+//   4. joint position and velocity limits; a NaN never leaves (walk_control::JointCommandLimiter).
+// No I/O, no allocation per compute().
+#include "walk_commander/gait_target.hpp"
+#include "walk_control/joint_command_limiter.hpp"
+#include "walk_kinematics/robot_model.hpp"
+#include "walk_kinematics/whole_body_placement.hpp"
+
+namespace walk_commander {
+
+struct CommanderConfig {
+  double blend_time_s = 1.0;          // start-up blend from the measured pose [s]
+  double velocity_limit_scale = 1.0;  // fraction of the URDF joint velocity limits, (0, 1]
+};
+
+enum class CommandStatus {
+  kOk,
+  kPlacementFailed,  // IK unreachable / out of limits, or CoM not reached: previous targets held
+  kRejected,         // non-finite target or dt: previous command held
+  kNotReset,         // reset() was never called: no command exists yet
+};
+const char* to_string(CommandStatus status);
+
+struct CommandOutput {
+  walk_control::JointVector q_rad{};
+  CommandStatus status = CommandStatus::kNotReset;
+  std::uint16_t position_clamped_mask = 0;
+  std::uint16_t rate_limited_mask = 0;
+  double com_error_m = 0.0;
+  Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
+};
+
+class JointCommander {
+ public:
+  JointCommander(const walk_kinematics::RobotModel& model, const CommanderConfig& config);
+
+  // Starts from the measured joint positions (activation): the blend restarts from them.
+  void reset(const walk_control::JointVector& measured_q_rad);
+  CommandOutput compute(const GaitTarget& target, double dt_s);
+
+  const walk_control::LimiterCounters& limiter_counters() const { return limiter_.counters(); }
+  std::uint64_t placement_failures() const { return placement_failures_; }
+
+ private:
+  static walk_control::JointLimits limits_from(const walk_kinematics::RobotModel& model, double velocity_scale);
+
+  CommanderConfig config_;
+  walk_kinematics::WholeBodyPlacement placement_;
+  walk_control::JointCommandLimiter limiter_;
+  walk_control::JointVector blend_start_{};
+  walk_control::JointVector last_solution_{};
+  double blend_elapsed_s_ = 0.0;
+  bool has_solution_ = false;
+  std::uint64_t placement_failures_ = 0;
+};
+
+}  // namespace walk_commander

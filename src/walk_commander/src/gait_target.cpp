@@ -1,0 +1,29 @@
+#include "walk_commander/gait_target.hpp"
+
+#include <cmath>
+
+namespace walk_commander {
+
+Eigen::Isometry3d AnkleTarget::pose() const {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = position_in_world;
+  pose.linear() = rotation_in_world;
+  return pose;
+}
+
+double AnkleTarget::yaw_rad() const { return std::atan2(rotation_in_world(1, 0), rotation_in_world(0, 0)); }
+
+GaitTarget apply_correction(const GaitTarget& planned, const walk_control::Correction& correction) {
+  GaitTarget out = planned;
+  out.com_in_world += correction.com_offset_m;
+  for (std::size_t foot = 0; foot < 2; ++foot) {
+    const auto& c = correction.foot[foot];
+    out.ankle[foot].position_in_world.z() += c.ankle_dz_m;
+    out.ankle[foot].rotation_in_world = planned.ankle[foot].rotation_in_world *
+                                        Eigen::AngleAxisd(c.d_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                                        Eigen::AngleAxisd(c.d_roll_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  }
+  return out;
+}
+
+}  // namespace walk_commander

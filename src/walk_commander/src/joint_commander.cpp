@@ -1,0 +1,83 @@
+#include "walk_commander/joint_commander.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace walk_commander {
+
+const char* to_string(CommandStatus status) {
+  switch (status) {
+    case CommandStatus::kOk: return "ok";
+    case CommandStatus::kPlacementFailed: return "placement failed";
+    case CommandStatus::kRejected: return "rejected";
+    case CommandStatus::kNotReset: return "not reset";
+  }
+  return "?";
+}
+
+walk_control::JointLimits JointCommander::limits_from(const walk_kinematics::RobotModel& model, double velocity_scale) {
+  walk_control::JointLimits limits;
+  for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
+    const auto& l = model.jointLimits(j);
+    const auto i = static_cast<std::size_t>(j);
+    limits.position_min_rad[i] = l.lower_rad;
+    limits.position_max_rad[i] = l.upper_rad;
+    limits.velocity_max_rad_per_s[i] = l.velocity_rad_s * velocity_scale;
+  }
+  return limits;
+}
+
+JointCommander::JointCommander(const walk_kinematics::RobotModel& model, const CommanderConfig& config)
+    : config_(config), placement_(model), limiter_(limits_from(model, config.velocity_limit_scale)) {}
+
+void JointCommander::reset(const walk_control::JointVector& measured_q_rad) {
+  limiter_.reset(measured_q_rad);
+  blend_start_ = measured_q_rad;
+  last_solution_ = measured_q_rad;
+  blend_elapsed_s_ = 0.0;
+  has_solution_ = false;
+  placement_.reset();
+}
+
+CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
+  CommandOutput out;
+  if (!limiter_.initialized()) return out;
+
+  walk_kinematics::PlacementInput input;
+  input.com_in_world = target.com_in_world;
+  input.right_ankle_in_world = target.ankle[0].pose();
+  input.left_ankle_in_world = target.ankle[1].pose();
+  const double pelvis_yaw = 0.5 * (target.ankle[0].yaw_rad() + target.ankle[1].yaw_rad());
+  input.pelvis_rotation_in_world = Eigen::AngleAxisd(pelvis_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto placed = placement_.solve(input);
+  out.com_error_m = placed.com_error_m;
+  out.world_T_pelvis = placed.world_T_pelvis;
+
+  bool placement_ok = placed.status == walk_kinematics::PlacementStatus::ok && placed.q.allFinite();
+  if (placement_ok) {
+    for (std::size_t j = 0; j < last_solution_.size(); ++j) last_solution_[j] = placed.q(static_cast<Eigen::Index>(j));
+    has_solution_ = true;
+  } else {
+    ++placement_failures_;
+  }
+
+  // Start-up blend (smoothstep: zero velocity at both ends) from the measured pose.
+  blend_elapsed_s_ += std::isfinite(dt_s) && dt_s > 0.0 ? dt_s : 0.0;
+  const double s = config_.blend_time_s > 0.0 ? std::clamp(blend_elapsed_s_ / config_.blend_time_s, 0.0, 1.0) : 1.0;
+  const double w = s * s * (3.0 - 2.0 * s);
+  walk_control::JointVector wanted{};
+  for (std::size_t j = 0; j < wanted.size(); ++j) wanted[j] = blend_start_[j] + w * (last_solution_[j] - blend_start_[j]);
+
+  const auto limited = limiter_.limit(wanted, dt_s);
+  out.q_rad = limited.command_rad;
+  out.position_clamped_mask = limited.position_clamped_mask;
+  out.rate_limited_mask = limited.rate_limited_mask;
+  if (limited.status != walk_control::LimiterStatus::kOk) {
+    out.status = CommandStatus::kRejected;
+  } else {
+    out.status = placement_ok ? CommandStatus::kOk : CommandStatus::kPlacementFailed;
+  }
+  return out;
+}
+
+}  // namespace walk_commander

@@ -1,0 +1,186 @@
+// walk_commander: gait reference tick k + the corrections of every live controller for tick k ->
+// joint command tick k (walk/commander/joint_command). It waits for the expected controllers up to
+// correction_deadline_s after sensor tick k arrived; a controller that misses it is dropped and its
+// last correction decays to zero (see correction_collector.hpp). Inactive (walkctl disable commander):
+// it holds its last command; on enable it blends again from the measured joints.
+#include <chrono>
+#include <cstdio>
+#include <optional>
+
+#include "commander_messages.hpp"
+#include "correction_collector.hpp"
+#include "walk_commander/joint_commander.hpp"
+#include "walk_runtime/input_checks.hpp"
+#include "walk_runtime/node.hpp"
+#include "walk_runtime/tick_buffer.hpp"
+
+using namespace walk;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct CommanderSettings {
+  std::string urdf;
+  walk_commander::CommanderConfig core;
+  walk_control::MixerConfig mixer;
+  double correction_deadline_s = 0.5;
+};
+
+CommanderSettings load_settings(const config::ConfigReader& cfg) {
+  CommanderSettings s;
+  s.urdf = cfg.text_or("urdf", "config/robot/surena_v.urdf");
+  s.core.blend_time_s = cfg.number_or("blend_time_s", 1.0, 0.0, 10.0);
+  s.core.velocity_limit_scale = cfg.number_or("velocity_limit_scale", 1.0, 0.05, 1.0);
+  s.correction_deadline_s = cfg.number_or("correction_deadline_s", 0.5, 0.0005, 5.0);
+  s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", 0.2, 0.005, 5.0);
+  if (cfg.has_section("sum_limits")) {
+    const auto limits = cfg.section("sum_limits");
+    s.mixer.sum_limits.ankle_dz_m = limits.number("ankle_dz_m", 0.0, 0.2);
+    s.mixer.sum_limits.d_pitch_rad = limits.number("d_pitch_rad", 0.0, 0.6);
+    s.mixer.sum_limits.d_roll_rad = limits.number("d_roll_rad", 0.0, 0.6);
+    const auto com = limits.numbers("com_offset_m", 3, 0.0, 0.3);
+    s.mixer.sum_limits.com_offset_m = {com[0], com[1], com[2]};
+    limits.finish();
+  }
+  return s;
+}
+
+class CommanderLoop {
+ public:
+  CommanderLoop(runtime::NodeRuntime& node, const CommanderSettings& settings,
+                const walk_kinematics::RobotModel& model)
+      : node_(node), settings_(settings), commander_(model, settings.core), collector_(settings.mixer),
+        writer_(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop),
+        sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+                       [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),
+        reference_reader_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
+                          [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }),
+        correction_reader_(node.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop,
+                           [this](const msg::Correction& m) { corrections_.push(m), node_.loop().notify(); }),
+        status_reader_(
+            node.dds(), topics::kNodeStatus, runtime::QosProfile::kState,
+            [this](const msg::NodeStatus& m) { statuses_.push(m), node_.loop().notify(); },
+            [this](const msg::NodeStatus& key) {
+              msg::NodeStatus gone = key;
+              gone.state(msg::NodeState::STATE_FINALIZED);
+              statuses_.push(gone);
+              node_.loop().notify();
+            }) {
+    node.on_activate([this] { needs_reset_ = true; });
+  }
+
+  void on_wake() {
+    references_.drain([this](const msg::GaitReference& r) { reference_by_tick_.put(r.stamp().tick(), r); });
+    corrections_.drain([this](const msg::Correction& c) { collector_.on_correction(c); });
+    statuses_.drain([this](const msg::NodeStatus& s) { collector_.on_status(s); });
+    sensors_.drain([this](const msg::SensorState& s) { on_sensor(s); });
+    if (pending_) try_tick();
+  }
+
+ private:
+  void on_sensor(const msg::SensorState& sensor) {
+    if (has_last_ && sensor.stamp().tick() == last_.stamp().tick()) {
+      writer_.write(last_);  // the simulator re-sent tick k: answer again
+      return;
+    }
+    if (!pending_ || pending_->stamp().tick() != sensor.stamp().tick()) tick_arrival_ = Clock::now();
+    pending_ = sensor;
+  }
+
+  void try_tick() {
+    const std::uint64_t tick = pending_->stamp().tick();
+    const msg::GaitReference* reference = reference_by_tick_.find(tick);
+    if (reference == nullptr) return;
+    const bool late = Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s);
+    if (!collector_.complete(tick) && !late) return;
+    if (late) node_.count_missed_deadline();
+    compute(*pending_, *reference);
+    pending_.reset();
+  }
+
+  void compute(const msg::SensorState& sensor, const msg::GaitReference& reference) {
+    const std::string problem = runtime::check_sensor_state(sensor) + runtime::check_gait_reference(reference);
+    if (!problem.empty()) {
+      node_.count_rejected_input();
+      node_.set_message("rejected input: " + problem);
+      if (has_last_) publish(sensor, last_);
+      return;
+    }
+    if (needs_reset_) {
+      commander_.reset(walk_commander::measured_joints(sensor));
+      needs_reset_ = false;
+    }
+    const double dt_s = has_last_ ? sensor.stamp().time_s() - last_.stamp().time_s() : 0.0;
+    const auto mixed = collector_.mix(sensor.stamp().tick(), dt_s > 0.0 ? dt_s : 1e-3);
+    msg::JointCommand command = has_last_ ? last_ : msg::JointCommand{};
+    if (node_.active()) {
+      const auto target = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
+      const auto out = commander_.compute(target, dt_s);
+      if (out.status == walk_commander::CommandStatus::kNotReset) return;
+      if (out.status != walk_commander::CommandStatus::kOk) {
+        node_.count_fault();
+        node_.set_message(std::string("last fault: ") + walk_commander::to_string(out.status));
+      }
+      for (std::size_t j = 0; j < 12; ++j) command.position()[j] = out.q_rad[j];
+    } else if (!has_last_) {
+      return;  // inactive from the start: nothing to hold yet
+    }
+    publish(sensor, command);
+  }
+
+  void publish(const msg::SensorState& sensor, msg::JointCommand command) {
+    command.stamp(sensor.stamp());
+    writer_.write(command);
+    last_ = command;
+    has_last_ = true;
+    node_.record_tick(sensor.stamp().tick());
+  }
+
+  runtime::NodeRuntime& node_;
+  const CommanderSettings& settings_;
+  walk_commander::JointCommander commander_;
+  walk_commander::CorrectionCollector collector_;
+  runtime::Inbox<msg::SensorState> sensors_;
+  runtime::Inbox<msg::GaitReference> references_;
+  runtime::Inbox<msg::Correction, 64> corrections_;
+  runtime::Inbox<msg::NodeStatus, 32> statuses_;
+  runtime::Writer<msg::JointCommand> writer_;
+  runtime::Reader<msg::SensorState> sensor_reader_;
+  runtime::Reader<msg::GaitReference> reference_reader_;
+  runtime::Reader<msg::Correction> correction_reader_;
+  runtime::Reader<msg::NodeStatus> status_reader_;
+  runtime::TickBuffer<msg::GaitReference, 16> reference_by_tick_;
+  std::optional<msg::SensorState> pending_;
+  Clock::time_point tick_arrival_;
+  msg::JointCommand last_;
+  bool has_last_ = false;
+  bool needs_reset_ = true;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  runtime::NodeOptions options;
+  CommanderSettings settings;
+  try {
+    options = runtime::parse_node_args(argc, argv, "commander");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walk_commander: %s\n", e.what());
+    return 2;
+  }
+  runtime::NodeRuntime node(options);
+  try {
+    const auto cfg = node.load_config();
+    settings = load_settings(cfg);
+    cfg.finish();
+    const auto model = walk_kinematics::RobotModel::loadUrdfFile(settings.urdf);
+    CommanderLoop loop(node, settings, model);
+    node.configured();
+    const double idle_s = std::min(0.1, settings.correction_deadline_s / 4.0);
+    return node.spin([&] { loop.on_wake(); }, idle_s);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[%s] %s\n", options.name.c_str(), e.what());
+    node.fail(e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,14 @@
+#pragma once
+// Conversions between the wire types and the commander's core types (and nothing else).
+#include "walk_commander/gait_target.hpp"
+#include "walk_control/correction.hpp"
+#include "walk_control/joint_command_limiter.hpp"
+#include "walk_interfaces/topics.hpp"
+
+namespace walk_commander {
+
+GaitTarget to_gait_target(const walk::msg::GaitReference& reference);
+walk_control::Correction to_correction(const walk::msg::Correction& correction);
+walk_control::JointVector measured_joints(const walk::msg::SensorState& sensor);
+
+}  // namespace walk_commander

@@ -1,0 +1,76 @@
+#include "correction_collector.hpp"
+
+#include "commander_messages.hpp"
+#include "walk_runtime/input_checks.hpp"
+
+namespace walk_commander {
+
+CorrectionCollector::CorrectionCollector(const walk_control::MixerConfig& config) : mixer_(config) {}
+
+CorrectionCollector::Source* CorrectionCollector::find(const std::string& name) {
+  for (std::size_t i = 0; i < count_; ++i) {
+    if (sources_[i].name == name) return &sources_[i];
+  }
+  return nullptr;
+}
+
+void CorrectionCollector::on_correction(const walk::msg::Correction& correction) {
+  const std::string name = correction.source().to_string();
+  if (!walk::runtime::check_correction(correction).empty()) {
+    ++rejected_;
+    return;
+  }
+  Source* source = find(name);
+  if (source == nullptr) {
+    if (count_ == sources_.size()) {
+      ++rejected_;  // more controllers than the mixer has slots for
+      return;
+    }
+    source = &sources_[count_++];
+    source->name = name;
+    source->id = mixer_.add_source(name);
+  }
+  source->latest = correction;
+  source->has_latest = true;
+  source->gone = false;
+}
+
+void CorrectionCollector::on_status(const walk::msg::NodeStatus& status) {
+  const auto state = status.state();
+  if (state == walk::msg::NodeState::STATE_FINALIZED || state == walk::msg::NodeState::STATE_ERROR) {
+    on_gone(status.name().to_string());
+  }
+}
+
+void CorrectionCollector::on_gone(const std::string& name) {
+  if (Source* source = find(name)) source->gone = true;
+}
+
+bool CorrectionCollector::complete(std::uint64_t tick) const {
+  for (std::size_t i = 0; i < count_; ++i) {
+    const Source& s = sources_[i];
+    if (s.gone || s.dropped) continue;
+    if (!s.has_latest || s.latest.stamp().tick() < tick) return false;
+  }
+  return true;
+}
+
+walk_control::MixOutput CorrectionCollector::mix(std::uint64_t tick, double dt_s) {
+  for (std::size_t i = 0; i < count_; ++i) {
+    Source& s = sources_[i];
+    const bool delivered = s.has_latest && !s.gone && s.latest.stamp().tick() == tick;
+    if (!delivered && !s.gone && !s.dropped) ++drops_;
+    s.dropped = !delivered && !s.gone;
+    mixer_.set_alive(s.id, delivered);
+    if (delivered) mixer_.submit(s.id, to_correction(s.latest));
+  }
+  return mixer_.mix(dt_s);
+}
+
+std::size_t CorrectionCollector::expected_count() const {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < count_; ++i) n += !sources_[i].gone && !sources_[i].dropped;
+  return n;
+}
+
+}  // namespace walk_commander

@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_targets.hpp"
+#include "walk_commander/joint_commander.hpp"
+#include "walk_kinematics/forward_kinematics.hpp"
+
+using namespace walk_commander;
+
+namespace {
+
+const walk_kinematics::RobotModel& model() {
+  static const auto m = walk_kinematics::RobotModel::loadUrdfFile(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
+  return m;
+}
+
+walk_kinematics::JointVector to_eigen(const walk_control::JointVector& q) {
+  walk_kinematics::JointVector out;
+  for (int j = 0; j < 12; ++j) out(j) = q[static_cast<std::size_t>(j)];
+  return out;
+}
+
+// Runs the commander on a constant target until the blend is over.
+CommandOutput settle(JointCommander& commander, const GaitTarget& target, double seconds) {
+  CommandOutput out;
+  for (int i = 0; i < static_cast<int>(seconds / 0.005); ++i) out = commander.compute(target, 0.005);
+  return out;
+}
+
+}  // namespace
+
+TEST(JointCommander, NothingBeforeReset) {
+  JointCommander commander(model(), {});
+  EXPECT_EQ(commander.compute(standing_target(), 0.005).status, CommandStatus::kNotReset);
+}
+
+TEST(JointCommander, PlacesTheWholeBodyComAndTheAnkles) {
+  JointCommander commander(model(), {0.5, 1.0});
+  commander.reset({});
+  const auto target = standing_target(0.61);
+  const auto out = settle(commander, target, 2.0);
+  ASSERT_EQ(out.status, CommandStatus::kOk);
+  walk_kinematics::ForwardKinematics fk(model());
+  fk.update(out.world_T_pelvis, to_eigen(out.q_rad));
+  EXPECT_LT((fk.comInWorld() - target.com_in_world).norm(), 1e-6);
+  const auto right = fk.worldPose(model().footFrame(walk_kinematics::Leg::right));
+  EXPECT_LT((right.translation() - target.ankle[0].position_in_world).norm(), 1e-6);
+  EXPECT_GT(out.world_T_pelvis.translation().z(), target.com_in_world.z() + 0.05);  // heavy legs: pelvis above CoM
+}
+
+TEST(JointCommander, BlendsFromTheMeasuredPoseWithoutAJump) {
+  JointCommander commander(model(), {1.0, 1.0});
+  walk_control::JointVector measured{};
+  measured[3] = measured[9] = 1.0;  // knees bent more than the target needs
+  commander.reset(measured);
+  const auto first = commander.compute(standing_target(), 0.005);
+  for (std::size_t j = 0; j < 12; ++j) EXPECT_NEAR(first.q_rad[j], measured[j], 1e-3) << j;
+  const auto settled = settle(commander, standing_target(), 1.5);
+  EXPECT_GT(std::fabs(settled.q_rad[3] - 1.0), 0.2);  // it did move to the IK solution
+}
+
+TEST(JointCommander, UnreachableTargetHoldsThePreviousJoints) {
+  JointCommander commander(model(), {0.0, 1.0});
+  commander.reset({});
+  const auto good = settle(commander, standing_target(), 0.5);
+  auto bad = standing_target();
+  bad.ankle[0].position_in_world.x() = 1.5;  // far beyond the leg's reach
+  const auto held = commander.compute(bad, 0.005);
+  EXPECT_EQ(held.status, CommandStatus::kPlacementFailed);
+  for (std::size_t j = 0; j < 12; ++j) EXPECT_NEAR(held.q_rad[j], good.q_rad[j], 1e-12);
+  EXPECT_EQ(commander.placement_failures(), 1u);
+}
+
+TEST(JointCommander, NanTargetNeverReachesTheJoints) {
+  JointCommander commander(model(), {0.0, 1.0});
+  commander.reset({});
+  const auto good = settle(commander, standing_target(), 0.5);
+  auto bad = standing_target();
+  bad.com_in_world.x() = std::nan("");
+  const auto held = commander.compute(bad, 0.005);
+  EXPECT_NE(held.status, CommandStatus::kOk);
+  for (std::size_t j = 0; j < 12; ++j) {
+    EXPECT_TRUE(std::isfinite(held.q_rad[j]));
+    EXPECT_NEAR(held.q_rad[j], good.q_rad[j], 1e-12);
+  }
+}
+
+TEST(JointCommander, RespectsJointVelocityLimits) {
+  JointCommander commander(model(), {0.0, 0.5});  // no blend: only the limiter stands in the way
+  walk_control::JointVector measured{};
+  measured[3] = measured[9] = 1.2;
+  commander.reset(measured);
+  const auto out = commander.compute(standing_target(), 0.005);
+  const double max_step = model().jointLimits(3).velocity_rad_s * 0.5 * 0.005;
+  EXPECT_NEAR(std::fabs(out.q_rad[3] - 1.2), max_step, 1e-12);
+  EXPECT_NE(out.rate_limited_mask, 0);
+}
