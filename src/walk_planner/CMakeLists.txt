@@ -30,4 +30,13 @@ walk_add_gtest(walk_planner_test
 
 walk_add_benchmark(planner_bench bench/planner_bench.cpp DEPS walk_planner)
 
+# The process around the core (messages in and out, nothing else).
+find_package(walk_runtime REQUIRED)
+walk_add_executable(walk_planner_node src/node/planner_main.cpp src/node/planner_messages.cpp
+  DEPS walk_planner walk_runtime::walk_runtime)
+set_target_properties(walk_planner_node PROPERTIES OUTPUT_NAME walk_planner)
+walk_add_gtest(walk_planner_messages_test test/planner_messages_test.cpp src/node/planner_messages.cpp
+  DEPS walk_planner walk_runtime::walk_runtime)
+target_include_directories(walk_planner_messages_test PRIVATE src/node)
+
 walk_export_package(DEPENDENCIES Eigen3)

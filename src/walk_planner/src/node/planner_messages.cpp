@@ -1,0 +1,81 @@
+#include "planner_messages.hpp"
+
+#include <Eigen/Geometry>
+
+namespace walk_planner {
+namespace {
+
+void set(walk::msg::Vector3& out, const Eigen::Vector3d& v) {
+  out.x(v.x());
+  out.y(v.y());
+  out.z(v.z());
+}
+
+void set(walk::msg::Pose& out, const AnklePose& ankle) {
+  set(out.position(), ankle.position);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(ankle.yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(ankle.pitch, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(ankle.roll, Eigen::Vector3d::UnitX()));
+  out.orientation().w(q.w());
+  out.orientation().x(q.x());
+  out.orientation().y(q.y());
+  out.orientation().z(q.z());
+}
+
+std::uint32_t phase_of(const GaitSample& s) {
+  if (s.walking_finished) return walk::msg::PHASE_FINISHED;
+  switch (s.phase) {
+    case GaitPhase::lowering: return walk::msg::PHASE_LOWERING;
+    case GaitPhase::standing: return walk::msg::PHASE_STANDING;
+    case GaitPhase::double_support: return walk::msg::PHASE_DOUBLE_SUPPORT;
+    case GaitPhase::single_support: return walk::msg::PHASE_SINGLE_SUPPORT;
+  }
+  return walk::msg::PHASE_STANDING;
+}
+
+}  // namespace
+
+GaitConfig gait_config_from(const walk::config::ConfigReader& gait) {
+  GaitConfig c;
+  c.step_length_m = gait.number_or("step_length_m", c.step_length_m, 0.0, kMaxStepLength_m);
+  c.step_width_m = gait.number_or("step_width_m", c.step_width_m, kMinStepWidth_m, kMaxStepWidth_m);
+  c.step_time_s = gait.number_or("step_time_s", c.step_time_s, 0.2, 5.0);
+  c.double_support_s = gait.number_or("double_support_s", c.double_support_s, 0.01, 4.0);
+  c.num_steps = gait.integer_or("num_steps", c.num_steps, 1, kMaxSteps);
+  c.first_swing = gait.choice_or("first_swing", "left", {"left", "right"}) == "left" ? Foot::left : Foot::right;
+  c.com_height_m = gait.number_or("com_height_m", c.com_height_m, 0.3, 1.2);
+  c.initial_com_height_m = gait.number_or("initial_com_height_m", c.initial_com_height_m, 0.3, 1.2);
+  c.com_lowering_s = gait.number_or("com_lowering_s", c.com_lowering_s, 0.0, 20.0);
+  c.swing_height_m = gait.number_or("swing_height_m", c.swing_height_m, 0.0, kMaxSwingHeight_m);
+  c.initial_transfer_s = gait.number_or("initial_transfer_s", c.initial_transfer_s, 0.05, 5.0);
+  c.final_transfer_s = gait.number_or("final_transfer_s", c.final_transfer_s, 0.05, 5.0);
+  c.total_mass_kg = gait.number_or("total_mass_kg", c.total_mass_kg, 1.0, 500.0);
+  gait.finish();
+  if (const auto error = validate(c)) {
+    throw walk::config::ConfigError(gait.file() + ": gait: " + error->message());
+  }
+  return c;
+}
+
+void to_message(const GaitSample& s, std::uint64_t tick, double time_s, walk::msg::GaitReference& out) {
+  out.stamp().tick(tick);
+  out.stamp().time_s(time_s);
+  out.phase(phase_of(s));
+  out.support(s.support == SupportFoot::both    ? walk::msg::SUPPORT_BOTH
+              : s.support == SupportFoot::right ? walk::msg::SUPPORT_RIGHT
+                                                : walk::msg::SUPPORT_LEFT);
+  out.step_index(static_cast<std::uint32_t>(s.step_index));
+  out.phase_progress(s.phase_progress);
+  const AnklePose& swing = s.support == SupportFoot::left ? s.right_ankle : s.left_ankle;
+  out.swing_descending(s.phase == GaitPhase::single_support && swing.velocity.z() < 0.0 ? 1u : 0u);
+  set(out.com(), s.com_position);
+  set(out.com_velocity(), s.com_velocity);
+  set(out.dcm(), Eigen::Vector3d(s.dcm_xy.x(), s.dcm_xy.y(), s.com_position.z()));
+  set(out.zmp(), Eigen::Vector3d(s.zmp_xy.x(), s.zmp_xy.y(), 0.0));
+  set(out.ankle_pose()[0], s.right_ankle);
+  set(out.ankle_pose()[1], s.left_ankle);
+  out.desired_force_z()[0] = s.desired_forces.right_n;
+  out.desired_force_z()[1] = s.desired_forces.left_n;
+}
+
+}  // namespace walk_planner
