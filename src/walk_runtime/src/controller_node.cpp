@@ -52,8 +52,11 @@ class ControllerLoop {
         adapter_.reset(sensor, reference);
         needs_reset_ = false;
       }
-      const double dt_s = has_last_ ? sensor.stamp().time_s() - last_time_s_ : 0.0;
-      problem = adapter_.update(sensor, reference, dt_s, node_.active(), out);
+      // The first tick only sets the time base: the correction starts at zero.
+      if (has_last_) {
+        const double dt_s = sensor.stamp().time_s() - last_time_s_;
+        problem = adapter_.update(sensor, reference, dt_s, node_.active(), out);
+      }
     }
     if (!problem.empty()) {
       node_.count_rejected_input();

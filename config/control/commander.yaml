@@ -1,0 +1,12 @@
+# IK / joint commander.
+urdf: config/robot/surena_v.urdf
+blend_time_s: 1.0             # start-up blend from the measured joints to the first IK solution
+velocity_limit_scale: 1.0     # fraction of the URDF joint velocity limits
+correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
+                              # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
+decay_time_constant_s: 0.2    # a dropped controller's last correction decays with this time constant
+sum_limits:                   # saturation of the summed correction
+  ankle_dz_m: 0.08
+  d_pitch_rad: 0.35
+  d_roll_rad: 0.35
+  com_offset_m: [0.12, 0.08, 0.05]

@@ -1,0 +1,17 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_controllers CXX)
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+find_package(walk_runtime REQUIRED)
+find_package(walk_control REQUIRED)
+find_package(walk_kinematics REQUIRED)
+
+walk_add_library(walk_controllers src/sensor_inputs.cpp src/kinematic_state_estimator.cpp
+  DEPS walk_runtime::walk_runtime walk_control::walk_control walk_kinematics::walk_kinematics)
+# One process per layer; each main is only its adapter.
+foreach(layer force_layer bump_layer ankle_orientation zmp_admittance)
+  walk_add_executable(walk_${layer} src/${layer}_main.cpp DEPS walk_controllers)
+endforeach()
+walk_add_gtest(walk_controllers_test test/sensor_inputs_test.cpp test/kinematic_state_estimator_test.cpp
+  DEPS walk_controllers)
+walk_export_package(DEPENDENCIES walk_runtime walk_control walk_kinematics)

@@ -1,0 +1,33 @@
+#pragma once
+// A controller's Params rows (walk_control::ParamTable: name, unit, range, live flag) are both its config
+// schema and its live parameters: read each from the config (range-checked), then expose each over
+// DDS, routed through the controller's own set_param so its validation is the one that applies.
+#include "walk_config/config_reader.hpp"
+#include "walk_runtime/parameters.hpp"
+
+namespace walk_controllers {
+
+template <class Params>
+Params params_from_config(const walk::config::ConfigReader& cfg) {
+  Params params;
+  for (const auto& spec : Params::describe()) {
+    params.*(spec.field) = cfg.number_or(spec.name, params.*(spec.field), spec.min, spec.max);
+  }
+  if (auto error = params.validate()) throw walk::config::ConfigError(cfg.file() + ": " + *error);
+  return params;
+}
+
+template <class Controller>
+void declare_params(walk::runtime::ParameterTable& table, Controller& controller) {
+  using Params = std::decay_t<decltype(controller.params())>;
+  for (const auto& spec : Params::describe()) {
+    table.declare({spec.name, spec.unit, spec.min, spec.max, spec.live_tunable, spec.description},
+                  [&controller, spec] { return controller.params().*(spec.field); },
+                  [&controller, spec](double value) {
+                    const auto error = controller.set_param(spec.name, value);
+                    return error ? *error : std::string();
+                  });
+  }
+}
+
+}  // namespace walk_controllers

@@ -1,0 +1,43 @@
+// walk_ankle_orientation: ankle orientation controller (paper eqs. 8-12, with e = alpha_m - alpha_d and
+// alpha_d = 0): the sole-to-ground pitch and roll measured by the four bump sensors of each foot turn
+// the ankle so the sole lies parallel to what it is about to stand on.
+#include "walk_control/ankle_orientation_controller.hpp"
+#include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/sensor_inputs.hpp"
+#include "walk_runtime/controller_node.hpp"
+
+namespace {
+
+class AnkleOrientation : public walk::runtime::ControllerAdapter {
+ public:
+  void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
+    controller_ = walk_control::AnkleOrientationController(
+        walk_controllers::params_from_config<walk_control::AnkleOrientationParams>(cfg));
+    walk_controllers::declare_params(parameters, controller_);
+  }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference&, double dt_s,
+                     bool enabled, walk::msg::Correction& out) override {
+    walk_control::AnkleOrientationInput input;
+    const auto readings = walk_controllers::bump_readings(sensor);
+    for (std::size_t f = 0; f < 2; ++f) input.bump[f] = geometry_.estimate(readings[f]);
+    input.enabled = enabled;
+    const auto result = controller_.update(input, dt_s);
+    for (std::size_t f = 0; f < 2; ++f) {
+      out.feet()[f].ankle_dpitch(result.d_pitch_rad[f]);
+      out.feet()[f].ankle_droll(result.d_roll_rad[f]);
+    }
+    return walk_controllers::refusal(result.status, "ankle orientation");
+  }
+
+ private:
+  walk_control::BumpGeometry geometry_;
+  walk_control::AnkleOrientationController controller_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  AnkleOrientation layer;
+  return walk::runtime::run_controller_node(argc, argv, "ankle_orientation", layer);
+}

@@ -1,0 +1,48 @@
+// walk_bump_layer: foot-length controller, bump-sensor layer (paper eqs. 4-7, sign of eq. 5 fixed: the
+// swing foot is LIFTED when the measured distance to the ground is smaller than its commanded height,
+// i.e. an unseen obstacle is closer than planned). Single support, descending swing foot, inside the
+// 2 cm travel only. The commanded sole height is the planned one: the other layers' small ankle_dz are
+// not known here and close through the measurement (docs/decisions.md).
+#include "walk_control/bump_foot_length_controller.hpp"
+#include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/sensor_inputs.hpp"
+#include "walk_runtime/controller_node.hpp"
+
+namespace {
+
+constexpr double kAnkleHeight_m = 0.055;
+
+class BumpLayer : public walk::runtime::ControllerAdapter {
+ public:
+  void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
+    controller_ = walk_control::BumpFootLengthController(
+        walk_controllers::params_from_config<walk_control::BumpFootLengthParams>(cfg));
+    walk_controllers::declare_params(parameters, controller_);
+  }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
+                     bool enabled, walk::msg::Correction& out) override {
+    walk_control::BumpFootLengthInput input;
+    input.phase = walk_controllers::gait_phase(reference);
+    const auto readings = walk_controllers::bump_readings(sensor);
+    for (std::size_t f = 0; f < 2; ++f) {
+      input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - kAnkleHeight_m;
+      input.bump[f] = geometry_.estimate(readings[f]);
+    }
+    input.enabled = enabled;
+    const auto result = controller_.update(input, dt_s);
+    for (std::size_t f = 0; f < 2; ++f) out.feet()[f].ankle_dz(result.du_m[f]);
+    return walk_controllers::refusal(result.status, "bump layer");
+  }
+
+ private:
+  walk_control::BumpGeometry geometry_;
+  walk_control::BumpFootLengthController controller_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  BumpLayer layer;
+  return walk::runtime::run_controller_node(argc, argv, "bump_layer", layer);
+}

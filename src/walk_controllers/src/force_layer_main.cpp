@@ -1,0 +1,38 @@
+// walk_force_layer: foot-length controller, force layer (paper eqs. 1-3, Kajita 2010). Measured vertical
+// ankle forces against the planner's split of the weight; the output dz lowers the left ankle by dz/2
+// and raises the right by dz/2.
+#include "walk_control/foot_force_controller.hpp"
+#include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/sensor_inputs.hpp"
+#include "walk_runtime/controller_node.hpp"
+
+namespace {
+
+class ForceLayer : public walk::runtime::ControllerAdapter {
+ public:
+  void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
+    controller_ = walk_control::FootForceController(walk_controllers::params_from_config<walk_control::FootForceParams>(cfg));
+    walk_controllers::declare_params(parameters, controller_);
+  }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
+                     bool enabled, walk::msg::Correction& out) override {
+    walk_control::FootForceInput input;
+    input.desired_fz_n = {reference.desired_force_z()[0], reference.desired_force_z()[1]};
+    input.measured_fz_n = walk_controllers::measured_fz(sensor);
+    input.enabled = enabled;
+    const auto result = controller_.update(input, dt_s);
+    for (std::size_t f = 0; f < 2; ++f) out.feet()[f].ankle_dz(result.ankle_dz_m[f]);
+    return walk_controllers::refusal(result.status, "force layer");
+  }
+
+ private:
+  walk_control::FootForceController controller_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ForceLayer layer;
+  return walk::runtime::run_controller_node(argc, argv, "force_layer", layer);
+}

@@ -1,0 +1,34 @@
+#include "walk_controllers/sensor_inputs.hpp"
+
+namespace walk_controllers {
+
+walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::SensorState& sensor) {
+  walk_control::PerFoot<walk_control::BumpReading> out{};
+  for (std::size_t f = 0; f < 2; ++f) {
+    for (std::size_t c = 0; c < 4; ++c) {
+      out[f].compression_m[c] = sensor.feet()[f].bump_compression_m()[c];
+      out[f].valid[c] = sensor.feet()[f].bump_valid()[c];
+    }
+  }
+  return out;
+}
+
+walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference) {
+  walk_control::GaitPhase phase;
+  phase.support = reference.support() == walk::msg::SUPPORT_RIGHT  ? walk_control::Support::kRightFoot
+                  : reference.support() == walk::msg::SUPPORT_LEFT ? walk_control::Support::kLeftFoot
+                                                                   : walk_control::Support::kDouble;
+  phase.swing_descending = reference.swing_descending() != 0;
+  return phase;
+}
+
+walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor) {
+  return {sensor.feet()[0].ankle_wrench().force().z(), sensor.feet()[1].ankle_wrench().force().z()};
+}
+
+std::string refusal(walk_control::UpdateStatus status, const char* layer) {
+  if (status == walk_control::UpdateStatus::kOk || status == walk_control::UpdateStatus::kDisabled) return "";
+  return std::string(layer) + (status == walk_control::UpdateStatus::kRejectedTimeStep ? ": bad time step" : ": bad input");
+}
+
+}  // namespace walk_controllers

@@ -1,0 +1,72 @@
+// walk_zmp_admittance: ZMP-CoM admittance (paper eqs. 13-15, Choi 2007). The measured ZMP comes from
+// both ankle F/T sensors, the measured CoM from the kinematic state estimator (encoders + IMU, anchored
+// at the planned support foot); the output is a CoM offset, the integral of u = -kp e_zmp + kc e_com.
+#include <memory>
+
+#include "walk_control/zmp_com_admittance.hpp"
+#include "walk_control/zmp_estimator.hpp"
+#include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/kinematic_state_estimator.hpp"
+#include "walk_controllers/sensor_inputs.hpp"
+#include "walk_runtime/controller_node.hpp"
+
+namespace {
+
+Eigen::Vector3d vec(const walk::msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+class ZmpAdmittance : public walk::runtime::ControllerAdapter {
+ public:
+  void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
+    model_ = std::make_unique<walk_kinematics::RobotModel>(
+        walk_kinematics::RobotModel::loadUrdfFile(cfg.text_or("urdf", "config/robot/surena_v.urdf")));
+    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
+    controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
+    walk_controllers::declare_params(parameters, controller_);
+  }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
+                     bool enabled, walk::msg::Correction& out) override {
+    walk_controllers::KinematicInput kin;
+    for (int j = 0; j < 12; ++j) kin.q_rad(j) = sensor.joint_position()[static_cast<std::size_t>(j)];
+    const auto& q = sensor.imu().orientation();
+    kin.pelvis_orientation_in_world = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+    kin.support = walk_controllers::gait_phase(reference).support;
+    for (std::size_t f = 0; f < 2; ++f) kin.planned_ankle_in_world[f] = vec(reference.ankle_pose()[f].position());
+    const auto state = estimator_->estimate(kin);
+
+    walk_control::PerFoot<walk_control::FootWrench> wrenches{};
+    for (std::size_t f = 0; f < 2; ++f) {
+      wrenches[f].force_in_ankle_n = vec(sensor.feet()[f].ankle_wrench().force());
+      wrenches[f].moment_in_ankle_nm = vec(sensor.feet()[f].ankle_wrench().torque());
+      wrenches[f].ankle_in_world = state.ankle_in_world[f];
+    }
+    const auto zmp = zmp_estimator_.estimate(wrenches);
+
+    walk_control::ZmpComInput input;
+    input.desired_zmp_xy = vec(reference.zmp()).head<2>();
+    input.measured_zmp_xy = zmp.zmp_in_world.head<2>();
+    input.measured_zmp_valid = zmp.valid;
+    input.desired_com_xy = vec(reference.com()).head<2>();
+    input.measured_com_xy = state.com_in_world.head<2>();
+    input.measured_com_valid = true;
+    input.enabled = enabled;
+    const auto result = controller_.update(input, dt_s);
+    out.com_offset().x(result.com_offset_xy_m.x());
+    out.com_offset().y(result.com_offset_xy_m.y());
+    out.com_offset().z(0.0);
+    return walk_controllers::refusal(result.status, "ZMP-CoM admittance");
+  }
+
+ private:
+  std::unique_ptr<walk_kinematics::RobotModel> model_;
+  std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
+  walk_control::ZmpEstimator zmp_estimator_;
+  walk_control::ZmpComAdmittance controller_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ZmpAdmittance layer;
+  return walk::runtime::run_controller_node(argc, argv, "zmp_admittance", layer);
+}
