@@ -54,4 +54,35 @@ if(TARGET walk_sim_bench)
   target_compile_definitions(walk_sim_bench PRIVATE WALK_SOURCE_ROOT="${WALK_SOURCE_ROOT}")
 endif()
 
+# ---- The simulator process (DDS shell around the core) and its test fixtures -----------------------
+# A static library, not exported: the core `walk_sim` stays free of DDS for downstream packages.
+find_package(walk_runtime REQUIRED)
+find_package(walk_kinematics REQUIRED)
+add_library(walk_sim_node STATIC
+  src/node/sim_config_yaml.cpp
+  src/node/initial_pose.cpp
+  src/node/sim_messages.cpp
+  src/node/sim_driver.cpp
+  src/node/dds_tick_sink.cpp)
+target_include_directories(walk_sim_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/node)
+target_link_libraries(walk_sim_node PUBLIC walk_sim walk_runtime::walk_runtime walk_kinematics::walk_kinematics)
+target_compile_options(walk_sim_node PRIVATE -Wall -Wextra -Wpedantic)
+if(WALK_SIM_HAS_RENDER)
+  target_link_libraries(walk_sim_node PUBLIC walk_sim_render)
+  target_compile_definitions(walk_sim_node PRIVATE WALK_SIM_HAS_RENDER)
+endif()
+# Target walk_sim_process (the name walk_sim is the core library's), installed as bin/walk_sim.
+walk_add_executable(walk_sim_process src/node/sim_main.cpp DEPS walk_sim_node)
+set_target_properties(walk_sim_process PROPERTIES OUTPUT_NAME walk_sim)
+# Installed so that system tests (tests/system/sim_*.sh) can launch them.
+walk_add_executable(walk_sim_hold_commander test/hold_commander_main.cpp DEPS walk_sim_node)
+walk_add_executable(walk_sim_probe test/sim_probe_main.cpp test/bump_geometry.cpp DEPS walk_sim_node)
+
+set(WALK_SIM_NODE_TEST_DEPS walk_sim_node mujoco::mujoco)
+walk_add_gtest(walk_sim_config_yaml_test test/sim_config_yaml_test.cpp DEPS ${WALK_SIM_NODE_TEST_DEPS})
+walk_add_gtest(walk_sim_initial_pose_test test/initial_pose_test.cpp DEPS ${WALK_SIM_NODE_TEST_DEPS})
+walk_add_gtest(walk_sim_driver_test test/sim_driver_test.cpp DEPS ${WALK_SIM_NODE_TEST_DEPS})
+walk_add_gtest(walk_sim_messages_test test/sim_messages_test.cpp test/bump_geometry_test.cpp test/bump_geometry.cpp
+  DEPS ${WALK_SIM_NODE_TEST_DEPS})
+
 walk_export_package(DEPENDENCIES urdfdom)

@@ -9,6 +9,8 @@
   <license>MIT</license>
   <buildtool_depend>cmake</buildtool_depend>
   <depend>walk_cmake</depend>
+  <depend>walk_runtime</depend>
+  <depend>walk_kinematics</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
   <depend>libmujoco-dev</depend>

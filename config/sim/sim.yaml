@@ -1,0 +1,59 @@
+# walk_sim: the simulator process (src/walk_sim/README.md). Every key is optional (defaults shown
+# where it matters); unknown keys are errors. Paths are relative to the working directory (the
+# repository root under walk_launch and the system tests). SI units, radians.
+
+control_rate_hz: 200          # control ticks per second; physics runs at 1 kHz, so 1000 / rate must be
+                              # an integer (physics steps per tick): 1..1000, e.g. 100, 200, 500, 1000
+timing: lockstep              # lockstep: step only when JointCommand k arrived (reproducible);
+                              # realtime: wall-clock paced, the newest command applied each tick
+urdf: config/robot/surena_v.urdf
+scenario: config/scenarios/flat.yaml   # terrain and robot placement (config/scenarios/*.yaml)
+max_sim_time_s: 0             # 0 = run until stopped; else exit 0 once this sim time is published
+republish_period_s: 0.1       # lockstep: re-publish the current tick this often while waiting
+realtime:
+  hold_after_missed_ticks: 20 # no new command for this many ticks: hold the measured position (once)
+
+# Joint PD drivers: torque = kp (q_target - q) - kd qdot, clamped to the URDF effort. Joint order
+# r_hip_yaw r_hip_roll r_hip_pitch r_knee r_ankle_pitch r_ankle_roll, then l_*. Finite stiffness is
+# deliberate: the legs deflect under load as the real robot's do. Live: walkctl set sim stiffness_scale X.
+pd_gains:
+  kp_nm_per_rad: [4000, 4000, 5000, 5000, 3000, 3000, 4000, 4000, 5000, 5000, 3000, 3000]
+  kd_nms_per_rad: [40, 40, 50, 50, 30, 30, 40, 40, 50, 50, 30, 30]
+joint_dynamics:
+  armature_kgm2: 0.1          # reflected rotor inertia (harmonic drive); keeps kd stable at 1 kHz
+  damping_nms_per_rad: 0.5    # gearbox viscous friction
+  limit_torque_to_urdf_effort: true
+contact:                      # MuJoCo soft contact of the soles
+  solref_timeconst_s: 0.004
+  solref_dampratio: 1.0
+  solimp: [0.95, 0.99, 0.001]
+
+# Sensor errors (standard deviations; 0 disables), drawn once per tick from one generator seeded by
+# `seed`: the same seed and commands give bit-identical sensor streams.
+seed: 1
+noise:
+  joint_position_rad: 0.0001
+  joint_velocity_rad_s: 0.002
+  force_n: 0.5
+  torque_nm: 0.05
+  bump_m: 0.0001
+  bump_quantisation_m: 0.000357142857142857   # one count of the real encoder: 1/2800 m
+  bump_dropout_probability: 0.0
+  imu_orientation_rad: 0.0005
+  gyro_rad_s: 0.002
+  accelerometer_m_s2: 0.02
+encoder_offset_rad: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]  # encoder = true + offset (unmodelled error)
+ground_height_error_m: 0.0    # true ground z; the controllers plan for 0
+
+# Initial stance: both legs bent the same, soles flat (hip_pitch + knee + ankle_pitch = 0). These
+# angles put the whole-body CoM 0.616 m above the ground, 0.018 m ahead of the ankles
+# (test/initial_pose_test.cpp). Before the first command the sim holds this pose.
+initial_pose:
+  hip_pitch_rad: -0.275
+  knee_rad: 0.55
+  ankle_pitch_rad: -0.275
+  feet_y_separation_m: 0.195  # ankle centres; 0.195 = legs vertical under the hips at +-0.0975
+
+# PNG snapshots (walk_sim_render, OSMesa) when the sim time passes time_s; skipped with a warning
+# when walk_sim_render is not built. Example: - {time_s: 1.0, file: /tmp/sim_1s.png}
+snapshots: []

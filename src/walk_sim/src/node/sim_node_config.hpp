@@ -1,0 +1,74 @@
+#pragma once
+// Configuration of the simulator process (config/sim/sim.yaml) and of a scenario
+// (config/scenarios/*.yaml): plain structs filled and validated by sim_config_yaml.cpp.
+#include <string>
+#include <vector>
+
+#include "walk_config/config_reader.hpp"
+#include "walk_sim/sim_config.hpp"
+#include "walk_sim/terrain.hpp"
+
+namespace walk_sim::node {
+
+/// Physics runs at this fixed rate; a control tick is 1000 / control_rate_hz physics steps.
+inline constexpr int kPhysicsRateHz = 1000;
+
+enum class Timing {
+  Lockstep,  ///< step only when the commander's command for the current tick arrived
+  Realtime,  ///< wall-clock paced, newest command applied each tick (as hardware would)
+};
+
+/// Symmetric slightly bent stance, soles flat: hip pitch + knee + ankle pitch = 0 per leg, the feet
+/// `feet_y_separation_m` apart (ankle centres), found by the leg IK (initial_pose.cpp).
+struct StancePose {
+  double hip_pitch_rad = -0.275;
+  double knee_rad = 0.55;
+  double ankle_pitch_rad = -0.275;
+  double feet_y_separation_m = 0.195;  ///< 0.195: legs vertical under the hips at +-0.0975
+};
+
+/// Where the robot starts in a scenario: base above (x, y); `drop_height_m` > 0 starts the soles that
+/// far above the terrain point under them (the robot falls onto it, e.g. a foot onto a wedge).
+struct Placement {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double drop_height_m = 0.0;
+};
+
+struct Scenario {
+  std::string file;
+  Terrain terrain;  ///< ground_height_error_m comes from the sim config, not the scenario
+  Placement placement;
+};
+
+struct Snapshot {
+  double time_s = 0.0;
+  std::string file;
+};
+
+struct SimNodeConfig {
+  std::string file;  ///< where this came from, for messages
+  int control_rate_hz = 200;
+  Timing timing = Timing::Lockstep;
+  std::string urdf_path = "config/robot/surena_v.urdf";
+  std::string scenario_path;  ///< empty: flat ground, robot at the origin
+  SimConfig sim;              ///< gains, joints, contact, noise, seed, offsets, terrain (scenario)
+  Placement placement;
+  StancePose stance;
+  double max_sim_time_s = 0.0;  ///< 0 = run until stopped
+  double republish_period_s = 0.1;
+  int hold_after_missed_ticks = 20;
+  std::vector<Snapshot> snapshots;
+
+  int steps_per_tick() const { return kPhysicsRateHz / control_rate_hz; }
+  double tick_period_s() const { return 1.0 / control_rate_hz; }
+};
+
+/// Reads every key of the sim config (finish() on every mapping: unknown keys are errors) and the
+/// scenario file it names. Throws walk::config::ConfigError naming file, key and expectation.
+SimNodeConfig load_sim_node_config(const walk::config::ConfigReader& root);
+
+/// Reads a scenario file: ground friction, boxes, wedges, randomisation, robot placement.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace walk_sim::node
