@@ -11,8 +11,8 @@ gait:
   double_support_s: 0.1
   num_steps: 10
   first_swing: left
-  com_height_m: 0.60
-  initial_com_height_m: 0.615
+  com_height_m: 0.62
+  initial_com_height_m: 0.63
   com_lowering_s: 2.0
   swing_height_m: 0.03
   initial_transfer_s: 0.6

@@ -8,7 +8,7 @@ namespace walk_commander {
 const char* to_string(CommandStatus status) {
   switch (status) {
     case CommandStatus::kOk: return "ok";
-    case CommandStatus::kPlacementFailed: return "placement failed";
+    case CommandStatus::kPlacementFailed: return "IK at a joint limit or out of reach (clamped)";
     case CommandStatus::kRejected: return "rejected";
     case CommandStatus::kNotReset: return "not reset";
   }
@@ -34,6 +34,7 @@ void JointCommander::reset(const walk_control::JointVector& measured_q_rad) {
   limiter_.reset(measured_q_rad);
   blend_start_ = measured_q_rad;
   last_solution_ = measured_q_rad;
+  last_output_ = measured_q_rad;
   blend_elapsed_s_ = 0.0;
   has_solution_ = false;
   placement_.reset();
@@ -42,6 +43,11 @@ void JointCommander::reset(const walk_control::JointVector& measured_q_rad) {
 CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
   CommandOutput out;
   if (!limiter_.initialized()) return out;
+  if (dt_s == 0.0) {  // no time has passed (the first tick): the command stays where it is
+    out.q_rad = last_output_;
+    out.status = CommandStatus::kOk;
+    return out;
+  }
 
   walk_kinematics::PlacementInput input;
   input.com_in_world = target.com_in_world;
@@ -53,13 +59,14 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
   out.com_error_m = placed.com_error_m;
   out.world_T_pelvis = placed.world_T_pelvis;
 
-  bool placement_ok = placed.status == walk_kinematics::PlacementStatus::ok && placed.q.allFinite();
-  if (placement_ok) {
+  // A leg at a joint limit or out of reach still gets the IK's best joints (the limiter clamps them to
+  // the limits and rate-limits them): freezing every joint on one limit would be worse. Reported.
+  const bool placement_ok = placed.status == walk_kinematics::PlacementStatus::ok;
+  if (placed.q.allFinite()) {
     for (std::size_t j = 0; j < last_solution_.size(); ++j) last_solution_[j] = placed.q(static_cast<Eigen::Index>(j));
     has_solution_ = true;
-  } else {
-    ++placement_failures_;
   }
+  if (!placement_ok) ++placement_failures_;
 
   // Start-up blend (smoothstep: zero velocity at both ends) from the measured pose.
   blend_elapsed_s_ += std::isfinite(dt_s) && dt_s > 0.0 ? dt_s : 0.0;
@@ -70,6 +77,7 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
 
   const auto limited = limiter_.limit(wanted, dt_s);
   out.q_rad = limited.command_rad;
+  if (limited.status == walk_control::LimiterStatus::kOk) last_output_ = limited.command_rad;
   out.position_clamped_mask = limited.position_clamped_mask;
   out.rate_limited_mask = limited.rate_limited_mask;
   if (limited.status != walk_control::LimiterStatus::kOk) {

@@ -60,16 +60,31 @@ TEST(JointCommander, BlendsFromTheMeasuredPoseWithoutAJump) {
   EXPECT_GT(std::fabs(settled.q_rad[3] - 1.0), 0.2);  // it did move to the IK solution
 }
 
-TEST(JointCommander, UnreachableTargetHoldsThePreviousJoints) {
+TEST(JointCommander, UnreachableTargetIsReportedClampedAndRateLimited) {
   JointCommander commander(model(), {0.0, 1.0});
   commander.reset({});
   const auto good = settle(commander, standing_target(), 0.5);
   auto bad = standing_target();
   bad.ankle[0].position_in_world.x() = 1.5;  // far beyond the leg's reach
-  const auto held = commander.compute(bad, 0.005);
-  EXPECT_EQ(held.status, CommandStatus::kPlacementFailed);
-  for (std::size_t j = 0; j < 12; ++j) EXPECT_NEAR(held.q_rad[j], good.q_rad[j], 1e-12);
+  const auto out = commander.compute(bad, 0.005);
+  EXPECT_EQ(out.status, CommandStatus::kPlacementFailed);
   EXPECT_EQ(commander.placement_failures(), 1u);
+  for (std::size_t j = 0; j < 12; ++j) {
+    const auto& limits = model().jointLimits(static_cast<int>(j));
+    EXPECT_LE(std::fabs(out.q_rad[j] - good.q_rad[j]), limits.velocity_rad_s * 0.005 + 1e-12) << j;
+    EXPECT_GE(out.q_rad[j], limits.lower_rad);
+    EXPECT_LE(out.q_rad[j], limits.upper_rad);
+  }
+}
+
+TEST(JointCommander, FirstTickWithoutElapsedTimeKeepsTheMeasuredPose) {
+  JointCommander commander(model(), {1.0, 1.0});
+  walk_control::JointVector measured{};
+  measured[3] = 0.4;
+  commander.reset(measured);
+  const auto out = commander.compute(standing_target(), 0.0);
+  EXPECT_EQ(out.status, CommandStatus::kOk);
+  EXPECT_EQ(out.q_rad, measured);
 }
 
 TEST(JointCommander, NanTargetNeverReachesTheJoints) {

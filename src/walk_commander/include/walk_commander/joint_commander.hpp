@@ -3,8 +3,8 @@
 //
 //   1. pelvis placement: the pelvis (upright, yaw between the feet) is placed so that the whole-body
 //      CoM, legs from IK, is at the target CoM (the legs are about 15 kg each: pelvis != CoM);
-//   2. leg IK for both ankle poses relative to the pelvis; a failed IK (unreachable, joint limit) holds
-//      the previous joint targets and is reported;
+//   2. leg IK for both ankle poses relative to the pelvis; a leg at a joint limit or out of reach keeps
+//      the IK's best joints, clamped to the limits by step 4, and is reported;
 //   3. start-up blend: from the measured joints at reset() to the IK solution over blend_time_s, so the
 //      first command never jumps;
 //   4. joint position and velocity limits; a NaN never leaves (walk_control::JointCommandLimiter).
@@ -23,7 +23,7 @@ struct CommanderConfig {
 
 enum class CommandStatus {
   kOk,
-  kPlacementFailed,  // IK unreachable / out of limits, or CoM not reached: previous targets held
+  kPlacementFailed,  // IK at a joint limit / out of reach, or CoM not reached: best joints, clamped
   kRejected,         // non-finite target or dt: previous command held
   kNotReset,         // reset() was never called: no command exists yet
 };
@@ -57,6 +57,7 @@ class JointCommander {
   walk_control::JointCommandLimiter limiter_;
   walk_control::JointVector blend_start_{};
   walk_control::JointVector last_solution_{};
+  walk_control::JointVector last_output_{};
   double blend_elapsed_s_ = 0.0;
   bool has_solution_ = false;
   std::uint64_t placement_failures_ = 0;

@@ -117,15 +117,21 @@ class CommanderLoop {
       const auto target = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
       const auto out = commander_.compute(target, dt_s);
       if (out.status == walk_commander::CommandStatus::kNotReset) return;
-      if (out.status != walk_commander::CommandStatus::kOk) {
-        node_.count_fault();
-        node_.set_message(std::string("last fault: ") + walk_commander::to_string(out.status));
-      }
+      if (out.status != walk_commander::CommandStatus::kOk) report_fault(sensor, out);
       for (std::size_t j = 0; j < 12; ++j) command.position()[j] = out.q_rad[j];
     } else if (!has_last_) {
       return;  // inactive from the start: nothing to hold yet
     }
     publish(sensor, command);
+  }
+
+  // Counted every time, printed the first time and then every 200th, so a fault storm stays readable.
+  void report_fault(const msg::SensorState& sensor, const walk_commander::CommandOutput& out) {
+    node_.count_fault();
+    const std::string what = std::string("tick ") + std::to_string(sensor.stamp().tick()) + ": " +
+                             walk_commander::to_string(out.status) + " (CoM error " + std::to_string(out.com_error_m) + " m)";
+    node_.set_message(what);
+    if (faults_++ % 200 == 0) std::fprintf(stderr, "[%s] %s\n", node_.name().c_str(), what.c_str());
   }
 
   void publish(const msg::SensorState& sensor, msg::JointCommand command) {
@@ -155,6 +161,7 @@ class CommanderLoop {
   msg::JointCommand last_;
   bool has_last_ = false;
   bool needs_reset_ = true;
+  unsigned long faults_ = 0;
 };
 
 }  // namespace
