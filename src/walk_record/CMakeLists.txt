@@ -56,6 +56,19 @@ endif()
 # --- benchmarks ----------------------------------------------------------------------------------
 walk_add_benchmark(mcap_bench bench/mcap_bench.cpp DEPS walk_mcap)
 
-# The DDS recorder and player processes (added later) go here, linking walk_mcap.
+# --- DDS recorder, player and exporter ---------------------------------------------------------------
+find_package(walk_runtime REQUIRED)
+walk_add_library(walk_record_node
+  src/node/raw_type.cpp
+  src/node/topic_selection.cpp
+  src/node/record_queue.cpp
+  src/node/raw_topic_reader.cpp
+  src/node/recorder.cpp
+  src/node/recording_files.cpp
+  src/node/raw_topic_writer.cpp
+  src/node/player.cpp
+  DEPS walk_mcap walk_runtime::walk_runtime)
+walk_add_executable(walk_record src/node/recorder_main.cpp DEPS walk_record_node)
+walk_add_executable(walk_play src/node/play_main.cpp DEPS walk_record_node)
 
-walk_export_package()
+walk_export_package(DEPENDENCIES walk_runtime)

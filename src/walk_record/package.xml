@@ -3,12 +3,15 @@
   <name>walk_record</name>
   <version>0.1.0</version>
   <description>Recording of the walking stack's DDS topics to MCAP: the walk_mcap format library (writer,
-    reader, crash recovery; no DDS) and, later, the recorder and player processes.</description>
+    reader, crash recovery; no DDS), the recorder (walk_record), player (walk_play) and CSV exporter
+    (walk_export).</description>
   <maintainer email="walk@example.com">walk</maintainer>
   <license>MIT</license>
 
   <buildtool_depend>cmake</buildtool_depend>
   <depend>walk_cmake</depend>
+  <depend>walk_interfaces</depend>
+  <depend>walk_runtime</depend>
   <depend>libzstd-dev</depend>
   <depend>liblz4-dev</depend>
   <test_depend>gtest</test_depend>

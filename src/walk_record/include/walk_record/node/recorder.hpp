@@ -1,0 +1,78 @@
+#pragma once
+// Records the selected topics of the system into one MCAP file (zstd chunks): a RawTopicReader per
+// topic pushes payloads into a RecordQueue from the DDS threads, and one file thread drains the
+// queue into the McapWriter. Schema per type: name = the IDL's fully qualified type, encoding
+// omgidl, data = the whole walk_msgs.idl text; channel message encoding cdr.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "walk_record/mcap_writer.hpp"
+#include "walk_record/node/raw_topic_reader.hpp"
+#include "walk_record/node/record_queue.hpp"
+#include "walk_record/node/topic_selection.hpp"
+
+namespace walk_record::node {
+
+struct RecorderOptions {
+  std::string output_path;  // final name; written as output_path + ".tmp" until close()
+  TopicSelection selection;
+  mcap::WriterOptions writer;
+  std::size_t queue_bytes = std::size_t{64} << 20;  // the file thread may fall this far behind
+};
+
+struct TopicCounts {
+  std::string topic;
+  std::uint64_t recorded = 0;  // queued for the file
+  std::uint64_t dropped = 0;   // refused by a full queue
+  std::uint64_t lost = 0;      // reported lost by DDS before it reached us (see lost_upstream)
+};
+
+class Recorder {
+ public:
+  // Opens the file and subscribes. Throws std::runtime_error naming the file or topic at fault.
+  Recorder(walk::runtime::Participant& participant, RecorderOptions options);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  // Paused: samples are taken from DDS and discarded (not counted as drops).
+  void set_recording(bool on) { recording_ = on; }
+  // Unsubscribes, writes what is queued, closes and renames the file. Safe to call twice.
+  mcap::Status close();
+
+  std::vector<TopicCounts> counts() const;
+  // What the recorder itself failed to write: queue refusals and failed writes.
+  std::uint64_t dropped_total() const;
+  // Samples DDS reported lost on per-tick and event topics: a writer's KEEP_LAST 1 history replaced
+  // one before it reached us (the same any subscriber sees). On latched state topics the earlier
+  // history a late joiner never gets is also reported lost; that is by design and not counted here.
+  std::uint64_t lost_upstream() const;
+  // The first failed write to the file, or "" (the disk is full, the file was removed, ...).
+  std::string write_error() const;
+  const std::string& output_path() const { return options_.output_path; }
+
+ private:
+  void add_channels(walk::runtime::Participant& participant);
+  void write_loop();
+
+  RecorderOptions options_;
+  mcap::McapWriter writer_;
+  RecordQueue queue_;
+  std::atomic<bool> recording_{true};
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  walk::runtime::Participant* participant_ = nullptr;
+  std::vector<std::unique_ptr<RawTopicReader>> readers_;
+  std::thread file_thread_;
+  std::atomic<std::uint64_t> write_failures_{0};
+  mutable std::mutex error_mutex_;
+  std::string write_error_;
+  std::vector<TopicCounts> final_counts_;  // taken when the readers go
+  bool closed_ = false;
+};
+
+}  // namespace walk_record::node

@@ -1,0 +1,87 @@
+#include "walk_record/node/raw_topic_reader.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "walk_record/node/topic_selection.hpp"
+
+namespace walk_record::node {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+// Reader history per instance and instance limit. The DDS default of 10 instances would refuse the
+// status of the 11th node; history depth is not part of QoS matching, so deepening it is safe.
+constexpr int kHistoryDepth = 64;
+constexpr int kMaxInstances = 256;
+
+std::uint64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
+  return t.seconds() < 0 ? 0 : static_cast<std::uint64_t>(t.to_ns());
+}
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+dds::DataReaderQos recorder_qos(const walk::topics::TopicInfo& topic) {
+  dds::DataReaderQos qos = walk::runtime::reader_qos(profile_for(topic));
+  qos.history().depth = kHistoryDepth;
+  qos.resource_limits().max_instances = kMaxInstances;
+  qos.resource_limits().max_samples_per_instance = kHistoryDepth;
+  qos.resource_limits().max_samples = kHistoryDepth * kMaxInstances;  // allocated as needed
+  // Acknowledge at once (default: 5 ms later), so that a player waiting per message goes fast.
+  qos.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+  return qos;
+}
+
+}  // namespace
+
+RawTopicReader::RawTopicReader(walk::runtime::Participant& participant, dds::Subscriber* subscriber,
+                               const walk::topics::TopicInfo& topic, std::uint16_t channel_id, RecordQueue& queue,
+                               const std::atomic<bool>& recording)
+    : subscriber_(subscriber), topic_(topic.topic), channel_id_(channel_id), queue_(queue), recording_(recording) {
+  dds::Topic* dds_topic = participant.topic(topic_, raw_type_support(topic.type_name));
+  reader_ = subscriber_->create_datareader(dds_topic, recorder_qos(topic), this);
+  if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_);
+}
+
+RawTopicReader::~RawTopicReader() {
+  reader_->set_listener(nullptr);
+  subscriber_->delete_datareader(reader_);
+}
+
+void RawTopicReader::on_data_available(dds::DataReader* reader) {
+  // Two transports' receive threads may deliver to the same reader: sample_ and sequence_ are shared.
+  std::lock_guard<std::mutex> lock(take_mutex_);
+  dds::SampleInfo info;
+  while (reader->take_next_sample(&sample_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data || !recording_.load(std::memory_order_relaxed)) continue;
+    QueuedMessage header;
+    header.channel_id = channel_id_;
+    header.sequence = sequence_;
+    const std::uint64_t received_ns = to_ns(info.reception_timestamp);
+    header.log_time_ns = received_ns > 0 ? received_ns : now_ns();
+    const std::uint64_t source_ns = to_ns(info.source_timestamp);
+    header.publish_time_ns = source_ns > 0 ? source_ns : header.log_time_ns;
+    if (queue_.push(header, sample_.bytes.data(), sample_.bytes.size())) {
+      ++sequence_;
+      recorded_.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      dropped_.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+}
+
+void RawTopicReader::on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& status) {
+  lost_.fetch_add(static_cast<std::uint64_t>(status.total_count_change), std::memory_order_relaxed);
+}
+
+void RawTopicReader::on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) {
+  matched_ = status.current_count;
+}
+
+}  // namespace walk_record::node

@@ -1,0 +1,112 @@
+#include "walk_record/node/recorder.hpp"
+
+#include <map>
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+
+#include "walk_interfaces/idl_text.hpp"
+
+namespace walk_record::node {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+const char* profile_name(walk::runtime::QosProfile profile) {
+  switch (profile) {
+    case walk::runtime::QosProfile::kControlLoop: return "control_loop";
+    case walk::runtime::QosProfile::kState: return "state";
+    case walk::runtime::QosProfile::kEvent: return "event";
+  }
+  return "?";
+}
+
+constexpr double kFilePollPeriod_s = 0.02;
+
+}  // namespace
+
+Recorder::Recorder(walk::runtime::Participant& participant, RecorderOptions options)
+    : options_(std::move(options)), writer_(options_.writer), queue_(options_.queue_bytes), participant_(&participant) {
+  const mcap::Status opened = writer_.open(options_.output_path);
+  if (!opened) throw std::runtime_error(opened.message());
+  subscriber_ = participant.raw()->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (subscriber_ == nullptr) throw std::runtime_error("cannot create the recorder's DDS subscriber");
+  // The file thread owns the writer from here on; channels are added before it starts.
+  add_channels(participant);
+  file_thread_ = std::thread([this] { write_loop(); });
+}
+
+Recorder::~Recorder() { close(); }
+
+void Recorder::add_channels(walk::runtime::Participant& participant) {
+  std::map<std::string, std::uint16_t> schema_of_type;
+  const std::string idl = walk::msg::idl_text();
+  for (const auto& topic : options_.selection.of_system()) {
+    const std::string type(topic.type_name);
+    if (schema_of_type.count(type) == 0) {
+      auto schema = writer_.add_schema(type, "omgidl", idl);
+      if (!schema) throw std::runtime_error(schema.status().message());
+      schema_of_type[type] = schema.value();
+    }
+    const std::map<std::string, std::string> metadata{{"dds_type", type},
+                                                      {"qos_profile", profile_name(profile_for(topic))}};
+    auto channel = writer_.add_channel(schema_of_type[type], std::string(topic.topic), "cdr", metadata);
+    if (!channel) throw std::runtime_error(channel.status().message());
+    readers_.push_back(std::make_unique<RawTopicReader>(participant, subscriber_, topic, channel.value(), queue_, recording_));
+  }
+  if (readers_.empty()) throw std::runtime_error("no topic of the system is selected by topics.allow / topics.block");
+}
+
+void Recorder::write_loop() {
+  RecordBatch batch;
+  while (queue_.take(batch, kFilePollPeriod_s)) {
+    for (const QueuedMessage& m : batch.messages) {
+      const mcap::Status written =
+          writer_.write(m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, batch.data_of(m), m.size);
+      if (!written) {
+        write_failures_.fetch_add(1, std::memory_order_relaxed);
+        std::lock_guard<std::mutex> lock(error_mutex_);
+        if (write_error_.empty()) write_error_ = written.message();
+      }
+    }
+  }
+}
+
+mcap::Status Recorder::close() {
+  if (closed_) return mcap::Status::ok();
+  final_counts_ = counts();
+  closed_ = true;
+  readers_.clear();  // no DDS thread pushes after this
+  queue_.close();
+  if (file_thread_.joinable()) file_thread_.join();
+  if (subscriber_ != nullptr) participant_->raw()->delete_subscriber(subscriber_);
+  subscriber_ = nullptr;
+  return writer_.close();
+}
+
+std::vector<TopicCounts> Recorder::counts() const {
+  if (closed_) return final_counts_;
+  std::vector<TopicCounts> out;
+  for (const auto& reader : readers_) {
+    out.push_back({reader->topic(), reader->recorded(), reader->dropped(), reader->lost()});
+  }
+  return out;
+}
+
+std::uint64_t Recorder::dropped_total() const { return write_failures_.load() + queue_.refused(); }
+
+std::uint64_t Recorder::lost_upstream() const {
+  std::uint64_t total = 0;
+  for (const auto& count : counts()) {
+    const auto* info = walk::topics::find(count.topic);
+    if (info != nullptr && profile_for(*info) != walk::runtime::QosProfile::kState) total += count.lost;
+  }
+  return total;
+}
+
+std::string Recorder::write_error() const {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  return write_error_;
+}
+
+}  // namespace walk_record::node

@@ -1,0 +1,139 @@
+// walk_record [--name recorder] [--config FILE.yaml] [--set key=value]... [--inactive]
+// Records the system's topics into an MCAP file until SIGINT/SIGTERM. Config keys (all optional):
+//   output: runs/recording-{stamp}.mcap   # relative to the working directory; {stamp} = local time
+//   overwrite: false                      # true: replace an existing output file
+//   topics: {allow: ["walk/*"], block: ["walk/sim/*"]}   # '*' wildcards; no allow list = all
+//   compression: zstd                     # zstd | lz4 | none
+//   chunk_kib: 1024                       # chunk size: bigger compresses better, a crash loses one
+//   queue_mib: 64                         # how far the file thread may fall behind before drops
+// Active = recording; `walkctl disable recorder` pauses (samples discarded), enable resumes.
+// Status: rejected_inputs = messages that did not reach the file; parameters n/<topic> = messages
+// recorded per topic (read-only); message = file, total and drops.
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "walk_record/node/recorder.hpp"
+#include "walk_record/node/recording_files.hpp"
+#include "walk_runtime/node.hpp"
+
+using namespace walk;
+using walk_record::node::Recorder;
+using walk_record::node::RecorderOptions;
+
+namespace {
+
+walk_record::mcap::Compression compression_named(const std::string& name) {
+  if (name == "lz4") return walk_record::mcap::Compression::kLz4;
+  if (name == "none") return walk_record::mcap::Compression::kNone;
+  return walk_record::mcap::Compression::kZstd;
+}
+
+RecorderOptions read_options(const config::ConfigReader& cfg, bool& overwrite) {
+  RecorderOptions options;
+  options.output_path = walk_record::node::expand_output_path(cfg.text_or("output", "runs/recording-{stamp}.mcap"),
+                                                              std::time(nullptr));
+  overwrite = cfg.flag_or("overwrite", false);
+  std::vector<std::string> allow, block;
+  if (cfg.has("topics")) {
+    const auto topics = cfg.section("topics");
+    allow = topics.texts_or("allow", {});
+    block = topics.texts_or("block", {});
+    topics.finish();
+  }
+  options.selection = walk_record::node::TopicSelection(allow, block);
+  options.writer.compression = compression_named(cfg.choice_or("compression", "zstd", {"zstd", "lz4", "none"}));
+  options.writer.chunk_target_bytes = static_cast<std::size_t>(cfg.integer_or("chunk_kib", 1024, 1, 262144)) << 10;
+  options.queue_bytes = static_cast<std::size_t>(cfg.integer_or("queue_mib", 64, 1, 4096)) << 20;
+  cfg.finish();
+  return options;
+}
+
+// Before a new recording: what an earlier, killed recorder left next to the output.
+void recover_leftovers_near(const std::string& output_path) {
+  const auto directory = std::filesystem::path(output_path).parent_path();
+  for (const auto& item : walk_record::node::recover_leftovers(directory.empty() ? "." : directory.string())) {
+    if (item.recovered_path.empty()) {
+      std::fprintf(stderr, "walk_record: cannot recover %s: %s\n", item.tmp_path.c_str(), item.summary.c_str());
+    } else {
+      std::fprintf(stderr, "walk_record: recovered %s -> %s (%s)\n", item.tmp_path.c_str(), item.recovered_path.c_str(),
+                   item.summary.c_str());
+    }
+  }
+}
+
+std::string short_topic(const std::string& topic) { return topic.rfind("walk/", 0) == 0 ? topic.substr(5) : topic; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    runtime::NodeRuntime node(runtime::parse_node_args(argc, argv, "recorder"));
+    bool overwrite = false;
+    RecorderOptions options = read_options(node.load_config(), overwrite);
+    const auto directory = std::filesystem::path(options.output_path).parent_path();
+    if (!directory.empty()) std::filesystem::create_directories(directory);
+    if (!overwrite && std::filesystem::exists(options.output_path)) {
+      throw std::runtime_error(options.output_path + " exists (set overwrite: true, or use {stamp} in output)");
+    }
+    recover_leftovers_near(options.output_path);
+
+    // Its own participant: the node's participant already holds the typed NodeStatus/Request/Reply
+    // types under the names the raw types must be registered with.
+    runtime::Participant recording(node.name() + "_recording", runtime::domain_id_from_env());
+    Recorder recorder(recording, options);
+    // The node publishes its status once more after the recorder is gone: the getters read a copy.
+    auto recorded = std::make_shared<std::map<std::string, double>>();
+    for (const auto& count : recorder.counts()) {
+      const std::string topic = count.topic;
+      (*recorded)[topic] = 0.0;
+      node.parameters().declare(
+          {"n/" + short_topic(topic), "messages", 0.0, 1e18, false, "recorded on " + topic + " (read-only)"},
+          [recorded, topic] { return recorded->at(topic); },
+          [](double) { return std::string("read-only: a count of recorded messages"); });
+    }
+    node.on_activate([&] { recorder.set_recording(true); });
+    node.on_deactivate([&] { recorder.set_recording(false); });
+    node.configured();
+    recorder.set_recording(node.active());
+    std::fprintf(stderr, "walk_record: recording %zu topics to %s\n", recorder.counts().size(), options.output_path.c_str());
+
+    std::uint64_t dropped_reported = 0;
+    const int code = node.spin([&] {
+      std::uint64_t total = 0;
+      for (const auto& c : recorder.counts()) {
+        total += c.recorded;
+        (*recorded)[c.topic] = static_cast<double>(c.recorded);
+      }
+      const std::uint64_t dropped = recorder.dropped_total();
+      for (; dropped_reported < dropped; ++dropped_reported) node.count_rejected_input();
+      std::ostringstream message;
+      message << total << " msgs, " << dropped << " dropped, " << recorder.lost_upstream() << " lost upstream -> "
+              << options.output_path;
+      node.set_message(message.str());
+      if (!recorder.write_error().empty() && node.state() != runtime::NodeState::STATE_ERROR) {
+        node.fail("writing " + options.output_path + ": " + recorder.write_error());
+      }
+    });
+    const auto closed = recorder.close();
+    for (const auto& c : recorder.counts()) {
+      std::fprintf(stderr, "walk_record: %-30s %10llu recorded %6llu dropped %6llu lost\n", c.topic.c_str(),
+                   static_cast<unsigned long long>(c.recorded), static_cast<unsigned long long>(c.dropped),
+                   static_cast<unsigned long long>(c.lost));
+    }
+    if (!closed) {
+      std::fprintf(stderr, "walk_record: closing %s failed: %s\n", options.output_path.c_str(), closed.message().c_str());
+      return 1;
+    }
+    std::fprintf(stderr, "walk_record: closed %s (%llu dropped, %llu lost upstream)\n", options.output_path.c_str(),
+                 static_cast<unsigned long long>(recorder.dropped_total()),
+                 static_cast<unsigned long long>(recorder.lost_upstream()));
+    return code;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walk_record: %s\n", e.what());
+    return 2;
+  }
+}
