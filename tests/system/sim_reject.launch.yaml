@@ -4,7 +4,7 @@ processes:
   - name: sim
     executable: walk_sim
     config: config/sim/sim.yaml
-    set: {timing: lockstep, max_sim_time_s: 60}
+    set: {timing: lockstep, max_sim_time_s: 600, start_after_readers: 2}
     required: true
   - name: hold_commander
     executable: walk_sim_hold_commander

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # (d) A NaN command and an out-of-range command are rejected as a whole and counted (walkctl shows
 # rejected_inputs), and the robot keeps standing (pelvis height band from the ground truth). The run
-# is stopped with Ctrl-C once the checks are done.
+# is stopped with Ctrl-C once the checks are done. Also: the PD stiffness scale is a live parameter.
 source "$(dirname "$0")/sim_lib.sh"
 dir=$(mktemp -d)
 csv="$dir/reject.csv"
@@ -12,7 +12,13 @@ check "sim is listed active" eventually "walkctl list | grep -E '^sim +active'" 
 check "both bad commands counted as rejected inputs (walkctl get)" eventually "walkctl get sim | grep -q 'rejected 2 '" 40
 check "walkctl list shows them in the REJECTED column" eventually "walkctl list | awk '/^sim / { exit !(\$5 == 2) }'" 10
 walkctl get sim
-check "sim parameters are live over DDS" contains "$(walkctl get sim)" "stiffness_scale = 1"
+# walkctl discovers nodes within a settle time; on a loaded machine a call can miss the busy sim, so
+# each check may retry.
+check "sim parameters are live over DDS" eventually "walkctl get sim | grep -q 'stiffness_scale = 1 '" 10
+check "stiffness scale set live" eventually "walkctl set sim stiffness_scale 0.5 | grep -q 'set stiffness_scale'" 10
+check "out-of-range stiffness scale refused" \
+  eventually "walkctl set sim stiffness_scale 10 2>&1 | grep -q 'outside \[0.2, 5\]'" 10
+check "status shows the new scale" eventually "walkctl get sim | grep -q 'stiffness_scale = 0.5 '" 10
 check "sim keeps ticking after the rejections" eventually "walkctl list | awk '/^sim / { exit !(\$4 > 800) }'" 40
 kill -INT $launcher
 wait $launcher

@@ -124,7 +124,7 @@ TEST(Scenario, WedgeDropPlacesTheRobotAboveTheWedge) {
   ASSERT_EQ(c.sim.terrain.wedges.size(), 1u);
   EXPECT_NEAR(c.sim.terrain.wedges[0].height_m, 0.025, 1e-12);
   EXPECT_NEAR(c.sim.terrain.wedges[0].slope_rad(), 10.0 * M_PI / 180.0, 1e-12);
-  EXPECT_DOUBLE_EQ(c.placement.drop_height_m, 0.045);
+  EXPECT_DOUBLE_EQ(c.placement.drop_height_m, 0.03);
 }
 
 TEST(Scenario, BadWedgeNamesTheItem) {

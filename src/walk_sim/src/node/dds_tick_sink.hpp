@@ -19,6 +19,7 @@ class DdsTickSink : public TickSink {
   void holding_measured() override;
   void diverged(std::uint64_t tick) override;
 
+  int sensor_readers() const { return sensor_writer_.matched(); }
   /// Before the process exits: lets the readers acknowledge the last ticks.
   void flush();
 

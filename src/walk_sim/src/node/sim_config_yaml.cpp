@@ -171,6 +171,7 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   c.scenario_path = root.text_or("scenario", "");
   c.max_sim_time_s = root.number_or("max_sim_time_s", 0.0, 0.0, 1e6);
   c.republish_period_s = root.number_or("republish_period_s", c.republish_period_s, 0.005, 10.0);
+  c.start_after_readers = root.integer_or("start_after_readers", 0, 0, 64);
   c.sim.noise_seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, 2147483647));
   c.sim.encoder_offset_rad = joint_array(root, "encoder_offset_rad", c.sim.encoder_offset_rad, -0.1, 0.1);
   const double ground_error = root.number_or("ground_height_error_m", 0.0, -0.05, 0.05);

@@ -44,9 +44,11 @@ int main(int argc, char** argv) {
     node.configured();
     driver.start(Clock::now());
     const double idle_s = config.timing == Timing::Realtime ? 0.25 * config.tick_period_s() : 0.01;
+    bool readers_ready = config.start_after_readers == 0;
     const int code = node.spin([&] {
       commands.drain([&](const msg::JointCommand& c) { driver.on_command(c); });
-      driver.update(Clock::now(), node.active());
+      readers_ready = readers_ready || sink.sensor_readers() >= config.start_after_readers;
+      driver.update(Clock::now(), node.active() && readers_ready);
       if (driver.finished()) node.loop().request_stop();
     }, idle_s);
 
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
     const double simulated_s = driver.ticks_since_first_command() * config.tick_period_s();
     std::fprintf(stderr, "[%s] %.3f s simulated in %.3f s wall since the first command: real-time factor %.2f\n",
                  node.name().c_str(), simulated_s, wall_s, wall_s > 0.0 ? simulated_s / wall_s : 0.0);
-    return code;
+    return node.state() == runtime::NodeState::STATE_ERROR ? 1 : code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk_sim: %s\n", e.what());
     return 2;

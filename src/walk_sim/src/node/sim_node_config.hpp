@@ -58,6 +58,9 @@ struct SimNodeConfig {
   double max_sim_time_s = 0.0;  ///< 0 = run until stopped
   double republish_period_s = 0.1;
   int hold_after_missed_ticks = 20;
+  /// Hold tick 0 (re-publishing it) until this many walk/sensor/state readers matched, e.g. so a
+  /// recorder sees the run from its start. 0 = do not wait.
+  int start_after_readers = 0;
   std::vector<Snapshot> snapshots;
 
   int steps_per_tick() const { return kPhysicsRateHz / control_rate_hz; }
