@@ -67,8 +67,11 @@ walk_add_library(walk_record_node
   src/node/recording_files.cpp
   src/node/raw_topic_writer.cpp
   src/node/player.cpp
+  src/node/field_walker.cpp
+  src/node/csv_export.cpp
   DEPS walk_mcap walk_runtime::walk_runtime)
 walk_add_executable(walk_record src/node/recorder_main.cpp DEPS walk_record_node)
 walk_add_executable(walk_play src/node/play_main.cpp DEPS walk_record_node)
+walk_add_executable(walk_export src/node/export_main.cpp DEPS walk_record_node)
 
 walk_export_package(DEPENDENCIES walk_runtime)

@@ -1,0 +1,74 @@
+#pragma once
+// Flattens a decoded message into (column, text) cells: nested fields joined with '.', array and
+// sequence items as [i], e.g. feet[0].ankle_wrench.force.z, joint_position[3], parameters[2].name.
+// Numbers are written so that they read back exactly (doubles with 17 significant digits); booleans
+// as 1/0 and enums as their integer value, as Foxglove's CDR decoder shows them.
+// One overload per IDL struct: a field added to walk_msgs.idl must be added here too (the
+// conformance test compares every decoded field with Foxglove's decoder, so a missed one fails it).
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "walk_interfaces/topics.hpp"
+
+namespace walk_record::node {
+
+struct FlatRow {
+  std::vector<std::pair<std::string, std::string>> cells;
+};
+
+// Leaves.
+void flatten(FlatRow& row, const std::string& path, double value);
+void flatten(FlatRow& row, const std::string& path, bool value);
+void flatten(FlatRow& row, const std::string& path, std::uint64_t value);
+void flatten(FlatRow& row, const std::string& path, std::uint32_t value);
+void flatten(FlatRow& row, const std::string& path, std::int32_t value);
+void flatten(FlatRow& row, const std::string& path, const std::string& value);
+void flatten(FlatRow& row, const std::string& path, walk::msg::NodeState value);
+void flatten(FlatRow& row, const std::string& path, walk::msg::RequestKind value);
+void flatten(FlatRow& row, const std::string& path, walk::msg::WalkCommandKind value);
+template <std::size_t N>
+void flatten(FlatRow& row, const std::string& path, const eprosima::fastrtps::fixed_string<N>& value) {
+  flatten(row, path, value.to_string());
+}
+
+// Structs.
+void flatten(FlatRow& row, const std::string& path, const walk::msg::Vector3& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::Quaternion& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::Pose& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::Wrench& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::TickStamp& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::FootSensors& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::ImuReading& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::SensorState& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::GroundTruth& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::GaitReference& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::FootCorrection& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::Correction& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::JointCommand& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::ParameterValue& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::NodeStatus& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::Request& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::Reply& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::WalkCommand& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::ProcessInfo& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::LauncherStatus& m);
+
+// Arrays and sequences.
+template <class T, std::size_t N>
+void flatten(FlatRow& row, const std::string& path, const std::array<T, N>& items) {
+  for (std::size_t i = 0; i < N; ++i) flatten(row, path + "[" + std::to_string(i) + "]", items[i]);
+}
+template <class T> void flatten(FlatRow& row, const std::string& path, const std::vector<T>& items) {
+  for (std::size_t i = 0; i < items.size(); ++i) flatten(row, path + "[" + std::to_string(i) + "]", items[i]);
+}
+
+// The columns of a whole message: field paths start without a leading dot.
+template <class T> FlatRow flatten_message(const T& message) {
+  FlatRow row;
+  flatten(row, "", message);
+  return row;
+}
+
+}  // namespace walk_record::node
