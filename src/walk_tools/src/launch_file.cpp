@@ -87,6 +87,16 @@ LaunchSpec load_launch_file(const std::string& path, const std::vector<config::O
   return spec;
 }
 
+void start_inactive(LaunchSpec& spec, const std::string& name) {
+  for (auto& process : spec.processes) {
+    if (process.name == name) {
+      process.args.push_back("--inactive");
+      return;
+    }
+  }
+  throw config::ConfigError(spec.file + ": --inactive " + name + ": no process named '" + name + "'");
+}
+
 std::vector<std::string> command_line(const ProcessSpec& spec) {
   std::vector<std::string> argv{spec.executable, "--name", spec.name};
   if (!spec.config.empty()) {

@@ -1,4 +1,4 @@
-// walk_launch FILE.yaml [--set key=value]... [--duration S]
+// walk_launch FILE.yaml [--set key=value]... [--duration S] [--inactive NAME]...
 // Starts the processes of a launch file, restarts them by policy, starts/stops single ones on request
 // over DDS (walkctl start/stop NAME), and on Ctrl-C or the end of the run stops them all as ROS 2 launch
 // does: SIGINT, then SIGTERM, then SIGKILL.
@@ -18,6 +18,7 @@ namespace {
 struct LaunchArgs {
   std::string file;
   std::vector<config::Override> overrides;
+  std::vector<std::string> inactive;  // processes to start with --inactive (configured, not enabled)
 };
 
 LaunchArgs parse_args(int argc, char** argv) {
@@ -28,6 +29,8 @@ LaunchArgs parse_args(int argc, char** argv) {
       args.overrides.push_back(config::parse_override(argv[++i]));
     } else if (arg == "--duration" && i + 1 < argc) {
       args.overrides.push_back({"duration_s", argv[++i]});
+    } else if (arg == "--inactive" && i + 1 < argc) {
+      args.inactive.push_back(argv[++i]);
     } else if (args.file.empty() && arg.rfind("--", 0) != 0) {
       args.file = arg;
     } else {
@@ -63,8 +66,9 @@ int main(int argc, char** argv) {
   try {
     const LaunchArgs args = parse_args(argc, argv);
     spec = tools::load_launch_file(args.file, args.overrides);
+    for (const auto& name : args.inactive) tools::start_inactive(spec, name);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "walk_launch: %s\nusage: walk_launch FILE.yaml [--set key=value]... [--duration S]\n", e.what());
+    std::fprintf(stderr, "walk_launch: %s\nusage: walk_launch FILE.yaml [--set key=value]... [--duration S] [--inactive NAME]...\n", e.what());
     return 2;
   }
   report_stale(runtime::remove_stale_shm(), "before the run");

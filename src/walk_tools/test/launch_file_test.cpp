@@ -60,3 +60,10 @@ TEST(LaunchFile, BadFilesNameTheKey) {
   expect_error("durration_s: 3\nprocesses: []\n", "unknown key(s): durration_s");
   expect_error("processes: []\n", "no process named 'sim'", {{"sim.kp", "1"}});
 }
+
+TEST(LaunchFile, StartInactiveAddsTheFlagOrNamesTheUnknownProcess) {
+  auto spec = tools::load_launch_file(write_file("good.yaml", kGood));
+  tools::start_inactive(spec, "bump");
+  EXPECT_EQ(tools::command_line(spec.processes[1]).back(), "--inactive");
+  EXPECT_THROW(tools::start_inactive(spec, "nobody"), config::ConfigError);
+}

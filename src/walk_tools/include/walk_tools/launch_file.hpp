@@ -43,6 +43,10 @@ struct LaunchSpec {
 // becomes `--set timing=x` for the process named sim. Throws config::ConfigError.
 LaunchSpec load_launch_file(const std::string& path, const std::vector<config::Override>& overrides = {});
 
+// Makes process `name` start configured but inactive (its --inactive flag), e.g. a layer to be enabled
+// later with `walkctl enable`. Throws config::ConfigError naming the launch file for an unknown name.
+void start_inactive(LaunchSpec& spec, const std::string& name);
+
 // argv for a process: executable, --name, --config, each --set, then args.
 std::vector<std::string> command_line(const ProcessSpec& spec);
 
