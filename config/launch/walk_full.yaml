@@ -1,6 +1,10 @@
 # The paper's whole architecture: simulator, planner, the four feedback layers, commander. The run
 # ends when the simulator reaches max_sim_time_s. Switch layers live with walkctl enable/disable NAME.
+# Every topic is recorded to runs/ (MCAP: open it in Foxglove or PlotJuggler; walk_export for CSV).
 processes:
+  - name: recorder
+    executable: walk_record
+    set: {output: "runs/walk_full-{stamp}.mcap"}
   - name: sim
     executable: walk_sim
     config: config/sim/sim.yaml

@@ -1,0 +1,214 @@
+#!/usr/bin/env python3
+"""Report of the demo's experiments: figures (PNG) and report.md with numbers.
+
+Reads the per-topic CSV exports (walk_export) of each run in RUN_DIR:
+  walk_bump_off, walk_bump_on          (paper Figs. 7-8: sole forces, foot distance from ground)
+  wedges_ankle_on, wedges_ankle_off    (paper Figs. 9-10: ankle controller output and foot angle)
+Forces and distances are what the robot measures (walk/sensor/state); the foot angles and final
+positions come from the simulator's ground truth, which no controller reads.
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+MASS_KG = 43.75
+WEIGHT_N = MASS_KG * 9.81
+TRAVEL_M = 0.02
+FEET = ("right", "left")
+PLANNED_FINAL = {0: (2.25, -0.0975), 1: (2.25, 0.0975)}  # ankle x, y after 10 steps of 0.25 m
+
+
+def load(run_dir, topic):
+    path = os.path.join(run_dir, topic.replace("/", ".") + ".csv")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def column(rows, name):
+    return [float(r[name]) for r in rows if r.get(name, "") not in ("", None)]
+
+
+def quat_pitch_roll(w, x, y, z):
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    return pitch, roll
+
+
+class Run:
+    def __init__(self, run_dir, name):
+        d = os.path.join(run_dir, name)
+        self.name = name
+        self.sensor = load(d, "walk/sensor/state")
+        self.truth = load(d, "walk/sim/ground_truth")
+        self.corrections = load(d, "walk/control/correction")
+        self.t = column(self.sensor, "stamp.time_s")
+
+    def ok(self):
+        return len(self.t) > 10
+
+    def fz(self, foot):
+        return column(self.sensor, "feet[%d].ankle_wrench.force.z" % foot)
+
+    def bump_distance(self, foot):
+        """Mean corner distance to the ground from the bump compressions (eq. 4), metres."""
+        out = []
+        for r in self.sensor:
+            d = [float(r["feet[%d].bump_compression_m[%d]" % (foot, c)]) for c in range(4)
+                 if r["feet[%d].bump_valid[%d]" % (foot, c)] in ("1", "true")]
+            out.append(TRAVEL_M - sum(d) / len(d) if d else float("nan"))
+        return out
+
+    def touchdowns(self, foot, window_s=0.15):
+        """(time, peak Fz, impulse above the weight over window_s) for each touchdown of a foot."""
+        fz, t = self.fz(foot), self.t
+        events, airborne_since = [], None
+        for i in range(1, len(fz)):
+            if fz[i] < 10.0:
+                airborne_since = airborne_since if airborne_since is not None else t[i]
+            elif fz[i] > 30.0 and airborne_since is not None:
+                if t[i] - airborne_since > 0.2:
+                    j = i
+                    peak, impulse = 0.0, 0.0
+                    while j < len(fz) and t[j] - t[i] < window_s:
+                        peak = max(peak, fz[j])
+                        impulse += max(0.0, fz[j] - WEIGHT_N) * (t[j] - t[j - 1])
+                        j += 1
+                    events.append((t[i], peak, impulse))
+                airborne_since = None
+        return events
+
+    def final_error(self):
+        if not self.truth:
+            return None
+        last = self.truth[-1]
+        errs = []
+        for foot in (0, 1):
+            x = float(last["foot_pose[%d].position.x" % foot])
+            y = float(last["foot_pose[%d].position.y" % foot])
+            px, py = PLANNED_FINAL[foot]
+            errs.append(math.hypot(x - px, y - py))
+        return errs
+
+    def min_pelvis_height(self):
+        z = column(self.truth, "base_pose.position.z")
+        return min(z) if z else float("nan")
+
+    def foot_angles(self, foot):
+        t = column(self.truth, "stamp.time_s")
+        pr = [quat_pitch_roll(*(float(r["foot_pose[%d].orientation.%s" % (foot, k)]) for k in "wxyz"))
+              for r in self.truth]
+        return t, [p for p, _ in pr], [r for _, r in pr]
+
+    def layer_output(self, source, field):
+        rows = [r for r in self.corrections if r.get("source") == source]
+        return column(rows, "stamp.time_s"), {f: column(rows, "feet[%d].%s" % (f, field)) for f in (0, 1)}
+
+
+def fig_forces(off, on, path):
+    fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    for foot, ax in enumerate(axes):
+        ax.plot(off.t, off.fz(foot), label="bump layer off", lw=0.8)
+        ax.plot(on.t, on.fz(foot), label="bump layer on", lw=0.8)
+        ax.set_ylabel("%s sole Fz [N]" % FEET[foot])
+        ax.axhline(WEIGHT_N, color="grey", lw=0.5, ls="--")
+        ax.legend(loc="upper right")
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle("Vertical sole forces (ankle F/T), 1 km/h (cf. paper Fig. 7)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fig_distance(off, on, path):
+    fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    for foot, ax in enumerate(axes):
+        ax.plot(off.t, off.bump_distance(foot), label="bump layer off", lw=0.8)
+        ax.plot(on.t, on.bump_distance(foot), label="bump layer on", lw=0.8)
+        ax.set_ylabel("%s foot to ground [m]" % FEET[foot])
+        ax.legend(loc="upper right")
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle("Foot distance from the ground, bump sensors (cf. paper Fig. 8)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fig_ankle(run, path):
+    fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    t_c, dpitch = run.layer_output("ankle_orientation", "ankle_dpitch")
+    _, droll = run.layer_output("ankle_orientation", "ankle_droll")
+    for foot, ax in enumerate(axes):
+        t_g, pitch, roll = run.foot_angles(foot)
+        ax.plot(t_c, [math.degrees(v) for v in dpitch[foot]], label="controller d_pitch", lw=0.8)
+        ax.plot(t_c, [math.degrees(v) for v in droll[foot]], label="controller d_roll", lw=0.8)
+        ax.plot(t_g, [math.degrees(v) for v in pitch], label="foot pitch (truth)", lw=0.8, ls="--")
+        ax.plot(t_g, [math.degrees(v) for v in roll], label="foot roll (truth)", lw=0.8, ls="--")
+        ax.set_ylabel("%s foot [deg]" % FEET[foot])
+        ax.legend(loc="upper right", fontsize=7)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle("Ankle orientation controller output and foot angle on two wedges (cf. Figs. 9-10)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def touchdown_stats(run):
+    events = run.touchdowns(0) + run.touchdowns(1)
+    if not events:
+        return "no touchdowns found", float("nan"), float("nan"), float("nan")
+    peaks = [p for _, p, _ in events]
+    impulses = [i for _, _, i in events]
+    return "%d touchdowns" % len(events), sum(peaks) / len(peaks), sum(impulses) / len(impulses), max(peaks)
+
+
+def run_summary(run):
+    err = run.final_error()
+    err_text = "n/a" if err is None else "right %.3f m, left %.3f m" % tuple(err)
+    return "min pelvis height %.3f m; final ankle error vs plan: %s" % (run.min_pelvis_height(), err_text)
+
+
+def main(run_dir):
+    lines = ["# Experiments in simulation", "",
+             "Paper: Abdolahnezhad et al., Surena V. Every run: the whole process architecture in lockstep",
+             "(sim, planner, four feedback layers, commander) at 200 Hz, recorded to MCAP in this folder.", ""]
+    off, on = Run(run_dir, "walk_bump_off"), Run(run_dir, "walk_bump_on")
+    if off.ok() and on.ok():
+        fig_forces(off, on, os.path.join(run_dir, "fig7_sole_forces.png"))
+        fig_distance(off, on, os.path.join(run_dir, "fig8_foot_distance.png"))
+        lines += ["## 1. Walking at 1 km/h, bump layer off vs on", "",
+                  "| run | touchdowns | mean peak Fz [N] | max peak Fz [N] | mean impulse above weight, 150 ms [N s] |",
+                  "|---|---|---|---|---|"]
+        for run in (off, on):
+            n, mean_peak, mean_imp, max_peak = touchdown_stats(run)
+            lines.append("| %s | %s | %.0f | %.0f | %.2f |" % (run.name, n, mean_peak, max_peak, mean_imp))
+        lines += ["", "- bump off: " + run_summary(off), "- bump on: " + run_summary(on),
+                  "", "![sole forces](fig7_sole_forces.png)", "", "![foot distance](fig8_foot_distance.png)", ""]
+    else:
+        lines += ["## 1. Walking at 1 km/h: runs missing or empty (see the .log files)", ""]
+    w_on, w_off = Run(run_dir, "wedges_ankle_on"), Run(run_dir, "wedges_ankle_off")
+    if w_on.ok():
+        fig_ankle(w_on, os.path.join(run_dir, "fig9_10_ankle_on_wedges.png"))
+        lines += ["## 2. Two unseen inclined obstacles (one rolled, one pitched)", ""]
+        for run in (w_on, w_off):
+            if not run.ok():
+                continue
+            t_c, dpitch = run.layer_output("ankle_orientation", "ankle_dpitch")
+            _, droll = run.layer_output("ankle_orientation", "ankle_droll")
+            peak_p = max((abs(v) for f in (0, 1) for v in dpitch[f]), default=0.0)
+            peak_r = max((abs(v) for f in (0, 1) for v in droll[f]), default=0.0)
+            n, mean_peak, _, max_peak = touchdown_stats(run)
+            lines.append("- %s: peak controller |d_pitch| %.1f deg, |d_roll| %.1f deg; %s, max peak Fz %.0f N; %s"
+                         % (run.name, math.degrees(peak_p), math.degrees(peak_r), n, max_peak, run_summary(run)))
+        lines += ["", "![ankle controller on wedges](fig9_10_ankle_on_wedges.png)", ""]
+    with open(os.path.join(run_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "runs/demo")
