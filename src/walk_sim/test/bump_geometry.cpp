@@ -82,6 +82,16 @@ bool near_wedge_edge(const Terrain& terrain, const Vec3& point, double margin_m)
   return false;
 }
 
+bool ray_near_wedge_edge(const Terrain& terrain, const Vec3& corner, const Vec3& down, double margin_m) {
+  if (near_wedge_edge(terrain, corner, margin_m)) return true;
+  const double d = distance_to_terrain(terrain, corner, down);
+  if (!std::isfinite(d)) return false;
+  const Vec3 hit_point{corner[0] + d * down[0], corner[1] + d * down[1], corner[2] + d * down[2]};
+  return near_wedge_edge(terrain, hit_point, margin_m);
+}
+
+Vec3 sole_down(const Pose& ankle_in_world) { return rotate(ankle_in_world.orientation_wxyz, {0.0, 0.0, -1.0}); }
+
 std::array<Vec3, 4> corners_in_world(const Pose& ankle_in_world) {
   std::array<Vec3, 4> out{};
   for (std::size_t i = 0; i < 4; ++i) {

@@ -23,6 +23,12 @@ double distance_to_terrain(const Terrain& terrain, const Vec3& corner, const Vec
 /// height * tan(slope), 4.4 mm for 2.5 cm at 10 deg), so a comparison is not meaningful.
 bool near_wedge_edge(const Terrain& terrain, const Vec3& point, double margin_m);
 
+/// near_wedge_edge at the corner or where its ray meets the terrain (a tilted ray can reach an edge).
+bool ray_near_wedge_edge(const Terrain& terrain, const Vec3& corner, const Vec3& down, double margin_m);
+
+/// Unit ray direction of a foot's plungers: the sole's -z in world.
+Vec3 sole_down(const Pose& ankle_in_world);
+
 /// Corner positions of a foot in world.
 std::array<Vec3, 4> corners_in_world(const Pose& ankle_in_world);
 

@@ -46,13 +46,11 @@ TEST(BumpGeometry, AgreesWithTheSimulatorsRayCasts) {
     GroundTruth placed;
     sim.read_ground_truth(placed);
     for (std::size_t f = 0; f < kFootCount; ++f) {
-      const auto& q = placed.foot_in_world[f].orientation_wxyz;  // down = R * (0, 0, -1)
-      const Vec3 down{-2 * (q[1] * q[3] + q[0] * q[2]), -2 * (q[2] * q[3] - q[0] * q[1]),
-                      -(1 - 2 * (q[1] * q[1] + q[2] * q[2]))};
+      const Vec3 down = sole_down(placed.foot_in_world[f]);
       const auto corners = corners_in_world(placed.foot_in_world[f]);
       for (std::size_t c = 0; c < kCornerCount; ++c) {
         const Vec3& corner = corners[c];
-        if (near_wedge_edge(config.sim.terrain, corner, 0.006)) {
+        if (ray_near_wedge_edge(config.sim.terrain, corner, down, 0.006)) {
           ++skipped;
           continue;
         }

@@ -136,9 +136,10 @@ int main(int argc, char** argv) {
         const auto expected = walk_sim::test::expected_compressions(*terrain, pose);
         const auto on_flat = walk_sim::test::expected_compressions(flat, pose);
         const auto corners = walk_sim::test::corners_in_world(pose);
+        const auto down = walk_sim::test::sole_down(pose);
         for (int c = 0; c < 4; ++c) {
           if (!row.sensor->feet()[k].bump_valid()[c]) continue;
-          if (walk_sim::test::near_wedge_edge(*terrain, corners[c], kEdgeMargin_m)) {
+          if (walk_sim::test::ray_near_wedge_edge(*terrain, corners[c], down, kEdgeMargin_m)) {
             ++near_edge;
             continue;
           }
