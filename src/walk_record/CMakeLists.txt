@@ -55,6 +55,8 @@ endif()
 
 # --- benchmarks ----------------------------------------------------------------------------------
 walk_add_benchmark(mcap_bench bench/mcap_bench.cpp DEPS walk_mcap)
+# Recorder through DDS: a real walk_record process under 1 kHz load (see bench/record_bench_main.cpp).
+walk_add_executable(walk_record_bench bench/record_bench_main.cpp DEPS walk_record_node)
 
 # --- DDS recorder, player and exporter ---------------------------------------------------------------
 find_package(walk_runtime REQUIRED)

@@ -33,8 +33,12 @@ dds::DataReaderQos recorder_qos(const walk::topics::TopicInfo& topic) {
   qos.resource_limits().max_instances = kMaxInstances;
   qos.resource_limits().max_samples_per_instance = kHistoryDepth;
   qos.resource_limits().max_samples = kHistoryDepth * kMaxInstances;  // allocated as needed
-  // Acknowledge at once (default: 5 ms later), so that a player waiting per message goes fast.
-  qos.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+  // The profile's deadline and liveliness lease are there for consumers that act on the data. The
+  // recorder only stores it, and each of them restarts a timer per sample (a thread wake-up: about
+  // a third of the recorder's CPU at 1 kHz, measured). Asking for none is compatible with every
+  // writer of the profile: a reader may request less than a writer offers.
+  qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+  qos.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
   return qos;
 }
 
