@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include "walk_record/node/topic_selection.hpp"
+
+using namespace walk_record::node;
+using walk::runtime::QosProfile;
+
+TEST(Wildcard, MatchesLikeAShellGlobAcrossSlashes) {
+  EXPECT_TRUE(wildcard_match("walk/sensor/state", "walk/sensor/state"));
+  EXPECT_FALSE(wildcard_match("walk/sensor/state", "walk/sensor/stat"));
+  EXPECT_FALSE(wildcard_match("walk/sensor/stat", "walk/sensor/state"));
+  EXPECT_TRUE(wildcard_match("*", ""));
+  EXPECT_TRUE(wildcard_match("*", "walk/node/status"));
+  EXPECT_TRUE(wildcard_match("walk/*", "walk/node/status"));
+  EXPECT_TRUE(wildcard_match("walk/*/status", "walk/node/status"));
+  EXPECT_TRUE(wildcard_match("walk/*/status", "walk/launcher/status"));
+  EXPECT_FALSE(wildcard_match("walk/*/status", "walk/node/reply"));
+  EXPECT_TRUE(wildcard_match("*state*", "walk/sensor/state"));
+  EXPECT_TRUE(wildcard_match("a*b*c", "aXXbYYbZc"));
+  EXPECT_FALSE(wildcard_match("a*b*c", "aXXbYYbZ"));
+  EXPECT_TRUE(wildcard_match("**a", "a"));
+}
+
+TEST(TopicSelection, AllowThenBlock) {
+  EXPECT_EQ(TopicSelection().of_system().size(), walk::topics::all().size());
+  const TopicSelection control({"walk/*"}, {"walk/node/*", "walk/launcher/*"});
+  EXPECT_TRUE(control.selected("walk/sensor/state"));
+  EXPECT_FALSE(control.selected("walk/node/status"));
+  EXPECT_FALSE(control.selected("walk/launcher/status"));
+  EXPECT_FALSE(control.selected("other/topic"));
+  const auto topics = control.of_system();
+  ASSERT_EQ(topics.size(), 6u);
+  EXPECT_EQ(topics.front().topic, "walk/sensor/state");
+  EXPECT_TRUE(TopicSelection({}, {"walk/sim/*"}).selected("walk/sensor/state"));
+  EXPECT_FALSE(TopicSelection({}, {"walk/sim/*"}).selected("walk/sim/ground_truth"));
+}
+
+TEST(TopicSelection, ProfilesAreThoseOfTheWriters) {
+  using namespace walk::topics;
+  EXPECT_EQ(profile_for(*find(kSensorState)), QosProfile::kControlLoop);
+  EXPECT_EQ(profile_for(*find(kCorrection)), QosProfile::kControlLoop);
+  EXPECT_EQ(profile_for(*find(kNodeStatus)), QosProfile::kState);
+  EXPECT_EQ(profile_for(*find(kLauncherStatus)), QosProfile::kState);
+  EXPECT_EQ(profile_for(*find(kRequest)), QosProfile::kEvent);
+  EXPECT_EQ(profile_for(*find(kReply)), QosProfile::kEvent);
+  // Latched in the table, but ToolClient writes it as an event.
+  EXPECT_EQ(profile_for(*find(kWalkCommand)), QosProfile::kEvent);
+}
+
+TEST(TopicSelection, SplitList) {
+  EXPECT_EQ(split_list("a,b,,c"), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(split_list(""), std::vector<std::string>{});
+  EXPECT_EQ(split_list("walk/*"), std::vector<std::string>{"walk/*"});
+}
