@@ -1,6 +1,11 @@
 # Helpers for the system tests: assertions that fail the test with a message, and shm bookkeeping.
 set -u
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# On failure, the launcher's log (when the test keeps one in $log) says what the processes said.
+fail() {
+  echo "FAIL: $*" >&2
+  if [ -n "${log:-}" ] && [ -f "$log" ]; then echo "--- launcher log:" >&2; tail -40 "$log" >&2; fi
+  exit 1
+}
 check() { local what="$1"; shift; "$@" || fail "$what"; echo "ok: $what"; }
 contains() { grep -q -- "$2" <<<"$1"; }
 fastdds_shm() { ls /dev/shm 2>/dev/null | grep -E '^(fastrtps_|fast_datasharing_|sem\.fastrtps_)' | sort; }

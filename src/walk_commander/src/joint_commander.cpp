@@ -66,7 +66,11 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
     for (std::size_t j = 0; j < last_solution_.size(); ++j) last_solution_[j] = placed.q(static_cast<Eigen::Index>(j));
     has_solution_ = true;
   }
-  if (!placement_ok) ++placement_failures_;
+  if (!placement_ok) {
+    ++placement_failures_;
+    if (placed.right_leg.joint >= 0) out.limited_joint = placed.right_leg.joint;
+    else if (placed.left_leg.joint >= 0) out.limited_joint = walk_kinematics::kLegJointCount + placed.left_leg.joint;
+  }
 
   // Start-up blend (smoothstep: zero velocity at both ends) from the measured pose.
   blend_elapsed_s_ += std::isfinite(dt_s) && dt_s > 0.0 ? dt_s : 0.0;

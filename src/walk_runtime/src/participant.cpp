@@ -22,7 +22,10 @@ template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   switch (profile) {
     case QosProfile::kControlLoop:
-      qos.history().depth = 1;
+      // Deeper than 1 so that a reader which does not gate the loop (the recorder, a probe) still gets
+      // every tick: with depth 1 a new sample replaces one not yet taken (measured: 1-10 % lost at
+      // 200 Hz in lockstep). Loop processes take every sample at once and use the newest.
+      qos.history().depth = kControlLoopHistoryDepth;
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
       qos.deadline().period = seconds(kControlDeadline_s);
       qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;

@@ -105,7 +105,10 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
     return;
   }
   process.stage = Stage::kStopped;
-  if (process.spec.required && !process.stop_requested) required_exited_ = true;
+  if (process.spec.required && !process.stop_requested) {
+    required_exited_ = true;
+    required_exit_code_ = process.last_exit_code;
+  }
 }
 
 void ProcessSupervisor::escalate(Managed& process, Clock::time_point now) {

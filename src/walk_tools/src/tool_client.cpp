@@ -51,9 +51,36 @@ ToolClient::~ToolClient() {
 }
 
 std::map<std::string, msg::NodeStatus> ToolClient::nodes(double settle_s) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(settle_s));
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::size_t seen = 0;
+  auto last_change = start;
+  while (elapsed() < 3.0 * settle_s) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (nodes_.size() != seen) {
+        seen = nodes_.size();
+        last_change = std::chrono::steady_clock::now();
+      }
+    }
+    const double quiet_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_change).count();
+    if (elapsed() >= settle_s && quiet_s >= 0.5 * settle_s) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   return nodes_;
+}
+
+bool ToolClient::wait_for_node(const std::string& name, double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < until) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (nodes_.count(name)) return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
 }
 
 std::optional<msg::LauncherStatus> ToolClient::launcher(double settle_s) {

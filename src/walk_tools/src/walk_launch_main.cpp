@@ -109,7 +109,8 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     status_writer.write(to_message(supervisor.status()));
-    if (supervisor.required_exited()) exit_code = 1;
+    // A required process ending the run (e.g. the simulator at max_sim_time_s) passes on its exit code.
+    if (supervisor.required_exited()) exit_code = supervisor.required_exit_code();
   }
   report_stale(runtime::remove_stale_shm(), "after the run");
   return exit_code;

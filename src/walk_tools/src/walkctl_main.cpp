@@ -58,8 +58,8 @@ int list(tools::ToolClient& client) {
 // Sends a request to a node that must exist; an unknown name is a clear error.
 int node_request(tools::ToolClient& client, const std::string& name, msg::RequestKind kind,
                  const std::string& parameter = "", double value = 0.0) {
-  const auto nodes = client.nodes(kSettle_s);
-  if (nodes.count(name) == 0) {
+  if (!client.wait_for_node(name, 3.0 * kSettle_s)) {
+    const auto nodes = client.nodes(0.0);
     std::string known;
     for (const auto& [n, s] : nodes) known += (known.empty() ? "" : ", ") + n;
     return fail("no node named '" + name + "' (running: " + (known.empty() ? "none" : known) + ")");

@@ -35,6 +35,7 @@ struct CommandOutput {
   std::uint16_t position_clamped_mask = 0;
   std::uint16_t rate_limited_mask = 0;
   double com_error_m = 0.0;
+  int limited_joint = -1;  // on kPlacementFailed: the first joint (0-11) at a limit, -1: out of reach
   Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
 };
 

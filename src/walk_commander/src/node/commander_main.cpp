@@ -129,7 +129,9 @@ class CommanderLoop {
   void report_fault(const msg::SensorState& sensor, const walk_commander::CommandOutput& out) {
     node_.count_fault();
     const std::string what = std::string("tick ") + std::to_string(sensor.stamp().tick()) + ": " +
-                             walk_commander::to_string(out.status) + " (CoM error " + std::to_string(out.com_error_m) + " m)";
+                             walk_commander::to_string(out.status) +
+                             (out.limited_joint >= 0 ? ", joint " + std::to_string(out.limited_joint) : std::string()) +
+                             " (CoM error " + std::to_string(out.com_error_m) + " m)";
     node_.set_message(what);
     if (faults_++ % 200 == 0) std::fprintf(stderr, "[%s] %s\n", node_.name().c_str(), what.c_str());
   }

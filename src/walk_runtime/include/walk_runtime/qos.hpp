@@ -4,8 +4,9 @@
 namespace walk::runtime {
 
 enum class QosProfile {
-  // Per-tick data (sensor state, reference, corrections, joint command): RELIABLE, KEEP_LAST 1,
-  // VOLATILE, a deadline, AUTOMATIC liveliness so a dead writer is noticed within the lease.
+  // Per-tick data (sensor state, reference, corrections, joint command): RELIABLE, KEEP_LAST
+  // kControlLoopHistoryDepth, VOLATILE, a deadline, AUTOMATIC liveliness so a dead writer is noticed
+  // within the lease.
   kControlLoop,
   // Latched state (node status, launcher status): RELIABLE + TRANSIENT_LOCAL on both ends, so a late
   // joiner (walkctl, the recorder) gets the current value at once.
@@ -18,5 +19,6 @@ enum class QosProfile {
 // slower than real time on a loaded machine; the commander's own per-tick deadline is separate.
 inline constexpr double kControlDeadline_s = 1.0;
 inline constexpr double kLivelinessLease_s = 0.5;
+inline constexpr int kControlLoopHistoryDepth = 32;
 
 }  // namespace walk::runtime

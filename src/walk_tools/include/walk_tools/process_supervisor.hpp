@@ -26,8 +26,9 @@ class ProcessSupervisor {
   void stop_all();
   void poll();
   bool all_stopped() const;
-  // A required process exited and will not be restarted.
+  // A required process exited and will not be restarted (the end of the run), and its exit code.
   bool required_exited() const { return required_exited_; }
+  int required_exit_code() const { return required_exit_code_; }
 
   struct Status {
     std::string name;
@@ -58,6 +59,7 @@ class ProcessSupervisor {
   double sigint_timeout_s_;
   double sigterm_timeout_s_;
   bool required_exited_ = false;
+  int required_exit_code_ = 0;
 };
 
 }  // namespace walk::tools

@@ -16,8 +16,11 @@ class ToolClient {
   ToolClient();
   ~ToolClient();
 
-  // Latched status of every live node, after waiting `settle_s` for discovery.
+  // Latched status of every live node, after waiting `settle_s` for discovery (longer, up to 3 x
+  // settle_s, while statuses are still arriving: a loaded machine discovers slowly).
   std::map<std::string, msg::NodeStatus> nodes(double settle_s);
+  // Waits up to timeout_s for the status of node `name`; false when it never shows.
+  bool wait_for_node(const std::string& name, double timeout_s);
   std::optional<msg::LauncherStatus> launcher(double settle_s);
 
   struct Answer {

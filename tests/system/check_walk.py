@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Checks a recorded walk (walk_export CSV folder): the robot stayed up, both feet ended near their
+planned final positions, and (optionally) no joint command stepped by more than a bound per tick.
+Usage: check_walk.py DIR --final-tol M [--max-joint-step RAD] [--steps N] [--step-length M]
+Prints every measured number; exits 1 naming the check that failed."""
+import argparse
+import csv
+import math
+import os
+import sys
+
+
+def rows(run_dir, topic):
+    with open(os.path.join(run_dir, topic.replace("/", ".") + ".csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("dir")
+    p.add_argument("--final-tol", type=float, required=True)
+    p.add_argument("--max-joint-step", type=float, default=None)
+    p.add_argument("--steps", type=int, default=10)
+    p.add_argument("--step-length", type=float, default=0.25)
+    p.add_argument("--pelvis-band", type=float, nargs=2, default=(0.65, 0.80))
+    a = p.parse_args()
+    failed = []
+
+    truth = rows(a.dir, "walk/sim/ground_truth")
+    z = [float(r["base_pose.position.z"]) for r in truth]
+    print("ground truth samples %d, pelvis height min %.4f max %.4f m" % (len(z), min(z), max(z)))
+    if len(truth) < 100 or not (a.pelvis_band[0] <= min(z) and max(z) <= a.pelvis_band[1]):
+        failed.append("pelvis height band %s" % (a.pelvis_band,))
+
+    final_x = (a.steps - 1) * a.step_length  # the last step brings the feet side by side
+    last = truth[-1]
+    for foot, y in ((0, -0.0975), (1, 0.0975)):
+        ex = float(last["foot_pose[%d].position.x" % foot]) - final_x
+        ey = float(last["foot_pose[%d].position.y" % foot]) - y
+        err = math.hypot(ex, ey)
+        print("foot %d final error %.4f m (x %.4f, y %.4f)" % (foot, err, ex, ey))
+        if err > a.final_tol:
+            failed.append("foot %d final position error %.4f > %.4f m" % (foot, err, a.final_tol))
+
+    if a.max_joint_step is not None:
+        commands = rows(a.dir, "walk/commander/joint_command")
+        worst, worst_tick, prev = 0.0, None, None
+        for r in commands:
+            q = [float(r["position[%d]" % j]) for j in range(12)]
+            if any(not math.isfinite(v) for v in q):
+                failed.append("non-finite joint command at tick %s" % r["stamp.tick"])
+            if prev is not None:
+                step = max(abs(x - y) for x, y in zip(q, prev))
+                if step > worst:
+                    worst, worst_tick = step, r["stamp.tick"]
+            prev = q
+        print("joint commands %d, largest per-tick step %.5f rad at tick %s" % (len(commands), worst, worst_tick))
+        if worst > a.max_joint_step:
+            failed.append("joint command step %.5f > %.5f rad" % (worst, a.max_joint_step))
+
+    for f in failed:
+        print("FAIL: " + f)
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
