@@ -6,3 +6,7 @@ kp_pitch: 22.12         # 1/s
 kp_roll: 13.272         # 1/s
 kr: 6.0                 # 1/s
 max_angle: 0.25         # rad
+# Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
+# sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
+in_travel_threshold_m: 0.001
+min_corners_for_plane: 3

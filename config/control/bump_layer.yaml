@@ -5,3 +5,7 @@ kp: 14.0                   # 1/s
 kr: 1.0                    # 1/s
 max_lift: 0.04              # m
 max_lower: 0.02             # m
+# Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
+# sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
+in_travel_threshold_m: 0.001
+min_corners_for_plane: 3

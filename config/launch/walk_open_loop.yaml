@@ -2,6 +2,9 @@
 # CoM, walks 10 steps of 0.25 m at 0.9 s (1 km/h) on flat ground and stops; the run ends when the
 # simulator reaches max_sim_time_s.
 processes:
+  - name: recorder
+    executable: walk_record
+    set: {output: "runs/walk_open_loop-{stamp}.mcap"}
   - name: sim
     executable: walk_sim
     config: config/sim/sim.yaml

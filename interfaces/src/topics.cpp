@@ -2,14 +2,15 @@
 
 namespace walk::topics {
 
-const std::array<TopicInfo, 10>& all() {
-  static const std::array<TopicInfo, 10> table{{
+const std::array<TopicInfo, 11>& all() {
+  static const std::array<TopicInfo, 11> table{{
       {kSensorState, "walk::msg::SensorState", false},
       {kGroundTruth, "walk::msg::GroundTruth", false},
       {kGaitReference, "walk::msg::GaitReference", false},
       {kWalkCommand, "walk::msg::WalkCommand", true},
       {kCorrection, "walk::msg::Correction", false},
       {kJointCommand, "walk::msg::JointCommand", false},
+      {kAppliedCorrection, "walk::msg::Correction", false},
       {kNodeStatus, "walk::msg::NodeStatus", true},
       {kRequest, "walk::msg::Request", false},
       {kReply, "walk::msg::Reply", false},

@@ -14,6 +14,8 @@ inline constexpr const char* kGaitReference = "walk/planner/reference";
 inline constexpr const char* kWalkCommand = "walk/planner/command";
 inline constexpr const char* kCorrection = "walk/control/correction";
 inline constexpr const char* kJointCommand = "walk/commander/joint_command";
+// The sum of the live controllers' corrections the commander applied this tick (telemetry).
+inline constexpr const char* kAppliedCorrection = "walk/commander/applied_correction";
 inline constexpr const char* kNodeStatus = "walk/node/status";
 inline constexpr const char* kRequest = "walk/node/request";
 inline constexpr const char* kReply = "walk/node/reply";
@@ -29,7 +31,7 @@ struct TopicInfo {
 };
 
 // Every topic of the system, for the recorder and walkctl.
-const std::array<TopicInfo, 10>& all();
+const std::array<TopicInfo, 11>& all();
 const TopicInfo* find(std::string_view topic);
 
 }  // namespace walk::topics

@@ -18,6 +18,7 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     controller_ = walk_control::BumpFootLengthController(
         walk_controllers::params_from_config<walk_control::BumpFootLengthParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
+    geometry_ = walk_controllers::bump_geometry_from(cfg);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,

@@ -13,6 +13,13 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
   return out;
 }
 
+walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg) {
+  walk_control::BumpGeometryConfig config;
+  config.in_travel_threshold_m = cfg.number_or("in_travel_threshold_m", 0.001, 0.0, 0.01);
+  config.min_corners_for_plane = cfg.integer_or("min_corners_for_plane", 3, 3, 4);
+  return walk_control::BumpGeometry(config);
+}
+
 walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference) {
   walk_control::GaitPhase phase;
   phase.support = reference.support() == walk::msg::SUPPORT_RIGHT  ? walk_control::Support::kRightFoot

@@ -51,6 +51,7 @@ class CommanderLoop {
                 const walk_kinematics::RobotModel& model)
       : node_(node), settings_(settings), commander_(model, settings.core), collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop),
+        applied_writer_(node.dds(), topics::kAppliedCorrection, runtime::QosProfile::kControlLoop),
         sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
                        [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),
         reference_reader_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
@@ -112,6 +113,7 @@ class CommanderLoop {
     }
     const double dt_s = has_last_ ? sensor.stamp().time_s() - last_.stamp().time_s() : 0.0;
     const auto mixed = collector_.mix(sensor.stamp().tick(), dt_s > 0.0 ? dt_s : 1e-3);
+    publish_applied(sensor, mixed.sum);
     msg::JointCommand command = has_last_ ? last_ : msg::JointCommand{};
     if (node_.active()) {
       const auto target = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
@@ -136,6 +138,14 @@ class CommanderLoop {
     if (faults_++ % 200 == 0) std::fprintf(stderr, "[%s] %s\n", node_.name().c_str(), what.c_str());
   }
 
+  // What the layers' corrections summed to this tick, after drops, decays and saturation (telemetry).
+  void publish_applied(const msg::SensorState& sensor, const walk_control::Correction& sum) {
+    walk_commander::to_message(sum, applied_);
+    applied_.stamp(sensor.stamp());
+    applied_.source(node_.name());
+    applied_writer_.write(applied_);
+  }
+
   void publish(const msg::SensorState& sensor, msg::JointCommand command) {
     command.stamp(sensor.stamp());
     writer_.write(command);
@@ -153,6 +163,8 @@ class CommanderLoop {
   runtime::Inbox<msg::Correction, 64> corrections_;
   runtime::Inbox<msg::NodeStatus, 32> statuses_;
   runtime::Writer<msg::JointCommand> writer_;
+  runtime::Writer<msg::Correction> applied_writer_;
+  msg::Correction applied_;
   runtime::Reader<msg::SensorState> sensor_reader_;
   runtime::Reader<msg::GaitReference> reference_reader_;
   runtime::Reader<msg::Correction> correction_reader_;

@@ -30,6 +30,18 @@ walk_control::Correction to_correction(const walk::msg::Correction& correction) 
   return out;
 }
 
+void to_message(const walk_control::Correction& correction, walk::msg::Correction& out) {
+  for (std::size_t foot = 0; foot < 2; ++foot) {
+    const auto& f = correction.foot[foot];
+    out.feet()[foot].ankle_dz(f.ankle_dz_m);
+    out.feet()[foot].ankle_dpitch(f.d_pitch_rad);
+    out.feet()[foot].ankle_droll(f.d_roll_rad);
+  }
+  out.com_offset().x(correction.com_offset_m.x());
+  out.com_offset().y(correction.com_offset_m.y());
+  out.com_offset().z(correction.com_offset_m.z());
+}
+
 walk_control::JointVector measured_joints(const walk::msg::SensorState& sensor) {
   walk_control::JointVector q{};
   for (std::size_t j = 0; j < q.size(); ++j) q[j] = sensor.joint_position()[j];

@@ -10,5 +10,6 @@ namespace walk_commander {
 GaitTarget to_gait_target(const walk::msg::GaitReference& reference);
 walk_control::Correction to_correction(const walk::msg::Correction& correction);
 walk_control::JointVector measured_joints(const walk::msg::SensorState& sensor);
+void to_message(const walk_control::Correction& correction, walk::msg::Correction& out);
 
 }  // namespace walk_commander

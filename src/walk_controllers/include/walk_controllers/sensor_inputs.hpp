@@ -3,12 +3,17 @@
 #include "walk_control/bump_geometry.hpp"
 #include <string>
 
+#include "walk_config/config_reader.hpp"
 #include "walk_control/foot.hpp"
 #include "walk_interfaces/topics.hpp"
 
 namespace walk_controllers {
 
 walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::SensorState& sensor);
+// The bump estimator of a layer's config: `in_travel_threshold_m` (a corner counts as near the ground
+// only above this compression: keep it above the sensor noise and quantisation, or noise alone makes
+// the layers act on a foot in the air) and `min_corners_for_plane`.
+walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg);
 walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference);
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor);
 // What a layer process reports for a core's update status: "" when the inputs were used (or the layer

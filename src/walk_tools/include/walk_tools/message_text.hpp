@@ -28,7 +28,7 @@ template <class F> bool with_topic_type(const std::string& topic, F&& f) {
   else if (topic == kGroundTruth) f(TypeTag<msg::GroundTruth>{});
   else if (topic == kGaitReference) f(TypeTag<msg::GaitReference>{});
   else if (topic == kWalkCommand) f(TypeTag<msg::WalkCommand>{});
-  else if (topic == kCorrection) f(TypeTag<msg::Correction>{});
+  else if (topic == kCorrection || topic == kAppliedCorrection) f(TypeTag<msg::Correction>{});
   else if (topic == kJointCommand) f(TypeTag<msg::JointCommand>{});
   else if (topic == kNodeStatus) f(TypeTag<msg::NodeStatus>{});
   else if (topic == kRequest) f(TypeTag<msg::Request>{});
