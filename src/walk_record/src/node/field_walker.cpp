@@ -1,6 +1,7 @@
 #include "walk_record/node/field_walker.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace walk_record::node {
 namespace msg = walk::msg;
@@ -14,9 +15,13 @@ void put(FlatRow& row, const std::string& path, std::string text) { row.cells.em
 
 }  // namespace
 
+// The shortest of 15, 16 or 17 significant digits that reads back as the same double.
 void flatten(FlatRow& row, const std::string& path, double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    if (digits == 17 || std::strtod(text, nullptr) == value) break;
+  }
   put(row, path, text);
 }
 void flatten(FlatRow& row, const std::string& path, bool value) { put(row, path, value ? "1" : "0"); }

@@ -1,7 +1,7 @@
 // walk_record [--name recorder] [--config FILE.yaml] [--set key=value]... [--inactive]
 // Records the system's topics into an MCAP file until SIGINT/SIGTERM. Config keys (all optional):
 //   output: runs/recording-{stamp}.mcap   # relative to the working directory; {stamp} = local time
-//   overwrite: false                      # true: replace an existing output file
+//   overwrite: false                      # false: NAME.mcap taken -> records to NAME-1.mcap, -2, ...
 //   topics: {allow: ["walk/*"], block: ["walk/sim/*"]}   # '*' wildcards; no allow list = all
 //   compression: zstd                     # zstd | lz4 | none
 //   chunk_kib: 1024                       # chunk size: bigger compresses better, a crash loses one
@@ -76,11 +76,10 @@ int main(int argc, char** argv) {
     RecorderOptions options = read_options(node.load_config(), overwrite);
     const auto directory = std::filesystem::path(options.output_path).parent_path();
     if (!directory.empty()) std::filesystem::create_directories(directory);
-    if (!overwrite && std::filesystem::exists(options.output_path)) {
-      throw std::runtime_error(options.output_path + " exists (set overwrite: true, or use {stamp} in output)");
-    }
     recover_leftovers_near(options.output_path);
-
+    // After recovery: a recovered file may now hold the configured name (a recorder restarted by the
+    // launcher after a crash), and a .tmp still there belongs to a live recorder.
+    if (!overwrite) options.output_path = walk_record::node::free_output_path(options.output_path);
     // Its own participant: the node's participant already holds the typed NodeStatus/Request/Reply
     // types under the names the raw types must be registered with.
     runtime::Participant recording(node.name() + "_recording", runtime::domain_id_from_env());

@@ -59,6 +59,16 @@ std::string expand_output_path(const std::string& pattern, std::time_t when) {
   return pattern.substr(0, at) + stamp + pattern.substr(at + placeholder.size());
 }
 
+std::string free_output_path(const std::string& path) {
+  const auto taken = [](const std::string& p) { return fs::exists(p) || fs::exists(p + ".tmp"); };
+  if (!taken(path)) return path;
+  const std::string stem = ends_with(path, ".mcap") ? path.substr(0, path.size() - 5) : path;
+  for (int n = 1;; ++n) {
+    const std::string candidate = stem + "-" + std::to_string(n) + ".mcap";
+    if (!taken(candidate)) return candidate;
+  }
+}
+
 std::vector<LeftoverRecovery> recover_leftovers(const std::string& directory) {
   std::vector<LeftoverRecovery> out;
   std::error_code error;

@@ -61,6 +61,15 @@ TEST(RecordingFiles, StampPlaceholder) {
   EXPECT_EQ(expand_output_path("runs/fixed.mcap", t), "runs/fixed.mcap");
 }
 
+TEST(RecordingFiles, FreeOutputPathNumbersTakenNames) {
+  const std::string dir = test::temp_dir("free_name");
+  EXPECT_EQ(free_output_path(dir + "/run.mcap"), dir + "/run.mcap");
+  std::ofstream(dir + "/run.mcap") << "x";
+  EXPECT_EQ(free_output_path(dir + "/run.mcap"), dir + "/run-1.mcap");
+  std::ofstream(dir + "/run-1.mcap.tmp") << "x";  // a live recorder's file
+  EXPECT_EQ(free_output_path(dir + "/run.mcap"), dir + "/run-2.mcap");
+}
+
 TEST(RecordingFiles, RecoversALeftoverIntoItsName) {
   const std::string dir = test::temp_dir("recover_one");
   const std::uint64_t on_disk = write_unfinished(dir + "/run.mcap.tmp");

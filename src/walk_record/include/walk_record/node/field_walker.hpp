@@ -1,7 +1,8 @@
 #pragma once
 // Flattens a decoded message into (column, text) cells: nested fields joined with '.', array and
 // sequence items as [i], e.g. feet[0].ankle_wrench.force.z, joint_position[3], parameters[2].name.
-// Numbers are written so that they read back exactly (doubles with 17 significant digits); booleans
+// Numbers are written so that they read back exactly (doubles with the fewest of 15-17 significant
+// digits that do); booleans
 // as 1/0 and enums as their integer value, as Foxglove's CDR decoder shows them.
 // One overload per IDL struct: a field added to walk_msgs.idl must be added here too (the
 // conformance test compares every decoded field with Foxglove's decoder, so a missed one fails it).

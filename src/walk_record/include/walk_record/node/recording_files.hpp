@@ -9,6 +9,9 @@ namespace walk_record::node {
 // Replaces "{stamp}" in `pattern` with the local time as YYYYMMDD-HHMMSS.
 std::string expand_output_path(const std::string& pattern, std::time_t when);
 
+// `path` when neither it nor its .tmp exists, else the first free "STEM-N.mcap" (N = 1, 2, ...).
+std::string free_output_path(const std::string& path);
+
 struct LeftoverRecovery {
   std::string tmp_path;
   std::string recovered_path;  // empty when recovery failed
