@@ -53,23 +53,6 @@ if(BUILD_TESTING)
   endforeach()
 endif()
 
-walk_add_gtest(walk_record_node_test
-  test/node/raw_type_test.cpp
-  test/node/topic_selection_test.cpp
-  test/node/record_queue_test.cpp
-  test/node/recording_files_test.cpp
-  test/node/csv_export_test.cpp
-  test/node/node_test_support.cpp
-  DEPS walk_record_node)
-# Real DDS in one process (domains 36 and 37): its own binary, so that a DDS hiccup is told apart.
-walk_add_gtest(walk_record_dds_test test/node/recorder_dds_test.cpp test/node/node_test_support.cpp
-  DEPS walk_record_node)
-
-# --- benchmarks ----------------------------------------------------------------------------------
-walk_add_benchmark(mcap_bench bench/mcap_bench.cpp DEPS walk_mcap)
-# Recorder through DDS: a real walk_record process under 1 kHz load (see bench/record_bench_main.cpp).
-walk_add_executable(walk_record_bench bench/record_bench_main.cpp DEPS walk_record_node)
-
 # --- DDS recorder, player and exporter ---------------------------------------------------------------
 find_package(walk_runtime REQUIRED)
 walk_add_library(walk_record_node
@@ -87,5 +70,22 @@ walk_add_library(walk_record_node
 walk_add_executable(walk_record src/node/recorder_main.cpp DEPS walk_record_node)
 walk_add_executable(walk_play src/node/play_main.cpp DEPS walk_record_node)
 walk_add_executable(walk_export src/node/export_main.cpp DEPS walk_record_node)
+
+walk_add_gtest(walk_record_node_test
+  test/node/raw_type_test.cpp
+  test/node/topic_selection_test.cpp
+  test/node/record_queue_test.cpp
+  test/node/recording_files_test.cpp
+  test/node/csv_export_test.cpp
+  test/node/node_test_support.cpp
+  DEPS walk_record_node)
+# Real DDS in one process (domains 36 and 37): its own binary, so that a DDS hiccup is told apart.
+walk_add_gtest(walk_record_dds_test test/node/recorder_dds_test.cpp test/node/node_test_support.cpp
+  DEPS walk_record_node)
+
+# --- benchmarks ----------------------------------------------------------------------------------
+walk_add_benchmark(mcap_bench bench/mcap_bench.cpp DEPS walk_mcap)
+# Recorder through DDS: a real walk_record process under 1 kHz load (see bench/record_bench_main.cpp).
+walk_add_executable(walk_record_bench bench/record_bench_main.cpp DEPS walk_record_node)
 
 walk_export_package(DEPENDENCIES walk_runtime)

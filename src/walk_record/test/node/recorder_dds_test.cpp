@@ -170,3 +170,49 @@ TEST(RecorderDds, PlayerRepublishesWhatTypedReadersDecode) {
   EXPECT_EQ(corrections_by_source["bench_ctrl0"], 50) << "keyed instances replayed apart";
   EXPECT_EQ(corrections_by_source["bench_ctrl1"], 50);
 }
+
+TEST(RecorderDds, PlayerKeepsRecordedSpacingScaledByRate) {
+  const std::string dir = test::temp_dir("player_rate");
+  const std::string path = dir + "/rate.mcap";
+  constexpr std::uint64_t kSpacing_ns = 10000000;  // 10 ms between messages, 0.49 s in all
+  {
+    mcap::McapWriter writer;
+    ASSERT_TRUE(writer.open(path).is_ok());
+    const auto schema = writer.add_schema("walk::msg::JointCommand", "omgidl", walk::msg::idl_text());
+    const auto channel = writer.add_channel(schema.value(), "walk/commander/joint_command", "cdr");
+    for (std::uint64_t tick = 0; tick < 50; ++tick) {
+      const auto bytes = test::serialized(bench::joint_command(tick));
+      ASSERT_TRUE(writer.write(channel.value(), 0, 5000000000 + kSpacing_ns * tick, 1, bytes.data(), bytes.size()).is_ok());
+    }
+    ASSERT_TRUE(writer.close().is_ok());
+  }
+  Participant system("test_system", kDomain);
+  std::atomic<int> received{0};
+  Reader<walk::msg::JointCommand> reader(system, walk::topics::kJointCommand, QosProfile::kControlLoop,
+                                         [&](const walk::msg::JointCommand&) { ++received; });
+  Participant playing("test_player", kDomain);
+  mcap::McapReader file;
+  ASSERT_TRUE(file.open(path).is_ok());
+  const auto play_once = [&](double rate) {
+    PlayOptions options;
+    options.rate = rate;
+    Player player(playing, file, options);
+    received = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const auto report = player.play([](double s) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(s));
+      return true;
+    });
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(report.is_ok() && report.value().written == 50u);
+    EXPECT_TRUE(test::eventually([&] { return received.load() == 50; }));
+    return elapsed_s;
+  };
+  const double at_rate_1 = play_once(1.0);
+  const double at_rate_4 = play_once(4.0);
+  // 49 gaps of 10 ms: 0.49 s at rate 1, 0.1225 s at rate 4; never faster than that, slower only by
+  // discovery and scheduling, which both runs share.
+  EXPECT_GE(at_rate_1, 0.49);
+  EXPECT_GE(at_rate_4, 0.1225);
+  EXPECT_LT(at_rate_4, at_rate_1 - 0.2) << "rate 1: " << at_rate_1 << " s, rate 4: " << at_rate_4 << " s";
+}

@@ -29,7 +29,12 @@ TEST(TopicSelection, AllowThenBlock) {
   EXPECT_FALSE(control.selected("walk/launcher/status"));
   EXPECT_FALSE(control.selected("other/topic"));
   const auto topics = control.of_system();
-  ASSERT_EQ(topics.size(), 6u);
+  std::size_t expected = 0;  // the system's topics outside walk/node/ and walk/launcher/
+  for (const auto& info : walk::topics::all()) {
+    expected += info.topic.rfind("walk/node/", 0) != 0 && info.topic.rfind("walk/launcher/", 0) != 0;
+  }
+  ASSERT_GE(expected, 6u);
+  ASSERT_EQ(topics.size(), expected);
   EXPECT_EQ(topics.front().topic, "walk/sensor/state");
   EXPECT_TRUE(TopicSelection({}, {"walk/sim/*"}).selected("walk/sensor/state"));
   EXPECT_FALSE(TopicSelection({}, {"walk/sim/*"}).selected("walk/sim/ground_truth"));
