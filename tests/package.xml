@@ -7,5 +7,10 @@
   <license>MIT</license>
   <depend>walk_cmake</depend>
   <depend>walk_tools</depend>
+  <depend>walk_sim</depend>
+  <depend>walk_planner</depend>
+  <depend>walk_controllers</depend>
+  <depend>walk_commander</depend>
+  <depend>walk_record</depend>
   <export><build_type>cmake</build_type></export>
 </package>

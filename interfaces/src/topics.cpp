@@ -7,7 +7,7 @@ const std::array<TopicInfo, 11>& all() {
       {kSensorState, "walk::msg::SensorState", false},
       {kGroundTruth, "walk::msg::GroundTruth", false},
       {kGaitReference, "walk::msg::GaitReference", false},
-      {kWalkCommand, "walk::msg::WalkCommand", true},
+      {kWalkCommand, "walk::msg::WalkCommand", false},
       {kCorrection, "walk::msg::Correction", false},
       {kJointCommand, "walk::msg::JointCommand", false},
       {kAppliedCorrection, "walk::msg::Correction", false},

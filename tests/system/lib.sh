@@ -7,7 +7,7 @@ fail() {
   exit 1
 }
 check() { local what="$1"; shift; "$@" || fail "$what"; echo "ok: $what"; }
-contains() { grep -q -- "$2" <<<"$1"; }
+contains() { grep -q -- "$2" <<<"$1" || { echo "  (got: $1)" >&2; return 1; }; }
 fastdds_shm() { ls /dev/shm 2>/dev/null | grep -E '^(fastrtps_|fast_datasharing_|sem\.fastrtps_)' | sort; }
 # Waits up to $2 seconds for command $1 (a string) to succeed.
 eventually() {

@@ -1,42 +1,41 @@
 #!/usr/bin/env bash
-# The paper's architecture, every layer live, lockstep, recorded. Mid-walk the bump layer's process is
-# stopped through the launcher (as if it died) while its correction is large, then started again; the
-# ankle orientation layer is disabled and re-enabled live. The commander must drop the dead layer
-# without a step (its last correction decays), take it back by blending in, and the robot must walk on.
+# The paper's architecture, every layer live, in real time (so the tools can act mid-step), recorded.
+# Mid-walk the bump layer's process is stopped through the launcher (as if it died) while its
+# correction is large, then started again; the ankle orientation layer is disabled and
+# re-enabled live. The commander must drop the dead layer without a step (its last correction
+# decays), take it back by blending in, and the robot must walk on.
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 log="$dir/launch.log"
 walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/walk.mcap" --set recorder.overwrite=true \
-  --set sim.max_sim_time_s=20 --duration 900 >"$log" 2>&1 &
+  --set sim.max_sim_time_s=20 --set sim.timing=realtime --set commander.correction_deadline_s=0.004 \
+  --duration 900 >"$log" 2>&1 &
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
-check "all seven nodes come up" eventually "[ \$(walkctl list | grep -cE ' active ') -ge 8 ]" 30
+all_up() {
+  [ "$(walkctl list | sed '/^$/q' | grep -cE '^(sim|planner|commander|force_layer|bump_layer|ankle_orientation|zmp_admittance|recorder) ')" -eq 8 ]
+}
+check "all eight nodes come up" eventually all_up 30
 
-# Wait until the bump layer's output is large (at least 2 mm), then stop its process at once.
+# Wait until the bump layer's correction is large (at least 3 mm), then stop its process at once.
 big_bump() {
-  walkctl echo walk/control/correction --count 24 | awk '
+  timeout 5 walkctl echo walk/control/correction --count 24 | awk '
     /^source:/ { src = $2 }
-    /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.002) found = 1 }
+    /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.003) found = 1 }
     END { exit !found }'
 }
-# Lockstep runs faster than the tools: advance the paused simulation in short bursts until then.
-check "pause the simulation" contains "$(walkctl disable sim)" "state inactive"
-for burst in $(seq 1 40); do
-  big_bump && break
-  walkctl enable sim >/dev/null; sleep 0.2; walkctl disable sim >/dev/null
-done
-check "the bump layer's correction grew above 2 mm" big_bump
+check "the bump layer's correction grows above 3 mm" eventually big_bump 20
 check "stop the bump layer through the launcher" contains "$(walkctl stop bump_layer)" "stopping bump_layer"
 check "disable the ankle orientation layer live" contains "$(walkctl disable ankle_orientation)" "state inactive"
-check "resume the simulation" contains "$(walkctl enable sim)" "state active"
-sleep 0.5
+sleep 1
 check "start the bump layer again" contains "$(walkctl start bump_layer)" "started bump_layer"
 check "enable the ankle orientation layer again" contains "$(walkctl enable ankle_orientation)" "state active"
 wait $launcher
 trap - EXIT
 check "the run ended by the simulator reaching its end time" grep -q "sim exited with code 0" "$log"
 check "export the recording" walk_export "$dir/walk.mcap" "$dir/csv"
-python3 tests/system/check_layer_drop.py "$dir/csv" bump_layer --min-last 0.002 --max-step 0.0015 \
+python3 tests/system/check_layer_drop.py "$dir/csv" bump_layer --fields "feet[0].ankle_dz" "feet[1].ankle_dz" \
+  --min-last 0.002 --max-step 0.0015 \
   || fail "layer drop checks (numbers above)"
 python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.35 || fail "walk checks (numbers above)"
 echo "layer drop test passed"

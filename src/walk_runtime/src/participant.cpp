@@ -20,6 +20,7 @@ Duration_t seconds(double s) {
 template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+
   switch (profile) {
     case QosProfile::kControlLoop:
       // Deeper than 1 so that a reader which does not gate the loop (the recorder, a probe) still gets
@@ -33,6 +34,12 @@ template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
       break;
     case QosProfile::kState:
       qos.history().depth = 1;
+      // Keyed by node name: the default limit of 10 instances would silently refuse the eleventh node.
+      // (Only here: on the plain control-loop types a larger limit enlarges, and with data sharing
+      // exhausted, the shared-memory pool; measured: lockstep stalled after 32 ticks.)
+      qos.resource_limits().max_instances = kMaxInstances;
+      qos.resource_limits().max_samples_per_instance = 1;
+      qos.resource_limits().max_samples = kMaxInstances;
       qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
       qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
       qos.liveliness().lease_duration = seconds(kLivelinessLease_s);

@@ -11,6 +11,7 @@
 #include "walk_runtime/dds_io.hpp"
 #include "walk_runtime/event_loop.hpp"
 #include "walk_runtime/inbox.hpp"
+#include "walk_runtime/topic_profile.hpp"
 #include "walk_tools/message_text.hpp"
 #include "walk_tools/tool_client.hpp"
 
@@ -80,13 +81,9 @@ int launcher_request(tools::ToolClient& client, const std::string& name, msg::Re
 
 template <class T>
 int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string& topic, long count) {
-  const auto* info = topics::find(topic);
-  const auto profile = info->latched ? runtime::QosProfile::kState
-                       : (topic == topics::kRequest || topic == topics::kReply || topic == topics::kWalkCommand)
-                           ? runtime::QosProfile::kEvent
-                           : runtime::QosProfile::kControlLoop;
   runtime::Inbox<T, 64> inbox;
-  runtime::Reader<T> reader(client.dds(), topic, profile, [&](const T& m) { inbox.push(m); });
+  runtime::Reader<T> reader(client.dds(), topic, runtime::profile_for(*topics::find(topic)),
+                            [&](const T& m) { inbox.push(m); });
   long printed = 0;
   while ((count <= 0 || printed < count) && !loop.stopping()) {
     inbox.drain([&](const T& m) {
@@ -102,8 +99,7 @@ int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string&
 
 template <class T> int hz(tools::ToolClient& client, const std::string& topic, double window_s) {
   std::atomic<long> received{0};
-  const auto* info = topics::find(topic);
-  runtime::Reader<T> reader(client.dds(), topic, info->latched ? runtime::QosProfile::kState : runtime::QosProfile::kControlLoop,
+  runtime::Reader<T> reader(client.dds(), topic, runtime::profile_for(*topics::find(topic)),
                             [&](const T&) { ++received; });
   std::this_thread::sleep_for(std::chrono::duration<double>(kSettle_s));
   received = 0;

@@ -42,17 +42,6 @@ std::vector<walk::topics::TopicInfo> TopicSelection::of_system() const {
   return out;
 }
 
-walk::runtime::QosProfile profile_for(const walk::topics::TopicInfo& topic) {
-  namespace t = walk::topics;
-  using walk::runtime::QosProfile;
-  // Checked before `latched`: the walk command is written as an event (ToolClient) even though the
-  // topic table marks it latched, and a TRANSIENT_LOCAL reader never matches a VOLATILE writer.
-  if (topic.topic == t::kRequest || topic.topic == t::kReply || topic.topic == t::kWalkCommand) {
-    return QosProfile::kEvent;
-  }
-  return topic.latched ? QosProfile::kState : QosProfile::kControlLoop;
-}
-
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;

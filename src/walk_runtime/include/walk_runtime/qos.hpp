@@ -20,5 +20,6 @@ enum class QosProfile {
 inline constexpr double kControlDeadline_s = 1.0;
 inline constexpr double kLivelinessLease_s = 0.5;
 inline constexpr int kControlLoopHistoryDepth = 32;
+inline constexpr int kMaxInstances = 256;  // nodes per keyed state topic (NodeStatus)
 
 }  // namespace walk::runtime

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "walk_interfaces/topics.hpp"
+#include "walk_runtime/topic_profile.hpp"
 #include "walk_runtime/qos.hpp"
 
 namespace walk_record::node {
@@ -26,10 +27,8 @@ class TopicSelection {
   std::vector<std::string> block_;
 };
 
-// The profile the topic's writers use: a reader asking for another one would never match them (or
-// would ask for TRANSIENT_LOCAL from a VOLATILE writer). Requests, replies and walk commands are
-// events; latched topics are state; everything else is the control loop.
-walk::runtime::QosProfile profile_for(const walk::topics::TopicInfo& topic);
+// The profile each topic's writers use (shared with walkctl).
+using walk::runtime::profile_for;
 
 // Splits "a,b,c" (empty items dropped).
 std::vector<std::string> split_list(const std::string& text);

@@ -1,0 +1,12 @@
+#include "walk_runtime/topic_profile.hpp"
+
+namespace walk::runtime {
+
+QosProfile profile_for(const topics::TopicInfo& topic) {
+  if (topic.topic == topics::kRequest || topic.topic == topics::kReply || topic.topic == topics::kWalkCommand) {
+    return QosProfile::kEvent;
+  }
+  return topic.latched ? QosProfile::kState : QosProfile::kControlLoop;
+}
+
+}  // namespace walk::runtime
