@@ -42,7 +42,8 @@ endif()
 
 set(WALK_SIM_TEST_DEPS walk_sim mujoco::mujoco Eigen3::Eigen urdfdom::urdfdom_model)
 walk_add_gtest(walk_sim_terrain_test test/terrain_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
-walk_add_gtest(walk_sim_kinematics_test test/mjcf_kinematics_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
+walk_add_gtest(walk_sim_kinematics_test test/mjcf_kinematics_test.cpp DEPS ${WALK_SIM_TEST_DEPS}
+  walk_kinematics::walk_kinematics)
 walk_add_gtest(walk_sim_standing_test test/standing_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_determinism_test test/determinism_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_bump_wedge_test test/bump_wedge_test.cpp DEPS ${WALK_SIM_TEST_DEPS})

@@ -8,6 +8,8 @@
 #include <map>
 #include <random>
 
+#include "walk_kinematics/forward_kinematics.hpp"
+
 #include "test_support.hpp"
 #include "walk_sim/simulation.hpp"
 
@@ -47,6 +49,32 @@ Eigen::Matrix3d site_rotation(const mjData* d, int site) {
   return r;
 }
 
+// A random in-limit joint configuration and floating-base pose, set in MuJoCo and returned.
+void set_random_state(const urdf::ModelInterface& urdf_model, const mjModel* m, mjData* d, std::mt19937& rng,
+                      std::map<std::string, double>& q, Eigen::Isometry3d& base) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const char* name : kJointNames) {
+    const auto limits = urdf_model.getJoint(name)->limits;
+    const double mid = 0.5 * (limits->lower + limits->upper);
+    const double half = 0.5 * (limits->upper - limits->lower);
+    q[name] = mid + half * unit(rng);
+    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, name)]] = q[name];
+  }
+  const Eigen::Vector3d base_position(unit(rng), unit(rng), 1.0 + 0.2 * unit(rng));
+  const Eigen::Quaterniond base_rotation =
+      Eigen::Quaterniond(1.0, 0.3 * unit(rng), 0.3 * unit(rng), 0.3 * unit(rng)).normalized();
+  for (int i = 0; i < 3; ++i) d->qpos[i] = base_position[i];
+  d->qpos[3] = base_rotation.w();
+  d->qpos[4] = base_rotation.x();
+  d->qpos[5] = base_rotation.y();
+  d->qpos[6] = base_rotation.z();
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  base = Eigen::Isometry3d::Identity();
+  base.translate(base_position);
+  base.rotate(base_rotation);
+}
+
 TEST(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
   Simulation sim(test::urdf_path(), SimConfig{});
   const mjModel* m = sim.model();
@@ -63,29 +91,11 @@ TEST(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
     for (const char* corner : kBumpFrames[f]) frames.push_back(corner);
   }
   std::mt19937 rng(42);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   double worst_position = 0.0, worst_rotation = 0.0;
   for (int trial = 0; trial < 200; ++trial) {
     std::map<std::string, double> q;
-    for (const char* name : kJointNames) {
-      const auto limits = urdf_model->getJoint(name)->limits;
-      const double mid = 0.5 * (limits->lower + limits->upper);
-      const double half = 0.5 * (limits->upper - limits->lower);
-      q[name] = mid + half * unit(rng);
-      d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, name)]] = q[name];
-    }
-    const Eigen::Vector3d base_position(unit(rng), unit(rng), 1.0 + 0.2 * unit(rng));
-    const Eigen::Quaterniond base_rotation =
-        Eigen::Quaterniond(1.0, 0.3 * unit(rng), 0.3 * unit(rng), 0.3 * unit(rng)).normalized();
-    for (int i = 0; i < 3; ++i) d->qpos[i] = base_position[i];
-    d->qpos[3] = base_rotation.w();
-    d->qpos[4] = base_rotation.x();
-    d->qpos[5] = base_rotation.y();
-    d->qpos[6] = base_rotation.z();
-    mj_kinematics(m, d);
-    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    base.translate(base_position);
-    base.rotate(base_rotation);
+    Eigen::Isometry3d base;
+    set_random_state(*urdf_model, m, d, rng, q, base);
     for (const std::string& frame : frames) {
       const int site = mj_name2id(m, mjOBJ_SITE, frame.c_str());
       ASSERT_GE(site, 0) << frame;
@@ -100,6 +110,47 @@ TEST(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
   mj_deleteData(d);
   EXPECT_LT(worst_position, 1e-9) << "metres";
   EXPECT_LT(worst_rotation, 1e-9) << "rotation matrix entries";
+}
+
+// The controllers' kinematics library (walk_kinematics, urdfdom + Eigen) against MuJoCo's own:
+// frames and whole-body CoM for random configurations.
+TEST(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
+  Simulation sim(test::urdf_path(), SimConfig{});
+  const mjModel* m = sim.model();
+  mjData* d = mj_makeData(m);
+  auto urdf_model = urdf::parseURDFFile(test::urdf_path());
+  ASSERT_TRUE(urdf_model);
+  const auto model = walk_kinematics::RobotModel::loadUrdfFile(test::urdf_path());
+  walk_kinematics::ForwardKinematics fk(model);
+  std::mt19937 rng(7);
+  double worst_position = 0.0, worst_rotation = 0.0, worst_com = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::map<std::string, double> q;
+    Eigen::Isometry3d base;
+    set_random_state(*urdf_model, m, d, rng, q, base);
+    walk_kinematics::JointVector joints;
+    for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
+      joints(j) = q.at(std::string(walk_kinematics::kJointNames[static_cast<std::size_t>(j)]));
+    }
+    fk.update(base, joints);
+    for (std::size_t f = 0; f < kFootCount; ++f) {
+      for (const char* frame : {kSoleFrames[f], kFtFrames[f], kBumpFrames[f][0], kBumpFrames[f][2]}) {
+        const int site = mj_name2id(m, mjOBJ_SITE, frame);
+        const auto pose = fk.worldPose(model.requireFrame(frame));
+        const Eigen::Vector3d mujoco(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+        worst_position = std::max(worst_position, (mujoco - pose.translation()).norm());
+        worst_rotation = std::max(worst_rotation, (site_rotation(d, site) - pose.rotation()).cwiseAbs().maxCoeff());
+      }
+    }
+    const int pelvis = mj_name2id(m, mjOBJ_BODY, "pelvis");
+    const Eigen::Vector3d mujoco_com(d->subtree_com[3 * pelvis], d->subtree_com[3 * pelvis + 1],
+                                     d->subtree_com[3 * pelvis + 2]);
+    worst_com = std::max(worst_com, (mujoco_com - fk.comInWorld()).norm());
+  }
+  mj_deleteData(d);
+  EXPECT_LT(worst_position, 1e-9) << "metres";
+  EXPECT_LT(worst_rotation, 1e-9) << "rotation matrix entries";
+  EXPECT_LT(worst_com, 1e-9) << "metres";
 }
 
 TEST(MjcfKinematics, MassesAndJointLimitsComeFromTheUrdf) {
