@@ -75,6 +75,13 @@ endif()
 # Target walk_sim_process (the name walk_sim is the core library's), installed as bin/walk_sim.
 walk_add_executable(walk_sim_process src/node/sim_main.cpp DEPS walk_sim_node)
 set_target_properties(walk_sim_process PROPERTIES OUTPUT_NAME walk_sim)
+# A window onto a running simulation (optional: needs GLFW).
+find_package(glfw3 QUIET)
+if(glfw3_FOUND)
+  walk_add_executable(walk_viewer src/node/viewer_main.cpp DEPS walk_sim_node mujoco::mujoco glfw)
+else()
+  message(STATUS "GLFW not found: walk_viewer is not built")
+endif()
 # Installed so that system tests (tests/system/sim_*.sh) can launch them.
 walk_add_executable(walk_sim_hold_commander test/hold_commander_main.cpp DEPS walk_sim_node)
 walk_add_executable(walk_sim_probe test/sim_probe_main.cpp test/bump_geometry.cpp DEPS walk_sim_node)
