@@ -11,8 +11,9 @@ launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
 
 check "both nodes come up active" eventually "walkctl list | grep -E '^relay +active' && walkctl list | grep -E '^source +active'" 15
-out=$(walkctl list)
-check "source runs near 100 Hz" awk '/^source/ { exit !($3 > 80 && $3 < 120) }' <<<"$out"
+# The rate is measured over each 0.5 s heartbeat window; the first window may predate the first tick.
+near_100hz() { walkctl list | awk '/^source/ { exit !($3 > 80 && $3 < 120) }'; }
+check "source runs near 100 Hz" eventually near_100hz 10
 
 check "relay answers ticks with gain * tick" eventually \
   "walkctl echo walk/control/correction --count 1 | awk '/^stamp/ {gsub(/[,}]/,\"\"); t=\$3} /^right/ {gsub(/[,{}]/,\"\"); exit !(\$3 == t * 0.001)}'" 10
