@@ -24,7 +24,7 @@ check "recorder, source and relay come up active" eventually \
   "walkctl list | grep -E '^recorder +active' && walkctl list | grep -E '^source +active' && walkctl list | grep -E '^relay +active'" 20
 sleep 3
 check "the source is stopped through the launcher" contains "$(walkctl stop source)" "stopping source"
-check "the source is gone" eventually "! walkctl list | grep -q '^source '" 10
+check "the source is gone" eventually "! walkctl list | sed '/^$/q' | grep -q '^source '" 10
 sleep 1  # the relay's last corrections and the source's final status reach the recorder
 out=$(walkctl get recorder)
 echo "$out" | head -3

@@ -34,7 +34,7 @@ check "unknown node: clear message" contains "$out" "no node named 'nobody'"
 check "unknown node: exit 2" contains "$out" "rc=2"
 
 check "stop through the launcher" contains "$(walkctl stop relay)" "stopping relay"
-check "relay is gone from the node list" eventually "! walkctl list | grep -q '^relay '" 10
+check "relay is gone from the node list" eventually "! walkctl list | sed '/^$/q' | grep -q '^relay '" 10
 check "launcher reports it stopped" contains "$(walkctl list)" "relay            stopped"
 check "start through the launcher" contains "$(walkctl start relay)" "started relay"
 check "relay is back" eventually "walkctl list | grep -E '^relay +active'" 15
