@@ -27,6 +27,10 @@ template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
       // every tick: with depth 1 a new sample replaces one not yet taken (measured: 1-10 % lost at
       // 200 Hz in lockstep). Loop processes take every sample at once and use the newest.
       qos.history().depth = kControlLoopHistoryDepth;
+      // Data sharing off: with it, a run stalled now and then after exactly kControlLoopHistoryDepth
+      // ticks (every reader stopped receiving; seen with a late-joining recorder). The shared-memory
+      // transport still carries the samples between processes.
+      qos.data_sharing().off();
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
       qos.deadline().period = seconds(kControlDeadline_s);
       qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
