@@ -61,7 +61,7 @@ walk_launch tests/system/record_kill.launch.yaml --duration 120 --set recorder.o
   >"$work/kill_launch.log" 2>&1 &
 launcher=$!
 pids=($launcher)
-check "recorder and source come up" eventually "walkctl list | grep -E '^recorder +active' && walkctl list | grep -E '^source +active'" 20
+check "recorder and source come up" eventually "walkctl list | grep -E '^recorder +active' && walkctl list | grep -E '^source +active'" 40
 sleep 3
 recorder_pid=$(walkctl list | awk '/^recorder +running/ {print $3}')
 check "the recorder's pid is known" test -n "$recorder_pid"

@@ -46,7 +46,10 @@ int list(tools::ToolClient& client) {
                 static_cast<unsigned long long>(s.last_tick()), static_cast<unsigned long>(s.rejected_inputs()),
                 static_cast<unsigned long>(s.missed_deadlines()), static_cast<unsigned long>(s.faults()));
   }
-  if (auto launcher = client.launcher(0.0)) {
+  // A running launcher's latched status can arrive after the nodes': give it up to 2 s more.
+  auto launcher = client.launcher(0.0);
+  for (int i = 0; !launcher && nodes.count(topics::kLauncherName) && i < 100; ++i) launcher = client.launcher(0.02);
+  if (launcher) {
     std::printf("\n%-16s %-9s %8s %9s %10s\n", "PROCESS", "STATUS", "PID", "RESTARTS", "LAST_EXIT");
     for (const auto& p : launcher->processes()) {
       std::printf("%-16s %-9s %8d %9lu %10d\n", p.name().c_str(), p.running() ? "running" : "stopped", p.pid(),
