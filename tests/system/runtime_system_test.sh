@@ -47,7 +47,8 @@ kill -INT $launcher
 wait $launcher
 trap - EXIT
 check "launcher stopped its processes in order" grep -q "stopping all processes" "$log"
-shm_after=$(fastdds_shm)
-new_files=$(comm -13 <(echo "$shm_before") <(echo "$shm_after") | grep -v '^$' || true)
-check "no Fast DDS shared memory left behind (even after the SIGKILL)" test -z "$new_files"
+# A process still exiting removes its own files a moment later: allow it 5 s, then nothing may be left.
+no_new_shm() { [ -z "$(comm -13 <(echo "$shm_before") <(fastdds_shm) | grep -v '^$')" ]; }
+check "no Fast DDS shared memory left behind (even after the SIGKILL)" eventually no_new_shm 5
+comm -13 <(echo "$shm_before") <(fastdds_shm) >&2
 echo "runtime system test passed"
