@@ -3,7 +3,8 @@ project(walk_tools CXX)
 find_package(walk_cmake REQUIRED)
 walk_package_setup()
 find_package(walk_runtime REQUIRED)
-walk_add_library(walk_tools src/launch_file.cpp src/process_supervisor.cpp src/tool_client.cpp src/message_text.cpp
+walk_add_library(walk_tools src/launch_file.cpp src/process_supervisor.cpp src/tool_client.cpp src/node_directory.cpp
+  src/message_text.cpp
   DEPS walk_runtime::walk_runtime)
 walk_add_executable(walk_launch src/walk_launch_main.cpp DEPS walk_tools)
 walk_add_executable(walkctl src/walkctl_main.cpp DEPS walk_tools)

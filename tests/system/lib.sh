@@ -9,11 +9,21 @@ fail() {
 check() { local what="$1"; shift; "$@" || fail "$what"; echo "ok: $what"; }
 contains() { grep -q -- "$2" <<<"$1" || { echo "  (got: $1)" >&2; return 1; }; }
 fastdds_shm() { ls /dev/shm 2>/dev/null | grep -E '^(fastrtps_|fast_datasharing_|sem\.fastrtps_)' | sort; }
+# Filters names of /dev/shm files down to those no process maps or holds open.
+unused_shm() {
+  local used
+  used=$( (cat /proc/[0-9]*/maps; ls -l /proc/[0-9]*/fd) 2>/dev/null | grep -o '/dev/shm/[^ ]*' | sort -u)
+  while read -r name; do grep -qxF "/dev/shm/$name" <<<"$used" || echo "$name"; done
+}
 # Waits up to $2 seconds for command $1 (a string) to succeed.
+# On time-out it shows what the last attempt printed.
 eventually() {
-  local deadline=$((SECONDS + $2))
-  until eval "$1" >/dev/null 2>&1; do
-    [ $SECONDS -ge $deadline ] && return 1
+  local deadline=$((SECONDS + $2)) out
+  until out=$(eval "$1" 2>&1); do
+    if [ $SECONDS -ge $deadline ]; then
+      echo "  (last attempt of: $1)" >&2; sed 's/^/  | /' <<<"$out" | tail -20 >&2
+      return 1
+    fi
     sleep 0.3
   done
 }

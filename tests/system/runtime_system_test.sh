@@ -39,7 +39,10 @@ check "launcher reports it stopped" contains "$(walkctl list)" "relay           
 check "start through the launcher" contains "$(walkctl start relay)" "started relay"
 check "relay is back" eventually "walkctl list | grep -E '^relay +active'" 15
 
-relay_pid=$(walkctl list | awk '/^relay +running/ {print $3}')
+# The launcher's process table (published every 0.2 s) may lag the node table.
+relay_pid_now() { walkctl list | awk '/^relay +running/ {print $3; exit}'; }
+check "the launcher lists the relay as running" eventually '[ -n "$(relay_pid_now)" ]' 10
+relay_pid=$(relay_pid_now)
 kill -KILL "$relay_pid"
 check "a killed relay is restarted by policy" eventually "walkctl list | grep -E '^relay +running +[0-9]+ +1 +137'" 15
 
@@ -48,7 +51,13 @@ wait $launcher
 trap - EXIT
 check "launcher stopped its processes in order" grep -q "stopping all processes" "$log"
 # A process still exiting removes its own files a moment later: allow it 5 s, then nothing may be left.
-no_new_shm() { [ -z "$(comm -13 <(echo "$shm_before") <(fastdds_shm) | grep -v '^$')" ]; }
-check "no Fast DDS shared memory left behind (even after the SIGKILL)" eventually no_new_shm 5
-comm -13 <(echo "$shm_before") <(fastdds_shm) >&2
+# Files some live process uses (another run on the same machine) are not left behind.
+new_shm() { comm -13 <(echo "$shm_before") <(fastdds_shm) | grep -v '^$' | unused_shm; }
+no_new_shm() { [ -z "$(new_shm)" ]; }
+if ! eventually no_new_shm 5; then
+  echo "left behind:" >&2; new_shm | sed 's/^/  /' >&2
+  ls -l --time-style=+%T.%N /dev/shm >&2
+  fail "no Fast DDS shared memory left behind (even after the SIGKILL)"
+fi
+echo "ok: no Fast DDS shared memory left behind (even after the SIGKILL)"
 echo "runtime system test passed"

@@ -23,7 +23,7 @@ const char* state_text(NodeState state) {
 
 NodeRuntime::NodeRuntime(NodeOptions options)
     : options_(std::move(options)),
-      participant_(std::make_unique<Participant>(options_.name, domain_id_from_env())) {
+      participant_(std::make_unique<Participant>(options_.name, domain_id_from_env(), ParticipantKind::kNode)) {
   status_writer_ = std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus, QosProfile::kState);
   reply_writer_ = std::make_unique<Writer<walk::msg::Reply>>(*participant_, topics::kReply, QosProfile::kEvent);
   request_reader_ = std::make_unique<Reader<walk::msg::Request>>(

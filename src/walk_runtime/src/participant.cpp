@@ -20,6 +20,11 @@ Duration_t seconds(double s) {
 template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  // Data sharing off on every profile: with it, control-loop runs stalled now and then after exactly
+  // kControlLoopHistoryDepth ticks (every reader stopped receiving; seen with a late-joining
+  // recorder), and readers kept failing to open the segments of short-lived tools (walkctl). Our
+  // samples are under 1 kB; the shared-memory transport still carries them between processes.
+  qos.data_sharing().off();
 
   switch (profile) {
     case QosProfile::kControlLoop:
@@ -27,10 +32,6 @@ template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
       // every tick: with depth 1 a new sample replaces one not yet taken (measured: 1-10 % lost at
       // 200 Hz in lockstep). Loop processes take every sample at once and use the newest.
       qos.history().depth = kControlLoopHistoryDepth;
-      // Data sharing off: with it, a run stalled now and then after exactly kControlLoopHistoryDepth
-      // ticks (every reader stopped receiving; seen with a late-joining recorder). The shared-memory
-      // transport still carries the samples between processes.
-      qos.data_sharing().off();
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
       qos.deadline().period = seconds(kControlDeadline_s);
       qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
@@ -71,12 +72,12 @@ int domain_id_from_env() {
 dds::DataWriterQos writer_qos(QosProfile profile) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   apply_profile(qos, profile);
-  if (profile == QosProfile::kControlLoop) {
+  if (profile != QosProfile::kEvent) {
     qos.liveliness().announcement_period = seconds(kLivelinessLease_s / 3.0);
   }
-  if (profile == QosProfile::kState) {
-    qos.liveliness().announcement_period = seconds(kLivelinessLease_s / 3.0);
-  }
+  // The default 3 s heartbeat would leave a lost sample (a latched status, a request to a tool)
+  // unrepaired for seconds on a loaded machine; 0.1 s costs a few small packets per writer.
+  qos.reliable_writer_qos().times.heartbeatPeriod = seconds(kReliableHeartbeatPeriod_s);
   return qos;
 }
 
@@ -86,10 +87,24 @@ dds::DataReaderQos reader_qos(QosProfile profile) {
   return qos;
 }
 
-Participant::Participant(const std::string& name, int domain_id) {
+Participant::Participant(const std::string& name, int domain_id, ParticipantKind kind,
+                         dds::DomainParticipantListener* listener) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
-  participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(domain_id, qos);
+  // Discovery tuned for one machine with short-lived tools: announce every 0.5 s (default 3 s, so a
+  // lost first announcement left a new walkctl blind for seconds) and forget a killed process after
+  // 3 s (default 20 s).
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration_announcementperiod = seconds(kDiscoveryAnnouncement_s);
+  discovery.leaseDuration = seconds(kDiscoveryLease_s);
+  discovery.initial_announcements.count = 10;
+  discovery.initial_announcements.period = seconds(0.05);
+  if (kind == ParticipantKind::kNode) {
+    const std::string mark = kNodeParticipantMark;
+    qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(mark.begin(), mark.end()));
+  }
+  participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
+      domain_id, qos, listener, dds::StatusMask::none());
   if (participant_ == nullptr) throw std::runtime_error(name + ": cannot create the DDS participant");
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -26,11 +26,13 @@ std::vector<std::string> list_dir(const std::string& dir) {
   return names;
 }
 
-// Every path under `shm_dir` that some process maps or holds open.
-std::set<std::string> paths_in_use(const std::string& shm_dir) {
+// Every path under `shm_dir` that some counted process maps or holds open.
+std::set<std::string> paths_in_use(const std::string& shm_dir, ShmUsers users) {
   std::set<std::string> used;
+  const std::string own_pid = std::to_string(getpid());
   for (const auto& pid : list_dir("/proc")) {
     if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (users == ShmUsers::kOthers && pid == own_pid) continue;
     std::ifstream maps("/proc/" + pid + "/maps");
     for (std::string line; std::getline(maps, line);) {
       const auto at = line.find(shm_dir + "/");
@@ -56,8 +58,8 @@ std::vector<std::string> fastdds_shm_files(const std::string& shm_dir) {
   return out;
 }
 
-std::vector<std::string> remove_stale_shm(const std::string& shm_dir) {
-  const auto used = paths_in_use(shm_dir);
+std::vector<std::string> remove_stale_shm(const std::string& shm_dir, ShmUsers users) {
+  const auto used = paths_in_use(shm_dir, users);
   std::vector<std::string> removed;
   for (const auto& name : fastdds_shm_files(shm_dir)) {
     const std::string path = shm_dir + "/" + name;

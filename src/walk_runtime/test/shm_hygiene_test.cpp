@@ -23,6 +23,11 @@ TEST(ShmHygiene, RemovesOnlyUnusedFastDdsFiles) {
   ASSERT_EQ(left.size(), 1u);
   EXPECT_EQ(left[0], "fastrtps_in_use");
   EXPECT_TRUE(std::ifstream(dir + "/unrelated").good());
+  EXPECT_TRUE(walk::runtime::remove_stale_shm(dir).empty());
+  // Once this process says its own files do not count, the one it holds is stale too.
+  const auto removed_own = walk::runtime::remove_stale_shm(dir, walk::runtime::ShmUsers::kOthers);
+  ASSERT_EQ(removed_own.size(), 1u);
+  EXPECT_TRUE(walk::runtime::fastdds_shm_files(dir).empty());
   held.close();
   std::system(("rm -rf " + dir).c_str());
 }

@@ -11,15 +11,19 @@ using runtime::QosProfile;
 
 ToolClient::ToolClient()
     : name_("walkctl_" + std::to_string(getpid())),
-      participant_(std::make_unique<runtime::Participant>(name_, runtime::domain_id_from_env())) {
+      participant_(std::make_unique<runtime::Participant>(name_, runtime::domain_id_from_env(),
+                                                        runtime::ParticipantKind::kPlain, &directory_)) {
   status_reader_ = std::make_unique<runtime::Reader<msg::NodeStatus>>(
       *participant_, topics::kNodeStatus, QosProfile::kState,
       [this](const msg::NodeStatus& s) {
         std::lock_guard<std::mutex> lock(mutex_);
+        const std::string name = s.name().to_string();
         if (s.state() == msg::NodeState::STATE_FINALIZED) {
-          nodes_.erase(s.name().to_string());
+          nodes_.erase(name);
+          finalized_.insert(name);
         } else {
-          nodes_[s.name().to_string()] = s;
+          nodes_[name] = s;
+          finalized_.erase(name);
         }
       },
       [this](const msg::NodeStatus& key) {
@@ -50,21 +54,23 @@ ToolClient::~ToolClient() {
   participant_.reset();
 }
 
+bool ToolClient::complete() const {
+  for (const auto& name : directory_.names()) {
+    if (!nodes_.count(name) && !finalized_.count(name)) return false;
+    if (name == topics::kLauncherName && !launcher_) return false;
+  }
+  return true;
+}
+
 std::map<std::string, msg::NodeStatus> ToolClient::nodes(double settle_s) {
   const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  std::size_t seen = 0;
-  auto last_change = start;
-  while (elapsed() < 3.0 * settle_s) {
+  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::this_thread::sleep_for(std::chrono::duration<double>(settle_s));
+  while (elapsed_s() < kMaxWait_s) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (nodes_.size() != seen) {
-        seen = nodes_.size();
-        last_change = std::chrono::steady_clock::now();
-      }
+      if (complete()) break;
     }
-    const double quiet_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_change).count();
-    if (elapsed() >= settle_s && quiet_s >= 0.5 * settle_s) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::lock_guard<std::mutex> lock(mutex_);

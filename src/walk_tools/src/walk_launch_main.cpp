@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
     // A required process ending the run (e.g. the simulator at max_sim_time_s) passes on its exit code.
     if (supervisor.required_exited()) exit_code = supervisor.required_exit_code();
   }
-  report_stale(runtime::remove_stale_shm(), "after the run");
+  // Every participant of this process is gone; what it still maps is Fast DDS's cache of peers' segments.
+  report_stale(runtime::remove_stale_shm("/dev/shm", runtime::ShmUsers::kOthers), "after the run");
   return exit_code;
 }

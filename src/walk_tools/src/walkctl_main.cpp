@@ -46,10 +46,7 @@ int list(tools::ToolClient& client) {
                 static_cast<unsigned long long>(s.last_tick()), static_cast<unsigned long>(s.rejected_inputs()),
                 static_cast<unsigned long>(s.missed_deadlines()), static_cast<unsigned long>(s.faults()));
   }
-  // A running launcher's latched status can arrive after the nodes': give it up to 2 s more.
-  auto launcher = client.launcher(0.0);
-  for (int i = 0; !launcher && nodes.count(topics::kLauncherName) && i < 100; ++i) launcher = client.launcher(0.02);
-  if (launcher) {
+  if (const auto launcher = client.launcher(0.0)) {
     std::printf("\n%-16s %-9s %8s %9s %10s\n", "PROCESS", "STATUS", "PID", "RESTARTS", "LAST_EXIT");
     for (const auto& p : launcher->processes()) {
       std::printf("%-16s %-9s %8d %9lu %10d\n", p.name().c_str(), p.running() ? "running" : "stopped", p.pid(),
@@ -62,7 +59,7 @@ int list(tools::ToolClient& client) {
 // Sends a request to a node that must exist; an unknown name is a clear error.
 int node_request(tools::ToolClient& client, const std::string& name, msg::RequestKind kind,
                  const std::string& parameter = "", double value = 0.0) {
-  if (!client.wait_for_node(name, 3.0 * kSettle_s)) {
+  if (!client.wait_for_node(name, tools::ToolClient::kMaxWait_s)) {
     const auto nodes = client.nodes(0.0);
     std::string known;
     for (const auto& [n, s] : nodes) known += (known.empty() ? "" : ", ") + n;

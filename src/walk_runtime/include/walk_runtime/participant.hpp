@@ -4,6 +4,7 @@
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -18,9 +19,16 @@ namespace walk::runtime {
 // Domain id from the WALK_DOMAIN_ID environment variable (default 0): tests isolate themselves by it.
 int domain_id_from_env();
 
+// Marks the participants of nodes (NodeRuntime) in their user data, so that tools can tell which
+// discovered participants will publish a NodeStatus (a recorder's second participant will not).
+inline constexpr char kNodeParticipantMark[] = "walk_node";
+enum class ParticipantKind { kPlain, kNode };
+
 class Participant {
  public:
-  Participant(const std::string& name, int domain_id);
+  // `listener` (may be null) hears participant discovery; it must outlive this object.
+  Participant(const std::string& name, int domain_id, ParticipantKind kind = ParticipantKind::kPlain,
+              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
   ~Participant();  // deletes every entity, which also removes this process's shared-memory segments
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -9,7 +9,13 @@ namespace walk::runtime {
 
 // Names (not paths) of the Fast DDS files in `shm_dir`.
 std::vector<std::string> fastdds_shm_files(const std::string& shm_dir = "/dev/shm");
-// Removes the Fast DDS files in `shm_dir` that no process uses; returns the names removed.
-std::vector<std::string> remove_stale_shm(const std::string& shm_dir = "/dev/shm");
+// Which processes' mappings and open files keep a file alive.
+enum class ShmUsers {
+  kAll,     // before a run, or while participants live in this process
+  kOthers,  // after this process deleted its participants: Fast DDS keeps peers' segments mapped in a
+            // process-wide cache (a killed peer's segment would outlive the run), so ours do not count
+};
+// Removes the Fast DDS files in `shm_dir` that no counted process uses; returns the names removed.
+std::vector<std::string> remove_stale_shm(const std::string& shm_dir = "/dev/shm", ShmUsers users = ShmUsers::kAll);
 
 }  // namespace walk::runtime

@@ -5,9 +5,11 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "walk_runtime/dds_io.hpp"
+#include "walk_tools/node_directory.hpp"
 
 namespace walk::tools {
 
@@ -16,12 +18,14 @@ class ToolClient {
   ToolClient();
   ~ToolClient();
 
-  // Latched status of every live node, after waiting `settle_s` for discovery (longer, up to 3 x
-  // settle_s, while statuses are still arriving: a loaded machine discovers slowly).
+  // Latched status of every live node: waits `settle_s` for participant discovery, then until every
+  // node discovered has delivered its status and a discovered launcher its process table (a loaded
+  // machine can take seconds), at most kMaxWait_s in all.
   std::map<std::string, msg::NodeStatus> nodes(double settle_s);
   // Waits up to timeout_s for the status of node `name`; false when it never shows.
   bool wait_for_node(const std::string& name, double timeout_s);
   std::optional<msg::LauncherStatus> launcher(double settle_s);
+  static constexpr double kMaxWait_s = 5.0;
 
   struct Answer {
     bool replied = false;
@@ -36,10 +40,14 @@ class ToolClient {
   runtime::Participant& dds() { return *participant_; }
 
  private:
+  bool complete() const;  // with mutex_ held
+
   std::string name_;
+  NodeDirectory directory_;  // declared first: it must outlive the participant that calls it
   std::unique_ptr<runtime::Participant> participant_;
   std::mutex mutex_;
   std::map<std::string, msg::NodeStatus> nodes_;
+  std::set<std::string> finalized_;  // said goodbye; their participants may linger a moment
   std::optional<msg::LauncherStatus> launcher_;
   std::map<unsigned long long, msg::Reply> replies_;
   std::unique_ptr<runtime::Reader<msg::NodeStatus>> status_reader_;
