@@ -6,6 +6,7 @@
 auto_start_s: 2.5          # start walking by itself after the CoM lowering; -1: wait for `walkctl walk start`
 gait:
   step_length_m: 0.25
+  first_step_fraction: 1.0   # first step from standstill = this x step_length_m (0.5 fell here)
   step_width_m: 0.195
   step_time_s: 0.9
   double_support_s: 0.1

@@ -2,6 +2,7 @@
 """Checks a recorded walk (walk_export CSV folder): the robot stayed up, both feet ended near their
 planned final positions, and (optionally) no joint command stepped by more than a bound per tick.
 Usage: check_walk.py DIR --final-tol M [--max-joint-step RAD] [--steps N] [--step-length M]
+                     [--first-step-fraction F]
 Prints every measured number; exits 1 naming the check that failed."""
 import argparse
 import csv
@@ -22,6 +23,7 @@ def main():
     p.add_argument("--max-joint-step", type=float, default=None)
     p.add_argument("--steps", type=int, default=10)
     p.add_argument("--step-length", type=float, default=0.25)
+    p.add_argument("--first-step-fraction", type=float, default=1.0)
     p.add_argument("--pelvis-band", type=float, nargs=2, default=(0.65, 0.80))
     a = p.parse_args()
     failed = []
@@ -32,11 +34,18 @@ def main():
     if len(truth) < 100 or not (a.pelvis_band[0] <= min(z) and max(z) <= a.pelvis_band[1]):
         failed.append("pelvis height band %s" % (a.pelvis_band,))
 
-    final_x = (a.steps - 1) * a.step_length  # the last step brings the feet side by side
+    # The planned final feet are the planner's last reference; the walk must also have been that long.
+    planned = rows(a.dir, "walk/planner/reference")[-1]
+    final_x = [float(planned["ankle_pose[%d].position.x" % foot]) for foot in (0, 1)]
+    expected_x = a.step_length * (a.steps - 2 + a.first_step_fraction)  # last step: side by side
+    print("planned final ankles x %.4f %.4f m (%d steps of %.3f m from standstill: %.4f m)" % (
+        final_x[0], final_x[1], a.steps, a.step_length, expected_x))
+    if any(abs(x - expected_x) > 1e-6 for x in final_x):
+        failed.append("planned final feet are not where %d steps of %.3f m end" % (a.steps, a.step_length))
     last = truth[-1]
-    for foot, y in ((0, -0.0975), (1, 0.0975)):
-        ex = float(last["foot_pose[%d].position.x" % foot]) - final_x
-        ey = float(last["foot_pose[%d].position.y" % foot]) - y
+    for foot in (0, 1):
+        ex = float(last["foot_pose[%d].position.x" % foot]) - final_x[foot]
+        ey = float(last["foot_pose[%d].position.y" % foot]) - float(planned["ankle_pose[%d].position.y" % foot])
         err = math.hypot(ex, ey)
         print("foot %d final error %.4f m (x %.4f, y %.4f)" % (foot, err, ex, ey))
         if err > a.final_tol:

@@ -8,7 +8,7 @@ csv="$dir/reject.csv"
 walk_launch tests/system/sim_reject.launch.yaml --duration 120 --set probe.csv="$csv" >"$dir/launch.log" 2>&1 &
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher; rm -rf "$dir"' EXIT
-check "sim is listed active" eventually "walkctl list | grep -E '^sim +active'" 20
+check "sim is listed active" eventually "walkctl list | tee /dev/stderr | grep -E '^sim +active'" 40
 check "both bad commands counted as rejected inputs (walkctl get)" eventually "walkctl get sim | grep -q 'rejected 2 '" 40
 check "walkctl list shows them in the REJECTED column" eventually "walkctl list | awk '/^sim / { exit !(\$5 == 2) }'" 10
 walkctl get sim

@@ -8,6 +8,7 @@ double lateral_sign(Foot foot) { return foot == Foot::left ? 1.0 : -1.0; }
 
 FootstepPlan::FootstepPlan(const GaitConfig& config)
     : step_width_m_(config.step_width_m),
+      first_step_fraction_(config.first_step_fraction),
       first_swing_(config.first_swing),
       planned_steps_(static_cast<std::size_t>(config.num_steps)) {
   steps_.reserve(planned_steps_);
@@ -49,7 +50,8 @@ void FootstepPlan::regenerate_from(std::size_t first_step, double step_length_m,
   steps_.reserve(planned_steps_);  // no-op, except once in a copy (vector copies drop spare capacity)
   steps_.resize(first_step);
   for (std::size_t index = first_step; index < total; ++index) {
-    const Footstep step = next_step(left_xy, right_xy, swing, step_length_m, index + 1 == total);
+    const double length_m = index == 0 ? first_step_fraction_ * step_length_m : step_length_m;
+    const Footstep step = next_step(left_xy, right_xy, swing, length_m, index + 1 == total);
     steps_.push_back(step);
     (swing == Foot::left ? left_xy : right_xy) = step.swing_to_xy;
     swing = other_foot(swing);

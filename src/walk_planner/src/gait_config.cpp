@@ -29,6 +29,8 @@ std::optional<ConfigError> validate(const GaitConfig& c) {
   const Rule rules[] = {
       {"step_length_m", c.step_length_m, c.step_length_m >= 0.0 && c.step_length_m <= kMaxStepLength_m,
        "in [0, 0.40] m"},
+      {"first_step_fraction", c.first_step_fraction, c.first_step_fraction > 0.0 && c.first_step_fraction <= 1.0,
+       "in (0, 1]"},
       {"step_width_m", c.step_width_m, c.step_width_m >= kMinStepWidth_m && c.step_width_m <= kMaxStepWidth_m,
        "in [0.17, 0.40] m (0.17 = sole width)"},
       {"step_time_s", c.step_time_s, c.step_time_s > 0.0, "> 0 s"},

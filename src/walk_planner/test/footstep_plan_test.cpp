@@ -32,6 +32,22 @@ TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
   EXPECT_NEAR(plan.final_midpoint_xy().y(), 0.0, kTol_m);
 }
 
+TEST(FootstepPlan, AHalfFirstStepShiftsEveryLaterFootstepByHalfAStep) {
+  GaitConfig config;
+  config.first_step_fraction = 0.5;
+  const FootstepPlan plan(config);
+  ASSERT_EQ(plan.size(), 10u);
+  EXPECT_NEAR(plan.step(0).swing_to_xy.x(), 0.5 * config.step_length_m, kTol_m);
+  for (std::size_t k = 1; k + 1 < plan.size(); ++k) {
+    EXPECT_NEAR(plan.step(k).swing_to_xy.x() - plan.step(k).stance_xy.x(), config.step_length_m, kTol_m) << k;
+  }
+  EXPECT_NEAR(plan.final_midpoint_xy().x(), 8.5 * config.step_length_m, kTol_m);
+  // A replan from a later step keeps the half first step.
+  FootstepPlan replanned = plan;
+  replanned.regenerate_from(3, config.step_length_m, false);
+  EXPECT_NEAR(replanned.final_midpoint_xy().x(), 8.5 * config.step_length_m, kTol_m);
+}
+
 TEST(FootstepPlan, EachStepStartsWhereThePreviousLeftTheFeet) {
   const FootstepPlan plan(GaitConfig{});
   for (std::size_t k = 1; k < plan.size(); ++k) {

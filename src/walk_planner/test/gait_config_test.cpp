@@ -53,6 +53,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"double_support_s", [](GaitConfig& c) { c.double_support_s = 0.9; }, "< step_time_s"},
         BadField{"step_length_m", [](GaitConfig& c) { c.step_length_m = 0.5; }, "[0, 0.40]"},
         BadField{"step_length_m", [](GaitConfig& c) { c.step_length_m = -0.1; }, "[0, 0.40]"},
+        BadField{"first_step_fraction", [](GaitConfig& c) { c.first_step_fraction = 0.0; }, "(0, 1]"},
+        BadField{"first_step_fraction", [](GaitConfig& c) { c.first_step_fraction = 1.5; }, "(0, 1]"},
         BadField{"step_width_m", [](GaitConfig& c) { c.step_width_m = 0.1; }, "sole width"},
         BadField{"num_steps", [](GaitConfig& c) { c.num_steps = 0; }, "[1, 1000]"},
         BadField{"com_height_m", [](GaitConfig& c) { c.com_height_m = 0.0; }, "> 0"},

@@ -48,7 +48,8 @@ void write_header(std::ostringstream& out, const urdf::ModelInterface& model,
   out << "<mujoco model=\"" << model.getName() << "\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       << "  <option timestep=\"" << mjcf::num(options.timestep_s)
-      << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" cone=\"pyramidal\"/>\n"
+      << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" cone=\"pyramidal\" noslip_iterations=\""
+      << options.contact.noslip_iterations << "\"/>\n"
       << "  <size njmax=\"600\" nconmax=\"150\"/>\n"
       << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/>"
          "<quality shadowsize=\"4096\"/></visual>\n"

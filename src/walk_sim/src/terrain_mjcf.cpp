@@ -15,7 +15,8 @@ std::string contact_attributes(const ContactParams& contact, double friction) {
   using mjcf::nums;
   return " contype=\"" + std::to_string(kTerrainContype) + "\" conaffinity=\"" +
          std::to_string(kTerrainConaffinity) + "\" group=\"" + std::to_string(kTerrainGeomGroup) +
-         "\" condim=\"3\" friction=\"" + nums({friction, 0.005, 0.0001}) + "\" solref=\"" +
+         "\" condim=\"" + (contact.torsional_friction_m > 0.0 ? "4" : "3") + "\" friction=\"" +
+         nums({friction, contact.torsional_friction_m, 0.0001}) + "\" solref=\"" +
          nums({contact.solref_timeconst_s, contact.solref_dampratio}) + "\" solimp=\"" +
          nums({contact.solimp[0], contact.solimp[1], contact.solimp[2]}) + "\"";
 }

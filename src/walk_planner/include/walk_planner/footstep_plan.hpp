@@ -37,7 +37,8 @@ class FootstepPlan {
   /// Midpoint of the two feet after the last step: where the walk comes to rest.
   Eigen::Vector2d final_midpoint_xy() const;
 
-  /// Replaces steps [first_step, end) with steps of `step_length_m`. With `stop`, step first_step
+  /// Replaces steps [first_step, end) with steps of `step_length_m` (step 0, from standstill, with
+  /// first_step_fraction of it). With `stop`, step first_step
   /// becomes the final side-by-side step; otherwise the total stays at the configured num_steps.
   /// No-op when first_step >= size(). Does not allocate (capacity reserved at construction).
   void regenerate_from(std::size_t first_step, double step_length_m, bool stop);
@@ -47,6 +48,7 @@ class FootstepPlan {
                      double step_length_m, bool is_final) const;
 
   double step_width_m_;
+  double first_step_fraction_;
   Foot first_swing_;
   std::size_t planned_steps_;
   std::vector<Footstep> steps_;

@@ -13,6 +13,10 @@ inline Foot other_foot(Foot foot) { return foot == Foot::left ? Foot::right : Fo
 /// Units are SI unless the name says otherwise. Defaults are the authors' gait (design brief, sec. 2).
 struct GaitConfig {
   double step_length_m = 0.25;     ///< forward distance stance ankle -> swing touchdown [m], 0..0.40
+  /// The first step from standstill is this fraction of step_length_m, (0, 1]. 1 is the paper's
+  /// gait; with it the first swing leg lands 0.22 m ahead of the pelvis, at full stretch. 0.5 (the
+  /// usual half first step) was measured to make this simulation fall (docs/decisions.md).
+  double first_step_fraction = 1.0;
   double step_width_m = 0.195;     ///< lateral distance between the two ankles [m], 0.17..0.40
   double step_time_s = 0.9;        ///< one step = single support + double support [s]
   double double_support_s = 0.1;   ///< double support between two steps [s], 0 < ds < step_time_s

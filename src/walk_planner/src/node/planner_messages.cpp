@@ -38,6 +38,7 @@ std::uint32_t phase_of(const GaitSample& s) {
 GaitConfig gait_config_from(const walk::config::ConfigReader& gait) {
   GaitConfig c;
   c.step_length_m = gait.number_or("step_length_m", c.step_length_m, 0.0, kMaxStepLength_m);
+  c.first_step_fraction = gait.number_or("first_step_fraction", c.first_step_fraction, 0.01, 1.0);
   c.step_width_m = gait.number_or("step_width_m", c.step_width_m, kMinStepWidth_m, kMaxStepWidth_m);
   c.step_time_s = gait.number_or("step_time_s", c.step_time_s, 0.2, 5.0);
   c.double_support_s = gait.number_or("double_support_s", c.double_support_s, 0.01, 4.0);

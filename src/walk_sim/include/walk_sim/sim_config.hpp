@@ -30,6 +30,14 @@ struct ContactParams {
   double solref_timeconst_s = 0.004;  ///< >= 2 timesteps at 1 kHz (MuJoCo's stability rule)
   double solref_dampratio = 1.0;      ///< critically damped: no bounce
   std::array<double, 3> solimp{0.95, 0.99, 0.001};  ///< dmin, dmax, width [m]
+  /// MuJoCo's soft friction lets a loaded sole creep under a torque well inside the friction cone
+  /// (measured: 1-3 deg of stance-foot yaw per step from the swing leg's reaction); the noslip
+  /// post-solver removes that creep, as a rubber sole on a floor does not creep. 0 disables.
+  int noslip_iterations = 0;
+  /// Torsional friction of the sole's contact patch [m] (MuJoCo condim 4: yaw torque limit = this x
+  /// normal force per contact). A point contact has none; a 0.25 x 0.17 m rubber patch resists about
+  /// mu x its mean radius. 0 = condim 3 (no torsional friction).
+  double torsional_friction_m = 0.0;
   // Friction comes from the terrain (Terrain::ground_friction, per obstacle): MuJoCo takes the
   // larger of the two geoms' friction, and the soles carry a negligible one.
 };

@@ -47,6 +47,8 @@ void read_contact(const ConfigReader& cfg, ContactParams& contact) {
   } else {
     cfg.number_or("solimp", 0.0, 0.0, 1.0);
   }
+  contact.noslip_iterations = cfg.integer_or("noslip_iterations", contact.noslip_iterations, 0, 100);
+  contact.torsional_friction_m = cfg.number_or("torsional_friction_m", contact.torsional_friction_m, 0.0, 0.2);
   cfg.finish();
 }
 
