@@ -27,6 +27,9 @@ contact:                      # MuJoCo soft contact of the soles
   solref_timeconst_s: 0.004
   solref_dampratio: 1.0
   solimp: [0.95, 0.99, 0.001]
+  noslip_iterations: 0        # MuJoCo noslip post-solver (removes soft-friction creep); 0 = off
+  torsional_friction_m: 0.0   # > 0: condim 4 with this torsional friction; 0 = condim 3
+                              # (both measured on the open-loop walk: docs/decisions.md)
 
 # Sensor errors (standard deviations; 0 disables), drawn once per tick from one generator seeded by
 # `seed`: the same seed and commands give bit-identical sensor streams.
