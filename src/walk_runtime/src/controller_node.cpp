@@ -5,6 +5,7 @@
 
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
+#include "walk_runtime/node_main.hpp"
 #include "walk_runtime/tick_buffer.hpp"
 
 namespace walk::runtime {
@@ -90,26 +91,14 @@ class ControllerLoop {
 }  // namespace
 
 int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter) {
-  NodeOptions options;
-  try {
-    options = parse_node_args(argc, argv, default_name);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", default_name.c_str(), e.what());
-    return 2;
-  }
-  NodeRuntime node(options);
-  try {
+  return run_node(argc, argv, default_name, [&](NodeRuntime& node) {
     const auto cfg = node.load_config();
     adapter.configure(cfg, node.parameters());
     cfg.finish();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "[%s] configuration failed: %s\n", options.name.c_str(), e.what());
-    node.fail(e.what());
-    return 2;
-  }
-  ControllerLoop loop(node, adapter);
-  node.configured();
-  return node.spin([&] { loop.on_wake(); });
+    ControllerLoop loop(node, adapter);
+    node.configured();
+    return node.spin([&] { loop.on_wake(); });
+  });
 }
 
 }  // namespace walk::runtime

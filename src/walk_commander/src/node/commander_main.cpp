@@ -12,6 +12,7 @@
 #include "walk_commander/joint_commander.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
+#include "walk_runtime/node_main.hpp"
 #include "walk_runtime/tick_buffer.hpp"
 
 using namespace walk;
@@ -181,27 +182,14 @@ class CommanderLoop {
 }  // namespace
 
 int main(int argc, char** argv) {
-  runtime::NodeOptions options;
-  CommanderSettings settings;
-  try {
-    options = runtime::parse_node_args(argc, argv, "commander");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "walk_commander: %s\n", e.what());
-    return 2;
-  }
-  runtime::NodeRuntime node(options);
-  try {
+  return runtime::run_node(argc, argv, "commander", [](runtime::NodeRuntime& node) {
     const auto cfg = node.load_config();
-    settings = load_settings(cfg);
+    const CommanderSettings settings = load_settings(cfg);
     cfg.finish();
     const auto model = walk_kinematics::RobotModel::loadUrdfFile(settings.urdf);
     CommanderLoop loop(node, settings, model);
     node.configured();
     const double idle_s = std::min(0.1, settings.correction_deadline_s / 4.0);
     return node.spin([&] { loop.on_wake(); }, idle_s);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "[%s] %s\n", options.name.c_str(), e.what());
-    node.fail(e.what());
-    return 2;
-  }
+  });
 }

@@ -10,6 +10,7 @@
 #include "planner_messages.hpp"
 #include "walk_planner/walking_pattern.hpp"
 #include "walk_runtime/node.hpp"
+#include "walk_runtime/node_main.hpp"
 
 using namespace walk;
 
@@ -108,15 +109,7 @@ class PlannerLoop {
 }  // namespace
 
 int main(int argc, char** argv) {
-  runtime::NodeOptions options;
-  try {
-    options = runtime::parse_node_args(argc, argv, "planner");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "walk_planner: %s\n", e.what());
-    return 2;
-  }
-  runtime::NodeRuntime node(options);
-  try {
+  return runtime::run_node(argc, argv, "planner", [](runtime::NodeRuntime& node) {
     const auto cfg = node.load_config();
     const double auto_start_s = cfg.number_or("auto_start_s", -1.0, -1.0, 1e6);
     const auto gait = walk_planner::gait_config_from(cfg.section("gait"));
@@ -124,9 +117,5 @@ int main(int argc, char** argv) {
     PlannerLoop loop(node, gait, auto_start_s);
     node.configured();
     return node.spin([&] { loop.on_wake(); });
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "[%s] %s\n", options.name.c_str(), e.what());
-    node.fail(e.what());
-    return 2;
-  }
+  });
 }

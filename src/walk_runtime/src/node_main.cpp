@@ -1,0 +1,28 @@
+#include "walk_runtime/node_main.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "walk_runtime/node_args.hpp"
+
+namespace walk::runtime {
+
+int run_node(int argc, char** argv, const std::string& default_name, const std::function<int(NodeRuntime&)>& body) {
+  NodeOptions options;
+  try {
+    options = parse_node_args(argc, argv, default_name);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", default_name.c_str(), e.what());
+    return 2;
+  }
+  NodeRuntime node(options);
+  try {
+    return body(node);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[%s] %s\n", options.name.c_str(), e.what());
+    node.fail(e.what());
+    return 2;
+  }
+}
+
+}  // namespace walk::runtime
