@@ -3,8 +3,9 @@
 // JointCommand and three controllers' Corrections at --rate (default 1000 Hz), node statuses at 2 Hz,
 // launcher status at 5 Hz, a request and a reply per second and a walk command every 5 s, for
 // --duration seconds (default 60); then stops the recorder with SIGINT and reports, per topic,
-// published vs recorded messages, and the recorder's CPU time over wall time (steady state from
-// /proc while publishing, and getrusage over its whole life). Exit 0 when nothing was lost.
+// published vs recorded messages (and the totals, messages/s), and the recorder's CPU time over wall
+// time (steady state from /proc while publishing, and getrusage over its whole life). Exit 0 when
+// nothing was lost.
 // Samples come from bench_samples.hpp, so the file is also a conformance input (verify_recording.mjs --bench).
 #include <signal.h>
 #include <spawn.h>
@@ -213,6 +214,7 @@ int main(int argc, char** argv) {
       {launcher.name, launcher.published}, {request.name, request.published}, {reply.name, reply.published},
       {walk.name, walk.published}};
   int missing_topics = 0;
+  std::uint64_t published_total = 0, recorded_total = 0;
   try {
     const auto recorded = recorded_counts(file);
     std::printf("%-30s %10s %10s %8s\n", "topic", "published", "recorded", "missing");
@@ -222,6 +224,8 @@ int main(int argc, char** argv) {
       std::printf("%-30s %10llu %10llu %8lld\n", topic.c_str(), static_cast<unsigned long long>(count),
                   static_cast<unsigned long long>(got), static_cast<long long>(count) - static_cast<long long>(got));
       if (got != count) ++missing_topics;
+      published_total += count;
+      recorded_total += got;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk_record_bench: reading %s: %s\n", file.c_str(), e.what());
@@ -229,6 +233,10 @@ int main(int argc, char** argv) {
   }
   std::printf("published %llu ticks in %.2f s (%.1f Hz)\n", static_cast<unsigned long long>(tick), publish_wall_s,
               static_cast<double>(tick) / publish_wall_s);
+  std::printf("messages: %llu published, %llu recorded, %lld missing; %.0f messages/s\n",
+              static_cast<unsigned long long>(published_total), static_cast<unsigned long long>(recorded_total),
+              static_cast<long long>(published_total) - static_cast<long long>(recorded_total),
+              static_cast<double>(published_total) / publish_wall_s);
   std::printf("recorder CPU while publishing: %.2f s / %.2f s wall = %.1f%% of one core\n", cpu_publishing,
               publish_wall_s, 100.0 * cpu_publishing / publish_wall_s);
   std::printf("recorder CPU over its life (getrusage): %.2f s / %.2f s wall = %.1f%% of one core\n", cpu_life, life_s,
