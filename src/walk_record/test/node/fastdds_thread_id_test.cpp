@@ -1,4 +1,4 @@
-// The recorder's replacement of Fast DDS's WriterProxy::get_thread_id() (src/node/fastdds_thread_id.cpp):
+// The recorder's replacement of Fast DDS's WriterProxy::get_thread_id() (fastdds_thread_id.cpp):
 // symbol lookup, which libfastrtps's PLT uses too, finds it before the library's own, and it returns
 // each thread's kernel id. The DDS tests of this binary then run through it under Fast DDS's own
 // assertions (mutex owner == calling thread).
