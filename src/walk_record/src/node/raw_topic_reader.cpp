@@ -37,6 +37,10 @@ dds::DataReaderQos recorder_qos(const walk::topics::TopicInfo& topic) {
   // recorder only stores it, and each of them restarts a timer per sample (a thread wake-up: about
   // a third of the recorder's CPU at 1 kHz, measured). Asking for none is compatible with every
   // writer of the profile: a reader may request less than a writer offers.
+  // Keyed types (Correction, NodeStatus): the writers then send each sample's key hash inline, so DDS
+  // need not find its instance by RawPubSubType::getKey (a deserialization and an MD5 per sample, 3 %
+  // of the recorder's perf samples at 1 kHz). Not part of QoS matching.
+  qos.expects_inline_qos(make_generated_type(topic.type_name)->m_isGetKeyDefined);
   qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
   qos.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
   return qos;
