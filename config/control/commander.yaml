@@ -2,6 +2,8 @@
 urdf: config/robot/surena_v.urdf
 blend_time_s: 1.0             # start-up blend from the measured joints to the first IK solution
 velocity_limit_scale: 1.0     # fraction of the URDF joint velocity limits
+pelvis_pitch_rad: 0.0         # constant pelvis pitch (+ forward); -0.1 frees the hip flexion limit at a
+                              # lower CoM, but that walk fell here (docs/decisions.md)
 correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
                               # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
 decay_time_constant_s: 0.2    # a dropped controller's last correction decays with this time constant

@@ -54,7 +54,9 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
   input.right_ankle_in_world = target.ankle[0].pose();
   input.left_ankle_in_world = target.ankle[1].pose();
   const double pelvis_yaw = 0.5 * (target.ankle[0].yaw_rad() + target.ankle[1].yaw_rad());
-  input.pelvis_rotation_in_world = Eigen::AngleAxisd(pelvis_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  input.pelvis_rotation_in_world = (Eigen::AngleAxisd(pelvis_yaw, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(config_.pelvis_pitch_rad, Eigen::Vector3d::UnitY()))
+                                       .toRotationMatrix();
   const auto placed = placement_.solve(input);
   out.com_error_m = placed.com_error_m;
   out.world_T_pelvis = placed.world_T_pelvis;

@@ -49,6 +49,25 @@ TEST(JointCommander, PlacesTheWholeBodyComAndTheAnkles) {
   EXPECT_GT(out.world_T_pelvis.translation().z(), target.com_in_world.z() + 0.05);  // heavy legs: pelvis above CoM
 }
 
+TEST(JointCommander, ABackwardPelvisLeanMovesTheHipsTowardsExtensionAndKeepsTheTargets) {
+  JointCommander upright(model(), {0.5, 1.0});
+  JointCommander leaning(model(), {0.5, 1.0, -0.1});
+  upright.reset({});
+  leaning.reset({});
+  const auto target = standing_target(0.61);
+  const auto straight = settle(upright, target, 2.0);
+  const auto leaned = settle(leaning, target, 2.0);
+  ASSERT_EQ(leaned.status, CommandStatus::kOk);
+  const Eigen::Vector3d pelvis_x = leaned.world_T_pelvis.rotation().col(0);
+  EXPECT_NEAR(std::atan2(pelvis_x.z(), pelvis_x.x()), 0.1, 1e-9);  // the nose is up by 0.1 rad
+  for (const int hip_pitch : {2, 8}) EXPECT_GT(leaned.q_rad[hip_pitch], straight.q_rad[hip_pitch] + 0.05);
+  walk_kinematics::ForwardKinematics fk(model());
+  fk.update(leaned.world_T_pelvis, to_eigen(leaned.q_rad));
+  EXPECT_LT((fk.comInWorld() - target.com_in_world).norm(), 1e-6);
+  const auto left = fk.worldPose(model().footFrame(walk_kinematics::Leg::left));
+  EXPECT_LT((left.translation() - target.ankle[1].position_in_world).norm(), 1e-6);
+}
+
 TEST(JointCommander, BlendsFromTheMeasuredPoseWithoutAJump) {
   JointCommander commander(model(), {1.0, 1.0});
   walk_control::JointVector measured{};

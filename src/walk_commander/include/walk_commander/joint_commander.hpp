@@ -1,7 +1,7 @@
 #pragma once
 // The IK / joint commander's core: a corrected gait target in, 12 joint position targets out.
 //
-//   1. pelvis placement: the pelvis (upright, yaw between the feet) is placed so that the whole-body
+//   1. pelvis placement: the pelvis (yaw between the feet, pitch from config) is placed so that the whole-body
 //      CoM, legs from IK, is at the target CoM (the legs are about 15 kg each: pelvis != CoM);
 //   2. leg IK for both ankle poses relative to the pelvis; a leg at a joint limit or out of reach keeps
 //      the IK's best joints, clamped to the limits by step 4, and is reported;
@@ -19,6 +19,9 @@ namespace walk_commander {
 struct CommanderConfig {
   double blend_time_s = 1.0;          // start-up blend from the measured pose [s]
   double velocity_limit_scale = 1.0;  // fraction of the URDF joint velocity limits, (0, 1]
+  // Constant pelvis pitch about its y axis (+ = leaning forward). A backward lean moves every hip
+  // pitch towards extension, away from the -30.5 deg flexion limit a lower CoM runs into.
+  double pelvis_pitch_rad = 0.0;
 };
 
 enum class CommandStatus {
