@@ -14,12 +14,13 @@ walk_add_library(walk_kinematics
   src/forward_kinematics.cpp
   src/leg_ik.cpp
   src/whole_body_placement.cpp
+  src/soft_reach.cpp
   DEPS Eigen3::Eigen urdfdom::urdfdom_model)
 
 walk_add_gtest(robot_model_test test/robot_model_test.cpp DEPS walk_kinematics)
 walk_add_gtest(forward_kinematics_test test/forward_kinematics_test.cpp DEPS walk_kinematics)
 walk_add_gtest(leg_ik_test test/leg_ik_test.cpp DEPS walk_kinematics)
-walk_add_gtest(whole_body_placement_test test/whole_body_placement_test.cpp DEPS walk_kinematics)
+walk_add_gtest(whole_body_placement_test test/whole_body_placement_test.cpp test/soft_reach_test.cpp DEPS walk_kinematics)
 
 walk_add_benchmark(kinematics_bench bench/kinematics_bench.cpp DEPS walk_kinematics)
 if(TARGET kinematics_bench)

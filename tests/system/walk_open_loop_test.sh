@@ -10,11 +10,10 @@ walk_launch config/launch/walk_open_loop.yaml --set recorder.output="$dir/walk.m
   --set recorder.overwrite=true --duration 600 >"$log" 2>&1
 check "the run ended by the simulator reaching its end time" grep -q "sim exited with code 0" "$log"
 check "export the recording" walk_export "$dir/walk.mcap" "$dir/csv"
-# Final tolerance: open loop on this simulation the robot yaws a few degrees at touchdowns, which
-# shows as lateral drift of the final feet (measured 0.02-0.26 m depending on the contact model);
-# 0.35 m still fails on a fall or a walk that stops early. No joint-step bound here: at toe-off the
-# rear leg stretches and the limiter moves it at the velocity limit (docs/decisions.md).
-python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.35 \
+# The issue's targets: both feet within 2 cm of their planned final positions (measured 1-3 mm over
+# three noise seeds), and no joint command step that the velocity limiter had to cut (its limit is
+# 0.03 rad per 5 ms tick; measured largest 0.025, the swing knee at lift-off).
+python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.02 --max-joint-step 0.028 \
   || fail "walk checks (numbers above)"
 echo "open-loop walk test passed"
 rm -rf "$dir"

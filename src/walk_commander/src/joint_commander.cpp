@@ -28,7 +28,9 @@ walk_control::JointLimits JointCommander::limits_from(const walk_kinematics::Rob
 }
 
 JointCommander::JointCommander(const walk_kinematics::RobotModel& model, const CommanderConfig& config)
-    : config_(config), placement_(model), limiter_(limits_from(model, config.velocity_limit_scale)) {}
+    : config_(config),
+      placement_(model, {1e-9, 20, config.soft_reach_band_m}),
+      limiter_(limits_from(model, config.velocity_limit_scale)) {}
 
 void JointCommander::reset(const walk_control::JointVector& measured_q_rad) {
   limiter_.reset(measured_q_rad);

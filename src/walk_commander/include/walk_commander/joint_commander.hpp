@@ -22,6 +22,8 @@ struct CommanderConfig {
   // Constant pelvis pitch about its y axis (+ = leaning forward). A backward lean moves every hip
   // pitch towards extension, away from the -30.5 deg flexion limit a lower CoM runs into.
   double pelvis_pitch_rad = 0.0;
+  // > 0: ankle targets near full leg reach are pulled back within this band (no straight-knee snap).
+  double soft_reach_band_m = 0.0;
 };
 
 enum class CommandStatus {

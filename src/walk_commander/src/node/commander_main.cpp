@@ -33,6 +33,7 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.core.blend_time_s = cfg.number_or("blend_time_s", 1.0, 0.0, 10.0);
   s.core.velocity_limit_scale = cfg.number_or("velocity_limit_scale", 1.0, 0.05, 1.0);
   s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", 0.0, -0.3, 0.3);
+  s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", 0.004, 0.0, 0.05);
   s.correction_deadline_s = cfg.number_or("correction_deadline_s", 0.5, 0.0005, 5.0);
   s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", 0.2, 0.005, 5.0);
   if (cfg.has_section("sum_limits")) {

@@ -47,6 +47,8 @@ class LegIk {
   LegIkResult solve(Leg leg, const Eigen::Isometry3d& ankle_in_pelvis) const;
 
   double thighLengthM() const { return thigh_m_; }
+  /// The point the hip axes meet (the hip-ankle distance is measured from it), pelvis frame.
+  const Eigen::Vector3d& hipInPelvis(Leg leg) const { return legs_[static_cast<std::size_t>(leg)].hip_in_pelvis; }
   double shankLengthM() const { return shank_m_; }
 
  private:

@@ -28,6 +28,7 @@ struct PlacementOutput {
   LegIkResult right_leg;
   LegIkResult left_leg;
   double com_error_m = 0.0;  ///< |c_desired - c(q, world_T_pelvis)|
+  double reach_shortened_m[2] = {0.0, 0.0};  ///< right, left: how far soft reach pulled each ankle back
   int iterations = 0;
 };
 
@@ -41,6 +42,9 @@ class WholeBodyPlacement {
   struct Options {
     double tolerance_m = 1e-9;
     int max_iterations = 20;
+    /// > 0: ankle targets within 2 bands of full leg reach are pulled back smoothly (soft_reach.hpp),
+    /// so a knee never snaps straight; 0: exact targets, the IK reports them unreachable.
+    double soft_reach_band_m = 0.0;
   };
 
   explicit WholeBodyPlacement(const RobotModel& model);
@@ -55,6 +59,7 @@ class WholeBodyPlacement {
   Eigen::Vector3d evaluate(const PlacementInput& input, const Eigen::Vector3d& pelvis_in_world,
                            PlacementOutput& output);
   void measureNominalStance(const RobotModel& model);
+  LegIkResult solveLeg(Leg leg, const Eigen::Isometry3d& ankle_in_pelvis, double& shortened_m) const;
 
   Options options_;
   LegIk leg_ik_;
