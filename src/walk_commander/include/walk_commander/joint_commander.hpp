@@ -3,7 +3,8 @@
 //
 //   1. pelvis placement: the pelvis (yaw between the feet, pitch from config) is placed so that the whole-body
 //      CoM, legs from IK, is at the target CoM (the legs are about 15 kg each: pelvis != CoM);
-//   2. leg IK for both ankle poses relative to the pelvis; a leg at a joint limit or out of reach keeps
+//   2. leg IK for both ankle poses relative to the pelvis, each pulled back smoothly when it nears full
+//      leg reach (soft_reach_band_m: no straight-knee snap); a leg at a joint limit or out of reach keeps
 //      the IK's best joints, clamped to the limits by step 4, and is reported;
 //   3. start-up blend: from the measured joints at reset() to the IK solution over blend_time_s, so the
 //      first command never jumps;
