@@ -91,14 +91,10 @@ Participant::Participant(const std::string& name, int domain_id, ParticipantKind
                          dds::DomainParticipantListener* listener) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
-  // Discovery tuned for one machine with short-lived tools: announce every 0.5 s (default 3 s, so a
-  // lost first announcement left a new walkctl blind for seconds) and forget a killed process after
-  // 3 s (default 20 s).
-  auto& discovery = qos.wire_protocol().builtin.discovery_config;
-  discovery.leaseDuration_announcementperiod = seconds(kDiscoveryAnnouncement_s);
-  discovery.leaseDuration = seconds(kDiscoveryLease_s);
-  discovery.initial_announcements.count = 10;
-  discovery.initial_announcements.period = seconds(0.05);
+  // Announce every 0.5 s (default 3 s: a new walkctl whose first announcements were missed stayed
+  // blind for seconds). The lease stays at Fast DDS's 20 s: with 3 s, one full real-time run in CI
+  // never started (no endpoint matched in 30 s; cause not proven, the lease was the suspect).
+  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod = seconds(kDiscoveryAnnouncement_s);
   if (kind == ParticipantKind::kNode) {
     const std::string mark = kNodeParticipantMark;
     qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(mark.begin(), mark.end()));

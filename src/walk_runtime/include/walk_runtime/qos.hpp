@@ -22,7 +22,6 @@ inline constexpr double kLivelinessLease_s = 0.5;
 inline constexpr int kControlLoopHistoryDepth = 32;
 inline constexpr double kReliableHeartbeatPeriod_s = 0.1;  // RTPS heartbeat of reliable writers
 inline constexpr double kDiscoveryAnnouncement_s = 0.5;  // participant announcements
-inline constexpr double kDiscoveryLease_s = 3.0;          // a silent participant is gone after this
 inline constexpr int kMaxInstances = 256;  // nodes per keyed state topic (NodeStatus)
 
 }  // namespace walk::runtime
