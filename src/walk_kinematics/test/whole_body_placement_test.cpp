@@ -99,6 +99,28 @@ TEST(WholeBodyPlacement, WalkingStanceConvergesWithFeetWhereAsked) {
   EXPECT_LE(output.iterations, 10);
 }
 
+TEST(WholeBodyPlacement, SoftReachKeepsAStretchedLegBentAndOnlyThatLegShort) {
+  // The rear foot far behind a high CoM: beyond full reach for exact targets.
+  PlacementInput input = walkingInput();
+  input.com_in_world << 0.20, 0.0, 0.625;
+  input.right_ankle_in_world.translation() << 0.0, -0.0975, 0.055;
+  WholeBodyPlacement exact(surenaModel());
+  const PlacementOutput stretched = exact.solve(input);
+  ASSERT_EQ(stretched.right_leg.status, LegIkStatus::unreachable);
+
+  WholeBodyPlacement soft(surenaModel(), {1e-9, 20, 0.004});
+  const PlacementOutput output = soft.solve(input);
+  ASSERT_EQ(output.status, PlacementStatus::ok);
+  EXPECT_LT(independentComError(input, output), kComTolM);
+  EXPECT_GT(output.reach_shortened_m[0], 0.0);
+  EXPECT_LT(output.reach_shortened_m[0], 0.05);
+  EXPECT_EQ(output.reach_shortened_m[1], 0.0);
+  EXPECT_GT(output.q(firstJointOf(Leg::right) + 3), 0.1);  // the knee stays bent
+  ForwardKinematics fk(surenaModel());
+  fk.update(output.world_T_pelvis, output.q);
+  EXPECT_TRUE(fk.worldPose(surenaModel().footFrame(Leg::left)).isApprox(input.left_ankle_in_world, 1e-9));
+}
+
 TEST(WholeBodyPlacement, ConvergesOverASweepOfComPositions) {
   WholeBodyPlacement placement(surenaModel());
   std::mt19937 rng(5);
