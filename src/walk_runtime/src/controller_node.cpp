@@ -1,6 +1,5 @@
 #include "walk_runtime/controller_node.hpp"
 
-#include <cstdio>
 #include <optional>
 
 #include "walk_runtime/input_checks.hpp"

@@ -42,6 +42,10 @@ class UrdfComposer {
   urdf::ModelInterfaceSharedPtr model_;
 };
 
+Eigen::Vector3d site_position(const mjData* d, int site) {
+  return Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+}
+
 Eigen::Matrix3d site_rotation(const mjData* d, int site) {
   Eigen::Matrix3d r;
   for (int i = 0; i < 3; ++i)
@@ -75,12 +79,19 @@ void set_random_state(const urdf::ModelInterface& urdf_model, const mjModel* m, 
   base.rotate(base_rotation);
 }
 
-TEST(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
-  Simulation sim(test::urdf_path(), SimConfig{});
+/// The simulator's model with a scratch mjData, and the URDF it was built from.
+class MjcfKinematics : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(urdf_model); }
+  void TearDown() override { mj_deleteData(d); }
+
+  Simulation sim{test::urdf_path(), SimConfig{}};
   const mjModel* m = sim.model();
   mjData* d = mj_makeData(m);
-  auto urdf_model = urdf::parseURDFFile(test::urdf_path());
-  ASSERT_TRUE(urdf_model);
+  urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(test::urdf_path());
+};
+
+TEST_F(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
   UrdfComposer composer(urdf_model);
 
   std::vector<std::string> frames = {kImuFrame};
@@ -100,26 +111,18 @@ TEST(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
       const int site = mj_name2id(m, mjOBJ_SITE, frame.c_str());
       ASSERT_GE(site, 0) << frame;
       const Eigen::Isometry3d expected = composer.link_in_world(frame, base, q);
-      const Eigen::Vector3d mujoco_position(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
-                                            d->site_xpos[3 * site + 2]);
-      worst_position = std::max(worst_position, (mujoco_position - expected.translation()).norm());
+      worst_position = std::max(worst_position, (site_position(d, site) - expected.translation()).norm());
       worst_rotation = std::max(
           worst_rotation, (site_rotation(d, site) - expected.rotation()).cwiseAbs().maxCoeff());
     }
   }
-  mj_deleteData(d);
   EXPECT_LT(worst_position, 1e-9) << "metres";
   EXPECT_LT(worst_rotation, 1e-9) << "rotation matrix entries";
 }
 
 // The controllers' kinematics library (walk_kinematics, urdfdom + Eigen) against MuJoCo's own:
 // frames and whole-body CoM for random configurations.
-TEST(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
-  Simulation sim(test::urdf_path(), SimConfig{});
-  const mjModel* m = sim.model();
-  mjData* d = mj_makeData(m);
-  auto urdf_model = urdf::parseURDFFile(test::urdf_path());
-  ASSERT_TRUE(urdf_model);
+TEST_F(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
   const auto model = walk_kinematics::RobotModel::loadUrdfFile(test::urdf_path());
   walk_kinematics::ForwardKinematics fk(model);
   std::mt19937 rng(7);
@@ -137,8 +140,7 @@ TEST(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
       for (const char* frame : {kSoleFrames[f], kFtFrames[f], kBumpFrames[f][0], kBumpFrames[f][2]}) {
         const int site = mj_name2id(m, mjOBJ_SITE, frame);
         const auto pose = fk.worldPose(model.requireFrame(frame));
-        const Eigen::Vector3d mujoco(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
-        worst_position = std::max(worst_position, (mujoco - pose.translation()).norm());
+        worst_position = std::max(worst_position, (site_position(d, site) - pose.translation()).norm());
         worst_rotation = std::max(worst_rotation, (site_rotation(d, site) - pose.rotation()).cwiseAbs().maxCoeff());
       }
     }
@@ -147,16 +149,12 @@ TEST(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
                                      d->subtree_com[3 * pelvis + 2]);
     worst_com = std::max(worst_com, (mujoco_com - fk.comInWorld()).norm());
   }
-  mj_deleteData(d);
   EXPECT_LT(worst_position, 1e-9) << "metres";
   EXPECT_LT(worst_rotation, 1e-9) << "rotation matrix entries";
   EXPECT_LT(worst_com, 1e-9) << "metres";
 }
 
-TEST(MjcfKinematics, MassesAndJointLimitsComeFromTheUrdf) {
-  Simulation sim(test::urdf_path(), SimConfig{});
-  const mjModel* m = sim.model();
-  auto urdf_model = urdf::parseURDFFile(test::urdf_path());
+TEST_F(MjcfKinematics, MassesAndJointLimitsComeFromTheUrdf) {
   for (const char* name : kJointNames) {
     const int j = mj_name2id(m, mjOBJ_JOINT, name);
     ASSERT_GE(j, 0) << name;
