@@ -9,7 +9,12 @@ timing: lockstep              # lockstep: step only when JointCommand k arrived 
 urdf: config/robot/surena_v.urdf
 scenario: config/scenarios/flat.yaml   # terrain and robot placement (config/scenarios/*.yaml)
 max_sim_time_s: 0             # 0 = run until stopped; else exit 0 once this sim time is published
-republish_period_s: 0.1       # lockstep: re-publish the current tick this often while waiting
+republish_period_s: 2.0       # lockstep: re-publish the current tick this often while waiting (a safety
+                              # net only: control-loop topics are TRANSIENT_LOCAL, so late readers get it)
+lockstep:                     # the lockstep start and the recorder's back-pressure (docs/timing.md)
+  roll_call_timeout_s: 60     # tick 0 waits until every launched process is configured, at most this long
+  roll_call_launcher_wait_s: 3  # not started by walk_launch: start after this long without its table
+  recorder_window_ticks: 8    # never step more than this many ticks ahead of the recorder's progress
 realtime:
   hold_after_missed_ticks: 20 # no new command for this many ticks: hold the measured position (once)
 

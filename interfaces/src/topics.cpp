@@ -2,8 +2,8 @@
 
 namespace walk::topics {
 
-const std::array<TopicInfo, 11>& all() {
-  static const std::array<TopicInfo, 11> table{{
+const std::array<TopicInfo, kTopicCount>& all() {
+  static const std::array<TopicInfo, kTopicCount> table{{
       {kSensorState, "walk::msg::SensorState", false},
       {kGroundTruth, "walk::msg::GroundTruth", false},
       {kGaitReference, "walk::msg::GaitReference", false},
@@ -15,6 +15,7 @@ const std::array<TopicInfo, 11>& all() {
       {kRequest, "walk::msg::Request", false},
       {kReply, "walk::msg::Reply", false},
       {kLauncherStatus, "walk::msg::LauncherStatus", true},
+      {kRecordProgress, "walk::msg::RecordProgress", false},
   }};
   return table;
 }

@@ -53,16 +53,24 @@ def main():
 
     if a.max_joint_step is not None:
         commands = rows(a.dir, "walk/commander/joint_command")
-        worst, worst_tick, prev = 0.0, None, None
+        worst, worst_tick, prev, prev_tick, gaps = 0.0, None, None, None, 0
         for r in commands:
             q = [float(r["position[%d]" % j]) for j in range(12)]
+            tick = int(r["stamp.tick"])
             if any(not math.isfinite(v) for v in q):
-                failed.append("non-finite joint command at tick %s" % r["stamp.tick"])
-            if prev is not None:
+                failed.append("non-finite joint command at tick %s" % tick)
+            if prev_tick is not None and tick == prev_tick:
+                continue  # a re-sent answer to the same tick
+            # A step is measured between consecutive ticks only: across a missing tick it would be two.
+            if prev_tick is not None and tick != prev_tick + 1:
+                gaps += 1
+            elif prev is not None:
                 step = max(abs(x - y) for x, y in zip(q, prev))
                 if step > worst:
-                    worst, worst_tick = step, r["stamp.tick"]
-            prev = q
+                    worst, worst_tick = step, tick
+            prev, prev_tick = q, tick
+        if gaps:
+            failed.append("%d gaps in the recorded joint commands (a lockstep recording must be complete)" % gaps)
         print("joint commands %d, largest per-tick step %.5f rad at tick %s" % (len(commands), worst, worst_tick))
         if worst > a.max_joint_step:
             failed.append("joint command step %.5f > %.5f rad" % (worst, a.max_joint_step))

@@ -9,6 +9,7 @@ log="$dir/launch.log"
 walk_launch config/launch/walk_open_loop.yaml --set recorder.output="$dir/walk.mcap" \
   --set recorder.overwrite=true --duration 600 >"$log" 2>&1
 check "the run ended by the simulator reaching its end time" grep -q "sim exited with code 0" "$log"
+check "the recording is complete (nothing dropped, nothing lost upstream)" grep -q "(0 dropped, 0 lost upstream)" "$log"
 check "export the recording" walk_export "$dir/walk.mcap" "$dir/csv"
 # The targets: both feet within 2 cm of their planned final positions (measured 1-3 mm over
 # three noise seeds), and no joint command step that the velocity limiter had to cut (its limit is

@@ -20,6 +20,7 @@ inline constexpr const char* kNodeStatus = "walk/node/status";
 inline constexpr const char* kRequest = "walk/node/request";
 inline constexpr const char* kReply = "walk/node/reply";
 inline constexpr const char* kLauncherStatus = "walk/launcher/status";
+inline constexpr const char* kRecordProgress = "walk/record/progress";
 
 // Name the launcher answers to on walk/node/request.
 inline constexpr const char* kLauncherName = "launcher";
@@ -31,7 +32,8 @@ struct TopicInfo {
 };
 
 // Every topic of the system, for the recorder and walkctl.
-const std::array<TopicInfo, 11>& all();
+inline constexpr std::size_t kTopicCount = 12;
+const std::array<TopicInfo, kTopicCount>& all();
 const TopicInfo* find(std::string_view topic);
 
 }  // namespace walk::topics
@@ -51,5 +53,6 @@ WALK_TYPE_SUPPORT(NodeStatus)
 WALK_TYPE_SUPPORT(Request)
 WALK_TYPE_SUPPORT(Reply)
 WALK_TYPE_SUPPORT(LauncherStatus)
+WALK_TYPE_SUPPORT(RecordProgress)
 #undef WALK_TYPE_SUPPORT
 }  // namespace walk::msg

@@ -90,7 +90,7 @@ class ControllerLoop {
 }  // namespace
 
 int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter) {
-  return run_node(argc, argv, default_name, [&](NodeRuntime& node) {
+  return run_node(argc, argv, default_name, msg::NodeRole::ROLE_CONTROLLER, [&](NodeRuntime& node) {
     const auto cfg = node.load_config();
     adapter.configure(cfg, node.parameters());
     cfg.finish();

@@ -91,6 +91,7 @@ void NodeRuntime::publish_status() {
   walk::msg::NodeStatus status;
   status.name(options_.name);
   status.state(state_);
+  status.role(options_.role);
   status.last_tick(last_tick_);
   status.rate_hz(rate_hz_);
   status.rejected_inputs(rejected_inputs_);
@@ -119,6 +120,11 @@ std::string NodeRuntime::describe_parameters() const {
 }
 
 void NodeRuntime::reply(const walk::msg::Request& request, bool ok, const std::string& message) {
+  answered_.remember(request.client().to_string(), request.id(), ok, message);
+  send_reply(request, ok, message);
+}
+
+void NodeRuntime::send_reply(const walk::msg::Request& request, bool ok, const std::string& message) {
   walk::msg::Reply answer;
   answer.id(request.id());
   answer.client(request.client());
@@ -130,6 +136,10 @@ void NodeRuntime::reply(const walk::msg::Request& request, bool ok, const std::s
 
 void NodeRuntime::handle_request(const walk::msg::Request& request) {
   using walk::msg::RequestKind;
+  if (const auto* seen = answered_.find(request.client().to_string(), request.id())) {
+    send_reply(request, seen->ok, seen->message);  // a re-sent copy: answer again, do not act twice
+    return;
+  }
   bool ok = false;
   std::string message;
   if (on_request_ && on_request_(request, ok, message)) {

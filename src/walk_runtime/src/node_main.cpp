@@ -7,10 +7,12 @@
 
 namespace walk::runtime {
 
-int run_node(int argc, char** argv, const std::string& default_name, const std::function<int(NodeRuntime&)>& body) {
+int run_node(int argc, char** argv, const std::string& default_name, walk::msg::NodeRole role,
+             const std::function<int(NodeRuntime&)>& body) {
   NodeOptions options;
   try {
     options = parse_node_args(argc, argv, default_name);
+    options.role = role;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", default_name.c_str(), e.what());
     return 2;

@@ -32,7 +32,10 @@ template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
       // every tick: with depth 1 a new sample replaces one not yet taken (measured: 1-10 % lost at
       // 200 Hz in lockstep). Loop processes take every sample at once and use the newest.
       qos.history().depth = kControlLoopHistoryDepth;
-      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      // TRANSIENT_LOCAL: a reader that matches late (a layer, the commander, the recorder at start-up)
+      // still gets the writer's last kControlLoopHistoryDepth samples, so tick 0 and the planner's first
+      // reference reach everyone whatever the discovery order (docs/timing.md, the lockstep start).
+      qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
       qos.deadline().period = seconds(kControlDeadline_s);
       qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
       qos.liveliness().lease_duration = seconds(kLivelinessLease_s);
@@ -81,9 +84,11 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   return qos;
 }
 
-dds::DataReaderQos reader_qos(QosProfile profile) {
+dds::DataReaderQos reader_qos(QosProfile profile, History history) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   apply_profile(qos, profile);
+  // A reader may ask for less durability than the writer offers: it matches and gets only new samples.
+  if (history == History::kFromNow) qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
   return qos;
 }
 
@@ -130,8 +135,9 @@ dds::DataWriter* Participant::create_writer(dds::Topic* topic, QosProfile profil
   return writer;
 }
 
-dds::DataReader* Participant::create_reader(dds::Topic* topic, QosProfile profile, dds::DataReaderListener* listener) {
-  dds::DataReader* reader = subscriber_->create_datareader(topic, reader_qos(profile), listener);
+dds::DataReader* Participant::create_reader(dds::Topic* topic, QosProfile profile, dds::DataReaderListener* listener,
+                                           History history) {
+  dds::DataReader* reader = subscriber_->create_datareader(topic, reader_qos(profile, history), listener);
   if (reader == nullptr) throw std::runtime_error("cannot create a reader on " + topic->get_name());
   return reader;
 }

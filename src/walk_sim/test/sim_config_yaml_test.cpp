@@ -30,7 +30,7 @@ TEST(SimConfigYaml, RepositoryConfigLoads) {
   EXPECT_EQ(c.steps_per_tick(), 5);
   EXPECT_EQ(c.timing, Timing::Lockstep);
   EXPECT_EQ(c.hold_after_missed_ticks, 20);
-  EXPECT_DOUBLE_EQ(c.republish_period_s, 0.1);
+  EXPECT_DOUBLE_EQ(c.republish_period_s, 2.0);
   EXPECT_DOUBLE_EQ(c.stance.knee_rad, 0.55);
   EXPECT_DOUBLE_EQ(c.stance.feet_y_separation_m, 0.195);
   EXPECT_DOUBLE_EQ(c.sim.gains.kp_nm_per_rad[3], 5000.0);

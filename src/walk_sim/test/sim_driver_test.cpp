@@ -74,7 +74,8 @@ TEST_F(Driver, LockstepPublishesTickZeroThenStepsOnlyOnTheMatchingCommand) {
 
   driver->update(now, true);
   EXPECT_EQ(driver->tick(), 0u) << "no command, no step";
-  now += std::chrono::milliseconds(150);
+  now += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.republish_period_s)) +
+         std::chrono::milliseconds(1);
   driver->update(now, true);
   EXPECT_EQ(sink.republished, 1) << "re-published after republish_period_s";
 
@@ -93,6 +94,19 @@ TEST_F(Driver, LockstepPublishesTickZeroThenStepsOnlyOnTheMatchingCommand) {
   driver->update(now, true);
   EXPECT_EQ(driver->tick(), 1u);
   EXPECT_EQ(sink.rejected_count, 1);
+}
+
+TEST_F(Driver, LockstepWaitsForTheRecorderWithoutRePublishing) {
+  make(Timing::Lockstep);
+  driver->on_command(command(0));
+  for (int i = 0; i < 3; ++i) {
+    now += std::chrono::seconds(5);
+    driver->update(now, true, /*may_step=*/false);
+  }
+  EXPECT_EQ(driver->tick(), 0u) << "the command waits while the recorder is behind";
+  EXPECT_EQ(sink.republished, 0) << "the stack has answered: nothing to re-send";
+  driver->update(now, true, true);
+  EXPECT_EQ(driver->tick(), 1u) << "the waiting command is applied once the recorder caught up";
 }
 
 TEST_F(Driver, LockstepRejectsNanAndOutOfRangeCommandsAndKeepsStanding) {
@@ -122,8 +136,9 @@ TEST_F(Driver, InactivePausesLockstepAndKeepsRepublishing) {
   make(Timing::Lockstep);
   answer(10);
   driver->on_command(command(driver->tick()));
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.republish_period_s));
   for (int i = 0; i < 5; ++i) {
-    now += std::chrono::milliseconds(120);
+    now += period + std::chrono::milliseconds(1);
     driver->update(now, false);
   }
   EXPECT_EQ(driver->tick(), 10u) << "paused";

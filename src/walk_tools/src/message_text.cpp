@@ -93,6 +93,12 @@ std::string to_text(const msg::Correction& m) {
   return out.str();
 }
 
+std::string to_text(const msg::RecordProgress& m) {
+  std::ostringstream out;
+  out << m.stamp();
+  return out.str();
+}
+
 std::string to_text(const msg::JointCommand& m) {
   std::ostringstream out;
   out << m.stamp();

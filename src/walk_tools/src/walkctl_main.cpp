@@ -79,11 +79,16 @@ int launcher_request(tools::ToolClient& client, const std::string& name, msg::Re
   return answer.ok ? 0 : 1;
 }
 
+// Latched state topics keep their history (the current status); per-tick topics start from now.
+runtime::History from_now(const std::string& topic) {
+  return topics::find(topic)->latched ? runtime::History::kWithHistory : runtime::History::kFromNow;
+}
+
 template <class T>
 int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string& topic, long count) {
   runtime::Inbox<T, 64> inbox;
   runtime::Reader<T> reader(client.dds(), topic, runtime::profile_for(*topics::find(topic)),
-                            [&](const T& m) { inbox.push(m); });
+                            [&](const T& m) { inbox.push(m); }, {}, from_now(topic));
   long printed = 0;
   while ((count <= 0 || printed < count) && !loop.stopping()) {
     inbox.drain([&](const T& m) {
@@ -100,7 +105,7 @@ int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string&
 template <class T> int hz(tools::ToolClient& client, const std::string& topic, double window_s) {
   std::atomic<long> received{0};
   runtime::Reader<T> reader(client.dds(), topic, runtime::profile_for(*topics::find(topic)),
-                            [&](const T&) { ++received; });
+                            [&](const T&) { ++received; }, {}, from_now(topic));
   std::this_thread::sleep_for(std::chrono::duration<double>(kSettle_s));
   received = 0;
   const auto start = std::chrono::steady_clock::now();

@@ -76,10 +76,24 @@ class CommanderLoop {
   void on_wake() {
     references_.drain([this](const msg::GaitReference& r) { reference_by_tick_.put(r.stamp().tick(), r); });
     corrections_.drain([this](const msg::Correction& c) { collector_.on_correction(c); });
-    statuses_.drain([this](const msg::NodeStatus& s) { collector_.on_status(s); });
+    statuses_.drain([this](const msg::NodeStatus& s) { on_status(s); });
     sensors_.drain([this](const msg::SensorState& s) { on_sensor(s); });
     if (pending_) try_tick();
   }
+
+ private:
+  // Before the first command every running controller is expected (the lockstep roll call counts them
+  // through the expected_controllers parameter); afterwards a controller joins with its first correction.
+  void on_status(const msg::NodeStatus& status) {
+    const bool running = status.state() == msg::NodeState::STATE_ACTIVE || status.state() == msg::NodeState::STATE_INACTIVE;
+    if (!has_last_ && running && status.role() == msg::NodeRole::ROLE_CONTROLLER) {
+      collector_.expect(status.name().to_string());
+    }
+    collector_.on_status(status);
+  }
+
+ public:
+  std::size_t expected_controllers() const { return collector_.expected_count(); }
 
  private:
   void on_sensor(const msg::SensorState& sensor) {
@@ -95,7 +109,10 @@ class CommanderLoop {
     const std::uint64_t tick = pending_->stamp().tick();
     const msg::GaitReference* reference = reference_by_tick_.find(tick);
     if (reference == nullptr) return;
-    const bool late = Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s);
+    // The first command waits for every expected controller: nothing has been commanded yet, and in
+    // lockstep this is what makes tick 0 the same in every run.
+    const bool late =
+        has_last_ && Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s);
     if (!collector_.complete(tick) && !late) return;
     if (late) node_.count_missed_deadline();
     compute(*pending_, *reference);
@@ -184,12 +201,16 @@ class CommanderLoop {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runtime::run_node(argc, argv, "commander", [](runtime::NodeRuntime& node) {
+  return runtime::run_node(argc, argv, "commander", msg::NodeRole::ROLE_COMMANDER, [](runtime::NodeRuntime& node) {
     const auto cfg = node.load_config();
     const CommanderSettings settings = load_settings(cfg);
     cfg.finish();
     const auto model = walk_kinematics::RobotModel::loadUrdfFile(settings.urdf);
     CommanderLoop loop(node, settings, model);
+    node.parameters().declare(
+        {"expected_controllers", "", 0.0, 64.0, false, "controllers the commander waits for (read-only)"},
+        [&] { return static_cast<double>(loop.expected_controllers()); },
+        [](double) { return std::string("read-only: counted from the controllers' status"); });
     node.configured();
     const double idle_s = std::min(0.1, settings.correction_deadline_s / 4.0);
     return node.spin([&] { loop.on_wake(); }, idle_s);

@@ -14,6 +14,23 @@ CorrectionCollector::Source* CorrectionCollector::find(const std::string& name) 
   return nullptr;
 }
 
+CorrectionCollector::Source* CorrectionCollector::add(const std::string& name) {
+  if (count_ == sources_.size()) return nullptr;
+  Source* source = &sources_[count_++];
+  source->name = name;
+  source->id = mixer_.add_source(name);
+  return source;
+}
+
+void CorrectionCollector::expect(const std::string& name) {
+  Source* source = find(name);
+  if (source == nullptr) {
+    add(name);
+  } else {
+    source->gone = false;
+  }
+}
+
 void CorrectionCollector::on_correction(const walk::msg::Correction& correction) {
   const std::string name = correction.source().to_string();
   if (!walk::runtime::check_correction(correction).empty()) {
@@ -21,14 +38,10 @@ void CorrectionCollector::on_correction(const walk::msg::Correction& correction)
     return;
   }
   Source* source = find(name);
+  if (source == nullptr) source = add(name);
   if (source == nullptr) {
-    if (count_ == sources_.size()) {
-      ++rejected_;  // more controllers than the mixer has slots for
-      return;
-    }
-    source = &sources_[count_++];
-    source->name = name;
-    source->id = mixer_.add_source(name);
+    ++rejected_;  // more controllers than the mixer has slots for
+    return;
   }
   source->latest = correction;
   source->has_latest = true;

@@ -1,7 +1,9 @@
 #pragma once
 // Which controllers the commander waits for, and what they sent. A controller is expected from its
 // first correction on, until its status says it finished or failed, or its status writer is gone
-// (liveliness lost: the process died). One that misses a tick's deadline is dropped: the mixer decays
+// (liveliness lost: the process died). Before the first command a controller is also expected from
+// its status (expect(): the lockstep roll call, docs/timing.md), so tick 0 mixes every layer of the
+// launch whatever the order their first corrections arrive in. One that misses a tick's deadline is dropped: the mixer decays
 // its last correction to zero; it rejoins (blending in) as soon as it delivers on time again.
 #include <array>
 #include <cstdint>
@@ -19,6 +21,8 @@ class CorrectionCollector {
   void on_correction(const walk::msg::Correction& correction);
   void on_status(const walk::msg::NodeStatus& status);
   void on_gone(const std::string& name);
+  // Expect `name` (a controller whose status says it runs) before it has sent anything.
+  void expect(const std::string& name);
 
   // Every expected controller has delivered tick k.
   bool complete(std::uint64_t tick) const;
@@ -39,6 +43,7 @@ class CorrectionCollector {
     bool dropped = false;
   };
   Source* find(const std::string& name);
+  Source* add(const std::string& name);  // nullptr when every slot is taken
 
   walk_control::CorrectionMixer mixer_;
   std::array<Source, walk_control::CorrectionMixer::kCapacity> sources_{};

@@ -74,6 +74,7 @@ RowDecoder row_decoder_for(const std::string& schema_name) {
   if (schema_name == "walk::msg::Request") return decoder_of<Request>();
   if (schema_name == "walk::msg::Reply") return decoder_of<Reply>();
   if (schema_name == "walk::msg::LauncherStatus") return decoder_of<LauncherStatus>();
+  if (schema_name == "walk::msg::RecordProgress") return decoder_of<RecordProgress>();
   return {};
 }
 

@@ -128,6 +128,7 @@ void flatten(FlatRow& row, const std::string& path, const msg::ParameterValue& m
 void flatten(FlatRow& row, const std::string& path, const msg::NodeStatus& m) {
   flatten(row, join(path, "name"), m.name());
   flatten(row, join(path, "state"), m.state());
+  flatten(row, join(path, "role"), static_cast<std::uint32_t>(m.role()));
   flatten(row, join(path, "last_tick"), static_cast<std::uint64_t>(m.last_tick()));
   flatten(row, join(path, "rate_hz"), m.rate_hz());
   flatten(row, join(path, "rejected_inputs"), static_cast<std::uint32_t>(m.rejected_inputs()));
@@ -162,6 +163,9 @@ void flatten(FlatRow& row, const std::string& path, const msg::ProcessInfo& m) {
   flatten(row, join(path, "pid"), static_cast<std::int32_t>(m.pid()));
   flatten(row, join(path, "restarts"), static_cast<std::uint32_t>(m.restarts()));
   flatten(row, join(path, "last_exit_code"), static_cast<std::int32_t>(m.last_exit_code()));
+}
+void flatten(FlatRow& row, const std::string& path, const msg::RecordProgress& m) {
+  flatten(row, join(path, "stamp"), m.stamp());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::LauncherStatus& m) {
   flatten(row, join(path, "processes"), m.processes());

@@ -48,10 +48,19 @@ dds::DataReaderQos recorder_qos(const walk::topics::TopicInfo& topic) {
 
 }  // namespace
 
+bool stamp_tick(const std::uint8_t* payload, std::size_t size, std::uint64_t& tick) {
+  constexpr std::size_t kHeader = 4;
+  if (size < kHeader + sizeof(std::uint64_t) || payload[0] != 0x00 || payload[1] != 0x01) return false;  // CDR_LE
+  tick = 0;
+  for (std::size_t i = 0; i < sizeof(std::uint64_t); ++i) tick |= std::uint64_t{payload[kHeader + i]} << (8 * i);
+  return true;
+}
+
 RawTopicReader::RawTopicReader(walk::runtime::Participant& participant, dds::Subscriber* subscriber,
                                const walk::topics::TopicInfo& topic, std::uint16_t channel_id, RecordQueue& queue,
-                               const std::atomic<bool>& recording)
-    : subscriber_(subscriber), topic_(topic.topic), channel_id_(channel_id), queue_(queue), recording_(recording) {
+                               const std::atomic<bool>& recording, OnTick on_tick)
+    : subscriber_(subscriber), topic_(topic.topic), channel_id_(channel_id), queue_(queue), recording_(recording),
+      on_tick_(std::move(on_tick)) {
   dds::Topic* dds_topic = participant.topic(topic_, raw_type_support(topic.type_name));
   reader_ = subscriber_->create_datareader(dds_topic, recorder_qos(topic), this);
   if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_);
@@ -67,7 +76,10 @@ void RawTopicReader::on_data_available(dds::DataReader* reader) {
   std::lock_guard<std::mutex> lock(take_mutex_);
   dds::SampleInfo info;
   while (reader->take_next_sample(&sample_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data || !recording_.load(std::memory_order_relaxed)) continue;
+    if (!info.valid_data) continue;
+    std::uint64_t tick = 0;
+    if (on_tick_ && stamp_tick(sample_.bytes.data(), sample_.bytes.size(), tick)) on_tick_(tick);
+    if (!recording_.load(std::memory_order_relaxed)) continue;
     QueuedMessage header;
     header.channel_id = channel_id_;
     header.sequence = sequence_;

@@ -48,6 +48,7 @@ std::unique_ptr<TopicDataType> make_generated_type(std::string_view type_name) {
   if (type_name == "walk::msg::Request") return make<Request>();
   if (type_name == "walk::msg::Reply") return make<Reply>();
   if (type_name == "walk::msg::LauncherStatus") return make<LauncherStatus>();
+  if (type_name == "walk::msg::RecordProgress") return make<RecordProgress>();
   return nullptr;
 }
 

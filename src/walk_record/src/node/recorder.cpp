@@ -1,5 +1,6 @@
 #include "walk_record/node/recorder.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -42,6 +43,7 @@ void Recorder::add_channels(walk::runtime::Participant& participant) {
   std::map<std::string, std::uint16_t> schema_of_type;
   const std::string idl = walk::msg::idl_text();
   for (const auto& topic : options_.selection.of_system()) {
+    if (topic.topic == walk::topics::kRecordProgress) continue;  // our own report to the driver
     const std::string type(topic.type_name);
     if (schema_of_type.count(type) == 0) {
       auto schema = writer_.add_schema(type, "omgidl", idl);
@@ -52,9 +54,35 @@ void Recorder::add_channels(walk::runtime::Participant& participant) {
                                                       {"qos_profile", profile_name(profile_for(topic))}};
     auto channel = writer_.add_channel(schema_of_type[type], std::string(topic.topic), "cdr", metadata);
     if (!channel) throw std::runtime_error(channel.status().message());
-    readers_.push_back(std::make_unique<RawTopicReader>(participant, subscriber_, topic, channel.value(), queue_, recording_));
+    readers_.push_back(std::make_unique<RawTopicReader>(participant, subscriber_, topic, channel.value(), queue_,
+                                                        recording_, progress_observer(std::string(topic.topic))));
+    if (topic.topic == walk::topics::kJointCommand) {
+      std::lock_guard<std::mutex> lock(progress_mutex_);
+      command_reader_ = readers_.back().get();
+    }
   }
   if (readers_.empty()) throw std::runtime_error("no topic of the system is selected by topics.allow / topics.block");
+}
+
+RawTopicReader::OnTick Recorder::progress_observer(const std::string& topic) {
+  if (!options_.on_progress) return {};
+  const bool sensor = topic == walk::topics::kSensorState;
+  if (!sensor && topic != walk::topics::kJointCommand) return {};
+  return [this, sensor](std::uint64_t tick) {
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    std::int64_t& newest = sensor ? newest_sensor_tick_ : newest_command_tick_;
+    newest = std::max(newest, static_cast<std::int64_t>(tick));
+    report_progress();
+  };
+}
+
+// Under progress_mutex_. With no commander (a sensor-only run) the sensor state alone counts.
+void Recorder::report_progress() {
+  const bool commanded = command_reader_ != nullptr && command_reader_->matched_writers() > 0;
+  const std::int64_t progress = commanded ? std::min(newest_sensor_tick_, newest_command_tick_) : newest_sensor_tick_;
+  if (progress <= reported_tick_) return;
+  reported_tick_ = progress;
+  options_.on_progress(static_cast<std::uint64_t>(progress));
 }
 
 void Recorder::write_loop() {

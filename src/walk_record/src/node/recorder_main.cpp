@@ -71,7 +71,9 @@ std::string short_topic(const std::string& topic) { return topic.rfind("walk/", 
 
 int main(int argc, char** argv) {
   try {
-    runtime::NodeRuntime node(runtime::parse_node_args(argc, argv, "recorder"));
+    runtime::NodeOptions node_options = runtime::parse_node_args(argc, argv, "recorder");
+    node_options.role = msg::NodeRole::ROLE_RECORDER;
+    runtime::NodeRuntime node(node_options);
     bool overwrite = false;
     RecorderOptions options = read_options(node.load_config(), overwrite);
     const auto directory = std::filesystem::path(options.output_path).parent_path();
@@ -80,6 +82,14 @@ int main(int argc, char** argv) {
     // After recovery: a recovered file may now hold the configured name (a recorder restarted by the
     // launcher after a crash), and a .tmp still there belongs to a live recorder.
     if (!overwrite) options.output_path = walk_record::node::free_output_path(options.output_path);
+    // walk/record/progress: how far the recording is complete; a lockstep simulator keeps close to it.
+    runtime::Writer<msg::RecordProgress> progress_writer(node.dds(), topics::kRecordProgress,
+                                                         runtime::QosProfile::kControlLoop);
+    options.on_progress = [&progress_writer](std::uint64_t tick) {
+      msg::RecordProgress progress;
+      progress.stamp().tick(tick);
+      progress_writer.write(progress);
+    };
     // Its own participant: the node's participant already holds the typed NodeStatus/Request/Reply
     // types under the names the raw types must be registered with.
     runtime::Participant recording(node.name() + "_recording", runtime::domain_id_from_env());

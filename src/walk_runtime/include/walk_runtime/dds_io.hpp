@@ -66,9 +66,9 @@ template <class T> class Reader : public eprosima::fastdds::dds::DataReaderListe
   using OnGone = std::function<void(const T&)>;
 
   Reader(Participant& participant, const std::string& topic, QosProfile profile, OnSample on_sample,
-         OnGone on_gone = {})
+         OnGone on_gone = {}, History history = History::kWithHistory)
       : participant_(participant), on_sample_(std::move(on_sample)), on_gone_(std::move(on_gone)) {
-    reader_ = participant.create_reader(participant.topic(topic, type_support<T>()), profile, this);
+    reader_ = participant.create_reader(participant.topic(topic, type_support<T>()), profile, this, history);
   }
   ~Reader() override {
     reader_->set_listener(nullptr);

@@ -18,6 +18,7 @@
 #include "walk_runtime/inbox.hpp"
 #include "walk_runtime/node_args.hpp"
 #include "walk_runtime/parameters.hpp"
+#include "walk_runtime/request_log.hpp"
 
 namespace walk::runtime {
 
@@ -67,6 +68,7 @@ class NodeRuntime {
  private:
   void handle_request(const walk::msg::Request& request);
   void reply(const walk::msg::Request& request, bool ok, const std::string& message);
+  void send_reply(const walk::msg::Request& request, bool ok, const std::string& message);
   void transition(NodeState next);
   void publish_status();
   std::string describe_parameters() const;
@@ -78,6 +80,7 @@ class NodeRuntime {
   std::unique_ptr<Writer<walk::msg::NodeStatus>> status_writer_;
   std::unique_ptr<Writer<walk::msg::Reply>> reply_writer_;
   Inbox<walk::msg::Request> requests_;
+  RequestLog answered_;
   std::unique_ptr<Reader<walk::msg::Request>> request_reader_;
   std::function<void()> on_activate_;
   std::function<void()> on_deactivate_;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "walk_interfaces/topics.hpp"
 #include "walk_config/overrides.hpp"
 
 namespace walk::runtime {
@@ -13,6 +14,7 @@ struct NodeOptions {
   std::string config_path;  // empty: defaults only
   std::vector<config::Override> overrides;
   bool start_active = true;  // --inactive: configure, then wait for `walkctl enable`
+  walk::msg::NodeRole role = walk::msg::NodeRole::ROLE_OTHER;  // set by the process, not the command line
 };
 
 // Throws std::invalid_argument with a usage line on an unknown or incomplete option.

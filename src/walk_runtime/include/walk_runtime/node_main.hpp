@@ -11,6 +11,7 @@ namespace walk::runtime {
 
 // `body` configures the node from node.load_config(), calls node.configured() and returns
 // node.spin(...)'s exit code.
-int run_node(int argc, char** argv, const std::string& default_name, const std::function<int(NodeRuntime&)>& body);
+int run_node(int argc, char** argv, const std::string& default_name, walk::msg::NodeRole role,
+             const std::function<int(NodeRuntime&)>& body);
 
 }  // namespace walk::runtime

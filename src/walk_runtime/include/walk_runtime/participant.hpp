@@ -24,6 +24,11 @@ int domain_id_from_env();
 inline constexpr char kNodeParticipantMark[] = "walk_node";
 enum class ParticipantKind { kPlain, kNode };
 
+// What a reader of a control-loop topic gets on matching: the writer's recent history (the default,
+// every process of the loop and the recorder), or only samples written from now on (walkctl echo/hz:
+// a tool wants the present, not the last 32 ticks).
+enum class History { kWithHistory, kFromNow };
+
 class Participant {
  public:
   // `listener` (may be null) hears participant discovery; it must outlive this object.
@@ -38,7 +43,8 @@ class Participant {
   eprosima::fastdds::dds::DataWriter* create_writer(eprosima::fastdds::dds::Topic* topic, QosProfile profile,
                                                     eprosima::fastdds::dds::DataWriterListener* listener);
   eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::Topic* topic, QosProfile profile,
-                                                    eprosima::fastdds::dds::DataReaderListener* listener);
+                                                    eprosima::fastdds::dds::DataReaderListener* listener,
+                                                    History history = History::kWithHistory);
   void delete_writer(eprosima::fastdds::dds::DataWriter* writer);
   void delete_reader(eprosima::fastdds::dds::DataReader* reader);
   eprosima::fastdds::dds::DomainParticipant* raw() { return participant_; }
@@ -51,6 +57,6 @@ class Participant {
 };
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile);
-eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile);
+eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile, History history = History::kWithHistory);
 
 }  // namespace walk::runtime

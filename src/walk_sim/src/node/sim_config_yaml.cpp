@@ -174,6 +174,13 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   c.max_sim_time_s = root.number_or("max_sim_time_s", 0.0, 0.0, 1e6);
   c.republish_period_s = root.number_or("republish_period_s", c.republish_period_s, 0.005, 10.0);
   c.start_after_readers = root.integer_or("start_after_readers", 0, 0, 64);
+  if (root.has("lockstep")) {
+    const ConfigReader ls = root.section("lockstep");
+    c.roll_call_timeout_s = ls.number_or("roll_call_timeout_s", c.roll_call_timeout_s, 0.0, 600.0);
+    c.roll_call_launcher_wait_s = ls.number_or("roll_call_launcher_wait_s", c.roll_call_launcher_wait_s, 0.0, 600.0);
+    c.recorder_window_ticks = ls.integer_or("recorder_window_ticks", c.recorder_window_ticks, 1, 24);
+    ls.finish();
+  }
   c.sim.noise_seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, 2147483647));
   c.sim.encoder_offset_rad = joint_array(root, "encoder_offset_rad", c.sim.encoder_offset_rad, -0.1, 0.1);
   const double ground_error = root.number_or("ground_height_error_m", 0.0, -0.05, 0.05);

@@ -62,7 +62,7 @@ void SimDriver::on_command(const walk::msg::JointCommand& command) {
   have_pending_ = true;
 }
 
-void SimDriver::update(Clock::time_point now, bool active) {
+void SimDriver::update(Clock::time_point now, bool active, bool may_step) {
   if (finished_) return;
   if (!active) {
     paused_ = true;
@@ -73,13 +73,14 @@ void SimDriver::update(Clock::time_point now, bool active) {
     return;
   }
   if (config_.timing == Timing::Lockstep) {
-    update_lockstep(now);
+    update_lockstep(now, may_step);
   } else {
     update_realtime(now);
   }
 }
 
-void SimDriver::update_lockstep(Clock::time_point now) {
+void SimDriver::update_lockstep(Clock::time_point now, bool may_step) {
+  if (have_pending_ && !may_step) return;
   if (have_pending_) {
     apply_pending(now);
     advance_and_publish(now);

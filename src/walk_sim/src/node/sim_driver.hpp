@@ -43,8 +43,9 @@ class SimDriver {
   /// A command from walk/commander/joint_command (loop thread). Only stored and classified here.
   void on_command(const walk::msg::JointCommand& command);
   /// Advances as far as the protocol allows at `now`. Inactive: paused (lockstep keeps re-publishing
-  /// the current tick, time does not advance).
-  void update(Clock::time_point now, bool active);
+  /// the current tick, time does not advance). `may_step` false (lockstep: the recorder is behind):
+  /// the command waits, nothing is re-published.
+  void update(Clock::time_point now, bool active, bool may_step = true);
 
   /// Live PD scale factors on the configured gains (walkctl set sim stiffness_scale 0.5).
   void set_gain_scales(double kp_scale, double kd_scale);
@@ -58,7 +59,7 @@ class SimDriver {
   std::uint64_t ticks_since_first_command() const { return got_command_ ? tick_ - first_command_tick_ : 0; }
 
  private:
-  void update_lockstep(Clock::time_point now);
+  void update_lockstep(Clock::time_point now, bool may_step);
   void update_realtime(Clock::time_point now);
   /// Applies `pending_` if it passes validation; false when refused (previous targets held).
   bool apply_pending(Clock::time_point now);

@@ -2,8 +2,10 @@
 // walk/sim/ground_truth per tick, consumes walk/commander/joint_command; tick protocol in README.md.
 //   walk_sim [--name sim] [--config config/sim/sim.yaml] [--set key=value]... [--inactive]
 #include <cstdio>
+#include <thread>
 
 #include "dds_tick_sink.hpp"
+#include "lockstep_gate.hpp"
 #include "walk_kinematics/robot_model.hpp"
 
 using namespace walk;
@@ -41,17 +43,55 @@ int main(int argc, char** argv) {
           node.loop().notify();
         });
 
+    // Lockstep: the roll call before tick 0 and the recorder's back-pressure (lockstep_gate.hpp).
+    const bool lockstep = config.timing == Timing::Lockstep;
+    LockstepGate gate(node.name(),
+                      {config.roll_call_timeout_s, config.roll_call_launcher_wait_s, config.recorder_window_ticks},
+                      Clock::now());
+    runtime::Inbox<msg::NodeStatus, 64> statuses;
+    runtime::Inbox<msg::LauncherStatus, 8> tables;
+    runtime::Inbox<msg::RecordProgress, 64> progress;
+    const auto wake = [&] { node.loop().notify(); };
+    runtime::Reader<msg::NodeStatus> status_reader(node.dds(), topics::kNodeStatus, runtime::QosProfile::kState,
+                                                   [&](const msg::NodeStatus& s) { statuses.push(s), wake(); });
+    runtime::Reader<msg::LauncherStatus> table_reader(node.dds(), topics::kLauncherStatus, runtime::QosProfile::kState,
+                                                      [&](const msg::LauncherStatus& t) { tables.push(t), wake(); });
+    runtime::Reader<msg::RecordProgress> progress_reader(node.dds(), topics::kRecordProgress,
+                                                         runtime::QosProfile::kControlLoop,
+                                                         [&](const msg::RecordProgress& p) { progress.push(p), wake(); });
+    const auto recorders = [&] { return progress_reader.alive_writers(); };
+    const auto take_gate_inputs = [&] {
+      statuses.drain([&](const msg::NodeStatus& s) { gate.roll().on_status(s); });
+      tables.drain([&](const msg::LauncherStatus& t) { gate.roll().on_launcher(t); });
+      progress.drain([&](const msg::RecordProgress& p) { gate.on_progress(p.stamp().tick()); });
+    };
+
     node.configured();
-    driver.start(Clock::now());
+    bool started = false;
     const double idle_s = config.timing == Timing::Realtime ? 0.25 * config.tick_period_s() : 0.01;
     bool readers_ready = config.start_after_readers == 0;
     const int code = node.spin([&] {
+      take_gate_inputs();
+      if (!started) {
+        std::string why;
+        if (lockstep && !gate.may_start(Clock::now(), recorders(), why)) return;
+        if (!why.empty()) std::fprintf(stderr, "[%s] lockstep start: %s\n", node.name().c_str(), why.c_str());
+        driver.start(Clock::now());
+        started = true;
+      }
       commands.drain([&](const msg::JointCommand& c) { driver.on_command(c); });
       readers_ready = readers_ready || sink.sensor_readers() >= config.start_after_readers;
-      driver.update(Clock::now(), node.active() && readers_ready);
+      const bool may_step = !lockstep || gate.may_step(driver.tick(), recorders());
+      driver.update(Clock::now(), node.active() && readers_ready, may_step);
       if (driver.finished()) node.loop().request_stop();
     }, idle_s);
 
+    // Lockstep: the recording holds the last tick before the simulator leaves (at most 5 s).
+    const auto until = Clock::now() + std::chrono::seconds(5);
+    while (lockstep && started && !gate.recorded(driver.tick(), recorders()) && Clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      take_gate_inputs();
+    }
     sink.flush();
     const double wall_s = driver.wall_time_since_first_command_s(Clock::now());
     const double simulated_s = driver.ticks_since_first_command() * config.tick_period_s();

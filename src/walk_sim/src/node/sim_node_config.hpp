@@ -56,11 +56,18 @@ struct SimNodeConfig {
   Placement placement;
   StancePose stance;
   double max_sim_time_s = 0.0;  ///< 0 = run until stopped
-  double republish_period_s = 0.1;
+  double republish_period_s = 2.0;
   int hold_after_missed_ticks = 20;
   /// Hold tick 0 (re-publishing it) until this many walk/sensor/state readers matched, e.g. so a
   /// recorder sees the run from its start. 0 = do not wait.
   int start_after_readers = 0;
+  /// Lockstep roll call (walk_runtime/roll_call.hpp): tick 0 waits until the whole launch is up, at
+  /// most this long; without a launcher table after `roll_call_launcher_wait_s` it starts anyway.
+  double roll_call_timeout_s = 60.0;
+  double roll_call_launcher_wait_s = 3.0;
+  /// Lockstep: never step more than this many ticks ahead of the recorder's progress (its readers
+  /// keep kControlLoopHistoryDepth = 32 samples per writer; the rest is margin).
+  int recorder_window_ticks = 8;
   std::vector<Snapshot> snapshots;
 
   int steps_per_tick() const { return kPhysicsRateHz / control_rate_hz; }

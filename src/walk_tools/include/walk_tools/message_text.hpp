@@ -17,6 +17,7 @@ std::string to_text(const msg::NodeStatus& m);
 std::string to_text(const msg::Request& m);
 std::string to_text(const msg::Reply& m);
 std::string to_text(const msg::LauncherStatus& m);
+std::string to_text(const msg::RecordProgress& m);
 const char* state_text(msg::NodeState state);
 
 template <class T> struct TypeTag { using type = T; };
@@ -34,6 +35,7 @@ template <class F> bool with_topic_type(const std::string& topic, F&& f) {
   else if (topic == kRequest) f(TypeTag<msg::Request>{});
   else if (topic == kReply) f(TypeTag<msg::Reply>{});
   else if (topic == kLauncherStatus) f(TypeTag<msg::LauncherStatus>{});
+  else if (topic == kRecordProgress) f(TypeTag<msg::RecordProgress>{});
   else return false;
   return true;
 }

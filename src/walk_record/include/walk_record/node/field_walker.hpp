@@ -55,6 +55,7 @@ void flatten(FlatRow& row, const std::string& path, const walk::msg::Reply& m);
 void flatten(FlatRow& row, const std::string& path, const walk::msg::WalkCommand& m);
 void flatten(FlatRow& row, const std::string& path, const walk::msg::ProcessInfo& m);
 void flatten(FlatRow& row, const std::string& path, const walk::msg::LauncherStatus& m);
+void flatten(FlatRow& row, const std::string& path, const walk::msg::RecordProgress& m);
 
 // Arrays and sequences.
 template <class T, std::size_t N>

@@ -4,6 +4,7 @@
 // threads and does nothing else, so the file writer never slows DDS down.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -17,13 +18,20 @@
 
 namespace walk_record::node {
 
+// The tick of a per-tick message from its serialized bytes: every control-loop type starts with a
+// TickStamp, whose uint64 tick follows the 4-byte encapsulation header (little-endian CDR only).
+// Returns false for anything else.
+bool stamp_tick(const std::uint8_t* payload, std::size_t size, std::uint64_t& tick);
+
 class RawTopicReader : public eprosima::fastdds::dds::DataReaderListener {
  public:
+  // Called on the DDS thread with the stamp tick of every sample received (for the progress report).
+  using OnTick = std::function<void(std::uint64_t)>;
   // Reads `topic` with the QoS profile its writers use (profile_for) and a deeper reader history,
   // so that a burst is never overwritten before the listener took it.
   RawTopicReader(walk::runtime::Participant& participant, eprosima::fastdds::dds::Subscriber* subscriber,
                  const walk::topics::TopicInfo& topic, std::uint16_t channel_id, RecordQueue& queue,
-                 const std::atomic<bool>& recording);
+                 const std::atomic<bool>& recording, OnTick on_tick = {});
   ~RawTopicReader() override;
   RawTopicReader(const RawTopicReader&) = delete;
   RawTopicReader& operator=(const RawTopicReader&) = delete;
@@ -49,6 +57,7 @@ class RawTopicReader : public eprosima::fastdds::dds::DataReaderListener {
   std::uint16_t channel_id_;
   RecordQueue& queue_;
   const std::atomic<bool>& recording_;
+  OnTick on_tick_;
   std::mutex take_mutex_;
   RawSample sample_;            // reused: its buffer keeps its capacity
   std::uint32_t sequence_ = 0;  // MCAP sequence: per channel, counts what was queued

@@ -5,6 +5,7 @@
 // omgidl, data = the whole walk_msgs.idl text; channel message encoding cdr.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -23,6 +24,9 @@ struct RecorderOptions {
   TopicSelection selection;
   mcap::WriterOptions writer;
   std::size_t queue_bytes = std::size_t{64} << 20;  // the file thread may fall this far behind
+  // Called (on a DDS thread) when the recorder has received the sensor state and, if anyone commands,
+  // the joint command of every tick up to the argument: the source of walk/record/progress.
+  std::function<void(std::uint64_t)> on_progress;
 };
 
 struct TopicCounts {
@@ -58,6 +62,8 @@ class Recorder {
 
  private:
   void add_channels(walk::runtime::Participant& participant);
+  RawTopicReader::OnTick progress_observer(const std::string& topic);
+  void report_progress();
   void write_loop();
 
   RecorderOptions options_;
@@ -71,6 +77,11 @@ class Recorder {
   std::atomic<std::uint64_t> write_failures_{0};
   mutable std::mutex error_mutex_;
   std::string write_error_;
+  std::mutex progress_mutex_;
+  std::int64_t newest_sensor_tick_ = -1;   // -1: none yet
+  std::int64_t newest_command_tick_ = -1;
+  std::int64_t reported_tick_ = -1;
+  const RawTopicReader* command_reader_ = nullptr;
   std::vector<TopicCounts> final_counts_;  // taken when the readers go
   bool closed_ = false;
 };
