@@ -28,6 +28,8 @@ joint_dynamics:
   armature_kgm2: 0.1          # reflected rotor inertia (harmonic drive); keeps kd stable at 1 kHz
   damping_nms_per_rad: 0.5    # gearbox viscous friction
   limit_torque_to_urdf_effort: true
+  servo_tracks_velocity: true # the drive ramps to each setpoint over the tick with that ramp's velocity as
+                              # its velocity target (kd (qdot* - qdot)); false: PD toward zero velocity
 contact:                      # MuJoCo soft contact of the soles
   solref_timeconst_s: 0.004
   solref_dampratio: 1.0

@@ -42,6 +42,7 @@ let TYPE_OF_TOPIC = {
   "walk/node/reply": "walk::msg::Reply",
   "walk/launcher/status": "walk::msg::LauncherStatus",
 };
+const NOT_RECORDED = ["walk/record/progress"];
 const PER_TICK_TOPICS = ["walk/sensor/state", "walk/sim/ground_truth", "walk/planner/reference",
   "walk/commander/joint_command"];
 const STATE_FINALIZED = 4;
@@ -175,7 +176,9 @@ function checkBench(byTopic, recorder) {
     check(ticks.length === byTopic.get("walk/sensor/state")?.length && contiguous(ticks), `${source}: every tick`);
   }
   for (const [topic, type] of Object.entries(TYPE_OF_TOPIC)) {
-    // Every type is published; a second topic of an already published type may be left out.
+    // Every type is published; a second topic of an already published type may be left out. The
+    // recorder's own walk/record/progress is not recorded (it is a report to the simulator).
+    if (NOT_RECORDED.includes(topic)) continue;
     const typeSeen = [...byTopic.keys()].some((t) => TYPE_OF_TOPIC[t] === type);
     check(byTopic.has(topic) || typeSeen, `bench recording has ${topic} or another ${type} topic`);
   }

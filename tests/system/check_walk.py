@@ -2,7 +2,8 @@
 """Checks a recorded walk (walk_export CSV folder): the robot stayed up, both feet ended near their
 planned final positions, and (optionally) no joint command stepped by more than a bound per tick.
 Usage: check_walk.py DIR --final-tol M [--max-joint-step RAD] [--steps N] [--step-length M]
-                     [--first-step-fraction F]
+                     [--first-step-fraction F] [--max-tracking-rms RAD] [--max-tracking RAD]
+Joint tracking: the command of tick k against the encoder at tick k+1 (the issue's measure), per joint.
 Prints every measured number; exits 1 naming the check that failed."""
 import argparse
 import csv
@@ -16,6 +17,27 @@ def rows(run_dir, topic):
         return list(csv.DictReader(f))
 
 
+JOINTS = ["hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"]
+
+
+def check_tracking(a):
+    commanded = {int(r["stamp.tick"]): r for r in rows(a.dir, "walk/commander/joint_command")}
+    measured = {int(r["stamp.tick"]): r for r in rows(a.dir, "walk/sensor/state")}
+    pairs = [(commanded[k], measured[k + 1]) for k in sorted(commanded) if k + 1 in measured]
+    failed = []
+    for j in range(12):
+        errors = [float(c["position[%d]" % j]) - float(m["joint_position[%d]" % j]) for c, m in pairs]
+        rms = math.sqrt(sum(e * e for e in errors) / len(errors))
+        worst = max(abs(e) for e in errors)
+        name = ("r_" if j < 6 else "l_") + JOINTS[j % 6]
+        print("tracking %-14s rms %.2f mrad, max %.2f mrad (%d ticks)" % (name, rms * 1e3, worst * 1e3, len(errors)))
+        if a.max_tracking_rms is not None and rms > a.max_tracking_rms:
+            failed.append("%s tracking rms %.4f > %.4f rad" % (name, rms, a.max_tracking_rms))
+        if a.max_tracking is not None and worst > a.max_tracking:
+            failed.append("%s tracking max %.4f > %.4f rad" % (name, worst, a.max_tracking))
+    return failed
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("dir")
@@ -25,6 +47,8 @@ def main():
     p.add_argument("--step-length", type=float, default=0.25)
     p.add_argument("--first-step-fraction", type=float, default=1.0)
     p.add_argument("--pelvis-band", type=float, nargs=2, default=(0.65, 0.80))
+    p.add_argument("--max-tracking-rms", type=float, default=None)
+    p.add_argument("--max-tracking", type=float, default=None)
     a = p.parse_args()
     failed = []
 
@@ -74,6 +98,9 @@ def main():
         print("joint commands %d, largest per-tick step %.5f rad at tick %s" % (len(commands), worst, worst_tick))
         if worst > a.max_joint_step:
             failed.append("joint command step %.5f > %.5f rad" % (worst, a.max_joint_step))
+
+    if a.max_tracking_rms is not None or a.max_tracking is not None:
+        failed += check_tracking(a)
 
     for f in failed:
         print("FAIL: " + f)

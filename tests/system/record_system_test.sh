@@ -61,6 +61,7 @@ walk_launch tests/system/record_kill.launch.yaml --duration 120 --set recorder.o
   >"$work/kill_launch.log" 2>&1 &
 launcher=$!
 pids=($launcher)
+log="$work/kill_launch.log"  # shown by fail()
 check "recorder and source come up" eventually "walkctl list | grep -E '^recorder +active' && walkctl list | grep -E '^source +active'" 40
 sleep 3
 recorder_pid=$(walkctl list | awk '/^recorder +running/ {print $3}')

@@ -10,6 +10,7 @@ dir=$(mktemp -d)
 ticks=1000  # 5 s at 200 Hz: lowering, then the first steps with every layer acting
 # Runs 1 and 2: the same scenario; run 3: another sensor-noise seed, so the comparison is shown to fail.
 for run in 1 2 3; do
+  log="$dir/launch$run.log"  # shown by fail()
   seed=1; [ $run -eq 3 ] && seed=2
   walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/run$run.mcap" --set recorder.overwrite=true \
     --set sim.max_sim_time_s=5 --set sim.seed=$seed --duration 600 >"$dir/launch$run.log" 2>&1

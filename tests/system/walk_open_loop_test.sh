@@ -14,7 +14,11 @@ check "export the recording" walk_export "$dir/walk.mcap" "$dir/csv"
 # The issue's targets: both feet within 2 cm of their planned final positions (measured 1-3 mm over
 # three noise seeds), and no joint command step that the velocity limiter had to cut (its limit is
 # 0.03 rad per 5 ms tick; measured largest 0.025, the swing knee at lift-off).
+# Joint tracking (command k vs encoder k+1), issue 9: with the drive's interpolator and velocity target
+# the worst joint is 6.1 mrad RMS, 18 mrad max (hip roll and ankle pitch: the PD's static error under
+# load); the old PD toward zero velocity gave the knee 8.2 / 33 mrad. The bound catches a return to it.
 python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.02 --max-joint-step 0.028 \
+  --max-tracking-rms 0.008 --max-tracking 0.025 \
   || fail "walk checks (numbers above)"
 echo "open-loop walk test passed"
 rm -rf "$dir"

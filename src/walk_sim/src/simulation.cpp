@@ -1,6 +1,7 @@
 #include "walk_sim/simulation.hpp"
 
 #include <mujoco/mujoco.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -61,6 +62,12 @@ Simulation::Simulation(const std::string& urdf_path, const SimConfig& config) : 
     joint_dof_adr_[j] = model_->jnt_dofadr[joint];
     actuator_id_[j] = require_id(model_, mjOBJ_ACTUATOR, std::string(kJointNames[j]) + "_pd");
   }
+  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(urdf_path);
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    const auto joint = urdf_model ? urdf_model->getJoint(kJointNames[j]) : nullptr;
+    const bool limited = joint && joint->limits && joint->limits->velocity > 0.0;
+    velocity_limit_rad_s_[j] = limited ? joint->limits->velocity : std::numeric_limits<double>::infinity();
+  }
   for (std::size_t f = 0; f < kFootCount; ++f) {
     foot_body_[f] = require_id(model_, mjOBJ_BODY, kFootLinks[f]);
     sole_site_[f] = require_id(model_, mjOBJ_SITE, kSoleFrames[f]);
@@ -95,6 +102,8 @@ void Simulation::reset(const std::array<double, kJointCount>& standing_pose_rad,
   for (int body : foot_body_) lowest = std::min(lowest, lowest_collision_point_z(model_, data_, body));
   data_->qpos[2] += config_.terrain.ground_height_error_m - lowest;
   set_joint_targets(standing_pose_rad);
+  setpoint_from_rad_ = setpoint_to_rad_;  // at rest: no ramp
+  ramp_pending_ = false;
   mj_forward(model_, data_);
   tick_ = 0;
   readout_->reseed();
@@ -111,13 +120,33 @@ void Simulation::place(const Pose& base_in_world,
   for (std::size_t j = 0; j < kJointCount; ++j) {
     data_->qpos[joint_qpos_adr_[j]] = joint_true_rad[j];
     data_->ctrl[actuator_id_[j]] = joint_true_rad[j];
+    setpoint_from_rad_[j] = setpoint_to_rad_[j] = joint_true_rad[j];
   }
+  ramp_pending_ = false;
   mj_forward(model_, data_);
 }
 
 void Simulation::set_joint_targets(const std::array<double, kJointCount>& target_rad) {
   for (std::size_t j = 0; j < kJointCount; ++j) {
-    data_->ctrl[actuator_id_[j]] = target_rad[j] - config_.encoder_offset_rad[j];
+    setpoint_from_rad_[j] = setpoint_to_rad_[j];
+    setpoint_to_rad_[j] = target_rad[j] - config_.encoder_offset_rad[j];
+    if (!config_.joints.servo_tracks_velocity) data_->ctrl[actuator_id_[j]] = setpoint_to_rad_[j];
+  }
+  ramp_pending_ = config_.joints.servo_tracks_velocity;
+}
+
+// ctrl of the affine actuator kp ctrl - kp q - kd qdot: with ctrl = q* + (kd / kp) qdot* its torque is
+// kp (q* - q) + kd (qdot* - qdot). The ramp's speed is capped at the URDF velocity limit (the motor's).
+void Simulation::apply_servo_setpoint(int i, int n) {
+  const double ramp_s = n * model_->opt.timestep;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    const double span = setpoint_to_rad_[j] - setpoint_from_rad_[j];
+    const double v_max = velocity_limit_rad_s_[j];
+    const double velocity = std::clamp(span / ramp_s, -v_max, v_max);
+    const double position = setpoint_from_rad_[j] + velocity * (i + 1) * model_->opt.timestep;
+    const double kp = config_.gains.kp_nm_per_rad[j];
+    const double kd = config_.gains.kd_nms_per_rad[j];
+    data_->ctrl[actuator_id_[j]] = position + (kp > 0.0 ? kd / kp * velocity : 0.0);
   }
 }
 
@@ -133,7 +162,14 @@ void Simulation::set_pd_gains(const PdGains& gains) {
 
 StepStatus Simulation::step(int n) {
   const int bad_before = data_->warning[mjWARN_BADQACC].number;
+  const bool ramp = ramp_pending_;
+  ramp_pending_ = false;
+  if (!ramp && config_.joints.servo_tracks_velocity) {
+    // No new setpoint this tick: hold the last one with zero velocity target.
+    for (std::size_t j = 0; j < kJointCount; ++j) data_->ctrl[actuator_id_[j]] = setpoint_to_rad_[j];
+  }
   for (int i = 0; i < n; ++i) {
+    if (ramp) apply_servo_setpoint(i, n);
     mj_step2(model_, data_);
     record_contact_wrenches();  // contacts and efc_force of the same (pre-integration) state
     mj_step1(model_, data_);

@@ -9,7 +9,8 @@
 namespace walk_sim {
 
 /// Joint-level PD of the motor drivers (finite stiffness: the legs deflect under load).
-/// Actuator torque = kp * (q_target - q) - kd * qdot, clamped to the URDF effort limit.
+/// Actuator torque = kp * (q_target - q) + kd * (qdot_target - qdot), clamped to the URDF effort
+/// limit, computed at every 1 kHz physics step (see JointDynamics::servo_tracks_velocity).
 struct PdGains {
   std::array<double, kJointCount> kp_nm_per_rad{4000, 4000, 5000, 5000, 3000, 3000,
                                                 4000, 4000, 5000, 5000, 3000, 3000};
@@ -23,6 +24,13 @@ struct JointDynamics {
   double armature_kgm2 = 0.1;
   double damping_nms_per_rad = 0.5;  ///< viscous friction of the gearbox
   bool limit_torque_to_urdf_effort = true;
+  /// The drive's interpolator, as on a harmonic-drive position servo fed at the control rate: each
+  /// new setpoint is reached by a ramp over the tick's physics steps, and the ramp's velocity (at most
+  /// the URDF velocity limit) is the servo's velocity target, so a moving target is tracked without
+  /// the kd/kp lag of a PD that damps toward zero velocity. The driver derives the velocity from the
+  /// command stream (two consecutive setpoints): the commander sends positions, as to real drives.
+  /// false: the setpoint is applied at once with zero velocity target (the old model).
+  bool servo_tracks_velocity = true;
 };
 
 /// Sole-ground contact, MuJoCo soft-constraint parameters.

@@ -42,7 +42,9 @@ class Simulation {
   /// Teleports the robot to a base pose and true joint angles, at rest, with the drivers holding
   /// them (for tests and scenario set-up; the physics resumes from there).
   void place(const Pose& base_in_world, const std::array<double, kJointCount>& joint_true_rad);
-  /// Targets of the joint drivers, as the encoder sees them (the driver servos the encoder).
+  /// Targets of the joint drivers, as the encoder sees them (the driver servos the encoder). With
+  /// servo_tracks_velocity the next step(n) ramps from the previous setpoint to this one over its n
+  /// physics steps, the ramp's velocity being the servo's velocity target.
   void set_joint_targets(const std::array<double, kJointCount>& target_rad);
   /// Live gain change of the drivers (no recompile).
   void set_pd_gains(const PdGains& gains);
@@ -62,6 +64,8 @@ class Simulation {
 
  private:
   void record_contact_wrenches();
+  /// The actuators' ctrl for physics step i of n of the current ramp (servo_tracks_velocity).
+  void apply_servo_setpoint(int i, int n);
 
   SimConfig config_;
   std::string mjcf_;
@@ -71,6 +75,11 @@ class Simulation {
   std::array<int, kJointCount> joint_qpos_adr_{};
   std::array<int, kJointCount> joint_dof_adr_{};
   std::array<int, kJointCount> actuator_id_{};
+  // The drive's interpolator: from the previous to the new setpoint (motor side, encoder offset removed).
+  std::array<double, kJointCount> setpoint_from_rad_{};
+  std::array<double, kJointCount> setpoint_to_rad_{};
+  std::array<double, kJointCount> velocity_limit_rad_s_{};
+  bool ramp_pending_ = false;
   std::array<int, kFootCount> foot_body_{};
   std::array<int, kFootCount> sole_site_{};
   std::array<std::array<int, kCornerCount>, kFootCount> corner_site_{};

@@ -35,6 +35,7 @@ void read_joint_dynamics(const ConfigReader& cfg, JointDynamics& joints) {
   joints.armature_kgm2 = cfg.number_or("armature_kgm2", joints.armature_kgm2, 0.0, 10.0);
   joints.damping_nms_per_rad = cfg.number_or("damping_nms_per_rad", joints.damping_nms_per_rad, 0.0, 1000.0);
   joints.limit_torque_to_urdf_effort = cfg.flag_or("limit_torque_to_urdf_effort", joints.limit_torque_to_urdf_effort);
+  joints.servo_tracks_velocity = cfg.flag_or("servo_tracks_velocity", joints.servo_tracks_velocity);
   cfg.finish();
 }
 
