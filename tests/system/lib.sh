@@ -27,3 +27,12 @@ eventually() {
     sleep 0.3
   done
 }
+# nodes_active NAME...: one `walkctl list` shows every NAME active (one call: each waits for discovery).
+nodes_active() {
+  local table name
+  table=$(walkctl list) || return 1
+  for name in "$@"; do grep -qE "^$name +active" <<<"$table" || { echo "$table"; return 1; }; done
+}
+# Process start-up and discovery are wall-clock: on a loaded 2-core machine (scripts/test --load 2)
+# a start takes seconds and each walkctl call up to 5 s, so waits for a process to come up allow this.
+UP_TIMEOUT_S=40

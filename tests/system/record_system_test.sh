@@ -20,8 +20,7 @@ walk_launch tests/system/record_echo.launch.yaml --duration 120 --set recorder.o
   >"$work/echo_launch.log" 2>&1 &
 launcher=$!
 pids=($launcher)
-check "recorder, source and relay come up active" eventually \
-  "walkctl list | grep -E '^recorder +active' && walkctl list | grep -E '^source +active' && walkctl list | grep -E '^relay +active'" 20
+check "recorder, source and relay come up active" eventually "nodes_active recorder source relay" $UP_TIMEOUT_S
 sleep 3
 check "the source is stopped through the launcher" contains "$(walkctl stop source)" "stopping source"
 check "the source is gone" eventually "! walkctl list | sed '/^$/q' | grep -q '^source '" 10
@@ -45,7 +44,7 @@ check "official reader: structure, every message decoded, values, CSV" verify_re
 walk_record --name recorder2 --set output="$work/replay.mcap" >"$work/recorder2.log" 2>&1 &
 recorder2=$!
 pids=($recorder2)
-check "the second recorder comes up" eventually "walkctl list | grep -E '^recorder2 +active'" 15
+check "the second recorder comes up" eventually "nodes_active recorder2" $UP_TIMEOUT_S
 sleep 1
 check "walk_play --fast replays every message, acknowledged" walk_play "$work/echo.mcap" --fast --topics '*'
 kill -INT $recorder2
@@ -62,13 +61,13 @@ walk_launch tests/system/record_kill.launch.yaml --duration 120 --set recorder.o
 launcher=$!
 pids=($launcher)
 log="$work/kill_launch.log"  # shown by fail()
-check "recorder and source come up" eventually "walkctl list | grep -E '^recorder +active' && walkctl list | grep -E '^source +active'" 40
+check "recorder and source come up" eventually "nodes_active recorder source" $UP_TIMEOUT_S
 sleep 3
 recorder_pid=$(walkctl list | awk '/^recorder +running/ {print $3}')
 check "the recorder's pid is known" test -n "$recorder_pid"
 check "a recording in progress is a .tmp file" test -f "$work/killed.mcap.tmp" -a ! -e "$work/killed.mcap"
 kill -KILL "$recorder_pid"
-check "the launcher restarts the killed recorder" eventually "walkctl list | grep -E '^recorder +running +[0-9]+ +1 +137'" 15
+check "the launcher restarts the killed recorder" eventually "walkctl list | grep -E '^recorder +running +[0-9]+ +1 +137'" $UP_TIMEOUT_S
 check "the restarted recorder recovered the killed one's file" eventually "test -f '$work/killed.mcap'" 10
 check "and records to the next free name" eventually "test -f '$work/killed-1.mcap.tmp'" 10
 check "the successor records the source" eventually \

@@ -10,7 +10,7 @@ walk_launch tests/system/echo_pair.launch.yaml --duration 60 >"$log" 2>&1 &
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
 
-check "both nodes come up active" eventually "walkctl list | grep -E '^relay +active' && walkctl list | grep -E '^source +active'" 15
+check "both nodes come up active" eventually "nodes_active relay source" $UP_TIMEOUT_S
 # The rate is measured over each 0.5 s heartbeat window; the first window may predate the first tick.
 near_100hz() { walkctl list | awk '/^source/ { exit !($3 > 80 && $3 < 120) }'; }
 check "source runs near 100 Hz" eventually near_100hz 10
@@ -37,14 +37,14 @@ check "stop through the launcher" contains "$(walkctl stop relay)" "stopping rel
 check "relay is gone from the node list" eventually "! walkctl list | sed '/^$/q' | grep -q '^relay '" 10
 check "launcher reports it stopped" contains "$(walkctl list)" "relay            stopped"
 check "start through the launcher" contains "$(walkctl start relay)" "started relay"
-check "relay is back" eventually "walkctl list | grep -E '^relay +active'" 15
+check "relay is back" eventually "nodes_active relay" $UP_TIMEOUT_S
 
 # The launcher's process table (published every 0.2 s) may lag the node table.
 relay_pid_now() { walkctl list | awk '/^relay +running/ {print $3; exit}'; }
 check "the launcher lists the relay as running" eventually '[ -n "$(relay_pid_now)" ]' 10
 relay_pid=$(relay_pid_now)
 kill -KILL "$relay_pid"
-check "a killed relay is restarted by policy" eventually "walkctl list | grep -E '^relay +running +[0-9]+ +1 +137'" 15
+check "a killed relay is restarted by policy" eventually "walkctl list | grep -E '^relay +running +[0-9]+ +1 +137'" $UP_TIMEOUT_S
 
 kill -INT $launcher
 wait $launcher

@@ -15,7 +15,7 @@ trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
 all_up() {
   [ "$(walkctl list | sed '/^$/q' | grep -cE '^(sim|planner|commander|force_layer|bump_layer|ankle_orientation|zmp_admittance|recorder) ')" -eq 8 ]
 }
-check "all eight nodes come up" eventually all_up 30
+check "all eight nodes come up" eventually all_up $UP_TIMEOUT_S
 
 # Wait until the bump layer's correction is large (at least 3 mm), then stop its process at once.
 big_bump() {
