@@ -8,28 +8,32 @@ Forces and distances are what the robot measures (walk/sensor/state); the foot a
 positions come from the simulator's ground truth, which no controller reads.
 """
 import csv
+import json
 import math
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import walk_metrics  # noqa: E402
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-MASS_KG = 43.75
-WEIGHT_N = MASS_KG * 9.81
+URDF = "config/robot/surena_v.urdf"
+WEIGHT_N = walk_metrics.weight_n(URDF)  # from the URDF's masses, not a constant
 TRAVEL_M = 0.02
 FEET = ("right", "left")
-PLANNED_FINAL = {0: (2.25, -0.0975), 1: (2.25, 0.0975)}  # ankle x, y after 10 steps of 0.25 m
+CONDITIONS = {
+    "walk_bump_off": "flat ground, 1 km/h, bump layer disabled",
+    "walk_bump_on": "flat ground, 1 km/h, all layers on",
+    "wedges_ankle_on": "two wedges (rolled, pitched), all layers on",
+    "wedges_ankle_off": "two wedges (rolled, pitched), ankle orientation layer disabled",
+}
 
 
-def load(run_dir, topic):
-    path = os.path.join(run_dir, topic.replace("/", ".") + ".csv")
-    if not os.path.exists(path):
-        return []
-    with open(path) as f:
-        return list(csv.DictReader(f))
+load = walk_metrics.rows  # one reader of the CSV exports
 
 
 def column(rows, name):
@@ -84,18 +88,6 @@ class Run:
                     events.append((t[i], peak, impulse))
                 airborne_since = None
         return events
-
-    def final_error(self):
-        if not self.truth:
-            return None
-        last = self.truth[-1]
-        errs = []
-        for foot in (0, 1):
-            x = float(last["foot_pose[%d].position.x" % foot])
-            y = float(last["foot_pose[%d].position.y" % foot])
-            px, py = PLANNED_FINAL[foot]
-            errs.append(math.hypot(x - px, y - py))
-        return errs
 
     def min_pelvis_height(self):
         z = column(self.truth, "base_pose.position.z")
@@ -166,10 +158,43 @@ def touchdown_stats(run):
     return "%d touchdowns" % len(events), sum(peaks) / len(peaks), sum(impulses) / len(impulses), max(peaks)
 
 
-def run_summary(run):
-    err = run.final_error()
-    err_text = "n/a" if err is None else "right %.3f m, left %.3f m" % tuple(err)
-    return "min pelvis height %.3f m; final ankle error vs plan: %s" % (run.min_pelvis_height(), err_text)
+def write_metrics(run_dir, name):
+    """results/<run>/metrics.json: the issue's fields, from walk_metrics (ground truth and plan)."""
+    m = walk_metrics.evaluate(os.path.join(run_dir, name), URDF)
+    truth = walk_metrics.rows(os.path.join(run_dir, name), "walk/sim/ground_truth")
+    reference = walk_metrics.rows(os.path.join(run_dir, name), "walk/planner/reference")
+    x = [float(r["base_pose.position.x"]) for r in truth]
+    out = {
+        "condition": CONDITIONS.get(name, name),
+        "fell": m["fell"], "fell_at_s": m["fell_at_s"],
+        "distance_walked_m": (x[-1] - x[0]) if x else 0.0,
+        "steps_completed": max((int(r["step_index"]) for r in reference), default=0),
+        "peak_touchdown_force_over_weight": m["peak_touchdown_force_over_weight_mean"],
+        "peak_touchdown_force_over_weight_max": m["peak_touchdown_force_over_weight_max"],
+        "impulse_50ms_Ns": m["impulse_50ms_Ns_mean"],
+        "touchdown_timing_error_s": m["touchdown_timing_error_s_mean"],
+        "zmp_rms_m": m.get("zmp_rms_m"), "com_rms_m": m.get("com_rms_m"),
+        "torso_pitch_rms_rad": m["torso_pitch_rms_rad"], "torso_roll_rms_rad": m["torso_roll_rms_rad"],
+        "final_feet_error_m": m["final_feet_error_m"],
+    }
+    os.makedirs(os.path.join(run_dir, name), exist_ok=True)
+    with open(os.path.join(run_dir, name, "metrics.json"), "w") as f:
+        json.dump(out, f, indent=1)
+    return out
+
+
+def run_summary(m):
+    """What happened, in words, then the numbers."""
+    if m["fell"]:
+        what = "fell at %.1f s after %.2f m" % (m["fell_at_s"], m["distance_walked_m"])
+    else:
+        errs = m["final_feet_error_m"]
+        kept = errs and max(errs) <= 0.10
+        what = "walked to the end (%.2f m)%s" % (m["distance_walked_m"], "" if kept else ", but lost pace")
+    errs = ", ".join("%.3f" % e for e in m["final_feet_error_m"]) or "n/a"
+    return "%s; touchdown peak %.2f x weight (max %.2f); torso pitch/roll RMS %.1f/%.1f deg; final feet vs plan %s m" % (
+        what, m["peak_touchdown_force_over_weight"], m["peak_touchdown_force_over_weight_max"],
+        math.degrees(m["torso_pitch_rms_rad"]), math.degrees(m["torso_roll_rms_rad"]), errs)
 
 
 def main(run_dir):
@@ -186,7 +211,9 @@ def main(run_dir):
         for run in (off, on):
             n, mean_peak, mean_imp, max_peak = touchdown_stats(run)
             lines.append("| %s | %s | %.0f | %.0f | %.2f |" % (run.name, n, mean_peak, max_peak, mean_imp))
-        lines += ["", "- bump off: " + run_summary(off), "- bump on: " + run_summary(on),
+        m_off, m_on = write_metrics(run_dir, off.name), write_metrics(run_dir, on.name)
+        lines += ["", "Ground truth (contact force in the 50 ms after first contact, over the weight %.0f N):" % WEIGHT_N,
+                  "- bump off: " + run_summary(m_off), "- bump on: " + run_summary(m_on),
                   "", "![sole forces](fig7_sole_forces.png)", "", "![foot distance](fig8_foot_distance.png)", ""]
     else:
         lines += ["## 1. Walking at 1 km/h: runs missing or empty (see the .log files)", ""]
@@ -202,8 +229,9 @@ def main(run_dir):
             peak_p = max((abs(v) for f in (0, 1) for v in dpitch[f]), default=0.0)
             peak_r = max((abs(v) for f in (0, 1) for v in droll[f]), default=0.0)
             n, mean_peak, _, max_peak = touchdown_stats(run)
-            lines.append("- %s: peak controller |d_pitch| %.1f deg, |d_roll| %.1f deg; %s, max peak Fz %.0f N; %s"
-                         % (run.name, math.degrees(peak_p), math.degrees(peak_r), n, max_peak, run_summary(run)))
+            lines.append("- %s: %s. Peak controller |d_pitch| %.1f deg, |d_roll| %.1f deg; %s, max peak Fz %.0f N"
+                         % (run.name, run_summary(write_metrics(run_dir, run.name)), math.degrees(peak_p),
+                            math.degrees(peak_r), n, max_peak))
         lines += ["", "![ankle controller on wedges](fig9_10_ankle_on_wedges.png)", ""]
     with open(os.path.join(run_dir, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -4,7 +4,10 @@
 kp: 14.0                   # 1/s
 kr: 1.0                    # 1/s
 max_lift: 0.04              # m
-max_lower: 0.02             # m
+# Lift-only (the authors' code acts on early contact only). The paper's symmetric law is max_lower 0.02:
+# on the compliant robot (compliance_scale 1, 3 seeds) it raised the mean touchdown peak to 1.27 x weight
+# against 1.22 with the layer off and left the feet 5 cm short; lift-only gives 0.64-0.68 (docs/decisions.md).
+max_lower: 0.0              # m
 # Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001

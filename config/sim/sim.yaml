@@ -18,18 +18,26 @@ lockstep:                     # the lockstep start and the recorder's back-press
 realtime:
   hold_after_missed_ticks: 20 # no new command for this many ticks: hold the measured position (once)
 
-# Joint PD drivers: torque = kp (q_target - q) - kd qdot, clamped to the URDF effort. Joint order
-# r_hip_yaw r_hip_roll r_hip_pitch r_knee r_ankle_pitch r_ankle_roll, then l_*. Finite stiffness is
-# deliberate: the legs deflect under load as the real robot's do. Live: walkctl set sim stiffness_scale X.
+# Joint drivers (motor side): torque = kp (q_target - q) + kd (qdot_target - qdot), clamped to the URDF
+# effort, with the drive's interpolator giving qdot_target (joint_dynamics.servo_tracks_velocity). Stiff,
+# as a harmonic-drive position loop is at the motor; the legs' compliance is in `compliance:` below, in
+# series and out of the encoders' view. Joint order r_hip_yaw r_hip_roll r_hip_pitch r_knee r_ankle_pitch
+# r_ankle_roll, then l_*. Live: walkctl set sim stiffness_scale X.
 pd_gains:
-  kp_nm_per_rad: [4000, 4000, 5000, 5000, 3000, 3000, 4000, 4000, 5000, 5000, 3000, 3000]
-  kd_nms_per_rad: [40, 40, 50, 50, 30, 30, 40, 40, 50, 50, 30, 30]
+  kp_nm_per_rad: [20000, 20000, 20000, 20000, 15000, 15000, 20000, 20000, 20000, 20000, 15000, 15000]
+  kd_nms_per_rad: [100, 100, 100, 100, 80, 80, 100, 100, 100, 100, 80, 80]
 joint_dynamics:
   armature_kgm2: 0.1          # reflected rotor inertia (harmonic drive); keeps kd stable at 1 kHz
   damping_nms_per_rad: 0.5    # gearbox viscous friction
   limit_torque_to_urdf_effort: true
   servo_tracks_velocity: true # the drive ramps to each setpoint over the tick with that ramp's velocity as
                               # its velocity target (kd (qdot* - qdot)); false: PD toward zero velocity
+compliance:                   # series elastic elements between each drive and its link (docs/decisions.md):
+                              # the encoders (motor side) do not see them, the ground truth does. 0 = rigid.
+  stiffness_nm_per_rad: [0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0]
+  damping_nms_per_rad: [0, 30, 40, 40, 20, 0, 0, 30, 40, 40, 20, 0]
+  armature_kgm2: 0.01
+  scale: 1.0                  # stiffness / scale; live: walkctl set sim compliance_scale X; 0 = build rigid
 contact:                      # MuJoCo soft contact of the soles
   solref_timeconst_s: 0.004
   solref_dampratio: 1.0
@@ -53,7 +61,9 @@ noise:
   gyro_rad_s: 0.002
   accelerometer_m_s2: 0.02
 encoder_offset_rad: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]  # encoder = true + offset (unmodelled error)
-ground_height_error_m: 0.0    # true ground z; the controllers plan for 0
+ground_height_error_m: 0.0    # true ground z under the later steps; the robot starts on z = 0 (the plan)
+ground_error_start_x_m: 0.2   # world x where the floor starts to leave z = 0 ...
+ground_error_ramp_m: 0.5      # ... and the run over which it reaches ground_height_error_m
 
 # Initial stance: both legs bent the same, soles flat (hip_pitch + knee + ankle_pitch = 0). These
 # angles put the whole-body CoM 0.616 m above the ground, 0.018 m ahead of the ankles

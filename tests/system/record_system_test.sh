@@ -20,6 +20,7 @@ walk_launch tests/system/record_echo.launch.yaml --duration 120 --set recorder.o
   >"$work/echo_launch.log" 2>&1 &
 launcher=$!
 pids=($launcher)
+log="$work/echo_launch.log"  # shown by fail()
 check "recorder, source and relay come up active" eventually "nodes_active recorder source relay" $UP_TIMEOUT_S
 sleep 3
 check "the source is stopped through the launcher" contains "$(walkctl stop source)" "stopping source"

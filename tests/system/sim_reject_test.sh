@@ -5,7 +5,8 @@
 source "$(dirname "$0")/sim_lib.sh"
 dir=$(mktemp -d)
 csv="$dir/reject.csv"
-walk_launch tests/system/sim_reject.launch.yaml --duration 120 --set probe.csv="$csv" >"$dir/launch.log" 2>&1 &
+log="$dir/launch.log"  # shown by fail()
+walk_launch tests/system/sim_reject.launch.yaml --duration 120 --set probe.csv="$csv" >"$log" 2>&1 &
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher; rm -rf "$dir"' EXIT
 check "sim is listed active" eventually "walkctl list | tee /dev/stderr | grep -E '^sim +active'" 40

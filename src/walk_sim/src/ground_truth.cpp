@@ -70,6 +70,7 @@ void Simulation::read_ground_truth(GroundTruth& out) const {
   const mjData* d = data_;
   out.tick = tick_;
   out.time_s = d->time;
+  out.joint_deflection_rad = deflection_rad();
   for (int i = 0; i < 3; ++i) out.base_in_world.position_m[i] = d->qpos[i];
   for (int i = 0; i < 4; ++i) out.base_in_world.orientation_wxyz[i] = d->qpos[3 + i];
   double angular_body[3] = {d->qvel[3], d->qvel[4], d->qvel[5]}, angular_world[3];

@@ -178,6 +178,20 @@ void RobotTreeWriter::write_hinge(std::ostringstream& out, const urdf::Joint& jo
     out << " limited=\"false\"";
   }
   out << "/>\n";
+  write_flex(out, joint, pad);
+}
+
+// A second hinge on the same axis in the same body: the link turns by the drive's angle plus the
+// spring's deflection; the actuator and the encoder act on the first (docs/decisions.md).
+void RobotTreeWriter::write_flex(std::ostringstream& out, const urdf::Joint& joint, const std::string& pad) const {
+  const Compliance& c = options_.compliance;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if (joint.name != kJointNames[j] || c.scale <= 0.0 || c.stiffness_nm_per_rad[j] <= 0.0) continue;
+    out << pad << "<joint name=\"" << flex_joint_name(kJointNames[j]) << "\" type=\"hinge\" pos=\"0 0 0\" axis=\""
+        << nums({joint.axis.x, joint.axis.y, joint.axis.z}) << "\" stiffness=\""
+        << num(c.stiffness_nm_per_rad[j] / c.scale) << "\" damping=\"" << num(c.damping_nms_per_rad[j])
+        << "\" armature=\"" << num(c.armature_kgm2) << "\" springref=\"0\" limited=\"false\"/>\n";
+  }
 }
 
 }  // namespace walk_sim

@@ -19,6 +19,7 @@ MjcfOptions mjcf_options(const SimConfig& config) {
   options.timestep_s = config.timestep_s;
   options.gains = config.gains;
   options.joints = config.joints;
+  options.compliance = config.compliance;
   options.contact = config.contact;
   return options;
 }
@@ -62,6 +63,9 @@ Simulation::Simulation(const std::string& urdf_path, const SimConfig& config) : 
     joint_dof_adr_[j] = model_->jnt_dofadr[joint];
     actuator_id_[j] = require_id(model_, mjOBJ_ACTUATOR, std::string(kJointNames[j]) + "_pd");
   }
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    flex_joint_[j] = mj_name2id(model_, mjOBJ_JOINT, flex_joint_name(kJointNames[j]).c_str());
+  }
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(urdf_path);
   for (std::size_t j = 0; j < kJointCount; ++j) {
     const auto joint = urdf_model ? urdf_model->getJoint(kJointNames[j]) : nullptr;
@@ -100,7 +104,7 @@ void Simulation::reset(const std::array<double, kJointCount>& standing_pose_rad,
   mj_kinematics(model_, data_);
   double lowest = std::numeric_limits<double>::infinity();
   for (int body : foot_body_) lowest = std::min(lowest, lowest_collision_point_z(model_, data_, body));
-  data_->qpos[2] += config_.terrain.ground_height_error_m - lowest;
+  data_->qpos[2] += ground_z_at(config_.terrain, base_x_m) - lowest;
   set_joint_targets(standing_pose_rad);
   setpoint_from_rad_ = setpoint_to_rad_;  // at rest: no ramp
   ramp_pending_ = false;
@@ -121,6 +125,7 @@ void Simulation::place(const Pose& base_in_world,
     data_->qpos[joint_qpos_adr_[j]] = joint_true_rad[j];
     data_->ctrl[actuator_id_[j]] = joint_true_rad[j];
     setpoint_from_rad_[j] = setpoint_to_rad_[j] = joint_true_rad[j];
+    if (flex_joint_[j] >= 0) data_->qpos[model_->jnt_qposadr[flex_joint_[j]]] = 0.0;
   }
   ramp_pending_ = false;
   mj_forward(model_, data_);
@@ -158,6 +163,22 @@ void Simulation::set_pd_gains(const PdGains& gains) {
     model_->actuator_biasprm[a * mjNBIAS + 2] = -gains.kd_nms_per_rad[j];
   }
   config_.gains = gains;
+}
+
+void Simulation::set_compliance_scale(double scale) {
+  if (!(scale > 0.0)) return;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if (flex_joint_[j] >= 0) model_->jnt_stiffness[flex_joint_[j]] = config_.compliance.stiffness_nm_per_rad[j] / scale;
+  }
+  config_.compliance.scale = scale;
+}
+
+std::array<double, kJointCount> Simulation::deflection_rad() const {
+  std::array<double, kJointCount> out{};
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if (flex_joint_[j] >= 0) out[j] = data_->qpos[model_->jnt_qposadr[flex_joint_[j]]];
+  }
+  return out;
 }
 
 StepStatus Simulation::step(int n) {

@@ -22,6 +22,13 @@ WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, d
   return wedge;
 }
 
+double ground_z_at(const Terrain& terrain, double x_m) {
+  const double e = terrain.ground_height_error_m;
+  const double x0 = terrain.ground_error_start_x_m;
+  const double run = std::max(terrain.ground_error_ramp_m, 1e-6);
+  return e * std::clamp((x_m - x0) / run, 0.0, 1.0);
+}
+
 namespace {
 constexpr double kMinHeightM = 0.001;
 constexpr double kMinSlopeRad = 0.001;

@@ -1,5 +1,6 @@
 #include "terrain_mjcf.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -71,18 +72,48 @@ void write_wedge(std::ostringstream& out, const std::string& name, const WedgeOb
 
 }  // namespace
 
+// Ground with a height error: the plane at the lower of 0 and the error, a flat slab up to the higher
+// one on the side that is higher (the start if the floor drops, the far side if it rises), and a
+// tilted slab for the ramp between them. Slabs reach below the plane, so the surface has no gap.
+void write_ground_error(std::ostringstream& out, const Terrain& terrain, const ContactParams& contact) {
+  using mjcf::nums;
+  const double e = terrain.ground_height_error_m;
+  const double x0 = terrain.ground_error_start_x_m;
+  const double x1 = x0 + terrain.ground_error_ramp_m;
+  const double low = std::min(0.0, e);
+  const double high = std::max(0.0, e);
+  const double depth = high - low + kWedgeThicknessM;  // slab from `high` down past the plane
+  const double flat_from = e < 0.0 ? x0 - 40.0 : x1;
+  const double flat_to = e < 0.0 ? x0 : x1 + 40.0;
+  out << "    <geom name=\"ground_step\" type=\"box\" size=\"" << nums({(flat_to - flat_from) / 2, 20, depth / 2})
+      << "\" pos=\"" << nums({(flat_from + flat_to) / 2, 0, high - depth / 2}) << "\" material=\"ground_mat\""
+      << contact_attributes(contact, terrain.ground_friction) << "/>\n";
+  const double run = x1 - x0;
+  const double incline = std::hypot(run, e);
+  const double pitch = -std::atan2(e, run);  // about +y: a negative angle lifts the +x end
+  const double half_t = kWedgeThicknessM / 2;
+  const double cx = (x0 + x1) / 2 - half_t * (-e / incline);  // top centre minus half a thickness
+  const double cz = e / 2 - half_t * (run / incline);         // along the top's normal
+  out << "    <geom name=\"ground_ramp\" type=\"box\" size=\"" << nums({incline / 2, 20, half_t}) << "\" pos=\""
+      << nums({cx, 0, cz}) << "\" euler=\"" << nums({0, pitch, 0}) << "\" material=\"ground_mat\""
+      << contact_attributes(contact, terrain.ground_friction) << "/>\n";
+}
+
 void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain,
                          const ContactParams& contact) {
   using mjcf::nums;
-  const double ground_z = terrain.ground_height_error_m;
-  out << "    <geom name=\"ground\" type=\"plane\" size=\"20 20 0.1\" pos=\""
-      << nums({0, 0, ground_z}) << "\" material=\"ground_mat\""
+  const double e = terrain.ground_height_error_m;
+  out << "    <geom name=\"ground\" type=\"plane\" size=\"40 40 0.1\" pos=\""
+      << nums({0, 0, std::min(0.0, e)}) << "\" material=\"ground_mat\""
       << contact_attributes(contact, terrain.ground_friction) << "/>\n";
+  if (e != 0.0) write_ground_error(out, terrain, contact);
   for (std::size_t i = 0; i < terrain.boxes.size(); ++i) {
-    write_box(out, "box_" + std::to_string(i), terrain.boxes[i], ground_z, contact);
+    const BoxObstacle& box = terrain.boxes[i];
+    write_box(out, "box_" + std::to_string(i), box, ground_z_at(terrain, box.centre_x_m), contact);
   }
   for (std::size_t i = 0; i < terrain.wedges.size(); ++i) {
-    write_wedge(out, "wedge_" + std::to_string(i), terrain.wedges[i], ground_z, contact);
+    const WedgeObstacle& wedge = terrain.wedges[i];
+    write_wedge(out, "wedge_" + std::to_string(i), wedge, ground_z_at(terrain, wedge.centre_x_m), contact);
   }
 }
 

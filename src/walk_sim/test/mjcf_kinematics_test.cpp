@@ -166,5 +166,49 @@ TEST_F(MjcfKinematics, MassesAndJointLimitsComeFromTheUrdf) {
   }
 }
 
+// Which degrees of freedom are actuated and which are compliant: every URDF joint is a hinge driven
+// by its actuator and read by its encoder; hip roll, hip pitch, knee and ankle pitch also have an
+// unactuated spring hinge on the same axis in the same body (the structural compliance).
+TEST_F(MjcfKinematics, EachCompliantJointHasASpringInSeriesOnItsAxis) {
+  const Compliance compliance;
+  int flex_count = 0;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const int actuated = mj_name2id(m, mjOBJ_JOINT, kJointNames[i]);
+    const int flex = mj_name2id(m, mjOBJ_JOINT, flex_joint_name(kJointNames[i]).c_str());
+    ASSERT_GE(actuated, 0);
+    EXPECT_EQ(m->actuator_trnid[2 * mj_name2id(m, mjOBJ_ACTUATOR, (std::string(kJointNames[i]) + "_pd").c_str())],
+              actuated) << kJointNames[i] << ": the actuator drives the motor-side joint";
+    if (compliance.stiffness_nm_per_rad[i] <= 0.0) {
+      EXPECT_LT(flex, 0) << kJointNames[i] << " is rigid";
+      continue;
+    }
+    ++flex_count;
+    ASSERT_GE(flex, 0) << kJointNames[i];
+    EXPECT_EQ(m->jnt_bodyid[flex], m->jnt_bodyid[actuated]) << "same link";
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(m->jnt_axis[3 * flex + k], m->jnt_axis[3 * actuated + k]);
+    EXPECT_DOUBLE_EQ(m->jnt_stiffness[flex], compliance.stiffness_nm_per_rad[i]);
+    EXPECT_EQ(m->jnt_limited[flex], 0);
+  }
+  EXPECT_EQ(flex_count, 8) << "hip roll, hip pitch, knee, ankle pitch of both legs";
+  EXPECT_EQ(m->nq, 7 + 12 + 8) << "free base, 12 actuated joints, 8 springs";
+}
+
+// A deflection of the knee's spring moves the foot exactly as the same knee angle would: the link sees
+// drive angle + deflection, which the URDF chain composed with that sum reproduces.
+TEST_F(MjcfKinematics, ASpringDeflectionTurnsTheLinkLikeTheJoint) {
+  UrdfComposer composer(urdf_model);
+  std::mt19937 rng(5);
+  std::map<std::string, double> q;
+  Eigen::Isometry3d base;
+  set_random_state(*urdf_model, m, d, rng, q, base);
+  const double deflection = 0.02;
+  d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, flex_joint_name("l_knee").c_str())]] = deflection;
+  mj_kinematics(m, d);
+  q["l_knee"] += deflection;
+  const int sole = mj_name2id(m, mjOBJ_SITE, kSoleFrames[1]);
+  const Eigen::Isometry3d expected = composer.link_in_world(kSoleFrames[1], base, q);
+  EXPECT_LT((site_position(d, sole) - expected.translation()).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace walk_sim

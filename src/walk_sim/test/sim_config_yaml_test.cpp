@@ -33,7 +33,13 @@ TEST(SimConfigYaml, RepositoryConfigLoads) {
   EXPECT_DOUBLE_EQ(c.republish_period_s, 2.0);
   EXPECT_DOUBLE_EQ(c.stance.knee_rad, 0.55);
   EXPECT_DOUBLE_EQ(c.stance.feet_y_separation_m, 0.195);
-  EXPECT_DOUBLE_EQ(c.sim.gains.kp_nm_per_rad[3], 5000.0);
+  EXPECT_DOUBLE_EQ(c.sim.gains.kp_nm_per_rad[3], 20000.0);
+  EXPECT_TRUE(c.sim.joints.servo_tracks_velocity);
+  // The repository's compliance is the struct's default (unit tests build SimConfig{}): keep them one.
+  EXPECT_EQ(c.sim.compliance.stiffness_nm_per_rad, walk_sim::Compliance{}.stiffness_nm_per_rad);
+  EXPECT_EQ(c.sim.compliance.damping_nms_per_rad, walk_sim::Compliance{}.damping_nms_per_rad);
+  EXPECT_DOUBLE_EQ(c.sim.compliance.scale, 1.0);
+  EXPECT_EQ(c.sim.gains.kp_nm_per_rad, walk_sim::PdGains{}.kp_nm_per_rad);
   EXPECT_DOUBLE_EQ(c.sim.timestep_s, 0.001);
   EXPECT_TRUE(c.sim.terrain.wedges.empty());
 }

@@ -90,18 +90,71 @@ TEST(Standing, EncoderOffsetIsInvisibleInTheReading) {
   EXPECT_LT(truth.joint_position_rad[3], pose[3] - 0.004);
 }
 
-TEST(Standing, GroundHeightErrorMovesTheTrueGround) {
+/// Ankle heights after standing 0.5 s with the robot placed at world x.
+std::array<double, kFootCount> ankle_z_standing_at(double ground_error_m, double x_m) {
   SimConfig config;
-  config.terrain.ground_height_error_m = -0.015;
+  config.terrain.ground_height_error_m = ground_error_m;
   Simulation sim(test::urdf_path(), config);
-  sim.reset(test::bent_knee_pose(0.5));
-  ASSERT_EQ(sim.step(500), StepStatus::Ok);
+  sim.reset(test::bent_knee_pose(0.5), x_m);
+  EXPECT_EQ(sim.step(500), StepStatus::Ok);
   GroundTruth truth;
   sim.read_ground_truth(truth);
+  std::array<double, kFootCount> z{};
   for (std::size_t f = 0; f < kFootCount; ++f) {
-    EXPECT_NEAR(truth.foot_in_world[f].position_m[2], -0.015 + 0.055, 0.001);
-    EXPECT_NEAR(truth.sole_height_m[f], 0.0, 0.001);
+    EXPECT_NEAR(truth.sole_height_m[f], 0.0, 0.002) << "standing on the true ground";
+    z[f] = truth.foot_in_world[f].position_m[2];
   }
+  return z;
+}
+
+TEST(Standing, GroundHeightErrorIsUnderTheLaterStepsNotTheStart) {
+  for (const double error : {-0.015, 0.01}) {
+    const auto at_start = ankle_z_standing_at(error, 0.0);
+    const auto beyond = ankle_z_standing_at(error, 1.5);  // past the ramp (0.2 .. 0.7 m)
+    for (std::size_t f = 0; f < kFootCount; ++f) {
+      EXPECT_NEAR(at_start[f], 0.055, 0.002) << "the robot starts where the plan says (error " << error << ")";
+      EXPECT_NEAR(beyond[f], error + 0.055, 0.002) << "the floor ahead is off by the error";
+    }
+  }
+}
+
+TEST(Standing, GroundProfileRampsFromZeroToTheError) {
+  Terrain terrain;
+  terrain.ground_height_error_m = -0.01;
+  EXPECT_DOUBLE_EQ(ground_z_at(terrain, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(ground_z_at(terrain, 0.2), 0.0);
+  EXPECT_NEAR(ground_z_at(terrain, 0.45), -0.005, 1e-12);
+  EXPECT_DOUBLE_EQ(ground_z_at(terrain, 0.7), -0.01);
+  EXPECT_DOUBLE_EQ(ground_z_at(terrain, 3.0), -0.01);
+}
+
+/// Knee joint state after 2 s of standing on bent knees: encoder, true motor-side angle, deflection.
+struct KneeState {
+  double encoder, motor, deflection;
+};
+KneeState left_knee_standing(double compliance_scale) {
+  SimConfig config;
+  config.compliance.scale = compliance_scale;
+  Simulation sim(test::urdf_path(), config);
+  sim.reset(test::bent_knee_pose(0.8));
+  EXPECT_EQ(sim.step(2000), StepStatus::Ok);
+  GroundTruth truth;
+  SensorSample sample;
+  sim.read_ground_truth(truth);
+  sim.read_sensors(sample);
+  return {sample.joint_position_rad[9], truth.joint_position_rad[9], sim.deflection_rad()[9]};
+}
+
+TEST(Standing, LinksDeflectUnderLoadWhereTheEncodersDoNotSee) {
+  const KneeState rigid = left_knee_standing(0.0);
+  const KneeState calibrated = left_knee_standing(1.0);
+  const KneeState soft = left_knee_standing(2.0);
+  EXPECT_EQ(rigid.deflection, 0.0) << "scale 0 builds no compliance";
+  EXPECT_GT(std::abs(calibrated.deflection), 1e-3) << "the loaded knee deflects";
+  EXPECT_NEAR(soft.deflection / calibrated.deflection, 2.0, 0.3) << "deflection ~ torque * scale / stiffness";
+  EXPECT_EQ(calibrated.encoder, calibrated.motor) << "the encoder reads the motor side (no noise here)";
+  EXPECT_LT(std::abs(calibrated.encoder - rigid.encoder), 0.25 * std::abs(calibrated.deflection))
+      << "the servo holds the motor side where it is: the deflection is not in the reading";
 }
 
 }  // namespace

@@ -88,6 +88,7 @@ void flatten(FlatRow& row, const std::string& path, const msg::GroundTruth& m) {
   flatten(row, join(path, "contact_wrench"), m.contact_wrench());
   flatten(row, join(path, "sole_height_m"), m.sole_height_m());
   flatten(row, join(path, "foot_pose"), m.foot_pose());
+  flatten(row, join(path, "joint_deflection"), m.joint_deflection());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::GaitReference& m) {
   flatten(row, join(path, "stamp"), m.stamp());

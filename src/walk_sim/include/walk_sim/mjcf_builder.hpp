@@ -17,6 +17,7 @@ struct MjcfOptions {
   double timestep_s = 0.001;
   PdGains gains;
   JointDynamics joints;
+  Compliance compliance;
   ContactParams contact;
   /// The bump rangefinder rays start this far above each corner, inside the foot, and the offset is
   /// subtracted from the reading: a ray starting inside a terrain geom (sole pressed slightly into

@@ -54,6 +54,8 @@ struct GroundTruth {
   /// +infinity when nothing is below within 1 m.
   std::array<std::array<double, kCornerCount>, kFootCount> corner_distance_m{};
   std::array<Pose, kFootCount> foot_in_world;  ///< ankle frames
+  /// Deflection of each joint's elastic element, link angle minus drive angle (0 where rigid).
+  std::array<double, kJointCount> joint_deflection_rad{};
 };
 
 }  // namespace walk_sim

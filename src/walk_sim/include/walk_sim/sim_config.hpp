@@ -2,6 +2,7 @@
 // Plain configuration structs of the simulator, with defaults; the integrator maps YAML onto them.
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "walk_sim/robot_names.hpp"
 #include "walk_sim/terrain.hpp"
@@ -12,9 +13,9 @@ namespace walk_sim {
 /// Actuator torque = kp * (q_target - q) + kd * (qdot_target - qdot), clamped to the URDF effort
 /// limit, computed at every 1 kHz physics step (see JointDynamics::servo_tracks_velocity).
 struct PdGains {
-  std::array<double, kJointCount> kp_nm_per_rad{4000, 4000, 5000, 5000, 3000, 3000,
-                                                4000, 4000, 5000, 5000, 3000, 3000};
-  std::array<double, kJointCount> kd_nms_per_rad{40, 40, 50, 50, 30, 30, 40, 40, 50, 50, 30, 30};
+  std::array<double, kJointCount> kp_nm_per_rad{20000, 20000, 20000, 20000, 15000, 15000,
+                                                20000, 20000, 20000, 20000, 15000, 15000};
+  std::array<double, kJointCount> kd_nms_per_rad{100, 100, 100, 100, 80, 80, 100, 100, 100, 100, 80, 80};
 };
 
 /// Passive joint properties written into the MJCF.
@@ -32,6 +33,21 @@ struct JointDynamics {
   /// false: the setpoint is applied at once with zero velocity target (the old model).
   bool servo_tracks_velocity = true;
 };
+
+/// Structural compliance: an elastic element between each drive's output and its link (harmonic-drive
+/// flex, bolted connections, link bending lumped into one torsional spring on the joint axis). The
+/// encoders sit on the motor side and do not see it; the ground truth does. A joint with stiffness 0 is
+/// rigid. Stiffness is divided by `scale` (1 = calibrated, 2 = twice as compliant); scale 0 builds no
+/// compliance at all; a live change rescales the springs (walkctl set sim compliance_scale X).
+struct Compliance {
+  std::array<double, kJointCount> stiffness_nm_per_rad{0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0};
+  std::array<double, kJointCount> damping_nms_per_rad{0, 30, 40, 40, 20, 0, 0, 30, 40, 40, 20, 0};
+  double armature_kgm2 = 0.01;  ///< keeps the stiff spring on the light foot stable at 1 kHz
+  double scale = 1.0;
+};
+
+/// Name of the compliant hinge in series with actuated joint `joint` (MJCF; not a URDF joint).
+inline std::string flex_joint_name(const char* joint) { return std::string(joint) + "_flex"; }
 
 /// Sole-ground contact, MuJoCo soft-constraint parameters.
 struct ContactParams {
@@ -68,6 +84,7 @@ struct SimConfig {
   double timestep_s = 0.001;
   PdGains gains;
   JointDynamics joints;
+  Compliance compliance;
   ContactParams contact;
   SensorNoise noise;
   /// Unmodelled encoder error: encoder = q_true + offset. The driver servos the encoder onto the

@@ -48,6 +48,11 @@ class Simulation {
   void set_joint_targets(const std::array<double, kJointCount>& target_rad);
   /// Live gain change of the drivers (no recompile).
   void set_pd_gains(const PdGains& gains);
+  /// Live rescale of the structural compliance (stiffness = calibrated / scale, scale > 0). No effect
+  /// when the model was built without compliance (scale 0 in the config).
+  void set_compliance_scale(double scale);
+  /// Deflection of each joint's elastic element [rad] (0 where rigid): ground truth, never a sensor.
+  std::array<double, kJointCount> deflection_rad() const;
   /// Advances n physics steps; no allocation.
   StepStatus step(int n = 1);
 
@@ -75,6 +80,7 @@ class Simulation {
   std::array<int, kJointCount> joint_qpos_adr_{};
   std::array<int, kJointCount> joint_dof_adr_{};
   std::array<int, kJointCount> actuator_id_{};
+  std::array<int, kJointCount> flex_joint_{};  // -1: rigid
   // The drive's interpolator: from the previous to the new setpoint (motor side, encoder offset removed).
   std::array<double, kJointCount> setpoint_from_rad_{};
   std::array<double, kJointCount> setpoint_to_rad_{};

@@ -1,7 +1,8 @@
 #pragma once
-// Terrain description: a ground plane at the true ground height plus box and wedge obstacles.
-// The controllers plan for z = 0; ground_height_error_m moves the true ground (and every obstacle
-// standing on it) away from that plan.
+// Terrain description: the ground plus box and wedge obstacles. The controllers plan for z = 0. The
+// robot starts on ground at z = 0 (the plan is right there); ground_height_error_m is where the floor
+// really is under the later steps: the ground ramps from 0 to the error between x0 and x0 + ramp
+// (world x), and every obstacle stands on the ground under its centre.
 #include <cstdint>
 #include <vector>
 
@@ -53,12 +54,17 @@ struct TerrainRandomisation {
 };
 
 struct Terrain {
-  double ground_height_error_m = 0.0;  ///< true ground z (the plan assumes 0)
+  double ground_height_error_m = 0.0;  ///< true ground z beyond the ramp (the plan assumes 0)
+  double ground_error_start_x_m = 0.2; ///< x0: where the ground starts to leave z = 0
+  double ground_error_ramp_m = 0.5;    ///< over this run it reaches the error (a gentle slope)
   double ground_friction = 1.0;
   std::vector<BoxObstacle> boxes;
   std::vector<WedgeObstacle> wedges;
   TerrainRandomisation randomisation;
 };
+
+/// True height of the bare ground (no obstacle) at world x.
+double ground_z_at(const Terrain& terrain, double x_m);
 
 /// The terrain after its randomisation (a copy; the input is unchanged; identity when disabled).
 Terrain randomised(const Terrain& terrain);

@@ -39,6 +39,14 @@ void read_joint_dynamics(const ConfigReader& cfg, JointDynamics& joints) {
   cfg.finish();
 }
 
+void read_compliance(const ConfigReader& cfg, Compliance& c) {
+  c.stiffness_nm_per_rad = joint_array(cfg, "stiffness_nm_per_rad", c.stiffness_nm_per_rad, 0.0, 1e7);
+  c.damping_nms_per_rad = joint_array(cfg, "damping_nms_per_rad", c.damping_nms_per_rad, 0.0, 1e4);
+  c.armature_kgm2 = cfg.number_or("armature_kgm2", c.armature_kgm2, 0.0, 1.0);
+  c.scale = cfg.number_or("scale", c.scale, 0.0, 5.0);
+  cfg.finish();
+}
+
 void read_contact(const ConfigReader& cfg, ContactParams& contact) {
   contact.solref_timeconst_s = cfg.number_or("solref_timeconst_s", contact.solref_timeconst_s, 0.002, 0.1);
   contact.solref_dampratio = cfg.number_or("solref_dampratio", contact.solref_dampratio, 0.1, 10.0);
@@ -185,6 +193,8 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   c.sim.noise_seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, 2147483647));
   c.sim.encoder_offset_rad = joint_array(root, "encoder_offset_rad", c.sim.encoder_offset_rad, -0.1, 0.1);
   const double ground_error = root.number_or("ground_height_error_m", 0.0, -0.05, 0.05);
+  const double ground_error_start = root.number_or("ground_error_start_x_m", 0.2, -100.0, 100.0);
+  const double ground_error_ramp = root.number_or("ground_error_ramp_m", 0.5, 0.01, 100.0);
   if (root.has("realtime")) {
     const ConfigReader rt = root.section("realtime");
     c.hold_after_missed_ticks = rt.integer_or("hold_after_missed_ticks", c.hold_after_missed_ticks, 1, 100000);
@@ -192,6 +202,7 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   }
   if (root.has("pd_gains")) read_gains(root.section("pd_gains"), c.sim.gains);
   if (root.has("joint_dynamics")) read_joint_dynamics(root.section("joint_dynamics"), c.sim.joints);
+  if (root.has("compliance")) read_compliance(root.section("compliance"), c.sim.compliance);
   if (root.has("contact")) read_contact(root.section("contact"), c.sim.contact);
   if (root.has("noise")) read_noise(root.section("noise"), c.sim.noise);
   if (root.has("initial_pose")) read_stance(root.section("initial_pose"), c.stance);
@@ -204,6 +215,8 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
     c.placement = scenario.placement;
   }
   c.sim.terrain.ground_height_error_m = ground_error;
+  c.sim.terrain.ground_error_start_x_m = ground_error_start;
+  c.sim.terrain.ground_error_ramp_m = ground_error_ramp;
   c.sim.timestep_s = 1.0 / kPhysicsRateHz;
   return c;
 }

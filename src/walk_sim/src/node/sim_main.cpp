@@ -35,6 +35,17 @@ int main(int argc, char** argv) {
                               [&] { return kp_scale; }, scale_setter(kp_scale));
     node.parameters().declare({"damping_scale", "", 0.2, 5.0, true, "factor on every joint's PD kd"},
                               [&] { return kd_scale; }, scale_setter(kd_scale));
+    double compliance_scale = config.sim.compliance.scale;
+    node.parameters().declare(
+        {"compliance_scale", "", 0.0, 5.0, true, "structural compliance / its calibrated value (0 = rigid, at start only)"},
+        [&] { return compliance_scale; },
+        [&](double value) {
+          if (config.sim.compliance.scale <= 0.0) return std::string("built rigid (compliance.scale 0): restart to add it");
+          if (value <= 0.0) return std::string("0 (rigid) only at start: set compliance.scale 0 in the config");
+          compliance_scale = value;
+          sim.set_compliance_scale(value);
+          return std::string();
+        });
 
     runtime::Inbox<msg::JointCommand> commands;
     runtime::Reader<msg::JointCommand> command_reader(

@@ -88,6 +88,7 @@ void to_message(const GroundTruth& truth, const walk::msg::TickStamp& stamp, con
     out.sole_height_m()[f] = truth.sole_height_m[f];
     out.foot_pose()[f] = pose(truth.foot_in_world[f]);
   }
+  out.joint_deflection(truth.joint_deflection_rad);
 }
 
 }  // namespace walk_sim::node
