@@ -9,6 +9,8 @@ pelvis_pitch_rad: 0.0         # constant pelvis pitch (+ forward); -0.1 frees th
                               # lower CoM, but that walk fell here (docs/decisions.md)
 correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
                               # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
+first_command_deadline_s: 10  # the first command waits for every running controller (lockstep roll
+                              # call, docs/timing.md), at most this long
 decay_time_constant_s: 0.2    # a dropped controller's last correction decays with this time constant
 sum_limits:                   # saturation of the summed correction
   ankle_dz_m: 0.08

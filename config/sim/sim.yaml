@@ -64,6 +64,12 @@ encoder_offset_rad: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]  # encoder = true + off
 ground_height_error_m: 0.0    # true ground z under the later steps; the robot starts on z = 0 (the plan)
 ground_error_start_x_m: 0.2   # world x where the floor starts to leave z = 0 ...
 ground_error_ramp_m: 0.5      # ... and the run over which it reaches ground_height_error_m
+ground_unevenness:            # strips across the path raised by a seeded random height in [0, max_m]
+  max_m: 0.0                  # 0 = flat; a few mm for the course campaigns (at most 0.02)
+  strip_m: 0.25
+  from_x_m: 0.2
+  to_x_m: 3.0
+  seed: 1
 
 # Initial stance: both legs bent the same, soles flat (hip_pitch + knee + ankle_pitch = 0). These
 # angles put the whole-body CoM 0.616 m above the ground, 0.018 m ahead of the ankles

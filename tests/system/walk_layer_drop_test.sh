@@ -3,12 +3,15 @@
 # Mid-walk the bump layer's process is stopped through the launcher (as if it died) while its
 # correction is large, then started again; the ankle orientation layer is disabled and
 # re-enabled live. The commander must drop the dead layer without a step (its last correction
-# decays), take it back by blending in, and the robot must walk on.
+# decays), take it back by blending in, and the robot must walk on. The bump layer runs the paper's
+# symmetric law here (max_lower 0.02): its correction stays large through stance, so the drop of a
+# layer with a large correction is what is tested (the default lift-only law is brief at touchdown).
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 log="$dir/launch.log"
 walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/walk.mcap" --set recorder.overwrite=true \
   --set sim.max_sim_time_s=20 --set sim.timing=realtime --set commander.correction_deadline_s=0.004 \
+  --set bump_layer.max_lower=0.02 \
   --duration 900 >"$log" 2>&1 &
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT

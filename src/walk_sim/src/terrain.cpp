@@ -26,7 +26,22 @@ double ground_z_at(const Terrain& terrain, double x_m) {
   const double e = terrain.ground_height_error_m;
   const double x0 = terrain.ground_error_start_x_m;
   const double run = std::max(terrain.ground_error_ramp_m, 1e-6);
-  return e * std::clamp((x_m - x0) / run, 0.0, 1.0);
+  const double ramp = e * std::clamp((x_m - x0) / run, 0.0, 1.0);
+  const GroundUnevenness& u = terrain.unevenness;
+  const std::vector<double> strips = unevenness_heights(u);
+  const double k = std::floor((x_m - u.from_x_m) / u.strip_m);
+  const bool on_strip = !strips.empty() && k >= 0.0 && k < static_cast<double>(strips.size());
+  return ramp + (on_strip ? strips[static_cast<std::size_t>(k)] : 0.0);
+}
+
+std::vector<double> unevenness_heights(const GroundUnevenness& u) {
+  std::vector<double> heights;
+  if (!(u.max_m > 0.0) || !(u.strip_m > 0.0) || u.to_x_m <= u.from_x_m) return heights;
+  std::mt19937 rng(u.seed);
+  std::uniform_real_distribution<double> height(0.0, u.max_m);
+  const auto strips = static_cast<std::size_t>(std::ceil((u.to_x_m - u.from_x_m) / u.strip_m));
+  for (std::size_t k = 0; k < strips; ++k) heights.push_back(height(rng));
+  return heights;
 }
 
 namespace {

@@ -99,6 +99,22 @@ void write_ground_error(std::ostringstream& out, const Terrain& terrain, const C
       << contact_attributes(contact, terrain.ground_friction) << "/>\n";
 }
 
+// One box per strip, its top at the ground under its centre plus the strip's height, reaching below the
+// plane so nothing shows between strips and ground.
+void write_unevenness(std::ostringstream& out, const Terrain& terrain, const ContactParams& contact) {
+  using mjcf::nums;
+  const GroundUnevenness& u = terrain.unevenness;
+  const std::vector<double> heights = unevenness_heights(u);
+  const double bottom = std::min(0.0, terrain.ground_height_error_m) - 0.01;
+  for (std::size_t k = 0; k < heights.size(); ++k) {
+    const double x = u.from_x_m + (static_cast<double>(k) + 0.5) * u.strip_m;
+    const double top = ground_z_at(terrain, x);  // the ramp there plus this strip's height
+    out << "    <geom name=\"floor_strip_" << k << "\" type=\"box\" size=\""
+        << nums({u.strip_m / 2, u.half_width_m, (top - bottom) / 2}) << "\" pos=\"" << nums({x, 0, (top + bottom) / 2})
+        << "\" material=\"ground_mat\"" << contact_attributes(contact, terrain.ground_friction) << "/>\n";
+  }
+}
+
 void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain,
                          const ContactParams& contact) {
   using mjcf::nums;
@@ -107,6 +123,7 @@ void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain,
       << nums({0, 0, std::min(0.0, e)}) << "\" material=\"ground_mat\""
       << contact_attributes(contact, terrain.ground_friction) << "/>\n";
   if (e != 0.0) write_ground_error(out, terrain, contact);
+  write_unevenness(out, terrain, contact);
   for (std::size_t i = 0; i < terrain.boxes.size(); ++i) {
     const BoxObstacle& box = terrain.boxes[i];
     write_box(out, "box_" + std::to_string(i), box, ground_z_at(terrain, box.centre_x_m), contact);

@@ -128,6 +128,32 @@ TEST(Standing, GroundProfileRampsFromZeroToTheError) {
   EXPECT_DOUBLE_EQ(ground_z_at(terrain, 3.0), -0.01);
 }
 
+TEST(Standing, UnevenFloorStripsAreSeededAndWithinTheirBound) {
+  GroundUnevenness u;
+  u.max_m = 0.004;
+  const auto a = unevenness_heights(u);
+  ASSERT_EQ(a.size(), 12u) << "0.2 .. 3.0 m in 0.25 m strips";
+  for (double h : a) {
+    EXPECT_GE(h, 0.0);
+    EXPECT_LE(h, 0.004);
+  }
+  EXPECT_EQ(unevenness_heights(u), a) << "the same seed, the same floor";
+  u.seed = 2;
+  EXPECT_NE(unevenness_heights(u), a);
+  // The robot placed on a strip stands on it: its ankles are that strip's height above the plan.
+  u.strip_m = 0.4;  // strip 2 covers 1.0 .. 1.4 m; placed at 1.15 m the soles span about 1.06 .. 1.31 m
+  SimConfig config;
+  config.terrain.unevenness = u;
+  Simulation sim(test::urdf_path(), config);
+  sim.reset(test::bent_knee_pose(0.5), 1.15);
+  ASSERT_EQ(sim.step(300), StepStatus::Ok);
+  GroundTruth truth;
+  sim.read_ground_truth(truth);
+  for (std::size_t f = 0; f < kFootCount; ++f) {
+    EXPECT_NEAR(truth.foot_in_world[f].position_m[2], 0.055 + unevenness_heights(u)[2], 0.002);
+  }
+}
+
 /// Knee joint state after 2 s of standing on bent knees: encoder, true motor-side angle, deflection.
 struct KneeState {
   double encoder, motor, deflection;

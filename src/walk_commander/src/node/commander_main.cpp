@@ -25,6 +25,7 @@ struct CommanderSettings {
   walk_commander::CommanderConfig core;
   walk_control::MixerConfig mixer;
   double correction_deadline_s = 0.5;
+  double first_command_deadline_s = 10.0;
 };
 
 CommanderSettings load_settings(const config::ConfigReader& cfg) {
@@ -35,6 +36,7 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", 0.0, -0.3, 0.3);
   s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", 0.004, 0.0, 0.05);
   s.correction_deadline_s = cfg.number_or("correction_deadline_s", 0.5, 0.0005, 5.0);
+  s.first_command_deadline_s = cfg.number_or("first_command_deadline_s", 10.0, 0.001, 600.0);
   s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", 0.2, 0.005, 5.0);
   if (cfg.has_section("sum_limits")) {
     const auto limits = cfg.section("sum_limits");
@@ -102,6 +104,7 @@ class CommanderLoop {
       return;
     }
     if (!pending_ || pending_->stamp().tick() != sensor.stamp().tick()) tick_arrival_ = Clock::now();
+    if (!has_first_sensor_) first_sensor_time_ = Clock::now(), has_first_sensor_ = true;
     pending_ = sensor;
   }
 
@@ -109,10 +112,12 @@ class CommanderLoop {
     const std::uint64_t tick = pending_->stamp().tick();
     const msg::GaitReference* reference = reference_by_tick_.find(tick);
     if (reference == nullptr) return;
-    // The first command waits for every expected controller: nothing has been commanded yet, and in
-    // lockstep this is what makes tick 0 the same in every run.
-    const bool late =
-        has_last_ && Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s);
+    // The first command waits for every expected controller (nothing has been commanded yet; in lockstep
+    // this makes tick 0 the same in every run), but not forever: a controller that runs and never
+    // delivers is dropped first_command_deadline_s after the first sensor tick.
+    const bool late = has_last_
+        ? Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s)
+        : Clock::now() - first_sensor_time_ > std::chrono::duration<double>(settings_.first_command_deadline_s);
     if (!collector_.complete(tick) && !late) return;
     if (late) node_.count_missed_deadline();
     compute(*pending_, *reference);
@@ -192,6 +197,8 @@ class CommanderLoop {
   runtime::TickBuffer<msg::GaitReference, 16> reference_by_tick_;
   std::optional<msg::SensorState> pending_;
   Clock::time_point tick_arrival_;
+  Clock::time_point first_sensor_time_;
+  bool has_first_sensor_ = false;
   msg::JointCommand last_;
   bool has_last_ = false;
   bool needs_reset_ = true;

@@ -53,18 +53,33 @@ struct TerrainRandomisation {
   double slope_range_rad = 0.0;    ///< on wedge slopes (height kept, run recomputed)
 };
 
+/// An uneven floor: strips across the path (along world y), each raised by a seeded random height in
+/// [0, max_m] above the ground, between from_x_m and to_x_m. Not in the plan: a few mm of real floor.
+struct GroundUnevenness {
+  double max_m = 0.0;  ///< 0 = flat
+  double strip_m = 0.25;
+  double from_x_m = 0.2;
+  double to_x_m = 3.0;
+  double half_width_m = 0.5;
+  std::uint32_t seed = 1;
+};
+
 struct Terrain {
   double ground_height_error_m = 0.0;  ///< true ground z beyond the ramp (the plan assumes 0)
   double ground_error_start_x_m = 0.2; ///< x0: where the ground starts to leave z = 0
   double ground_error_ramp_m = 0.5;    ///< over this run it reaches the error (a gentle slope)
+  GroundUnevenness unevenness;
   double ground_friction = 1.0;
   std::vector<BoxObstacle> boxes;
   std::vector<WedgeObstacle> wedges;
   TerrainRandomisation randomisation;
 };
 
-/// True height of the bare ground (no obstacle) at world x.
+/// True height of the ground (the error's ramp plus the unevenness strip there; no obstacle) at world x.
 double ground_z_at(const Terrain& terrain, double x_m);
+
+/// Heights of the unevenness strips, in order from from_x_m (empty when max_m is 0).
+std::vector<double> unevenness_heights(const GroundUnevenness& u);
 
 /// The terrain after its randomisation (a copy; the input is unchanged; identity when disabled).
 Terrain randomised(const Terrain& terrain);

@@ -195,6 +195,16 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   const double ground_error = root.number_or("ground_height_error_m", 0.0, -0.05, 0.05);
   const double ground_error_start = root.number_or("ground_error_start_x_m", 0.2, -100.0, 100.0);
   const double ground_error_ramp = root.number_or("ground_error_ramp_m", 0.5, 0.01, 100.0);
+  GroundUnevenness unevenness;
+  if (root.has("ground_unevenness")) {
+    const ConfigReader u = root.section("ground_unevenness");
+    unevenness.max_m = u.number_or("max_m", 0.0, 0.0, 0.02);
+    unevenness.strip_m = u.number_or("strip_m", unevenness.strip_m, 0.02, 2.0);
+    unevenness.from_x_m = u.number_or("from_x_m", unevenness.from_x_m, -100.0, 100.0);
+    unevenness.to_x_m = u.number_or("to_x_m", unevenness.to_x_m, -100.0, 100.0);
+    unevenness.seed = static_cast<std::uint32_t>(u.integer_or("seed", 1, 0, 2147483647));
+    u.finish();
+  }
   if (root.has("realtime")) {
     const ConfigReader rt = root.section("realtime");
     c.hold_after_missed_ticks = rt.integer_or("hold_after_missed_ticks", c.hold_after_missed_ticks, 1, 100000);
@@ -217,6 +227,7 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   c.sim.terrain.ground_height_error_m = ground_error;
   c.sim.terrain.ground_error_start_x_m = ground_error_start;
   c.sim.terrain.ground_error_ramp_m = ground_error_ramp;
+  c.sim.terrain.unevenness = unevenness;
   c.sim.timestep_s = 1.0 / kPhysicsRateHz;
   return c;
 }
