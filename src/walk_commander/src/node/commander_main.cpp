@@ -83,6 +83,8 @@ class CommanderLoop {
     if (pending_) try_tick();
   }
 
+  std::size_t expected_controllers() const { return collector_.expected_count(); }
+
  private:
   // Before the first command every running controller is expected (the lockstep roll call counts them
   // through the expected_controllers parameter); afterwards a controller joins with its first correction.
@@ -94,10 +96,6 @@ class CommanderLoop {
     collector_.on_status(status);
   }
 
- public:
-  std::size_t expected_controllers() const { return collector_.expected_count(); }
-
- private:
   void on_sensor(const msg::SensorState& sensor) {
     if (has_last_ && sensor.stamp().tick() == last_.stamp().tick()) {
       writer_.write(last_);  // the simulator re-sent tick k: answer again
