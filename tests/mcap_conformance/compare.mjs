@@ -9,7 +9,7 @@
 // The last line reads "N passed, M failed".
 import { loadDecompressHandlers } from "@mcap/support";
 
-import { check, decoderFor, readBoth, runChecks } from "./lib/checks.mjs";
+import { check, decoderFor, padded, readBoth, runChecks } from "./lib/checks.mjs";
 
 function parseArgs(argv) {
   const args = { files: [], ignore: [] };
@@ -20,14 +20,6 @@ function parseArgs(argv) {
   }
   if (args.files.length !== 2) throw new Error("usage: node compare.mjs A.mcap B.mcap [--ignore-status-of a,b] [--topics t1,t2]");
   return args;
-}
-
-/** The payload padded with zeros to a multiple of 4 bytes. RTPS pads serialized data to 4 bytes on
- * the wire and a reader sees the padding as part of the payload; a sample delivered inside one
- * process (the recorder's own status, recorded by its second participant) comes without it. */
-function padded(bytes) {
-  const extra = (4 - (bytes.length % 4)) % 4;
-  return Buffer.concat([Buffer.from(bytes), Buffer.alloc(extra)]);
 }
 
 /** topic -> [payload Buffer] in log-time order. */

@@ -9,7 +9,7 @@
 // The last line reads "N passed, M failed".
 import { loadDecompressHandlers } from "@mcap/support";
 
-import { check, decoderFor, readBoth, runChecks } from "./lib/checks.mjs";
+import { check, decoderFor, padded, readBoth, runChecks } from "./lib/checks.mjs";
 
 function parseArgs(argv) {
   const args = { files: [], topics: [], untilTick: undefined };
@@ -22,12 +22,6 @@ function parseArgs(argv) {
     throw new Error("usage: node compare_ticks.mjs A.mcap B.mcap --topics t1,t2 --until-tick N");
   }
   return args;
-}
-
-/** The payload padded with zeros to 4 bytes (RTPS pads serialized data; see compare.mjs). */
-function padded(bytes) {
-  const extra = (4 - (bytes.length % 4)) % 4;
-  return Buffer.concat([Buffer.from(bytes), Buffer.alloc(extra)]);
 }
 
 /** "topic [source]" -> Map(tick -> payload), checking that re-sent copies are identical. */

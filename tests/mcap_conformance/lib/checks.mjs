@@ -170,3 +170,11 @@ export async function readBoth(path, decompressHandlers) {
     "stream and indexed readers return the same message bytes");
   return { reader, messages };
 }
+
+/** The payload padded with zeros to a multiple of 4 bytes. RTPS pads serialized data to 4 bytes on
+ * the wire and a reader sees the padding as part of the payload; a sample delivered inside one
+ * process (the recorder's own status, recorded by its second participant) comes without it. */
+export function padded(bytes) {
+  const extra = (4 - (bytes.length % 4)) % 4;
+  return Buffer.concat([Buffer.from(bytes), Buffer.alloc(extra)]);
+}
