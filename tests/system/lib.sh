@@ -9,6 +9,8 @@ fail() {
 check() { local what="$1"; shift; "$@" || fail "$what"; echo "ok: $what"; }
 contains() { grep -q -- "$2" <<<"$1" || { echo "  (got: $1)" >&2; return 1; }; }
 fastdds_shm() { ls /dev/shm 2>/dev/null | grep -E '^(fastrtps_|fast_datasharing_|sem\.fastrtps_)' | sort; }
+# shm_ports_of PID: the Fast DDS shared-memory ports the process listens on (the locks it holds), sorted.
+shm_ports_of() { ls -l "/proc/$1/fd" 2>/dev/null | grep -o 'fastrtps_port[0-9]*_el' | sort -u; }
 # Filters names of /dev/shm files down to those no process maps or holds open.
 unused_shm() {
   local used

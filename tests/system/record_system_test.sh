@@ -67,22 +67,25 @@ sleep 3
 recorder_pid=$(walkctl list | awk '/^recorder +running/ {print $3}')
 check "the recorder's pid is known" test -n "$recorder_pid"
 check "a recording in progress is a .tmp file" test -f "$work/killed.mcap.tmp" -a ! -e "$work/killed.mcap"
+killed_ports=$(shm_ports_of "$recorder_pid")
+check "the recorder holds shared-memory ports" test -n "$killed_ports"
 kill -KILL "$recorder_pid"
 check "the launcher restarts the killed recorder" eventually "walkctl list | grep -E '^recorder +running +[0-9]+ +1 +137'" $UP_TIMEOUT_S
 check "the restarted recorder recovered the killed one's file" eventually "test -f '$work/killed.mcap'" 10
 check "and records to the next free name" eventually "test -f '$work/killed-1.mcap.tmp'" 10
-# Not asserted: that the successor then records the source. In some runs the successor is deaf (0
-# SensorState recorded, invisible to walkctl for 30 s). Suspected cause, not proven: a process restarted
-# after a SIGKILL takes the dead one's DDS participant id, hence its shared-memory port, while its peers
-# keep writing into the dead port's segment they still map. Not fixed yet (closing notes); the check
-# returns with the fix.
-sleep 3
+successor_pid=$(walkctl list | awk '/^recorder +running/ {print $3}')
+# A process that takes a dead one's port stays deaf to every peer still mapping the old segment
+# (src/walk_runtime/include/walk_runtime/participant_id.hpp): the successor must take fresh ports.
+check "the successor takes none of the killed recorder's shared-memory ports" \
+  test -z "$(comm -12 <(echo "$killed_ports") <(shm_ports_of "$successor_pid"))"
+check "the successor records the source" eventually \
+  "walkctl get recorder | grep -Eq 'n/sensor/state = [0-9]{3,} '" 30
 kill -INT $launcher
 wait $launcher
 pids=()
 cat "$work/kill_launch.log"
 check "no .tmp is left" test ! -e "$work/killed.mcap.tmp" -a ! -e "$work/killed-1.mcap.tmp"
 check "the recovered file passes the official reader" verify_recording "$work/killed.mcap" --min walk/sensor/state=100
-check "the successor's file passes too" verify_recording "$work/killed-1.mcap"
+check "the successor's file passes too" verify_recording "$work/killed-1.mcap" --min walk/sensor/state=50
 rm -rf "$work"
 echo "record system test passed"

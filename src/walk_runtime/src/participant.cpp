@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "walk_runtime/participant_id.hpp"
+
 namespace walk::runtime {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::Duration_t;
@@ -100,6 +102,8 @@ Participant::Participant(const std::string& name, int domain_id, ParticipantKind
   // blind for seconds). The lease stays at Fast DDS's 20 s: with 3 s, one full real-time run in CI
   // never started (no endpoint matched in 30 s; cause not proven, the lease was the suspect).
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod = seconds(kDiscoveryAnnouncement_s);
+  // Never a port some peer may still map from a dead process (participant_id.hpp says why).
+  qos.wire_protocol().participant_id = choose_participant_id(domain_id);
   if (kind == ParticipantKind::kNode) {
     const std::string mark = kNodeParticipantMark;
     qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(mark.begin(), mark.end()));

@@ -78,6 +78,9 @@ void ProcessSupervisor::spawn(Managed& process) {
     sigset_t none;
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);
+    // Nothing of the launcher's survives into the child but stdio: without this every child held the
+    // launcher's DDS sockets and shared-memory port locks for its whole life.
+    close_range(3, ~0U, 0);
     std::vector<char*> argv;
     for (const auto& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
