@@ -6,6 +6,13 @@ kp_pitch: 22.12         # 1/s
 kp_roll: 13.272         # 1/s
 kr: 6.0                 # 1/s
 max_angle: 0.25         # rad
+# Stance law (not in the paper; off: docs/decisions.md has its measured effect): above this load
+# (F/T Fz) a foot follows the ground under it (IMU + kinematics + corners) without the leak. 0 = off,
+# the paper's law in every phase. Try it live: walkctl set ankle_orientation stance_above 150
+stance_above: 0.0       # N
+# Stance law only: a ground tilt below this is level, larger ones are reduced by it (the kinematic sole
+# tilt carries about 0.5 deg of link deflection the encoders cannot see).
+stance_deadband: 0.02   # rad
 # Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001

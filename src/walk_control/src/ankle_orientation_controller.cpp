@@ -1,5 +1,6 @@
 #include "walk_control/ankle_orientation_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,6 +9,10 @@ namespace {
 
 constexpr double kKpMax = 100.0;
 constexpr double kKrMax = 50.0;
+
+double without_deadband(double value, double deadband) {
+  return std::copysign(std::max(0.0, std::abs(value) - deadband), value);
+}
 
 }  // namespace
 
@@ -20,6 +25,10 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
       {"kr", "1/s", &AnkleOrientationParams::kr_per_s, 0.0, kKrMax, true, "return-to-neutral rate (paper: 6)"},
       {"max_angle", "rad", &AnkleOrientationParams::max_angle_rad, 0.0, 0.4, false,
        "clamp of each angle correction"},
+      {"stance_above", "N", &AnkleOrientationParams::stance_above_n, 0.0, 5000.0, true,
+       "above this load a foot follows the ground's measured tilt (0: the paper's law always)"},
+      {"stance_deadband", "rad", &AnkleOrientationParams::stance_deadband_rad, 0.0, 0.1, true,
+       "stance law: a ground tilt below this is level, larger ones are reduced by it"},
   };
   return table;
 }
@@ -66,18 +75,30 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
     const BumpEstimate& bump = input.bump[i];
     double pitch_error = 0.0;
     double roll_error = 0.0;
+    auto leak = LeakyIntegrator::Leak::kOn;
     if (input.enabled && bump.plane_valid) {
       pitch_error = bump.pitch_rad - kDesiredAngle_rad;
       roll_error = bump.roll_rad - kDesiredAngle_rad;
+      const bool stance = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n;
+      // Only a plane within the travel everywhere is the ground; a sole turning about an edge (a corner
+      // out of travel) gives only a bound, and following it would turn the foot further.
+      const bool plane_exact = bump.corners_in_travel >= 3;
+      if (stance && plane_exact && input.sole_tilt_valid) {
+        const SoleTilt ground = ground_under(input.sole_tilt[i], {bump.pitch_rad, bump.roll_rad});
+        pitch_error = without_deadband(ground.pitch_rad, params_.stance_deadband_rad) - pitch_[i].output();
+        roll_error = without_deadband(ground.roll_rad, params_.stance_deadband_rad) - roll_[i].output();
+        leak = LeakyIntegrator::Leak::kHold;
+      }
       if (std::isfinite(pitch_error) && std::isfinite(roll_error)) {
         out.active[i] = true;
       } else {
         pitch_error = roll_error = 0.0;
+        leak = LeakyIntegrator::Leak::kOn;
         out.status = UpdateStatus::kRejectedInput;
       }
     }
-    const bool stepped = pitch_[i].step(pitch_error, dt_s) == LeakyIntegrator::StepStatus::kOk &&
-                         roll_[i].step(roll_error, dt_s) == LeakyIntegrator::StepStatus::kOk;
+    const bool stepped = pitch_[i].step(pitch_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk &&
+                         roll_[i].step(roll_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk;
     if (!stepped) {
       out.status = UpdateStatus::kRejectedTimeStep;
       out.active[i] = false;

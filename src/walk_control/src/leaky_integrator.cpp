@@ -42,12 +42,13 @@ ErrorMessage LeakyIntegrator::set_output_range(OutputRange range) {
   return std::nullopt;
 }
 
-LeakyIntegrator::StepStatus LeakyIntegrator::step(double error, double dt_s) {
+LeakyIntegrator::StepStatus LeakyIntegrator::step(double error, double dt_s, Leak leak) {
   if (!std::isfinite(error) || !std::isfinite(dt_s) || !(dt_s > 0.0)) return StepStatus::kRejectedInput;
-  const double kr_dt = gains_.kr * dt_s;
+  const double kr = leak == Leak::kOn ? gains_.kr : 0.0;
+  const double kr_dt = kr * dt_s;
   const double decay = std::exp(-kr_dt);
   // (1 - exp(-kr dt)) / kr, written with expm1 so that it stays accurate as kr -> 0.
-  const double input_weight = gains_.kr > 0.0 ? -std::expm1(-kr_dt) / gains_.kr : dt_s;
+  const double input_weight = kr > 0.0 ? -std::expm1(-kr_dt) / kr : dt_s;
   output_ = decay * output_ + gains_.kp * input_weight * error;
   output_ = std::clamp(output_, range_.lower, range_.upper);
   return StepStatus::kOk;

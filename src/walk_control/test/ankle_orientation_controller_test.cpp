@@ -74,6 +74,55 @@ TEST(AnkleOrientationController, StepResponseMatchesEq11) {
   }
 }
 
+AnkleOrientationParams with_stance_law() {
+  AnkleOrientationParams p;
+  p.stance_above_n = 150.0;
+  return p;
+}
+
+TEST(AnkleOrientationController, TheStanceLawIsOffByDefault) { EXPECT_EQ(AnkleOrientationParams{}.stance_above_n, 0.0); }
+
+TEST(AnkleOrientationController, AStanceFootFollowsTheGroundUnderIt) {
+  const double slope = 0.14;  // 8 deg, ground rising to the left
+  AnkleOrientationController c(with_stance_law());
+  // Swing: the paper's law turns the sole toward the slope it sees.
+  auto in = right_foot_on(test::reading_for_angles(0.01, 0.0, slope));
+  for (int k = 0; k < 20; ++k) c.update(in, kDt);
+  // Stance: the sole lies on the slope (the corners read alike), the IMU and kinematics say it is at
+  // the slope, so the correction goes to the slope and stays there (no leak).
+  in = right_foot_on(test::reading_for_angles(0.0, 0.0, 0.0));
+  in.fz_n[kR] = 2.0 * with_stance_law().stance_above_n;
+  in.sole_tilt[kR] = {0.0, slope};
+  in.sole_tilt_valid = true;
+  double roll = 0.0;
+  for (int k = 0; k < 400; ++k) roll = c.update(in, kDt).d_roll_rad[kR];
+  EXPECT_NEAR(roll, slope - AnkleOrientationParams{}.stance_deadband_rad, 1e-6);
+  // Flat ground under a stance foot whose edge the body's roll lifts: the tilt and the corners cancel,
+  // and the correction returns to 0 (it does not wind up chasing the body's roll).
+  in = right_foot_on(test::reading_for_angles(0.004, 0.0, -0.03));
+  in.fz_n[kR] = 400.0;
+  in.sole_tilt[kR] = {0.0, 0.03};
+  in.sole_tilt_valid = true;
+  for (int k = 0; k < 400; ++k) roll = c.update(in, kDt).d_roll_rad[kR];
+  EXPECT_NEAR(roll, 0.0, 2e-3);
+}
+
+TEST(AnkleOrientationController, WithoutASoleTiltOrWhenDisabledAStanceFootKeepsThePaperLaw) {
+  AnkleOrientationController c(with_stance_law());
+  auto in = right_foot_on(test::reading_for_angles(0.01, 0.0, -0.05));
+  for (int k = 0; k < 40; ++k) c.update(in, kDt);
+  in = right_foot_on(test::reading_for_angles(0.0, 0.0, 0.0));
+  in.fz_n[kR] = 400.0;  // loaded, but no sole tilt: e = alpha_m = 0 and the leak acts
+  const double before = c.update(in, kDt).d_roll_rad[kR];
+  ASSERT_LT(before, -0.01);
+  EXPECT_NEAR(c.update(in, kDt).d_roll_rad[kR], before * std::exp(-6.0 * kDt), 1e-12);
+  in.sole_tilt_valid = true;  // disabled: every correction fades out, loaded or not
+  in.sole_tilt[kR] = {0.0, -0.1};
+  in.enabled = false;
+  const double fading = c.update(in, kDt).d_roll_rad[kR];
+  EXPECT_NEAR(c.update(in, kDt).d_roll_rad[kR], fading * std::exp(-6.0 * kDt), 1e-12);
+}
+
 TEST(AnkleOrientationController, InvalidPlaneOrDisabledDecaysWithoutAJump) {
   AnkleOrientationController c;
   const auto tilted = right_foot_on(test::reading_for_angles(0.01, 0.03, -0.02));

@@ -1,8 +1,12 @@
 // walk_ankle_orientation: ankle orientation controller (paper eqs. 8-12, with e = alpha_m - alpha_d and
 // alpha_d = 0): the sole-to-ground pitch and roll measured by the four bump sensors of each foot turn
-// the ankle so the sole lies parallel to what it is about to stand on.
+// the ankle so the sole lies parallel to what it is about to stand on; a stance foot follows the ground
+// under it, its sole tilt measured by the IMU and the forward kinematics of the encoders.
+#include <memory>
+
 #include "walk_control/ankle_orientation_controller.hpp"
 #include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -15,6 +19,9 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
         walk_controllers::params_from_config<walk_control::AnkleOrientationParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
     geometry_ = walk_controllers::bump_geometry_from(cfg);
+    model_ = std::make_unique<walk_kinematics::RobotModel>(
+        walk_kinematics::RobotModel::loadUrdfFile(cfg.text_or("urdf", "config/robot/surena_v.urdf")));
+    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference&, double dt_s,
@@ -22,6 +29,10 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     walk_control::AnkleOrientationInput input;
     const auto readings = walk_controllers::bump_readings(sensor);
     for (std::size_t f = 0; f < 2; ++f) input.bump[f] = geometry_.estimate(readings[f]);
+    input.fz_n = walk_controllers::measured_fz(sensor);
+    const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
+    for (std::size_t f = 0; f < 2; ++f) input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
+    input.sole_tilt_valid = true;
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) {
@@ -34,6 +45,8 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
  private:
   walk_control::BumpGeometry geometry_;
   walk_control::AnkleOrientationController controller_;
+  std::unique_ptr<walk_kinematics::RobotModel> model_;
+  std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
 };
 
 }  // namespace

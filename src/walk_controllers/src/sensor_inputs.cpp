@@ -38,4 +38,12 @@ std::string refusal(walk_control::UpdateStatus status, const char* layer) {
   return std::string(layer) + (status == walk_control::UpdateStatus::kRejectedTimeStep ? ": bad time step" : ": bad input");
 }
 
+KinematicInput kinematic_input(const walk::msg::SensorState& sensor) {
+  KinematicInput kin;
+  for (int j = 0; j < 12; ++j) kin.q_rad(j) = sensor.joint_position()[static_cast<std::size_t>(j)];
+  const auto& q = sensor.imu().orientation();
+  kin.pelvis_orientation_in_world = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  return kin;
+}
+
 }  // namespace walk_controllers

@@ -4,6 +4,7 @@
 #include "walk_control/bump_sensor_layout.hpp"
 #include "walk_control/foot.hpp"
 #include "walk_control/leaky_integrator.hpp"
+#include "walk_control/sole_tilt.hpp"
 
 namespace walk_control {
 
@@ -24,6 +25,13 @@ struct AnkleOrientationParams {
   double kp_roll_per_s = kPaperKpPerCount * kRollCountsPerRad;    // 13.272
   double kr_per_s = kPaperKr;
   double max_angle_rad = 0.25;  ///< clamp of |d_pitch| and |d_roll|
+  /// Above this load (F/T Fz) a foot is in stance and follows the stance law below. 0 (the default) = the
+  /// paper's law in every phase.
+  double stance_above_n = 0.0;
+  /// In the stance law a ground tilt below this counts as level, and larger ones are reduced by it: the
+  /// kinematic sole tilt carries the link deflection the encoders do not see (about 0.5 deg under load
+  /// here), and following it shortened every step (measured: feet 5 cm behind the plan after 10 steps).
+  double stance_deadband_rad = 0.02;
 
   static const ParamTable<AnkleOrientationParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {
@@ -34,6 +42,10 @@ struct AnkleOrientationParams {
 
 struct AnkleOrientationInput {
   PerFoot<BumpEstimate> bump{};
+  PerFoot<double> fz_n{};  ///< measured F/T normal force per foot
+  /// Measured sole tilt in world (IMU and forward kinematics of the encoders), for the stance law.
+  PerFoot<SoleTilt> sole_tilt{};
+  bool sole_tilt_valid = false;
   bool enabled = true;
 };
 
@@ -49,8 +61,19 @@ struct AnkleOrientationOutput {
 ///   d(dtheta)/dt = kp*e - kr*dtheta,   theta_mod = theta_d + dtheta,
 /// with alpha_m the plane-fit angles of BumpGeometry (sign conventions of docs/conventions.md), so ground
 /// rising under the toe drives the pitch negative (toe up) and ground rising to the left drives the roll
-/// positive. Acts on a foot whenever its plane estimate is valid (swing foot nearing the ground, or stance
-/// foot on uneven ground); otherwise e = 0 and the correction decays with kr.
+/// positive. Acts on a foot whenever its plane estimate is valid; otherwise e = 0 and the correction
+/// decays with kr.
+///
+/// Stance law (not in the paper; docs/decisions.md): once a foot carries more than stance_above_n, its sole
+/// lies on the ground, the corners read alike and alpha_m says nothing more. What matters then is that
+/// the commander, which places an upright pelvis over a foot it believes at theta_d + dtheta, believes the
+/// truth: a foot on an 8 deg slope needs dtheta = 8 deg, or the whole body tilts by what is missing (the
+/// paper's leak took it back to 0 in half a second on the rolled wedge, and a held integrator wound up to
+/// 7 deg on flat ground while the body rolled). So in stance
+///   e = ground tilt - dtheta,   ground tilt = measured sole tilt (IMU + kinematics) turned by alpha_m,
+/// without the leak: dtheta converges to the ground under the foot, and back to 0 on flat ground. It needs
+/// three corners in travel (a sole turning about an edge gives only a bound); otherwise, or without a
+/// sole tilt, the stance foot keeps the paper's law.
 class AnkleOrientationController {
  public:
   explicit AnkleOrientationController(const AnkleOrientationParams& params = AnkleOrientationParams{});

@@ -29,6 +29,8 @@ class LeakyIntegrator {
     double upper = 0.0;
   };
   enum class StepStatus { kOk, kRejectedInput };
+  /// kHold integrates without the kr term for this step (a layer holding its correction).
+  enum class Leak { kOn, kHold };
 
   /// Inert integrator (zero gains and range); assign a configured one before use.
   LeakyIntegrator() = default;
@@ -40,7 +42,7 @@ class LeakyIntegrator {
 
   /// One step of length dt_s with error e. A non-finite e or a dt_s that is not finite and > 0 leaves the
   /// output unchanged and returns kRejectedInput.
-  StepStatus step(double error, double dt_s);
+  StepStatus step(double error, double dt_s, Leak leak = Leak::kOn);
 
   double output() const { return output_; }
   /// Sets the state (clamped to the output range), e.g. 0 on activation.

@@ -5,6 +5,7 @@
 
 #include "walk_config/config_reader.hpp"
 #include "walk_control/foot.hpp"
+#include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_interfaces/topics.hpp"
 
 namespace walk_controllers {
@@ -16,6 +17,8 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
 walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg);
 walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference);
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor);
+// Encoder angles and IMU orientation; the support and the planned anchor are left at their defaults.
+KinematicInput kinematic_input(const walk::msg::SensorState& sensor);
 // What a layer process reports for a core's update status: "" when the inputs were used (or the layer
 // is disabled and decaying), else why they were refused.
 std::string refusal(walk_control::UpdateStatus status, const char* layer);
