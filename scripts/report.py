@@ -161,14 +161,10 @@ def touchdown_stats(run):
 def write_metrics(run_dir, name):
     """results/<run>/metrics.json: the issue's fields, from walk_metrics (ground truth and plan)."""
     m = walk_metrics.evaluate(os.path.join(run_dir, name), URDF)
-    truth = walk_metrics.rows(os.path.join(run_dir, name), "walk/sim/ground_truth")
-    reference = walk_metrics.rows(os.path.join(run_dir, name), "walk/planner/reference")
-    x = [float(r["base_pose.position.x"]) for r in truth]
     out = {
         "condition": CONDITIONS.get(name, name),
         "fell": m["fell"], "fell_at_s": m["fell_at_s"],
-        "distance_walked_m": (x[-1] - x[0]) if x else 0.0,
-        "steps_completed": max((int(r["step_index"]) for r in reference), default=0),
+        "distance_walked_m": m["distance_walked_m"], "steps_completed": m["steps_completed"],
         "peak_touchdown_force_over_weight": m["peak_touchdown_force_over_weight_mean"],
         "peak_touchdown_force_over_weight_max": m["peak_touchdown_force_over_weight_max"],
         "impulse_50ms_Ns": m["impulse_50ms_Ns_mean"],
@@ -233,6 +229,14 @@ def main(run_dir):
                          % (run.name, run_summary(write_metrics(run_dir, run.name)), math.degrees(peak_p),
                             math.degrees(peak_r), n, max_peak))
         lines += ["", "![ankle controller on wedges](fig9_10_ankle_on_wedges.png)", ""]
+    campaign = os.path.join(run_dir, "courses", "summary.md")
+    if os.path.exists(campaign):
+        with open(os.path.join(run_dir, "courses", "summary.csv")) as f:
+            courses = len({row["course"] for row in csv.DictReader(f)})
+        with open(campaign) as f:
+            lines += ["## 3. Random courses (scripts/courses.py: %d seeded courses, per configuration)" % courses, "",
+                      "Crossed: no fall and final feet within 10 cm of the plan. Per course and run: "
+                      "courses/summary.csv.", "", f.read()]
     with open(os.path.join(run_dir, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))

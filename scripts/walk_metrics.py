@@ -19,6 +19,7 @@ AIRBORNE_S = 0.2        # a touchdown follows at least this long without contact
 WINDOW_S = 0.05         # the impact window after first contact
 FELL_PELVIS_Z_M = 0.5   # pelvis below this: the robot fell
 SUPPORT_BOTH, SUPPORT_RIGHT, SUPPORT_LEFT = 0, 1, 2
+PHASE_FINISHED = 4      # interfaces/idl/walk_msgs.idl
 
 
 def ankle_to_sole_m(urdf_path):
@@ -120,9 +121,13 @@ def evaluate(run_dir, urdf):
                for r in truth for k in [int(r["stamp.tick"])] if k in planned_com]
     peaks = [e["peak_over_weight"] for e in events]
     track = tracking(rows(run_dir, "walk/commander/joint_command"), rows(run_dir, "walk/sensor/state"))
+    x = [float(r["base_pose.position.x"]) for r in truth]
     return {
         "weight_n": weight,
         "fell": fell_at is not None, "fell_at_s": fell_at,
+        "distance_walked_m": (x[-1] - x[0]) if x else 0.0,
+        "steps_completed": max((int(r["step_index"]) for r in reference), default=0),
+        "plan_finished": bool(reference) and int(reference[-1]["phase"]) == PHASE_FINISHED,
         "min_pelvis_height_m": min(z) if z else float("nan"),
         "touchdowns": len(events),
         "peak_touchdown_force_over_weight_mean": sum(peaks) / len(peaks) if peaks else float("nan"),

@@ -20,14 +20,15 @@ all_up() {
 }
 check "all eight nodes come up" eventually all_up $UP_TIMEOUT_S
 
-# Wait until the bump layer's correction is large (at least 3 mm), then stop its process at once.
+# Wait until the bump layer's correction is large (at least 8 mm: under load the stop lands a second or
+# two later, while the correction changes; the check needs 2 mm at the drop), then stop its process.
 big_bump() {
   timeout 5 walkctl echo walk/control/correction --count 24 | awk '
     /^source:/ { src = $2 }
-    /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.003) found = 1 }
+    /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.008) found = 1 }
     END { exit !found }'
 }
-check "the bump layer's correction grows above 3 mm" eventually big_bump 20
+check "the bump layer's correction grows above 8 mm" eventually big_bump 20
 check "stop the bump layer through the launcher" contains "$(walkctl stop bump_layer)" "stopping bump_layer"
 check "disable the ankle orientation layer live" contains "$(walkctl disable ankle_orientation)" "state inactive"
 sleep 1
