@@ -6,12 +6,14 @@
 # decays), take it back by blending in, and the robot must walk on. The bump layer runs the paper's
 # symmetric law here (max_lower 0.02): its correction stays large through stance, so the drop of a
 # layer with a large correction is what is tested (the default lift-only law is brief at touchdown).
+# Its leak is slowed to kr 0.2 /s (paper 1): in real time, under load, a second or two pass between
+# seeing the correction large and the stop landing, and the check needs it still large at the drop.
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 log="$dir/launch.log"
 walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/walk.mcap" --set recorder.overwrite=true \
   --set sim.max_sim_time_s=20 --set sim.timing=realtime --set commander.correction_deadline_s=0.004 \
-  --set bump_layer.max_lower=0.02 \
+  --set bump_layer.max_lower=0.02 --set bump_layer.kr=0.2 \
   --duration 900 >"$log" 2>&1 &
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
@@ -20,15 +22,14 @@ all_up() {
 }
 check "all eight nodes come up" eventually all_up $UP_TIMEOUT_S
 
-# Wait until the bump layer's correction is large (at least 8 mm: under load the stop lands a second or
-# two later, while the correction changes; the check needs 2 mm at the drop), then stop its process.
+# Wait until the bump layer's correction is large (at least 5 mm), then stop its process at once.
 big_bump() {
   timeout 5 walkctl echo walk/control/correction --count 24 | awk '
     /^source:/ { src = $2 }
-    /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.008) found = 1 }
+    /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.005) found = 1 }
     END { exit !found }'
 }
-check "the bump layer's correction grows above 8 mm" eventually big_bump 20
+check "the bump layer's correction grows above 5 mm" eventually big_bump 20
 check "stop the bump layer through the launcher" contains "$(walkctl stop bump_layer)" "stopping bump_layer"
 check "disable the ankle orientation layer live" contains "$(walkctl disable ankle_orientation)" "state inactive"
 sleep 1

@@ -20,7 +20,8 @@ class ControllerLoop {
                        [this](const msg::SensorState& s) { sensors_.push(s), node_.loop().notify(); }),
         reference_reader_(node.dds(), topics::kGaitReference, QosProfile::kControlLoop,
                           [this](const msg::GaitReference& r) { references_.push(r), node_.loop().notify(); }) {
-    node.on_activate([this] { needs_reset_ = true; });
+    // No reset on (re)activation: a disabled layer keeps stepping with its error at zero, so its state
+    // is the decayed correction; resetting it on enable would step the joint targets by what is left.
   }
 
   void on_wake() {
@@ -84,7 +85,7 @@ class ControllerLoop {
   msg::Correction last_;
   double last_time_s_ = 0.0;
   bool has_last_ = false;
-  bool needs_reset_ = true;
+  bool needs_reset_ = true;  // the core starts from the first valid tick's measurements
 };
 
 }  // namespace

@@ -3,7 +3,9 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <mutex>
 #include <random>
+#include <set>
 
 namespace walk::runtime {
 namespace {
@@ -53,11 +55,19 @@ int choose_participant_id(int domain_id, std::uint32_t start, const std::functio
 }
 
 int choose_participant_id(int domain_id, const std::string& shm_dir) {
-  const auto segment_exists = [&](std::uint32_t port) {
+  // Ports this process has handed out count as taken too: a process with two participants (the
+  // recorder) creates the second before the first's segments may exist, and one id twice in a process
+  // is refused by Fast DDS.
+  static std::mutex mutex;
+  static std::set<std::uint32_t> handed_out;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto taken = [&](std::uint32_t port) {
     struct stat info {};
-    return stat((shm_dir + "/fastrtps_port" + std::to_string(port)).c_str(), &info) == 0;
+    return handed_out.count(port) > 0 || stat((shm_dir + "/fastrtps_port" + std::to_string(port)).c_str(), &info) == 0;
   };
-  return choose_participant_id(domain_id, std::random_device{}(), segment_exists);
+  const int id = choose_participant_id(domain_id, std::random_device{}(), taken);
+  if (id >= 0) handed_out.insert({metatraffic_unicast_port(domain_id, id), user_unicast_port(domain_id, id)});
+  return id;
 }
 
 }  // namespace walk::runtime

@@ -39,6 +39,18 @@ TEST(ParticipantId, WrapsAroundAndGivesUpWhenEverythingIsTaken) {
   EXPECT_EQ(choose_participant_id(232, 0, none), -1);
 }
 
+TEST(ParticipantId, AProcessNeverHandsOutOneIdTwice) {
+  char tmpl[] = "/tmp/walk_pid_XXXXXX";
+  const std::string dir = mkdtemp(tmpl);
+  std::set<int> chosen;
+  for (int i = 0; i < 200; ++i) {  // no segment files at all: only the process's own record stops a repeat
+    const int id = choose_participant_id(11, dir);
+    ASSERT_GE(id, 0);
+    ASSERT_TRUE(chosen.insert(id).second) << "id " << id << " handed out twice";
+  }
+  std::system(("rm -rf " + dir).c_str());
+}
+
 TEST(ParticipantId, APortIsTakenWhileItsSegmentFileExists) {
   char tmpl[] = "/tmp/walk_pid_XXXXXX";
   const std::string dir = mkdtemp(tmpl);

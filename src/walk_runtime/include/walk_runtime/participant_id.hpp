@@ -26,7 +26,8 @@ std::uint32_t user_unicast_port(int domain_id, int participant_id);
 inline constexpr int kMaxParticipantIds = 1000;
 int choose_participant_id(int domain_id, std::uint32_t start, const std::function<bool(std::uint32_t port)>& port_taken);
 
-// The same for this machine: a port is taken while its segment file exists in `shm_dir`.
+// The same for this machine: a port is taken while its segment file exists in `shm_dir`, or once this
+// process has handed it out (thread-safe).
 int choose_participant_id(int domain_id, const std::string& shm_dir = "/dev/shm");
 
 }  // namespace walk::runtime
