@@ -19,3 +19,9 @@ gait:
   initial_transfer_s: 0.6
   final_transfer_s: 1.0
   total_mass_kg: 43.75
+  # Heel strike (src/walk_planner/include/walk_planner/heel_strike.hpp), off: toe up this much at
+  # touchdown, rolling flat about the heel in double support. 0.05 (3 deg) halves the touchdown peaks
+  # with the bump layer off (0.66 vs 1.22 x weight), but the bump layer then removes nothing (0.67)
+  # and the feet end 4 cm short; 0.087: 0.39 mean but 1.84 max (docs/decisions.md).
+  touchdown_toe_up_rad: 0.0
+  heel_back_m: 0.085         # ankle to the sole's rear edge (the pivot)

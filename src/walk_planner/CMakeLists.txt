@@ -15,6 +15,7 @@ walk_add_library(walk_planner
   src/swing_foot.cpp
   src/force_split.cpp
   src/walking_pattern.cpp
+  src/heel_strike.cpp
   DEPS Eigen3::Eigen)
 
 walk_add_gtest(walk_planner_test
@@ -22,6 +23,7 @@ walk_add_gtest(walk_planner_test
   test/footstep_plan_test.cpp
   test/dcm_planner_test.cpp
   test/swing_foot_test.cpp
+  test/heel_strike_test.cpp
   test/force_split_test.cpp
   test/walking_pattern_test.cpp
   test/walk_command_test.cpp

@@ -47,6 +47,9 @@ std::optional<ConfigError> validate(const GaitConfig& c) {
       {"final_transfer_s", c.final_transfer_s, c.final_transfer_s > 0.0, "> 0 s"},
       {"total_mass_kg", c.total_mass_kg, c.total_mass_kg > 0.0, "> 0 kg"},
       {"ankle_height_m", c.ankle_height_m, c.ankle_height_m >= 0.0, ">= 0 m"},
+      {"touchdown_toe_up_rad", c.touchdown_toe_up_rad, c.touchdown_toe_up_rad >= 0.0 && c.touchdown_toe_up_rad <= 0.2,
+       "in [0, 0.2] rad"},
+      {"heel_back_m", c.heel_back_m, c.heel_back_m >= 0.0 && c.heel_back_m <= 0.3, "in [0, 0.3] m"},
       {"gravity_mps2", c.gravity_mps2, c.gravity_mps2 > 0.0, "> 0 m/s^2"},
   };
   for (const Rule& rule : rules) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "walk_planner/heel_strike.hpp"
 #include "walk_planner/swing_foot.hpp"
 
 namespace walk_planner {
@@ -84,8 +85,12 @@ void WalkingPattern::fill_phase(const DcmSegment& segment, double t_s, GaitSampl
 
 void WalkingPattern::fill_feet(const DcmSegment& segment, double t_s, GaitSample& out) const {
   const std::size_t step_index = static_cast<std::size_t>(segment.tag.step_index);
+  const HeelStrike heel{config_.touchdown_toe_up_rad, config_.heel_back_m, config_.ankle_height_m};
+  const double progress = std::clamp((t_s - segment.begin_s) / (segment.end_s - segment.begin_s), 0.0, 1.0);
   FootMotion left;
   FootMotion right;
+  double left_pitch = 0.0;
+  double right_pitch = 0.0;
   if (segment.tag.kind == SegmentKind::single_support) {
     const Footstep& step = footsteps_.step(step_index);
     const SwingFoot swing(step.swing_from_xy, step.swing_to_xy, config_.swing_height_m,
@@ -94,15 +99,23 @@ void WalkingPattern::fill_feet(const DcmSegment& segment, double t_s, GaitSample
     FootMotion& stance_motion = step.swing_foot == Foot::left ? right : left;
     swing_motion = swing.at(t_s - segment.begin_s);
     stance_motion.position << step.stance_xy, 0.0;
+    (step.swing_foot == Foot::left ? left_pitch : right_pitch) = heel.swing_pitch_rad(progress);
   } else {
     left.position << footsteps_.foot_before_step_xy(step_index, Foot::left), 0.0;
     right.position << footsteps_.foot_before_step_xy(step_index, Foot::right), 0.0;
+    // Between two steps: the foot that has just landed rolls flat about its heel.
+    if (segment.tag.kind == SegmentKind::double_support && step_index > 0) {
+      const Foot landed = footsteps_.step(step_index - 1).swing_foot;
+      (landed == Foot::left ? left_pitch : right_pitch) = heel.landing_pitch_rad(progress);
+    }
   }
   const Eigen::Vector3d sole_to_ankle(0.0, 0.0, config_.ankle_height_m);
-  out.left_ankle.position = left.position + sole_to_ankle;
+  out.left_ankle.position = left.position + sole_to_ankle + heel.ankle_offset_m(left_pitch, out.left_ankle.yaw);
   out.left_ankle.velocity = left.velocity;
-  out.right_ankle.position = right.position + sole_to_ankle;
+  out.left_ankle.pitch = left_pitch;
+  out.right_ankle.position = right.position + sole_to_ankle + heel.ankle_offset_m(right_pitch, out.right_ankle.yaw);
   out.right_ankle.velocity = right.velocity;
+  out.right_ankle.pitch = right_pitch;
 }
 
 CommandStatus WalkingPattern::start(double now_s) {

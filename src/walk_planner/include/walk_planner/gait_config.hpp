@@ -30,6 +30,8 @@ struct GaitConfig {
   double final_transfer_s = 1.0;   ///< double support bringing DCM and CoM to rest between the feet [s]
   double total_mass_kg = 43.8;     ///< robot mass carried by the feet [kg]
   double ankle_height_m = 0.055;   ///< ankle joint above the sole [m]
+  double touchdown_toe_up_rad = 0.0;  ///< heel strike (heel_strike.hpp): toe up at touchdown, [0, 0.2]; 0 = flat
+  double heel_back_m = 0.085;      ///< ankle to the sole's rear edge [m] (the heel strike's pivot)
   double gravity_mps2 = 9.81;      ///< gravitational acceleration [m/s^2]
 };
 

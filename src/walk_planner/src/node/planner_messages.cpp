@@ -51,6 +51,8 @@ GaitConfig gait_config_from(const walk::config::ConfigReader& gait) {
   c.initial_transfer_s = gait.number_or("initial_transfer_s", c.initial_transfer_s, 0.05, 5.0);
   c.final_transfer_s = gait.number_or("final_transfer_s", c.final_transfer_s, 0.05, 5.0);
   c.total_mass_kg = gait.number_or("total_mass_kg", c.total_mass_kg, 1.0, 500.0);
+  c.touchdown_toe_up_rad = gait.number_or("touchdown_toe_up_rad", c.touchdown_toe_up_rad, 0.0, 0.2);
+  c.heel_back_m = gait.number_or("heel_back_m", c.heel_back_m, 0.0, 0.3);
   gait.finish();
   if (const auto error = validate(c)) {
     throw walk::config::ConfigError(gait.file() + ": gait: " + error->message());
