@@ -1,7 +1,8 @@
 // walk_ankle_orientation: ankle orientation controller (paper eqs. 8-12, with e = alpha_m - alpha_d and
 // alpha_d = 0): the sole-to-ground pitch and roll measured by the four bump sensors of each foot turn
-// the ankle so the sole lies parallel to what it is about to stand on; a stance foot follows the ground
-// under it, its sole tilt measured by the IMU and the forward kinematics of the encoders.
+// the ankle so the sole lies parallel to what it is about to stand on. With the stance law on
+// (stance_above > 0) a loaded foot follows the ground under it, its sole tilt measured by the IMU and the
+// forward kinematics of the encoders.
 #include <memory>
 
 #include "walk_control/ankle_orientation_controller.hpp"
