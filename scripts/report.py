@@ -235,7 +235,8 @@ def main(run_dir):
             courses = len({row["course"] for row in csv.DictReader(f)})
         with open(campaign) as f:
             lines += ["## 3. Random courses (scripts/courses.py: %d seeded courses, per configuration)" % courses, "",
-                      "Crossed: no fall and final feet within 10 cm of the plan. Per course and run: "
+                      "Crossed: no fall, the whole plan walked, final feet within 10 cm of the plan. Torso RMS: "
+                      "until the fall, if any. Per course and run: "
                       "courses/summary.csv.", "", f.read()]
     with open(os.path.join(run_dir, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")

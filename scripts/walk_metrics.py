@@ -108,7 +108,8 @@ def evaluate(run_dir, urdf):
             nearest = min(planned[foot], key=lambda tp: abs(tp - t_contact), default=None)
             if nearest is not None and abs(nearest - t_contact) < 0.3:
                 timing.append(t_contact - nearest)
-    angles = [pitch_roll(r, "base_pose") for r in truth]
+    # Torso angles while walking: after a fall they measure only how the robot lies.
+    angles = [pitch_roll(r, "base_pose") for r in truth if fell_at is None or float(r["stamp.time_s"]) < fell_at]
     rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v)) if v else float("nan")
     final_error = []
     if truth and reference:
