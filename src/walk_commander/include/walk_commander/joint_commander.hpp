@@ -24,7 +24,8 @@ struct CommanderConfig {
   // pitch towards extension, away from the -30.5 deg flexion limit a lower CoM runs into.
   double pelvis_pitch_rad = 0.0;
   // > 0: ankle targets near full leg reach are pulled back within this band (no straight-knee snap).
-  double soft_reach_band_m = 0.0;
+  // 4 mm is the measured best (docs/decisions.md, commander); config/control/commander.yaml says so too.
+  double soft_reach_band_m = 0.004;
 };
 
 enum class CommandStatus {

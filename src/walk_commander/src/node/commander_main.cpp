@@ -31,13 +31,14 @@ struct CommanderSettings {
 CommanderSettings load_settings(const config::ConfigReader& cfg) {
   CommanderSettings s;
   s.urdf = cfg.text_or("urdf", "config/robot/surena_v.urdf");
-  s.core.blend_time_s = cfg.number_or("blend_time_s", 1.0, 0.0, 10.0);
-  s.core.velocity_limit_scale = cfg.number_or("velocity_limit_scale", 1.0, 0.05, 1.0);
-  s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", 0.0, -0.3, 0.3);
-  s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", 0.004, 0.0, 0.05);
-  s.correction_deadline_s = cfg.number_or("correction_deadline_s", 0.5, 0.0005, 5.0);
-  s.first_command_deadline_s = cfg.number_or("first_command_deadline_s", 10.0, 0.001, 600.0);
-  s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", 0.2, 0.005, 5.0);
+  // Defaults are the structs' (one place for each); the config may override them within the ranges.
+  s.core.blend_time_s = cfg.number_or("blend_time_s", s.core.blend_time_s, 0.0, 10.0);
+  s.core.velocity_limit_scale = cfg.number_or("velocity_limit_scale", s.core.velocity_limit_scale, 0.05, 1.0);
+  s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", s.core.pelvis_pitch_rad, -0.3, 0.3);
+  s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", s.core.soft_reach_band_m, 0.0, 0.05);
+  s.correction_deadline_s = cfg.number_or("correction_deadline_s", s.correction_deadline_s, 0.0005, 5.0);
+  s.first_command_deadline_s = cfg.number_or("first_command_deadline_s", s.first_command_deadline_s, 0.001, 600.0);
+  s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", s.mixer.decay_time_constant_s, 0.005, 5.0);
   if (cfg.has_section("sum_limits")) {
     const auto limits = cfg.section("sum_limits");
     s.mixer.sum_limits.ankle_dz_m = limits.number("ankle_dz_m", 0.0, 0.2);
