@@ -43,8 +43,11 @@ def walk(scenario, inactive, run_dir, sim_time_s, domain, overrides=()):
     for override in overrides:
         cmd += ["--set", override]
     env = dict(os.environ, WALK_DOMAIN_ID=str(domain))
-    with open(os.path.join(run_dir, "launch.log"), "w") as log:
-        subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=True, env=env)
+    log_path = os.path.join(run_dir, "launch.log")
+    with open(log_path, "w") as log:
+        code = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env).returncode
+    if code != 0:  # the rows so far are in summary.csv already; this run's folder stays for a look
+        raise SystemExit("courses.py: walk_launch exited with %d for %s; its log: %s" % (code, run_dir, log_path))
     csv_dir = os.path.join(run_dir, "csv")
     subprocess.run(["walk_export", mcap, csv_dir], stdout=subprocess.DEVNULL, check=True)
     return csv_dir
@@ -109,6 +112,8 @@ def main():
                    help="passed to walk_launch for every run (e.g. ankle_orientation.kr=3)")
     p.add_argument("--jobs", type=int, default=2, help="runs at once, each in its own DDS domain from WALK_DOMAIN_ID")
     a = p.parse_args()
+    if a.courses < 1 or a.jobs < 1:
+        p.error("--courses and --jobs must be at least 1")
     configs = a.configs.split(",")
     unknown = [c for c in configs if c not in CONFIGS]
     if unknown:
