@@ -31,9 +31,11 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     const auto readings = walk_controllers::bump_readings(sensor);
     for (std::size_t f = 0; f < 2; ++f) input.bump[f] = geometry_.estimate(readings[f]);
     input.fz_n = walk_controllers::measured_fz(sensor);
-    const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
-    for (std::size_t f = 0; f < 2; ++f) input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
-    input.sole_tilt_valid = true;
+    if (controller_.params().stance_above_n > 0.0) {  // the kinematics only for the stance law
+      const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
+      for (std::size_t f = 0; f < 2; ++f) input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
+      input.sole_tilt_valid = true;
+    }
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) {
