@@ -159,7 +159,7 @@ def touchdown_stats(run):
 
 
 def write_metrics(run_dir, name):
-    """results/<run>/metrics.json: the issue's fields, from walk_metrics (ground truth and plan)."""
+    """<run_dir>/<run>/metrics.json (runs/demo/<run>/ from scripts/demo): the issue's fields, from walk_metrics."""
     m = walk_metrics.evaluate(os.path.join(run_dir, name), URDF)
     out = {
         "condition": CONDITIONS.get(name, name),
