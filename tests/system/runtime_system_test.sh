@@ -5,6 +5,10 @@
 # it by policy. At the end nothing of ours is left in /dev/shm.
 source "$(dirname "$0")/lib.sh"
 shm_before=$(fastdds_shm)
+# Numbers on walkctl's command line are checked, at once and before any DDS work.
+refused() { local out; out=$(walkctl "$@" 2>&1) && return 1; contains "$out" "expects"; }
+check "walkctl refuses --count abc" refused echo walk/sensor/state --count abc
+check "walkctl refuses walk step-length abc" refused walk step-length abc
 log=$(mktemp)
 walk_launch tests/system/echo_pair.launch.yaml --duration 60 >"$log" 2>&1 &
 launcher=$!

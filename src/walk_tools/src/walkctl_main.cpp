@@ -1,9 +1,12 @@
 // walkctl: the command line of a running walking stack, in the conventions of `ros2 topic` and
 // `ros2 control`. Run with no arguments for the list of commands.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -116,9 +119,23 @@ template <class T> int hz(tools::ToolClient& client, const std::string& topic, d
   return 0;
 }
 
+// The whole text as a finite number, or nothing ("abc", "1x" and "" are not numbers).
+std::optional<double> number(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+// The number after `name` (>= 0), `fallback` when `name` is absent; throws naming the option otherwise.
 double option(const std::vector<std::string>& args, const std::string& name, double fallback) {
-  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
-    if (args[i] == name) return std::atof(args[i + 1].c_str());
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] != name) continue;
+    const auto value = i + 1 < args.size() ? number(args[i + 1]) : std::nullopt;
+    if (!value || *value < 0.0) {
+      throw std::invalid_argument(name + " expects a number >= 0, got '" + (i + 1 < args.size() ? args[i + 1] : "") + "'");
+    }
+    return *value;
   }
   return fallback;
 }
@@ -130,9 +147,21 @@ int run(const std::vector<std::string>& args, runtime::EventLoop& loop) {
     for (const auto& t : topics::all()) std::printf("%-32s %s%s\n", std::string(t.topic).c_str(), std::string(t.type_name).c_str(), t.latched ? "  (latched)" : "");
     return 0;
   }
+  double count = 0.0, window_s = 2.0;
   if (command == "echo" || command == "hz") {
     if (!need(1)) return fail(command + " needs a TOPIC\n" + kUsage);
     if (topics::find(args[1]) == nullptr) return fail("unknown topic '" + args[1] + "' (see walkctl topics)");
+    try {  // checked before any DDS work, so a typo answers at once
+      count = option(args, "--count", 0.0);
+      window_s = option(args, "--window", 2.0);
+    } catch (const std::invalid_argument& e) {
+      return fail(std::string(e.what()) + "\n" + kUsage);
+    }
+  }
+  std::optional<double> step_length_m;
+  if (command == "walk" && need(2) && args[1] == "step-length") {
+    step_length_m = number(args[2]);
+    if (!step_length_m) return fail("walk step-length expects METRES as a number, got '" + args[2] + "'");
   }
   tools::ToolClient client;
   if (command == "list") return list(client);
@@ -143,10 +172,9 @@ int run(const std::vector<std::string>& args, runtime::EventLoop& loop) {
     return node_request(client, args[1], kind);
   }
   if (command == "set" && need(3)) {
-    char* end = nullptr;
-    const double value = std::strtod(args[3].c_str(), &end);
-    if (*end != '\0') return fail("VALUE must be a number, got '" + args[3] + "'");
-    return node_request(client, args[1], msg::RequestKind::REQUEST_SET_PARAMETER, args[2], value);
+    const auto value = number(args[3]);
+    if (!value) return fail("VALUE must be a number, got '" + args[3] + "'");
+    return node_request(client, args[1], msg::RequestKind::REQUEST_SET_PARAMETER, args[2], *value);
   }
   if ((command == "start" || command == "stop") && need(1)) {
     return launcher_request(client, args[1], command == "start" ? msg::RequestKind::REQUEST_START_PROCESS
@@ -154,11 +182,11 @@ int run(const std::vector<std::string>& args, runtime::EventLoop& loop) {
   }
   int result = -1;
   if (command == "echo") {
-    tools::with_topic_type(args[1], [&](auto tag) { result = echo<typename decltype(tag)::type>(client, loop, args[1], static_cast<long>(option(args, "--count", 0))); });
+    tools::with_topic_type(args[1], [&](auto tag) { result = echo<typename decltype(tag)::type>(client, loop, args[1], static_cast<long>(count)); });
     return result;
   }
   if (command == "hz") {
-    tools::with_topic_type(args[1], [&](auto tag) { result = hz<typename decltype(tag)::type>(client, args[1], option(args, "--window", 2.0)); });
+    tools::with_topic_type(args[1], [&](auto tag) { result = hz<typename decltype(tag)::type>(client, args[1], window_s); });
     return result;
   }
   if (command == "walk" && need(1)) {
@@ -166,7 +194,7 @@ int run(const std::vector<std::string>& args, runtime::EventLoop& loop) {
     bool sent = false;
     if (what == "start") sent = client.walk_command(msg::WalkCommandKind::WALK_START, 0.0);
     else if (what == "stop") sent = client.walk_command(msg::WalkCommandKind::WALK_STOP, 0.0);
-    else if (what == "step-length" && need(2)) sent = client.walk_command(msg::WalkCommandKind::WALK_SET_STEP_LENGTH, std::atof(args[2].c_str()));
+    else if (what == "step-length" && need(2)) sent = client.walk_command(msg::WalkCommandKind::WALK_SET_STEP_LENGTH, *step_length_m);
     else return fail(std::string("walk: expected start, stop or step-length METRES\n") + kUsage);
     if (!sent) return fail("no planner received the walk command");
     std::printf("walk %s: sent\n", what.c_str());
