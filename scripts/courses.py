@@ -26,7 +26,7 @@ import walk_metrics  # noqa: E402
 LAYERS = ("force_layer", "bump_layer", "ankle_orientation", "zmp_admittance")
 CONFIGS = {"all_on": ()} | {name + "_off": (name,) for name in LAYERS} | {"all_off": LAYERS}
 URDF = "config/robot/surena_v.urdf"
-FIELDS = ("course", "seed", "obstacle_kinds", "configuration", "fell", "fell_at_s", "crossed", "plan_finished",
+FIELDS = ("course", "obstacle_kinds", "configuration", "fell", "fell_at_s", "crossed", "plan_finished",
           "distance_walked_m", "steps_completed", "final_feet_error_m", "peak_over_weight_mean",
           "peak_over_weight_max", "torso_pitch_rms_deg", "torso_roll_rms_deg")
 
@@ -53,12 +53,12 @@ def walk(scenario, inactive, run_dir, sim_time_s, domain, overrides=()):
     return csv_dir
 
 
-def judge(csv_dir, seed, config):
+def judge(csv_dir, seed, kinds, config):
     m = walk_metrics.evaluate(csv_dir, URDF)
     final = max(m["final_feet_error_m"], default=float("nan"))
     # No fall, the whole plan walked, and the pace kept (final feet within 10 cm of the plan).
     crossed = (not m["fell"]) and m["plan_finished"] and final <= 0.10
-    return {"course": seed, "seed": seed, "obstacle_kinds": course_gen.kinds(course_gen.generate(seed)),
+    return {"course": seed, "obstacle_kinds": kinds,
             "configuration": config, "fell": m["fell"], "fell_at_s": m["fell_at_s"], "crossed": crossed,
             "plan_finished": m["plan_finished"],
             "distance_walked_m": m["distance_walked_m"], "steps_completed": m["steps_completed"],
@@ -123,20 +123,21 @@ def main():
     for i in range(a.courses):
         seed = a.first_seed + i
         scenario = os.path.join(a.out, "course_%03d.yaml" % seed)
+        course = course_gen.generate(seed, a.max_slope_deg, a.max_height_m)
         with open(scenario, "w") as s:
-            s.write(course_gen.to_yaml(course_gen.generate(seed, a.max_slope_deg, a.max_height_m)))
-        runs += [(i, seed, scenario, config) for config in configs]
+            s.write(course_gen.to_yaml(course))
+        runs += [(i, seed, course_gen.kinds(course), scenario, config) for config in configs]
     domains = queue.Queue()
     for slot in range(a.jobs):
         domains.put(int(os.environ.get("WALK_DOMAIN_ID", "51")) + slot)
 
     def one(run):
-        i, seed, scenario, config = run
+        i, seed, kinds, scenario, config = run
         run_dir = os.path.join(a.out, "course_%03d" % seed, config)
         os.makedirs(run_dir, exist_ok=True)
         domain = domains.get()
         try:
-            row = judge(walk(scenario, CONFIGS[config], run_dir, a.sim_time_s, domain, a.set), seed, config)
+            row = judge(walk(scenario, CONFIGS[config], run_dir, a.sim_time_s, domain, a.set), seed, kinds, config)
         finally:
             domains.put(domain)
         if not a.keep:

@@ -20,8 +20,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
         walk_controllers::params_from_config<walk_control::AnkleOrientationParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
     geometry_ = walk_controllers::bump_geometry_from(cfg);
-    model_ = std::make_unique<walk_kinematics::RobotModel>(
-        walk_kinematics::RobotModel::loadUrdfFile(cfg.text_or("urdf", "config/robot/surena_v.urdf")));
+    model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }

@@ -38,6 +38,10 @@ std::string refusal(walk_control::UpdateStatus status, const char* layer) {
   return std::string(layer) + (status == walk_control::UpdateStatus::kRejectedTimeStep ? ": bad time step" : ": bad input");
 }
 
+walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg) {
+  return walk_kinematics::RobotModel::loadUrdfFile(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
+}
+
 KinematicInput kinematic_input(const walk::msg::SensorState& sensor) {
   KinematicInput kin;
   for (int j = 0; j < 12; ++j) kin.q_rad(j) = sensor.joint_position()[static_cast<std::size_t>(j)];

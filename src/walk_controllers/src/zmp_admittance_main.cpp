@@ -17,8 +17,7 @@ Eigen::Vector3d vec(const walk::msg::Vector3& v) { return {v.x(), v.y(), v.z()};
 class ZmpAdmittance : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
-    model_ = std::make_unique<walk_kinematics::RobotModel>(
-        walk_kinematics::RobotModel::loadUrdfFile(cfg.text_or("urdf", "config/robot/surena_v.urdf")));
+    model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
     controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);

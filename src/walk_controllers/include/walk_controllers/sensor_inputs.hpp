@@ -17,6 +17,8 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
 walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg);
 walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference);
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor);
+// The robot model of a layer's config (`urdf`, default config/robot/surena_v.urdf).
+walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg);
 // Encoder angles and IMU orientation; the support and the planned anchor are left at their defaults.
 KinematicInput kinematic_input(const walk::msg::SensorState& sensor);
 // What a layer process reports for a core's update status: "" when the inputs were used (or the layer
