@@ -22,6 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 URDF = "config/robot/surena_v.urdf"
+CAMPAIGN = "courses_demo"  # scripts/demo's 20-course campaign (results/courses is the full one's default)
 WEIGHT_N = walk_metrics.weight_n(URDF)  # from the URDF's masses, not a constant
 TRAVEL_M = 0.02
 FEET = ("right", "left")
@@ -159,7 +160,7 @@ def touchdown_stats(run):
 
 
 def write_metrics(run_dir, name):
-    """<run_dir>/<run>/metrics.json (runs/demo/<run>/ from scripts/demo): the issue's fields, from walk_metrics."""
+    """<run_dir>/<run>/metrics.json (results/<run>/ from scripts/demo): the issue's fields, from walk_metrics."""
     m = walk_metrics.evaluate(os.path.join(run_dir, name), URDF)
     out = {
         "condition": CONDITIONS.get(name, name),
@@ -177,6 +178,18 @@ def write_metrics(run_dir, name):
     with open(os.path.join(run_dir, name, "metrics.json"), "w") as f:
         json.dump(out, f, indent=1)
     return out
+
+
+def snapshot_lines(run_dir, runs):
+    """The simulator's PNG snapshots (results/<run>/snapshot_N.png, one per wedge at mid-stance of the
+    step planned onto it; scripts/snapshot_times.py), side by side per run."""
+    lines = []
+    for run in runs:
+        shots = sorted(f for f in os.listdir(os.path.join(run_dir, run.name)) if f.startswith("snapshot_"))
+        if shots:
+            lines += ["%s, at mid-stance of the step planned onto each wedge (MuJoCo render):" % run.name, "",
+                      " ".join("![%s %s](%s/%s)" % (run.name, f, run.name, f) for f in shots), ""]
+    return lines
 
 
 def run_summary(m):
@@ -229,19 +242,20 @@ def main(run_dir):
                          % (run.name, run_summary(write_metrics(run_dir, run.name)), math.degrees(peak_p),
                             math.degrees(peak_r), n, max_peak))
         lines += ["", "![ankle controller on wedges](fig9_10_ankle_on_wedges.png)", ""]
-    campaign = os.path.join(run_dir, "courses", "summary.md")
+        lines += snapshot_lines(run_dir, (w_on, w_off))
+    campaign = os.path.join(run_dir, CAMPAIGN, "summary.md")
     if os.path.exists(campaign):
-        with open(os.path.join(run_dir, "courses", "summary.csv")) as f:
+        with open(os.path.join(run_dir, CAMPAIGN, "summary.csv")) as f:
             courses = len({row["course"] for row in csv.DictReader(f)})
         with open(campaign) as f:
             lines += ["## 3. Random courses (scripts/courses.py: %d seeded courses, per configuration)" % courses, "",
                       "Crossed: no fall, the whole plan walked, final feet within 10 cm of the plan. Torso RMS: "
                       "until the fall, if any. Per course and run: "
-                      "courses/summary.csv.", "", f.read()]
+                      "%s/summary.csv." % CAMPAIGN, "", f.read()]
     with open(os.path.join(run_dir, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "runs/demo")
+    main(sys.argv[1] if len(sys.argv) > 1 else "results")

@@ -23,4 +23,5 @@ walk_add_benchmark(walk_commander_bench bench/commander_bench.cpp DEPS walk_comm
 if(TARGET walk_commander_bench)
   target_compile_definitions(walk_commander_bench PRIVATE WALK_BENCH_URDF="${WALK_SOURCE_ROOT}/config/robot/surena_v.urdf")
 endif()
+walk_add_man_page(walk_commander_node "the IK / joint commander process of the walking stack")
 walk_export_package(DEPENDENCIES walk_kinematics walk_control Eigen3)

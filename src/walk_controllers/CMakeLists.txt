@@ -11,6 +11,7 @@ walk_add_library(walk_controllers src/sensor_inputs.cpp src/kinematic_state_esti
 # One process per layer; each main is only its adapter.
 foreach(layer force_layer bump_layer ankle_orientation zmp_admittance)
   walk_add_executable(walk_${layer} src/${layer}_main.cpp DEPS walk_controllers)
+  walk_add_man_page(walk_${layer} "the ${layer} feedback layer of the walking stack")
 endforeach()
 walk_add_gtest(walk_controllers_test test/sensor_inputs_test.cpp test/kinematic_state_estimator_test.cpp
   DEPS walk_controllers)

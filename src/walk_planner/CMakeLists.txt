@@ -41,4 +41,5 @@ walk_add_gtest(walk_planner_messages_test test/planner_messages_test.cpp src/nod
   DEPS walk_planner walk_runtime::walk_runtime)
 target_include_directories(walk_planner_messages_test PRIVATE src/node)
 
+walk_add_man_page(walk_planner_node "the DCM walking-pattern planner process")
 walk_export_package(DEPENDENCIES Eigen3)

@@ -90,4 +90,7 @@ walk_add_benchmark(mcap_bench bench/mcap_bench.cpp DEPS walk_mcap)
 # Recorder through DDS: a real walk_record process under 1 kHz load (see bench/record_bench_main.cpp).
 walk_add_executable(walk_record_bench bench/record_bench_main.cpp DEPS walk_record_node)
 
+walk_add_man_page(walk_record "the DDS topic recorder (MCAP)")
+walk_add_man_page(walk_play "re-publishes an MCAP recording on its DDS topics")
+walk_add_man_page(walk_export "writes one CSV per topic of an MCAP recording")
 walk_export_package(DEPENDENCIES walk_runtime)

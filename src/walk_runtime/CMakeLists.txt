@@ -5,11 +5,20 @@ walk_package_setup()
 find_package(walk_interfaces REQUIRED)
 find_package(walk_config REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 REQUIRED)
+# The version every executable prints (--version): the package version, and the commit when in git.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE WALK_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set(WALK_VERSION "0.1.0")
+if(WALK_GIT_COMMIT)
+  string(APPEND WALK_VERSION " (${WALK_GIT_COMMIT})")
+endif()
 walk_add_library(walk_runtime
   src/participant.cpp src/event_loop.cpp src/parameters.cpp src/node.cpp src/node_args.cpp
-  src/shm_hygiene.cpp src/input_checks.cpp src/controller_node.cpp src/topic_profile.cpp src/node_main.cpp src/roll_call.cpp src/participant_id.cpp
-  DEPS walk_interfaces::walk_interfaces walk_config::walk_config Threads::Threads)
+  src/shm_hygiene.cpp src/input_checks.cpp src/controller_node.cpp src/topic_profile.cpp src/node_main.cpp src/roll_call.cpp src/participant_id.cpp src/command_line.cpp
+  DEPS walk_interfaces::walk_interfaces walk_config::walk_config Threads::Threads CLI11::CLI11)
+target_compile_definitions(walk_runtime PRIVATE WALK_VERSION="${WALK_VERSION}")
 walk_add_gtest(walk_runtime_test test/parameters_test.cpp test/tick_buffer_test.cpp test/node_args_test.cpp
-  test/dds_io_test.cpp test/shm_hygiene_test.cpp test/input_checks_test.cpp test/request_log_test.cpp test/roll_call_test.cpp test/participant_id_test.cpp
+  test/dds_io_test.cpp test/shm_hygiene_test.cpp test/input_checks_test.cpp test/request_log_test.cpp test/roll_call_test.cpp test/participant_id_test.cpp test/command_line_test.cpp
   DEPS walk_runtime)
-walk_export_package(DEPENDENCIES walk_interfaces walk_config Threads)
+walk_export_package(DEPENDENCIES walk_interfaces walk_config Threads CLI11)

@@ -80,6 +80,7 @@ set_target_properties(walk_sim_process PROPERTIES OUTPUT_NAME walk_sim)
 find_package(glfw3 QUIET)
 if(glfw3_FOUND)
   walk_add_executable(walk_viewer src/node/viewer_main.cpp DEPS walk_sim_node mujoco::mujoco glfw)
+  walk_add_man_page(walk_viewer "a window onto the running simulation")
 else()
   message(STATUS "GLFW not found: walk_viewer is not built")
 endif()
@@ -94,4 +95,5 @@ walk_add_gtest(walk_sim_driver_test test/sim_driver_test.cpp test/lockstep_gate_
 walk_add_gtest(walk_sim_messages_test test/sim_messages_test.cpp test/bump_geometry_test.cpp test/bump_geometry.cpp
   DEPS ${WALK_SIM_NODE_TEST_DEPS})
 
+walk_add_man_page(walk_sim_process "the MuJoCo simulation, the default sensor driver")
 walk_export_package(DEPENDENCIES urdfdom)

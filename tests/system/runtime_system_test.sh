@@ -6,9 +6,13 @@
 source "$(dirname "$0")/lib.sh"
 shm_before=$(fastdds_shm)
 # Numbers on walkctl's command line are checked, at once and before any DDS work.
-refused() { local out; out=$(walkctl "$@" 2>&1) && return 1; contains "$out" "expects"; }
-check "walkctl refuses --count abc" refused echo walk/sensor/state --count abc
-check "walkctl refuses walk step-length abc" refused walk step-length abc
+refused() {  # refused OPTION ARGS...: exit 2, the shared error shape naming OPTION
+  local option=$1 out; shift
+  out=$(walkctl "$@" 2>&1); local rc=$?
+  [ $rc -eq 2 ] && contains "$out" "walkctl: error: $option: expected a number" && contains "$out" "Run with --help"
+}
+check "walkctl refuses --count abc" refused --count echo walk/sensor/state --count abc
+check "walkctl refuses walk step-length abc" refused METRES walk step-length abc
 log=$(mktemp)
 walk_launch tests/system/echo_pair.launch.yaml --duration 60 >"$log" 2>&1 &
 launcher=$!

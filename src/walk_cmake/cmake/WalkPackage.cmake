@@ -6,6 +6,7 @@
 #   walk_add_executable(NAME src/main.cpp DEPS NAME)
 #   walk_add_gtest(NAME test/a_test.cpp DEPS NAME)
 #   walk_add_benchmark(NAME bench/a_bench.cpp DEPS NAME)
+#   walk_add_man_page(NAME "what it is")      # NAME.1 from its --help (help2man), share/man/man1
 #   walk_export_package(DEPENDENCIES Eigen3 urdfdom)   # writes <project>-config.cmake
 
 macro(walk_package_setup)
@@ -56,6 +57,27 @@ function(walk_add_executable name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   _walk_warnings(${name})
   install(TARGETS ${name} RUNTIME DESTINATION bin)
+endfunction()
+
+# A man page generated at build time from the executable's --help and --version (help2man), installed
+# to share/man/man1 (`MANPATH=install/share/man: man walkctl`).
+function(walk_add_man_page target description)
+  find_program(WALK_HELP2MAN help2man)
+  if(NOT WALK_HELP2MAN)
+    message(STATUS "help2man not found: no man page for ${target}")
+    return()
+  endif()
+  get_target_property(program ${target} OUTPUT_NAME)
+  if(NOT program)
+    set(program ${target})
+  endif()
+  set(page ${CMAKE_CURRENT_BINARY_DIR}/${program}.1)
+  add_custom_command(OUTPUT ${page}
+    COMMAND ${WALK_HELP2MAN} --no-info --no-discard-stderr --section=1 --name=${description}
+            --output=${page} $<TARGET_FILE:${target}>
+    DEPENDS ${target} COMMENT "man page ${program}.1" VERBATIM)
+  add_custom_target(${target}_man ALL DEPENDS ${page})
+  install(FILES ${page} DESTINATION share/man/man1)
 endfunction()
 
 function(walk_add_gtest name)

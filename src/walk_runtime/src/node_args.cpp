@@ -1,37 +1,33 @@
 #include "walk_runtime/node_args.hpp"
 
-#include <stdexcept>
+#include <cstdlib>
+#include <filesystem>
+
+#include "walk_runtime/command_line.hpp"
 
 namespace walk::runtime {
 
 NodeOptions parse_node_args(int argc, const char* const* argv, const std::string& default_name) {
   NodeOptions options;
   options.name = default_name;
-  const std::string usage = std::string("usage: ") + (argc > 0 ? argv[0] : "node") +
-                            " [--name NAME] [--config FILE.yaml] [--set key=value]... [--inactive]";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if ((arg == "--name" || arg == "--config" || arg == "--set") && !has_value) {
-      throw std::invalid_argument(arg + " needs a value; " + usage);
-    }
-    if (arg == "--name") {
-      options.name = argv[++i];
-    } else if (arg == "--config") {
-      options.config_path = argv[++i];
-    } else if (arg == "--set") {
-      options.overrides.push_back(config::parse_override(argv[++i]));
-    } else if (arg.rfind("--set=", 0) == 0) {
-      options.overrides.push_back(config::parse_override(arg.substr(6)));
-    } else if (arg == "--inactive") {
-      options.start_active = false;
-    } else {
-      throw std::invalid_argument("unknown option '" + arg + "'; " + usage);
-    }
-  }
-  if (options.name.empty() || options.name.size() > 31) {
-    throw std::invalid_argument("--name: expected 1 to 31 characters");
-  }
+  std::vector<std::string> overrides;
+  CLI::App app("A process of the walking stack ('" + default_name +
+                   "' by default). Its parameters: `walkctl get NAME` while it runs, and the comments of its "
+                   "--config file (config/).",
+               argc > 0 ? std::filesystem::path(argv[0]).filename().string() : default_name);
+  set_up_command_line(app);
+  app.add_option("--name", options.name, "node name on the DDS graph (walkctl NAME), 1 to 31 characters")
+      ->check(CLI::Validator([](const std::string& name) {
+        return name.empty() || name.size() > 31 ? std::string("expected 1 to 31 characters") : std::string();
+      }, ""))->type_name("NAME");
+  app.add_option("--config", options.config_path, "YAML configuration (empty: the defaults)");
+  app.add_option("--set", overrides, "override one configuration key, key.path=value (YAML value); repeatable")
+      ->type_name("KEY=VALUE")->allow_extra_args(false)->default_str("");
+  app.add_flag("--inactive", "configure, then wait for `walkctl enable` instead of starting active");
+  // Nothing has started yet, so --help, --version and a usage error end the process here.
+  if (const auto exit_code = parse_command_line(app, argc, argv)) std::exit(*exit_code);
+  options.start_active = app.count("--inactive") == 0;
+  for (const auto& text : overrides) options.overrides.push_back(config::parse_override(text));
   return options;
 }
 

@@ -9,14 +9,8 @@ namespace walk::runtime {
 
 int run_node(int argc, char** argv, const std::string& default_name, walk::msg::NodeRole role,
              const std::function<int(NodeRuntime&)>& body) {
-  NodeOptions options;
-  try {
-    options = parse_node_args(argc, argv, default_name);
-    options.role = role;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", default_name.c_str(), e.what());
-    return 2;
-  }
+  NodeOptions options = parse_node_args(argc, argv, default_name);  // exits on --help or a usage error
+  options.role = role;
   NodeRuntime node(options);
   try {
     return body(node);

@@ -12,9 +12,20 @@ TEST(NodeArgs, ParsesEveryOption) {
   EXPECT_FALSE(options.start_active);
 }
 
-TEST(NodeArgs, UnknownAndIncompleteOptionsAreErrors) {
+TEST(NodeArgs, UnknownAndIncompleteOptionsExitWithTheSharedErrorShape) {
   const char* unknown[] = {"walk_x", "--bogus"};
-  EXPECT_THROW(walk::runtime::parse_node_args(2, unknown, "n"), std::invalid_argument);
+  EXPECT_EXIT(walk::runtime::parse_node_args(2, unknown, "n"), testing::ExitedWithCode(2),
+              "walk_x: error: .*--bogus.*\nRun with --help for more information.");
   const char* incomplete[] = {"walk_x", "--config"};
-  EXPECT_THROW(walk::runtime::parse_node_args(2, incomplete, "n"), std::invalid_argument);
+  EXPECT_EXIT(walk::runtime::parse_node_args(2, incomplete, "n"), testing::ExitedWithCode(2), "walk_x: error: --config");
+  const char* long_name[] = {"walk_x", "--name", "a_name_of_thirty_two_characters_"};
+  EXPECT_EXIT(walk::runtime::parse_node_args(3, long_name, "n"), testing::ExitedWithCode(2), "1 to 31 characters");
+}
+
+TEST(NodeArgs, HelpListsEveryOptionAndExitsZero) {
+  const char* help[] = {"walk_x", "--help"};
+  EXPECT_EXIT(walk::runtime::parse_node_args(2, help, "n"), testing::ExitedWithCode(0),
+              "");  // the text goes to stdout; checked through the real executables in the CLI system test
+  const char* version[] = {"walk_x", "--version"};
+  EXPECT_EXIT(walk::runtime::parse_node_args(2, version, "n"), testing::ExitedWithCode(0), "");
 }

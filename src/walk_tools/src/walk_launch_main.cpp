@@ -3,9 +3,11 @@
 // over DDS (walkctl start/stop NAME), and on Ctrl-C or the end of the run stops them all as ROS 2 launch
 // does: SIGINT, then SIGTERM, then SIGKILL.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "walk_runtime/command_line.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/shm_hygiene.hpp"
 #include "walk_tools/launch_file.hpp"
@@ -21,23 +23,28 @@ struct LaunchArgs {
   std::vector<std::string> inactive;  // processes to start with --inactive (configured, not enabled)
 };
 
-LaunchArgs parse_args(int argc, char** argv) {
+// Parses the command line; nullopt: main returns `exit_code` (--help, --version, a usage error).
+std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   LaunchArgs args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--set" && i + 1 < argc) {
-      args.overrides.push_back(config::parse_override(argv[++i]));
-    } else if (arg == "--duration" && i + 1 < argc) {
-      args.overrides.push_back({"duration_s", argv[++i]});
-    } else if (arg == "--inactive" && i + 1 < argc) {
-      args.inactive.push_back(argv[++i]);
-    } else if (args.file.empty() && arg.rfind("--", 0) != 0) {
-      args.file = arg;
-    } else {
-      throw std::invalid_argument("unexpected argument '" + arg + "'");
-    }
+  std::vector<std::string> overrides;
+  double duration_s = -1.0;
+  CLI::App app("Starts the processes of a launch file (config/launch/*.yaml), restarts them by policy, "
+               "starts and stops single ones on request (walkctl start/stop NAME), and on Ctrl-C or at the "
+               "end of the run stops them all: SIGINT, then SIGTERM, then SIGKILL.", "walk_launch");
+  runtime::set_up_command_line(app);
+  app.add_option("FILE.yaml", args.file, "the launch file")->required();
+  app.add_option("--set", overrides, "override: PROCESS.key.path=value for one process, key=value for the launch "
+                 "file (e.g. duration_s=30); repeatable")->type_name("KEY=VALUE")->default_str("");
+  app.add_option("--duration", duration_s, "stop everything after this many seconds (default: the file's duration_s)")
+      ->check(runtime::number_at_least(0.0))->type_name("S")->default_str("");
+  app.add_option("--inactive", args.inactive, "start this process configured but not enabled; repeatable")
+      ->type_name("NAME")->default_str("");
+  if (const auto code = runtime::parse_command_line(app, argc, argv)) {
+    exit_code = *code;
+    return std::nullopt;
   }
-  if (args.file.empty()) throw std::invalid_argument("no launch file given");
+  for (const auto& text : overrides) args.overrides.push_back(config::parse_override(text));
+  if (duration_s >= 0.0) args.overrides.push_back({"duration_s", std::to_string(duration_s)});
   return args;
 }
 
@@ -62,14 +69,15 @@ void report_stale(const std::vector<std::string>& removed, const char* when) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  int usage_exit_code = 0;
+  const auto args = parse_args(argc, argv, usage_exit_code);
+  if (!args) return usage_exit_code;
   tools::LaunchSpec spec;
   try {
-    const LaunchArgs args = parse_args(argc, argv);
-    spec = tools::load_launch_file(args.file, args.overrides);
-    for (const auto& name : args.inactive) tools::start_inactive(spec, name);
+    spec = tools::load_launch_file(args->file, args->overrides);
+    for (const auto& name : args->inactive) tools::start_inactive(spec, name);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "walk_launch: %s\nusage: walk_launch FILE.yaml [--set key=value]... [--duration S] [--inactive NAME]...\n", e.what());
-    return 2;
+    return runtime::command_line_error("walk_launch", e.what());
   }
   report_stale(runtime::remove_stale_shm(), "before the run");
   int exit_code = 0;

@@ -1,16 +1,14 @@
 // walkctl: the command line of a running walking stack, in the conventions of `ros2 topic` and
-// `ros2 control`. Run with no arguments for the list of commands.
+// `ros2 control`. `walkctl --help` lists the commands, `walkctl COMMAND --help` their arguments.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "walk_runtime/command_line.hpp"
 #include "walk_runtime/dds_io.hpp"
 #include "walk_runtime/event_loop.hpp"
 #include "walk_runtime/inbox.hpp"
@@ -23,18 +21,6 @@ using namespace walk;
 namespace {
 
 constexpr double kSettle_s = 1.0;  // discovery time before latched state is complete
-
-const char* kUsage =
-    "usage: walkctl COMMAND\n"
-    "  list                      nodes and processes: state, rate, last tick, counters\n"
-    "  enable NAME | disable NAME\n"
-    "  set NAME PARAM VALUE      set a live parameter (range-checked by the node)\n"
-    "  get NAME                  a node's state and parameters\n"
-    "  start NAME | stop NAME    start or stop a process through the launcher\n"
-    "  echo TOPIC [--count N]    print messages of a topic\n"
-    "  hz TOPIC [--window S]     measure a topic's rate\n"
-    "  topics                    every topic of the system and its type\n"
-    "  walk start | walk stop | walk step-length METRES\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "walkctl: %s\n", message.c_str());
@@ -119,100 +105,95 @@ template <class T> int hz(tools::ToolClient& client, const std::string& topic, d
   return 0;
 }
 
-// The whole text as a finite number, or nothing ("abc", "1x" and "" are not numbers).
-std::optional<double> number(const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
-  return value;
+/// What the command line asked for (filled by CLI11, which checks every number and topic first).
+struct Args {
+  std::string name, parameter, topic;
+  double value = 0.0;
+  long count = 0;
+  double window_s = 2.0;
+  double step_length_m = 0.0;
+};
+
+CLI::Validator known_topic() {
+  return CLI::Validator(
+      [](const std::string& topic) {
+        return topics::find(topic) ? std::string() : "unknown topic '" + topic + "' (see walkctl topics)";
+      },
+      "TOPIC");
 }
 
-// The number after `name` (>= 0), `fallback` when `name` is absent; throws naming the option otherwise.
-double option(const std::vector<std::string>& args, const std::string& name, double fallback) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] != name) continue;
-    const auto value = i + 1 < args.size() ? number(args[i + 1]) : std::nullopt;
-    if (!value || *value < 0.0) {
-      throw std::invalid_argument(name + " expects a number >= 0, got '" + (i + 1 < args.size() ? args[i + 1] : "") + "'");
-    }
-    return *value;
+int print_topics() {
+  for (const auto& t : topics::all()) {
+    std::printf("%-32s %s%s\n", std::string(t.topic).c_str(), std::string(t.type_name).c_str(), t.latched ? "  (latched)" : "");
   }
-  return fallback;
+  return 0;
 }
 
-int run(const std::vector<std::string>& args, runtime::EventLoop& loop) {
-  const std::string& command = args[0];
-  const auto need = [&](std::size_t n) { return args.size() >= n + 1; };
-  if (command == "topics") {
-    for (const auto& t : topics::all()) std::printf("%-32s %s%s\n", std::string(t.topic).c_str(), std::string(t.type_name).c_str(), t.latched ? "  (latched)" : "");
-    return 0;
-  }
-  double count = 0.0, window_s = 2.0;
-  if (command == "echo" || command == "hz") {
-    if (!need(1)) return fail(command + " needs a TOPIC\n" + kUsage);
-    if (topics::find(args[1]) == nullptr) return fail("unknown topic '" + args[1] + "' (see walkctl topics)");
-    try {  // checked before any DDS work, so a typo answers at once
-      count = option(args, "--count", 0.0);
-      window_s = option(args, "--window", 2.0);
-    } catch (const std::invalid_argument& e) {
-      return fail(std::string(e.what()) + "\n" + kUsage);
-    }
-  }
-  std::optional<double> step_length_m;
-  if (command == "walk" && need(2) && args[1] == "step-length") {
-    step_length_m = number(args[2]);
-    if (!step_length_m) return fail("walk step-length expects METRES as a number, got '" + args[2] + "'");
-  }
-  tools::ToolClient client;
-  if (command == "list") return list(client);
-  if ((command == "enable" || command == "disable" || command == "get") && need(1)) {
-    const auto kind = command == "enable"  ? msg::RequestKind::REQUEST_ENABLE
-                      : command == "disable" ? msg::RequestKind::REQUEST_DISABLE
-                                             : msg::RequestKind::REQUEST_GET;
-    return node_request(client, args[1], kind);
-  }
-  if (command == "set" && need(3)) {
-    const auto value = number(args[3]);
-    if (!value) return fail("VALUE must be a number, got '" + args[3] + "'");
-    return node_request(client, args[1], msg::RequestKind::REQUEST_SET_PARAMETER, args[2], *value);
-  }
-  if ((command == "start" || command == "stop") && need(1)) {
-    return launcher_request(client, args[1], command == "start" ? msg::RequestKind::REQUEST_START_PROCESS
-                                                                : msg::RequestKind::REQUEST_STOP_PROCESS);
-  }
-  int result = -1;
-  if (command == "echo") {
-    tools::with_topic_type(args[1], [&](auto tag) { result = echo<typename decltype(tag)::type>(client, loop, args[1], static_cast<long>(count)); });
-    return result;
-  }
-  if (command == "hz") {
-    tools::with_topic_type(args[1], [&](auto tag) { result = hz<typename decltype(tag)::type>(client, args[1], window_s); });
-    return result;
-  }
-  if (command == "walk" && need(1)) {
-    const std::string& what = args[1];
-    bool sent = false;
-    if (what == "start") sent = client.walk_command(msg::WalkCommandKind::WALK_START, 0.0);
-    else if (what == "stop") sent = client.walk_command(msg::WalkCommandKind::WALK_STOP, 0.0);
-    else if (what == "step-length" && need(2)) sent = client.walk_command(msg::WalkCommandKind::WALK_SET_STEP_LENGTH, *step_length_m);
-    else return fail(std::string("walk: expected start, stop or step-length METRES\n") + kUsage);
-    if (!sent) return fail("no planner received the walk command");
-    std::printf("walk %s: sent\n", what.c_str());
-    return 0;
-  }
-  return fail("unknown or incomplete command '" + command + "'\n" + kUsage);
+int walk_command(tools::ToolClient& client, msg::WalkCommandKind kind, double value, const char* what) {
+  if (!client.walk_command(kind, value)) return fail("no planner received the walk command");
+  std::printf("walk %s: sent\n", what);
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
+  Args args;
+  CLI::App app("The command line of a running walking stack, in the conventions of `ros2 topic` and "
+               "`ros2 control` (WALK_DOMAIN_ID as every process).", "walkctl");
+  runtime::set_up_command_line(app);
+  app.require_subcommand(1);
+  const auto with_name = [&](CLI::App* command) {
+    command->add_option("NAME", args.name, "node or process name (walkctl list)")->required();
+    return command;
+  };
+  auto* list_cmd = app.add_subcommand("list", "nodes and processes: state, rate, last tick, counters");
+  auto* topics_cmd = app.add_subcommand("topics", "every topic of the system and its type");
+  auto* enable_cmd = with_name(app.add_subcommand("enable", "enable a node (a layer's correction blends in)"));
+  auto* disable_cmd = with_name(app.add_subcommand("disable", "disable a node (a layer's correction decays to 0)"));
+  auto* get_cmd = with_name(app.add_subcommand("get", "a node's state and parameters"));
+  auto* set_cmd = with_name(app.add_subcommand("set", "set a live parameter (range-checked by the node)"));
+  set_cmd->add_option("PARAM", args.parameter, "parameter name (walkctl get NAME)")->required();
+  set_cmd->add_option("VALUE", args.value, "new value, a number")->required();
+  auto* start_cmd = with_name(app.add_subcommand("start", "start a process through the launcher"));
+  auto* stop_cmd = with_name(app.add_subcommand("stop", "stop a process through the launcher"));
+  auto* echo_cmd = app.add_subcommand("echo", "print the messages of a topic");
+  echo_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
+  echo_cmd->add_option("--count", args.count, "stop after N messages (0: until Ctrl-C)")->check(runtime::number_at_least(0.0));
+  auto* hz_cmd = app.add_subcommand("hz", "measure a topic's rate");
+  hz_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
+  hz_cmd->add_option("--window", args.window_s, "measuring window [s]")->check(runtime::number_above(0.0));
+  auto* walk_cmd = app.add_subcommand("walk", "walk commands to the planner");
+  walk_cmd->require_subcommand(1);
+  auto* walk_start = walk_cmd->add_subcommand("start", "start walking the plan");
+  auto* walk_stop = walk_cmd->add_subcommand("stop", "stop at the next double support");
+  auto* walk_step = walk_cmd->add_subcommand("step-length", "change the step length of the next steps");
+  walk_step->add_option("METRES", args.step_length_m, "step length [m]")->required()->check(runtime::number_at_least(0.0));
+  if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
+  if (*topics_cmd) return print_topics();
   try {
     runtime::EventLoop loop;  // Ctrl-C ends `echo` cleanly, so DDS removes its shared memory
-    return run(std::vector<std::string>(argv + 1, argv + argc), loop);
+    tools::ToolClient client;
+    if (*list_cmd) return list(client);
+    if (*enable_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_ENABLE);
+    if (*disable_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_DISABLE);
+    if (*get_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_GET);
+    if (*set_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_SET_PARAMETER, args.parameter, args.value);
+    if (*start_cmd) return launcher_request(client, args.name, msg::RequestKind::REQUEST_START_PROCESS);
+    if (*stop_cmd) return launcher_request(client, args.name, msg::RequestKind::REQUEST_STOP_PROCESS);
+    int result = 2;
+    if (*echo_cmd) {
+      tools::with_topic_type(args.topic, [&](auto tag) { result = echo<typename decltype(tag)::type>(client, loop, args.topic, args.count); });
+    } else if (*hz_cmd) {
+      tools::with_topic_type(args.topic, [&](auto tag) { result = hz<typename decltype(tag)::type>(client, args.topic, args.window_s); });
+    } else if (*walk_start) {
+      result = walk_command(client, msg::WalkCommandKind::WALK_START, 0.0, "start");
+    } else if (*walk_stop) {
+      result = walk_command(client, msg::WalkCommandKind::WALK_STOP, 0.0, "stop");
+    } else if (*walk_step) {
+      result = walk_command(client, msg::WalkCommandKind::WALK_SET_STEP_LENGTH, args.step_length_m, "step-length");
+    }
+    return result;
   } catch (const std::exception& e) {
     return fail(e.what());
   }

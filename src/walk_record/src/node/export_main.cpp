@@ -3,20 +3,26 @@
 // publish_time_ns, then every field flattened, e.g. feet[0].ankle_wrench.force.z, joint_position[3].
 #include <cstdio>
 
+#include <string>
+
 #include "walk_record/node/csv_export.hpp"
+#include "walk_runtime/command_line.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: walk_export FILE.mcap OUTDIR\n");
-    return 2;
-  }
+  std::string file, out_dir;
+  CLI::App app("Writes one CSV per recorded topic (OUTDIR/walk.sensor.state.csv, ...): log_time_ns, "
+               "publish_time_ns, then every field flattened, e.g. feet[0].ankle_wrench.force.z.", "walk_export");
+  walk::runtime::set_up_command_line(app);
+  app.add_option("FILE.mcap", file, "the recording")->required();
+  app.add_option("OUTDIR", out_dir, "folder for the CSV files (created; existing files are replaced)")->required();
+  if (const auto code = walk::runtime::parse_command_line(app, argc, argv)) return *code;
   walk_record::mcap::McapReader reader;
-  const auto opened = reader.open(argv[1]);
+  const auto opened = reader.open(file);
   if (!opened) {
     std::fprintf(stderr, "walk_export: %s\n", opened.message().c_str());
     return 1;
   }
-  const auto exported = walk_record::node::export_csv(reader, argv[2]);
+  const auto exported = walk_record::node::export_csv(reader, out_dir);
   if (!exported) {
     std::fprintf(stderr, "walk_export: %s\n", exported.status().message().c_str());
     return 1;

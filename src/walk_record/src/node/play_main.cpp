@@ -4,11 +4,12 @@
 // walk/planner/command, which would act on a live system (name them, or '*', to play them too).
 // --wait: seconds to wait for a reader on every topic before the first message (default 3).
 #include <cstdio>
-#include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "walk_record/node/player.hpp"
+#include "walk_runtime/command_line.hpp"
 #include "walk_runtime/event_loop.hpp"
 
 using namespace walk;
@@ -21,52 +22,38 @@ struct PlayArgs {
   PlayOptions options;
 };
 
-double positive_number(const std::string& option, const char* text) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !(value > 0.0) || value > 1e6) {
-    throw std::invalid_argument(option + ": expected a positive number, got '" + text + "'");
-  }
-  return value;
-}
-
-PlayArgs parse_args(int argc, char** argv) {
+// Parses the command line; nullopt: main returns `exit_code` (--help, --version, a usage error).
+std::optional<PlayArgs> parse_args(int argc, char** argv, int& exit_code) {
   PlayArgs args;
-  std::vector<std::string> topics;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--rate" && has_value) {
-      args.options.rate = positive_number(arg, argv[++i]);
-    } else if (arg == "--fast") {
-      args.options.fast = true;
-    } else if (arg == "--topics" && has_value) {
-      topics = walk_record::node::split_list(argv[++i]);
-    } else if (arg == "--wait" && has_value) {
-      args.options.wait_for_readers_s = positive_number(arg, argv[++i]);
-    } else if (args.file.empty() && arg.rfind("--", 0) != 0) {
-      args.file = arg;
-    } else {
-      throw std::invalid_argument("unexpected argument '" + arg + "'");
-    }
+  std::string topics;
+  CLI::App app("Re-publishes a recording on its topics (WALK_DOMAIN_ID as every process). By default every "
+               "recorded topic is played except walk/node/request and walk/planner/command, which would act on "
+               "a live system (name them in --topics, or '*', to play them too).", "walk_play");
+  runtime::set_up_command_line(app);
+  app.add_option("FILE.mcap", args.file, "the recording")->required();
+  auto* rate = app.add_option("--rate", args.options.rate, "playback speed factor")->check(runtime::number_above(0.0));
+  app.add_flag("--fast", args.options.fast, "as fast as the readers acknowledge")->excludes(rate);
+  app.add_option("--topics", topics, "comma-separated topics to play, '*' wildcards (default: all but commands)");
+  app.add_option("--wait", args.options.wait_for_readers_s, "seconds to wait for a reader on every topic")
+      ->check(runtime::number_above(0.0));
+  if (const auto code = runtime::parse_command_line(app, argc, argv)) {
+    exit_code = *code;
+    return std::nullopt;
   }
-  if (args.file.empty()) throw std::invalid_argument("no recording given");
   const std::vector<std::string> commands{"walk/node/request", "walk/planner/command"};
-  args.options.selection = topics.empty() ? walk_record::node::TopicSelection({}, commands)
-                                          : walk_record::node::TopicSelection(topics, {});
+  const auto selected = walk_record::node::split_list(topics);
+  args.options.selection = selected.empty() ? walk_record::node::TopicSelection({}, commands)
+                                            : walk_record::node::TopicSelection(selected, {});
   return args;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  PlayArgs args;
-  try {
-    args = parse_args(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "walk_play: %s\nusage: walk_play FILE.mcap [--rate X | --fast] [--topics a,b] [--wait S]\n", e.what());
-    return 2;
-  }
+  int exit_code = 0;
+  const auto parsed = parse_args(argc, argv, exit_code);
+  if (!parsed) return exit_code;
+  const PlayArgs& args = *parsed;
   try {
     runtime::EventLoop loop;  // before any DDS thread: SIGINT stops the replay cleanly
     walk_record::mcap::McapReader reader;

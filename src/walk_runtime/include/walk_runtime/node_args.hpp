@@ -1,6 +1,6 @@
 #pragma once
 // The command line every process of the stack accepts:
-//   PROGRAM [--name NAME] [--config FILE.yaml] [--set key.path=value]... [--inactive]
+//   PROGRAM [--name NAME] [--config FILE.yaml] [--set key.path=value]... [--inactive] [--help] [--version]
 #include <string>
 #include <vector>
 
@@ -17,7 +17,8 @@ struct NodeOptions {
   walk::msg::NodeRole role = walk::msg::NodeRole::ROLE_OTHER;  // set by the process, not the command line
 };
 
-// Throws std::invalid_argument with a usage line on an unknown or incomplete option.
+// On CLI11 (command_line.hpp). --help and --version print and exit 0; an unknown or incomplete option
+// prints the shared error shape and exits 2 (nothing has started when a process parses its arguments).
 NodeOptions parse_node_args(int argc, const char* const* argv, const std::string& default_name);
 
 }  // namespace walk::runtime

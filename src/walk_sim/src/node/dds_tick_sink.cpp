@@ -55,7 +55,12 @@ void DdsTickSink::take_due_snapshots(double time_s) {
     const Snapshot& shot = snapshots_[next_snapshot_++];
 #ifdef WALK_SIM_HAS_RENDER
     try {
-      save_png(sim_, shot.file, 800, 600);
+      GroundTruth truth;
+      sim_.read_ground_truth(truth);
+      CameraParams camera;  // follows the robot: the pelvis from the side, a little ahead
+      camera.lookat_m = {truth.base_in_world.position_m[0], truth.base_in_world.position_m[1], 0.35};
+      camera.distance_m = 1.6;
+      save_png(sim_, shot.file, 800, 600, camera);
       std::fprintf(stderr, "[%s] snapshot t=%.3f s -> %s\n", node_.name().c_str(), time_s, shot.file.c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "[%s] warning: snapshot %s failed: %s\n", node_.name().c_str(), shot.file.c_str(), e.what());

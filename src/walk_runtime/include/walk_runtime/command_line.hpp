@@ -1,0 +1,31 @@
+#pragma once
+// The command line every executable of the stack shares, on CLI11:
+//   --help      usage and every option with its default, exit 0
+//   --version   "PROGRAM VERSION", exit 0
+//   an error    "PROGRAM: error: MESSAGE" and "Run with --help for more information." on stderr, exit 2
+// Numbers are checked by their option's type and range (CLI11 names the option in the error).
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+namespace walk::runtime {
+
+/// The project's version: the packages' version and, when built from a git clone, its commit.
+const char* version();
+
+/// Adds --version and the shared help format to an app made by the caller.
+void set_up_command_line(CLI::App& app);
+
+/// Parses argv. nullopt: go on; otherwise main returns this code now (0 after --help or --version,
+/// which are printed, 2 after an error, printed in the shared shape).
+std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const* argv);
+
+/// Number checks with a readable error ("expected a number >= 0, got 'abc'"): the whole text a finite
+/// number, at least (or above) the bound.
+CLI::Validator number_at_least(double min);
+CLI::Validator number_above(double min);
+
+/// Prints `message` in the shared error shape for `program`; returns 2, the exit code of usage errors.
+int command_line_error(const std::string& program, const std::string& message);
+
+}  // namespace walk::runtime
