@@ -13,6 +13,14 @@ stance_above: 0.0       # N
 # Stance law only: a ground tilt below this is level, larger ones are reduced by it (the kinematic sole
 # tilt carries about 0.5 deg of link deflection the encoders cannot see).
 stance_deadband: 0.02   # rad
+# Balance law (not in the paper; off: docs/decisions.md has its measured effect). With stance_above > 0,
+# a loaded foot stops integrating the corners and drives its F/T centre of pressure to where it rights
+# the body: cop_d = balance_dcm_gain * h * (tilt + tilt rate / omega), by an ankle admittance of
+# balance_gain rad/s per metre of CoP error beyond balance_deadband. Replaces the stance law when > 0.
+# Try it: walkctl set ankle_orientation stance_above 150; walkctl set ankle_orientation balance_gain 3
+balance_gain: 0.0       # rad/(s m)
+balance_dcm_gain: 1.5
+balance_deadband: 0.02  # m
 # Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace walk_control {
@@ -12,6 +13,11 @@ constexpr double kKrMax = 50.0;
 
 double without_deadband(double value, double deadband) {
   return std::copysign(std::max(0.0, std::abs(value) - deadband), value);
+}
+
+/// Integrates a rate straight into the correction (no gain, no leak), within its clamp.
+void integrate(LeakyIntegrator& correction, double rate, double dt_s) {
+  correction.reset(correction.output() + rate * dt_s);
 }
 
 }  // namespace
@@ -29,6 +35,12 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
        "above this load a foot follows the ground's measured tilt (0: the paper's law always)"},
       {"stance_deadband", "rad", &AnkleOrientationParams::stance_deadband_rad, 0.0, 0.1, true,
        "stance law: a ground tilt below this is level, larger ones are reduced by it"},
+      {"balance_gain", "rad/(s m)", &AnkleOrientationParams::balance_gain, 0.0, 200.0, true,
+       "balance law: stance ankle admittance toward the righting CoP (0: off)"},
+      {"balance_dcm_gain", "1", &AnkleOrientationParams::balance_dcm_gain, 0.0, 5.0, true,
+       "balance law: desired CoP over the body's capture offset"},
+      {"balance_deadband", "m", &AnkleOrientationParams::balance_deadband_m, 0.0, 0.1, true,
+       "balance law: CoP errors below this are left alone"},
   };
   return table;
 }
@@ -60,6 +72,34 @@ ErrorMessage AnkleOrientationController::set_param(std::string_view name, double
   return std::nullopt;
 }
 
+Eigen::Vector2d AnkleOrientationController::righting_cop(const AnkleOrientationInput& input) const {
+  constexpr double kGravity_mps2 = 9.81;
+  const double h = input.com_height_m;
+  if (!(h > 0.0)) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const double omega = std::sqrt(kGravity_mps2 / h);
+  const double pitch = input.body_tilt.pitch_rad + input.body_pitch_rate_rad_s / omega;
+  const double roll = input.body_tilt.roll_rad + input.body_roll_rate_rad_s / omega;
+  // Pitching forward moves the CoM forward; rolling (left side up) moves it to the right (-y).
+  return params_.balance_dcm_gain * h * Eigen::Vector2d(pitch, -roll);
+}
+
+void AnkleOrientationController::balance(std::size_t foot, const Eigen::Vector2d& cop, const Eigen::Vector2d& cop_d,
+                                         double dt_s, AnkleOrientationOutput& out) {
+  if (!(dt_s > 0.0 && std::isfinite(dt_s))) {
+    out.status = UpdateStatus::kRejectedTimeStep;
+  } else if (!cop.allFinite() || !cop_d.allFinite()) {
+    out.status = UpdateStatus::kRejectedInput;
+  } else {
+    // Toe down moves the CoP forward; left edge down (roll -) moves it left.
+    const Eigen::Vector2d error = cop_d - cop;
+    integrate(pitch_[foot], params_.balance_gain * without_deadband(error.x(), params_.balance_deadband_m), dt_s);
+    integrate(roll_[foot], -params_.balance_gain * without_deadband(error.y(), params_.balance_deadband_m), dt_s);
+    out.active[foot] = true;
+  }
+  out.d_pitch_rad[foot] = pitch_[foot].output();
+  out.d_roll_rad[foot] = roll_[foot].output();
+}
+
 void AnkleOrientationController::reset() {
   for (std::size_t i = 0; i < kFootCount; ++i) {
     pitch_[i].reset();
@@ -71,7 +111,13 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
   constexpr double kDesiredAngle_rad = 0.0;  // alpha_d: sole parallel to the ground
   AnkleOrientationOutput out;
   out.status = input.enabled ? UpdateStatus::kOk : UpdateStatus::kDisabled;
+  const Eigen::Vector2d cop_d = righting_cop(input);
   for (std::size_t i = 0; i < kFootCount; ++i) {
+    const bool loaded = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n;
+    if (input.enabled && loaded && params_.balance_gain > 0.0 && input.cop_valid[i]) {
+      balance(i, input.cop_in_ankle_m[i], cop_d, dt_s, out);
+      continue;
+    }
     const BumpEstimate& bump = input.bump[i];
     double pitch_error = 0.0;
     double roll_error = 0.0;
@@ -79,11 +125,10 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
     if (input.enabled && bump.plane_valid) {
       pitch_error = bump.pitch_rad - kDesiredAngle_rad;
       roll_error = bump.roll_rad - kDesiredAngle_rad;
-      const bool stance = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n;
       // Only a plane within the travel everywhere is the ground; a sole turning about an edge (a corner
       // out of travel) gives only a bound, and following it would turn the foot further.
       const bool plane_exact = bump.corners_in_travel >= 3;
-      if (stance && plane_exact && input.sole_tilt_valid) {
+      if (loaded && plane_exact && input.sole_tilt_valid) {
         const SoleTilt ground = ground_under(input.sole_tilt[i], {bump.pitch_rad, bump.roll_rad});
         pitch_error = without_deadband(ground.pitch_rad, params_.stance_deadband_rad) - pitch_[i].output();
         roll_error = without_deadband(ground.roll_rad, params_.stance_deadband_rad) - roll_[i].output();

@@ -31,8 +31,7 @@ ZmpEstimate ZmpEstimator::estimate(const PerFoot<FootWrench>& feet) const {
     const Eigen::Isometry3d& pose = feet[i].ankle_in_world;
     const bool finite = f.allFinite() && m.allFinite() && pose.matrix().allFinite();
     if (!finite || !(f.z() >= config_.min_foot_fz_n)) continue;
-    const Eigen::Vector3d cop_in_ankle((-m.y() - d * f.x()) / f.z(), (m.x() - d * f.y()) / f.z(), -d);
-    out.cop_in_world[i] = pose * cop_in_ankle;
+    out.cop_in_world[i] = pose * cop_in_ankle(f, m, d);
     out.fz_in_world_n[i] = (pose.linear() * f).z();
     if (!(out.fz_in_world_n[i] > 0.0)) continue;  // a foot pushed upward carries no weight
     out.cop_valid[i] = true;

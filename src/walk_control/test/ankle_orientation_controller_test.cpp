@@ -123,6 +123,55 @@ TEST(AnkleOrientationController, WithoutASoleTiltOrWhenDisabledAStanceFootKeepsT
   EXPECT_NEAR(c.update(in, kDt).d_roll_rad[kR], fading * std::exp(-6.0 * kDt), 1e-12);
 }
 
+AnkleOrientationParams with_balance_law() {
+  AnkleOrientationParams p;
+  p.stance_above_n = 150.0;
+  p.balance_gain = 3.0;
+  return p;
+}
+
+// A right foot carrying 400 N whose F/T centre of pressure is at `cop`, the body tilted by `tilt`.
+AnkleOrientationInput loaded_right_foot(const Eigen::Vector2d& cop, SoleTilt tilt = {}) {
+  auto in = right_foot_on(test::reading_for_angles(0.0, 0.0, 0.0));
+  in.fz_n[kR] = 400.0;
+  in.cop_in_ankle_m[kR] = cop;
+  in.cop_valid[kR] = true;
+  in.body_tilt = tilt;
+  return in;
+}
+
+TEST(AnkleOrientationController, BalanceLawDrivesTheCopToWhereItRightsTheBody) {
+  const AnkleOrientationParams p = with_balance_law();
+  // The body pitches 2 deg forward: the righting CoP is k h theta ahead of the ankle, 1.5 * 0.62 * 0.035.
+  const SoleTilt forward{0.035, 0.0};
+  const double cop_d = p.balance_dcm_gain * 0.62 * forward.pitch_rad;
+  AnkleOrientationController c(p);
+  const auto at_ankle = c.update(loaded_right_foot({0.0, 0.0}, forward), kDt);
+  // The CoP is behind where it should be: the toe presses down (pitch +) at gain x error beyond the band.
+  EXPECT_NEAR(at_ankle.d_pitch_rad[kR], p.balance_gain * (cop_d - p.balance_deadband_m) * kDt, 1e-12);
+  EXPECT_TRUE(at_ankle.active[kR]);
+  // Once the CoP is there (within the band), the correction holds: no leak in stance.
+  const double held = at_ankle.d_pitch_rad[kR];
+  EXPECT_DOUBLE_EQ(c.update(loaded_right_foot({cop_d, 0.0}, forward), kDt).d_pitch_rad[kR], held);
+  // Rolling to the right (left side up, roll +) wants the CoP to the right: the left edge lifts (roll +).
+  AnkleOrientationController r(p);
+  EXPECT_GT(r.update(loaded_right_foot({0.0, 0.0}, {0.0, 0.05}), kDt).d_roll_rad[kR], 0.0);
+}
+
+TEST(AnkleOrientationController, BalanceLawIgnoresTheCornersInStanceAndIsOffByDefault) {
+  EXPECT_EQ(AnkleOrientationParams{}.balance_gain, 0.0);
+  // A loaded sole over a ridge: the corners read a slope (toe 15 mm "above" the ground); the paper's law
+  // would turn the toe down. The balance law, body upright and CoP at the ankle, leaves it alone.
+  AnkleOrientationController c(with_balance_law());
+  auto in = loaded_right_foot({0.0, 0.0});
+  in.bump[kR] = BumpGeometry().estimate(test::reading_for_angles(0.0, 0.06, 0.0));
+  for (int k = 0; k < 100; ++k) c.update(in, kDt);
+  EXPECT_DOUBLE_EQ(c.update(in, kDt).d_pitch_rad[kR], 0.0);
+  // Unloaded (swing), the same foot follows the paper's law again.
+  in.fz_n[kR] = 0.0;
+  EXPECT_GT(c.update(in, kDt).d_pitch_rad[kR], 0.0);
+}
+
 TEST(AnkleOrientationController, InvalidPlaneOrDisabledDecaysWithoutAJump) {
   AnkleOrientationController c;
   const auto tilted = right_foot_on(test::reading_for_angles(0.01, 0.03, -0.02));

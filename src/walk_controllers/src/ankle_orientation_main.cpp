@@ -2,10 +2,12 @@
 // alpha_d = 0): the sole-to-ground pitch and roll measured by the four bump sensors of each foot turn
 // the ankle so the sole lies parallel to what it is about to stand on. With the stance law on
 // (stance_above > 0) a loaded foot follows the ground under it, its sole tilt measured by the IMU and the
-// forward kinematics of the encoders.
+// forward kinematics of the encoders; with the balance law (balance_gain > 0 as well) it drives its F/T
+// centre of pressure to where it rights the body (IMU tilt and rate).
 #include <memory>
 
 #include "walk_control/ankle_orientation_controller.hpp"
+#include "walk_control/zmp_estimator.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
@@ -23,13 +25,27 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
   }
+  // The balance law's inputs: F/T centres of pressure, the body's tilt and rates (IMU), the CoM height.
+  static void add_balance_inputs(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,
+                                 walk_control::AnkleOrientationInput& input) {
+    constexpr double kMinCopFz_n = 20.0;  // below this the CoP is mostly noise
+    const auto cop = walk_controllers::measured_cop(sensor, walk_control::ZmpEstimatorConfig{}.sole_depth_m, kMinCopFz_n);
+    input.cop_in_ankle_m = cop.in_ankle_m;
+    input.cop_valid = cop.valid;
+    const auto& q = sensor.imu().orientation();
+    input.body_tilt = walk_control::tilt_of(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix());
+    input.body_roll_rate_rad_s = sensor.imu().angular_velocity().x();
+    input.body_pitch_rate_rad_s = sensor.imu().angular_velocity().y();
+    input.com_height_m = reference.com().z();
+  }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
-  std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference&, double dt_s,
+  std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::AnkleOrientationInput input;
     const auto readings = walk_controllers::bump_readings(sensor);
     for (std::size_t f = 0; f < 2; ++f) input.bump[f] = geometry_.estimate(readings[f]);
     input.fz_n = walk_controllers::measured_fz(sensor);
+    if (controller_.params().balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
     if (controller_.params().stance_above_n > 0.0) {  // the kinematics only for the stance law
       const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
       for (std::size_t f = 0; f < 2; ++f) input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());

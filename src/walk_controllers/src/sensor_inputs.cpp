@@ -1,5 +1,7 @@
 #include "walk_controllers/sensor_inputs.hpp"
 
+#include "walk_control/zmp_estimator.hpp"
+
 namespace walk_controllers {
 
 walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::SensorState& sensor) {
@@ -31,6 +33,19 @@ walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference) {
 
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor) {
   return {sensor.feet()[0].ankle_wrench().force().z(), sensor.feet()[1].ankle_wrench().force().z()};
+}
+
+MeasuredCop measured_cop(const walk::msg::SensorState& sensor, double sole_depth_m, double min_fz_n) {
+  MeasuredCop out;
+  for (std::size_t f = 0; f < 2; ++f) {
+    const auto& wrench = sensor.feet()[f].ankle_wrench();
+    const Eigen::Vector3d force(wrench.force().x(), wrench.force().y(), wrench.force().z());
+    const Eigen::Vector3d moment(wrench.torque().x(), wrench.torque().y(), wrench.torque().z());
+    if (!(force.z() >= min_fz_n) || !force.allFinite() || !moment.allFinite()) continue;
+    out.in_ankle_m[f] = walk_control::cop_in_ankle(force, moment, sole_depth_m).head<2>();
+    out.valid[f] = true;
+  }
+  return out;
 }
 
 std::string refusal(walk_control::UpdateStatus status, const char* layer) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include "walk_control/bump_geometry.hpp"
 #include "walk_control/bump_sensor_layout.hpp"
 #include "walk_control/foot.hpp"
@@ -32,6 +34,13 @@ struct AnkleOrientationParams {
   /// kinematic sole tilt carries the link deflection the encoders do not see (about 0.5 deg under load
   /// here), and following it shortened every step (measured: feet 5 cm behind the plan after 10 steps).
   double stance_deadband_rad = 0.02;
+  /// Balance law in stance (replaces the stance law above when > 0; not in the paper, see the class
+  /// comment): ankle admittance toward the CoP that rights the body [rad/s per m of CoP error]. 0 = off.
+  double balance_gain = 0.0;
+  /// Desired CoP = this x the body's capture offset (com height x (tilt + tilt rate / omega)) [-].
+  double balance_dcm_gain = 1.5;
+  /// A CoP error below this is left alone [m] (the F/T CoP's noise and the sole's own rocking).
+  double balance_deadband_m = 0.02;
 
   static const ParamTable<AnkleOrientationParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {
@@ -46,6 +55,14 @@ struct AnkleOrientationInput {
   /// Measured sole tilt in world (IMU and forward kinematics of the encoders), for the stance law.
   PerFoot<SoleTilt> sole_tilt{};
   bool sole_tilt_valid = false;
+  /// For the balance law: F/T centre of pressure on each sole (ankle axes, x forward, y left) [m], the
+  /// body's tilt (IMU; planned upright) and its rates [rad, rad/s], and the CoM height above the soles [m].
+  PerFoot<Eigen::Vector2d> cop_in_ankle_m{};
+  PerFoot<bool> cop_valid{};
+  SoleTilt body_tilt{};
+  double body_pitch_rate_rad_s = 0.0;
+  double body_roll_rate_rad_s = 0.0;
+  double com_height_m = 0.62;
   bool enabled = true;
 };
 
@@ -74,6 +91,16 @@ struct AnkleOrientationOutput {
 /// without the leak: dtheta converges to the ground under the foot, and back to 0 on flat ground. It needs
 /// three corners in travel (a sole turning about an edge gives only a bound); otherwise, or without a
 /// sole tilt, the stance foot keeps the paper's law.
+///
+/// Balance law (balance_gain > 0; not in the paper: the capture-point form of Kajita et al. 2010's ankle
+/// torque control). In stance the corners say no more than the F/T: a sole on a ridge reads like a slope
+/// (the corners beyond the ridge hang free) and turning toward that "slope" levered the body over. So a
+/// loaded foot stops integrating the corners and instead drives its CoP to where it rights the body:
+///   cop_d = balance_dcm_gain * h * (tilt + tilt_rate / omega),   omega = sqrt(g / h),
+/// (pitch forward -> cop_d forward; roll to the right -> cop_d to the right), by an ankle admittance
+///   d(dpitch)/dt = +balance_gain * (cop_d.x - cop.x),   d(droll)/dt = -balance_gain * (cop_d.y - cop.y),
+/// (toe down moves the CoP forward, left edge down moves it left), errors within balance_deadband_m
+/// ignored. With cop_d at the ankle instead this is a pure yield, which leans the body (measured).
 class AnkleOrientationController {
  public:
   explicit AnkleOrientationController(const AnkleOrientationParams& params = AnkleOrientationParams{});
@@ -86,6 +113,10 @@ class AnkleOrientationController {
 
  private:
   void apply_params();
+  Eigen::Vector2d righting_cop(const AnkleOrientationInput& input) const;
+  /// One step of the balance law for a loaded foot whose CoP is `cop`.
+  void balance(std::size_t foot, const Eigen::Vector2d& cop, const Eigen::Vector2d& cop_d, double dt_s,
+               AnkleOrientationOutput& out);
 
   AnkleOrientationParams params_;
   PerFoot<LeakyIntegrator> pitch_;

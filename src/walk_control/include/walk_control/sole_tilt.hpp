@@ -8,7 +8,7 @@ namespace walk_control {
 
 struct SoleTilt {
   double pitch_rad = 0.0;  ///< about the heading frame's y: + = toe down
-  double roll_rad = 0.0;   ///< about the sole's x: + = left edge down
+  double roll_rad = 0.0;   ///< about the sole's x: + = left edge up (Rx turns +y toward +z)
 };
 
 /// Pitch and roll of `world_R_sole` (its yaw removed), as above.

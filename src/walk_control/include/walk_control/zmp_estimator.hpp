@@ -14,6 +14,14 @@ struct FootWrench {
   Eigen::Isometry3d ankle_in_world{Eigen::Isometry3d::Identity()};
 };
 
+/// Centre of pressure of one foot on its sole plane z = -sole_depth_m, in ankle axes [m] (the formula of
+/// ZmpEstimator below). Not finite for fz = 0: check the load first.
+inline Eigen::Vector3d cop_in_ankle(const Eigen::Vector3d& force_n, const Eigen::Vector3d& moment_nm,
+                                    double sole_depth_m) {
+  return {(-moment_nm.y() - sole_depth_m * force_n.x()) / force_n.z(),
+          (moment_nm.x() - sole_depth_m * force_n.y()) / force_n.z(), -sole_depth_m};
+}
+
 struct ZmpEstimate {
   Eigen::Vector3d zmp_in_world{Eigen::Vector3d::Zero()};  ///< z: force-weighted sole height
   bool valid = false;                                     ///< total Fz >= min_total_fz

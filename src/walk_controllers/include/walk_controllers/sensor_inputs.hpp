@@ -17,6 +17,13 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
 walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg);
 walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference);
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor);
+// Each foot's F/T centre of pressure on its sole, ankle axes [m], valid where the foot carries at least
+// min_fz_n; the sole lies sole_depth_m below the ankle.
+struct MeasuredCop {
+  walk_control::PerFoot<Eigen::Vector2d> in_ankle_m{};
+  walk_control::PerFoot<bool> valid{};
+};
+MeasuredCop measured_cop(const walk::msg::SensorState& sensor, double sole_depth_m, double min_fz_n);
 // The robot model of a layer's config (`urdf`, default config/robot/surena_v.urdf).
 walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg);
 // Encoder angles and IMU orientation; the support and the planned anchor are left at their defaults.
