@@ -24,3 +24,6 @@ walk_system_test(walk_compliance walk_compliance_test.sh 44)
 walk_system_test(courses_campaign courses_campaign_test.sh 45)
 walk_system_test(record_bench record_bench_test.sh 32)
 set_tests_properties(record_bench PROPERTIES SKIP_RETURN_CODE 77)
+# The layout of every C++ file (.clang-format); `scripts/format` fixes what this reports.
+add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/format --check
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)

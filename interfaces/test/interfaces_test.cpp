@@ -7,7 +7,8 @@
 
 namespace {
 
-template <class T> std::string registered_name() {
+template <class T>
+std::string registered_name() {
   typename walk::msg::TypeSupportOf<T>::type support;
   return support.getName();
 }

@@ -40,9 +40,13 @@ const TopicInfo* find(std::string_view topic);
 
 namespace walk::msg {
 // Maps a message type to its generated Fast DDS type support.
-template <class T> struct TypeSupportOf;
-#define WALK_TYPE_SUPPORT(T) \
-  template <> struct TypeSupportOf<T> { using type = T##PubSubType; };
+template <class T>
+struct TypeSupportOf;
+#define WALK_TYPE_SUPPORT(T)    \
+  template <>                   \
+  struct TypeSupportOf<T> {     \
+    using type = T##PubSubType; \
+  };
 WALK_TYPE_SUPPORT(SensorState)
 WALK_TYPE_SUPPORT(GroundTruth)
 WALK_TYPE_SUPPORT(GaitReference)

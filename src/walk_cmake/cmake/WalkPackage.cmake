@@ -32,8 +32,13 @@ macro(walk_package_setup)
   endif()
 endmacro()
 
+# Warnings fail the build (WALK_WERROR=OFF to build anyway, e.g. with another compiler's new warnings).
+option(WALK_WERROR "treat compiler warnings as errors" ON)
 function(_walk_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(WALK_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
 endfunction()
 
 function(walk_add_library name)

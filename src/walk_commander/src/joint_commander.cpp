@@ -72,8 +72,10 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
   }
   if (!placement_ok) {
     ++placement_failures_;
-    if (placed.right_leg.joint >= 0) out.limited_joint = placed.right_leg.joint;
-    else if (placed.left_leg.joint >= 0) out.limited_joint = walk_kinematics::kLegJointCount + placed.left_leg.joint;
+    if (placed.right_leg.joint >= 0)
+      out.limited_joint = placed.right_leg.joint;
+    else if (placed.left_leg.joint >= 0)
+      out.limited_joint = walk_kinematics::kLegJointCount + placed.left_leg.joint;
   }
 
   // Start-up blend (smoothstep: zero velocity at both ends) from the measured pose.
@@ -81,7 +83,8 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
   const double s = config_.blend_time_s > 0.0 ? std::clamp(blend_elapsed_s_ / config_.blend_time_s, 0.0, 1.0) : 1.0;
   const double w = s * s * (3.0 - 2.0 * s);
   walk_control::JointVector wanted{};
-  for (std::size_t j = 0; j < wanted.size(); ++j) wanted[j] = blend_start_[j] + w * (last_solution_[j] - blend_start_[j]);
+  for (std::size_t j = 0; j < wanted.size(); ++j)
+    wanted[j] = blend_start_[j] + w * (last_solution_[j] - blend_start_[j]);
 
   const auto limited = limiter_.limit(wanted, dt_s);
   out.q_rad = limited.command_rad;

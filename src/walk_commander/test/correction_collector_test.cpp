@@ -49,9 +49,9 @@ TEST(CorrectionCollector, ADroppedSourceDecaysWithoutAStepAndRejoins) {
     previous = dz;
   }
   EXPECT_EQ(collector.drops(), 1u);
-  EXPECT_TRUE(collector.complete(k));  // a dropped source is not waited for
+  EXPECT_TRUE(collector.complete(k));                      // a dropped source is not waited for
   EXPECT_LT(std::fabs(dz), 0.02 * std::exp(-5.0) * 1.01);  // 1 s = 5 tau of decay
-  EXPECT_LT(largest_step, 0.02 * 0.03);  // 2.5% of the gap per tick at dt 5 ms, tau 0.2 s
+  EXPECT_LT(largest_step, 0.02 * 0.03);                    // 2.5% of the gap per tick at dt 5 ms, tau 0.2 s
   collector.on_correction(correction("a", k, 0.02));
   EXPECT_GT(collector.mix(k, 0.005).sum.foot[0].ankle_dz_m, dz);  // blends back in
   EXPECT_EQ(collector.expected_count(), 1u);

@@ -16,8 +16,9 @@ TEST(GaitTarget, CorrectionsAddToHeightAnglesAndCom) {
   EXPECT_NEAR(out.com_in_world.x(), 0.02, 1e-15);
   // Pitch about the ankle's y, then roll about its x: the sole normal tilts accordingly.
   const Eigen::Vector3d normal = out.ankle[1].rotation_in_world * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d expected = (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitX())) * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d expected =
+      (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitX())) *
+      Eigen::Vector3d::UnitZ();
   EXPECT_LT((normal - expected).norm(), 1e-12);
   EXPECT_GT(normal.x(), 0.0);  // positive pitch: toe down, the normal leans forward
   EXPECT_NEAR(out.ankle[1].yaw_rad(), 0.0, 1e-12);

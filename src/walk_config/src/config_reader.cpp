@@ -37,7 +37,9 @@ ConfigReader ConfigReader::load(const std::string& path, const std::vector<Overr
 }
 
 ConfigReader::ConfigReader(YAML::Node node, std::string file, std::string key_path)
-    : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)),
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      key_path_(std::move(key_path)),
       read_keys_(std::make_shared<std::set<std::string>>()) {}
 
 std::string ConfigReader::path_of(const std::string& key) const {
@@ -136,8 +138,7 @@ std::string ConfigReader::choice_or(const std::string& key, const std::string& f
   return has(key) ? choice(key, choices) : fallback;
 }
 
-std::vector<double> ConfigReader::numbers(const std::string& key, std::size_t count, double min,
-                                          double max) const {
+std::vector<double> ConfigReader::numbers(const std::string& key, std::size_t count, double min, double max) const {
   const YAML::Node value = get(key);
   const std::string expected = "a list of " + std::to_string(count) + " numbers in " + range_text(min, max);
   if (!value.IsSequence() || value.size() != count) fail(key, expected, value);

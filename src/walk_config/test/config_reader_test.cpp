@@ -13,7 +13,8 @@ namespace {
 const std::string kGood = "test/data/good.yaml";
 
 // Runs `body` and returns the ConfigError message it throws ("" when it throws none).
-template <class F> std::string error_of(F body) {
+template <class F>
+std::string error_of(F body) {
   try {
     body();
   } catch (const ConfigError& e) {
@@ -50,8 +51,9 @@ TEST(ConfigReader, WrongTypeAndMissingKeyAreNamed) {
   EXPECT_EQ(error_of([&] { cfg.text("missing"); }), kGood + ": missing: missing (required key)");
   EXPECT_EQ(error_of([&] { cfg.numbers("limits", 2, 0, 1); }),
             kGood + ": limits: expected a list of 2 numbers in [0, 1], got a list");
-  EXPECT_NE(error_of([&] { cfg.sections("obstacles")[0].choice("kind", {"wedge"}); })
-                .find("obstacles[0].kind: expected one of wedge"),
+  EXPECT_NE(error_of([&] {
+              cfg.sections("obstacles")[0].choice("kind", {"wedge"});
+            }).find("obstacles[0].kind: expected one of wedge"),
             std::string::npos);
 }
 
@@ -66,8 +68,7 @@ TEST(ConfigReader, UnknownKeysAreRejected) {
 TEST(ConfigReader, MalformedAndAbsentFilesAreNamed) {
   EXPECT_NE(error_of([] { ConfigReader::load("test/data/broken.yaml"); }).find("test/data/broken.yaml: not valid YAML"),
             std::string::npos);
-  EXPECT_EQ(error_of([] { ConfigReader::load("test/data/none.yaml"); }),
-            "test/data/none.yaml: cannot open the file");
+  EXPECT_EQ(error_of([] { ConfigReader::load("test/data/none.yaml"); }), "test/data/none.yaml: cannot open the file");
 }
 
 TEST(Overrides, SetNestedValuesBeforeValidation) {
@@ -87,8 +88,9 @@ TEST(Overrides, SetNestedValuesBeforeValidation) {
 TEST(Overrides, MalformedItemsAreRejected) {
   EXPECT_NE(error_of([] { walk::config::parse_override("novalue"); }).find("expected key.path=value"),
             std::string::npos);
-  EXPECT_NE(error_of([] { ConfigReader::load(kGood, {walk::config::parse_override("name.sub=1")}); })
-                .find("name is not a mapping"),
+  EXPECT_NE(error_of([] {
+              ConfigReader::load(kGood, {walk::config::parse_override("name.sub=1")});
+            }).find("name is not a mapping"),
             std::string::npos);
 }
 

@@ -13,7 +13,7 @@ SourceName::SourceName(std::string_view name) : length_(std::min(name.size(), kM
 CorrectionComponents to_components(const Correction& c) {
   const FootCorrection& r = c.foot[index(Foot::kRight)];
   const FootCorrection& l = c.foot[index(Foot::kLeft)];
-  return {r.ankle_dz_m, r.d_pitch_rad, r.d_roll_rad, l.ankle_dz_m,       l.d_pitch_rad,
+  return {r.ankle_dz_m, r.d_pitch_rad,      r.d_roll_rad,       l.ankle_dz_m,      l.d_pitch_rad,
           l.d_roll_rad, c.com_offset_m.x(), c.com_offset_m.y(), c.com_offset_m.z()};
 }
 
@@ -31,7 +31,7 @@ bool all_finite(const Correction& correction) {
 }
 
 CorrectionComponents CorrectionLimits::as_components() const {
-  return {ankle_dz_m, d_pitch_rad, d_roll_rad, ankle_dz_m,        d_pitch_rad,
+  return {ankle_dz_m, d_pitch_rad,      d_roll_rad,       ankle_dz_m,      d_pitch_rad,
           d_roll_rad, com_offset_m.x(), com_offset_m.y(), com_offset_m.z()};
 }
 

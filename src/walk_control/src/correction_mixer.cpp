@@ -28,7 +28,8 @@ void check_limits(const char* which, const CorrectionComponents& limits) {
 }  // namespace
 
 CorrectionMixer::CorrectionMixer(const MixerConfig& config)
-    : config_(config), source_limits_(config.source_limits.as_components()),
+    : config_(config),
+      source_limits_(config.source_limits.as_components()),
       sum_limits_(config.sum_limits.as_components()) {
   if (!(std::isfinite(config.decay_time_constant_s) && config.decay_time_constant_s > 0.0 &&
         config.decay_time_constant_s <= 10.0)) {
@@ -47,8 +48,8 @@ SourceId CorrectionMixer::add_source(std::string_view name) {
   }
   if (find_source(name)) throw std::invalid_argument("correction mixer: source " + quoted + " already added");
   if (count_ == kCapacity) {
-    throw std::invalid_argument("correction mixer: cannot add " + quoted + ", all " +
-                                std::to_string(kCapacity) + " slots are used");
+    throw std::invalid_argument("correction mixer: cannot add " + quoted + ", all " + std::to_string(kCapacity) +
+                                " slots are used");
   }
   slots_[count_].name = SourceName(name);
   return SourceId{count_++};

@@ -10,15 +10,14 @@ namespace {
 
 ErrorMessage check_gain(const char* name, double value, double max) {
   if (std::isfinite(value) && value >= 0.0 && value <= max) return std::nullopt;
-  return std::string("leaky integrator gain ") + name + " = " + std::to_string(value) +
-         " must be finite and in [0, " + std::to_string(max) + "]";
+  return std::string("leaky integrator gain ") + name + " = " + std::to_string(value) + " must be finite and in [0, " +
+         std::to_string(max) + "]";
 }
 
 }  // namespace
 
 LeakyIntegrator::LeakyIntegrator(GainMaxima maxima, Gains gains, OutputRange range) : maxima_(maxima) {
-  if (!(std::isfinite(maxima.kp_max) && maxima.kp_max >= 0.0 && std::isfinite(maxima.kr_max) &&
-        maxima.kr_max >= 0.0)) {
+  if (!(std::isfinite(maxima.kp_max) && maxima.kp_max >= 0.0 && std::isfinite(maxima.kr_max) && maxima.kr_max >= 0.0)) {
     throw std::invalid_argument("leaky integrator: gain maxima must be finite and >= 0");
   }
   if (auto error = set_gains(gains)) throw std::invalid_argument(*error);
@@ -34,8 +33,8 @@ ErrorMessage LeakyIntegrator::set_gains(Gains gains) {
 
 ErrorMessage LeakyIntegrator::set_output_range(OutputRange range) {
   if (!(std::isfinite(range.lower) && std::isfinite(range.upper) && range.lower <= range.upper)) {
-    return "leaky integrator output range [" + std::to_string(range.lower) + ", " +
-           std::to_string(range.upper) + "] must be finite with lower <= upper";
+    return "leaky integrator output range [" + std::to_string(range.lower) + ", " + std::to_string(range.upper) +
+           "] must be finite with lower <= upper";
   }
   range_ = range;
   output_ = std::clamp(output_, range_.lower, range_.upper);

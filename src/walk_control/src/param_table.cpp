@@ -4,12 +4,11 @@
 
 namespace walk_control::detail {
 
-std::string out_of_range_message(std::string_view name, double value, double min, double max,
-                                 std::string_view unit) {
+std::string out_of_range_message(std::string_view name, double value, double min, double max, std::string_view unit) {
   std::ostringstream out;
   out.precision(6);
-  out << "parameter '" << name << "' = " << value << " " << unit << " is outside its safe range [" << min
-      << ", " << max << "] " << unit;
+  out << "parameter '" << name << "' = " << value << " " << unit << " is outside its safe range [" << min << ", " << max
+      << "] " << unit;
   return out.str();
 }
 

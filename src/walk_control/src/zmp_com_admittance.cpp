@@ -25,9 +25,7 @@ const ParamTable<ZmpComParams>& ZmpComParams::describe() {
 }
 
 ZmpComAdmittance::ZmpComAdmittance(const ZmpComParams& params)
-    : params_(params),
-      offset_x_({1.0, kKrMax}, {}, {}),
-      offset_y_({1.0, kKrMax}, {}, {}) {
+    : params_(params), offset_x_({1.0, kKrMax}, {}, {}), offset_y_({1.0, kKrMax}, {}, {}) {
   if (auto error = params_.validate()) throw std::invalid_argument("ZMP-CoM admittance: " + *error);
   apply_params();
 }

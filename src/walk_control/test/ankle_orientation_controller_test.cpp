@@ -31,14 +31,14 @@ TEST(AnkleOrientationController, GainsAreThePaperCountGainThroughTheCornerGeomet
   // The counts-per-radian factors are what the paper's pair differences give for a small angle.
   const double alpha = 0.01;
   const BumpEstimate pitched = BumpGeometry().estimate(test::reading_for_angles(0.01, alpha, 0.0));
-  const double pitch_counts = bump_layout::kCountsPerMetre *
-                              ((distance(pitched, Corner::kA) + distance(pitched, Corner::kB)) -
-                               (distance(pitched, Corner::kC) + distance(pitched, Corner::kD)));
+  const double pitch_counts =
+      bump_layout::kCountsPerMetre * ((distance(pitched, Corner::kA) + distance(pitched, Corner::kB)) -
+                                      (distance(pitched, Corner::kC) + distance(pitched, Corner::kD)));
   EXPECT_NEAR(pitch_counts / alpha, AnkleOrientationParams::kPitchCountsPerRad, 1e-3 * 1400.0);
   const BumpEstimate rolled = BumpGeometry().estimate(test::reading_for_angles(0.01, 0.0, alpha));
-  const double roll_counts = bump_layout::kCountsPerMetre *
-                             ((distance(rolled, Corner::kB) + distance(rolled, Corner::kC)) -
-                              (distance(rolled, Corner::kA) + distance(rolled, Corner::kD)));
+  const double roll_counts =
+      bump_layout::kCountsPerMetre * ((distance(rolled, Corner::kB) + distance(rolled, Corner::kC)) -
+                                      (distance(rolled, Corner::kA) + distance(rolled, Corner::kD)));
   EXPECT_NEAR(roll_counts / alpha, AnkleOrientationParams::kRollCountsPerRad, 1e-3 * 840.0);
 }
 
@@ -80,7 +80,9 @@ AnkleOrientationParams with_stance_law() {
   return p;
 }
 
-TEST(AnkleOrientationController, TheStanceLawIsOffByDefault) { EXPECT_EQ(AnkleOrientationParams{}.stance_above_n, 0.0); }
+TEST(AnkleOrientationController, TheStanceLawIsOffByDefault) {
+  EXPECT_EQ(AnkleOrientationParams{}.stance_above_n, 0.0);
+}
 
 TEST(AnkleOrientationController, AStanceFootFollowsTheGroundUnderIt) {
   const double slope = 0.14;  // 8 deg, ground rising to the left

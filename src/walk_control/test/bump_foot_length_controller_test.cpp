@@ -57,7 +57,8 @@ TEST(BumpFootLengthController, ClosedLoopSettlesAtAFractionOfTheObstacle) {
   BumpFootLengthController c;
   const double commanded = 0.010, obstacle = 0.015;
   double du = 0.0;
-  for (int k = 0; k < 400; ++k) du = c.update(left_swing_descending(commanded, commanded + du - obstacle), kDt).du_m[kL];
+  for (int k = 0; k < 400; ++k)
+    du = c.update(left_swing_descending(commanded, commanded + du - obstacle), kDt).du_m[kL];
   EXPECT_NEAR(du, 14.0 / 15.0 * obstacle, 1e-5);
 }
 

@@ -69,7 +69,7 @@ TEST(BumpGeometry, CombinedPitchAndRollRecoveredExactlyInJointOrder) {
 
 TEST(BumpGeometry, ThreeCornersStillFitThePlaneExactly) {
   BumpReading r = test::reading_for_angles(0.012, -0.03, 0.05);  // all corners inside travel
-  r.valid[kC] = false;  // a faulty sensor is excluded, not read as a distance
+  r.valid[kC] = false;                                           // a faulty sensor is excluded, not read as a distance
   r.compression_m[kC] = 0.5;
   const BumpEstimate e = BumpGeometry().estimate(r);
   EXPECT_EQ(e.corners_in_travel, 3);

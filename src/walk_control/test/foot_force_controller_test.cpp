@@ -87,7 +87,7 @@ TEST(FootForceController, ParametersAreValidated) {
   FootForceController c;
   EXPECT_FALSE(c.set_param("kp", 0.0001).has_value());
   EXPECT_DOUBLE_EQ(c.params().kp_m_per_s_per_n, 0.0001);
-  EXPECT_TRUE(c.set_param("kp", 0.01).has_value());   // above the hard maximum
+  EXPECT_TRUE(c.set_param("kp", 0.01).has_value());  // above the hard maximum
   EXPECT_TRUE(c.set_param("kr", -1.0).has_value());
   EXPECT_TRUE(c.set_param("no_such", 1.0).has_value());
   EXPECT_TRUE(c.set_param("max_dz", 0.02).has_value());  // clamp is configure-time only

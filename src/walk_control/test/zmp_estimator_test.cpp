@@ -61,8 +61,9 @@ TEST(ZmpEstimator, TwoFeetAreForceWeighted) {
 TEST(ZmpEstimator, TiltedFootOnAnObstacleFindsThePointOfApplication) {
   // Left ankle pitched 0.1 rad and rolled -0.05 rad; the force acts at a point on its sole.
   Eigen::Isometry3d pose = at(0.3, 0.1, 0.08);
-  pose.linear() = (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) *
-                   Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  pose.linear() =
+      (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   const Eigen::Vector3d sole_point = pose * Eigen::Vector3d(0.05, -0.02, -0.055);
   PerFoot<FootWrench> feet;
   feet[kL] = wrench_from_point_force(pose, sole_point, {5.0, -3.0, 400.0});

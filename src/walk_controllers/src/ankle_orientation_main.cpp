@@ -29,7 +29,8 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
   static void add_balance_inputs(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,
                                  walk_control::AnkleOrientationInput& input) {
     constexpr double kMinCopFz_n = 20.0;  // below this the CoP is mostly noise
-    const auto cop = walk_controllers::measured_cop(sensor, walk_control::ZmpEstimatorConfig{}.sole_depth_m, kMinCopFz_n);
+    const auto cop =
+        walk_controllers::measured_cop(sensor, walk_control::ZmpEstimatorConfig{}.sole_depth_m, kMinCopFz_n);
     input.cop_in_ankle_m = cop.in_ankle_m;
     input.cop_valid = cop.valid;
     const auto& q = sensor.imu().orientation();
@@ -48,7 +49,8 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     if (controller_.params().balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
     if (controller_.params().stance_above_n > 0.0) {  // the kinematics only for the stance law
       const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
-      for (std::size_t f = 0; f < 2; ++f) input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
+      for (std::size_t f = 0; f < 2; ++f)
+        input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
       input.sole_tilt_valid = true;
     }
     input.enabled = enabled;

@@ -11,7 +11,8 @@ namespace {
 class ForceLayer : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
-    controller_ = walk_control::FootForceController(walk_controllers::params_from_config<walk_control::FootForceParams>(cfg));
+    controller_ =
+        walk_control::FootForceController(walk_controllers::params_from_config<walk_control::FootForceParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }

@@ -2,7 +2,8 @@
 
 namespace walk_controllers {
 
-KinematicStateEstimator::KinematicStateEstimator(const walk_kinematics::RobotModel& model) : model_(model), fk_(model) {}
+KinematicStateEstimator::KinematicStateEstimator(const walk_kinematics::RobotModel& model)
+    : model_(model), fk_(model) {}
 
 KinematicEstimate KinematicStateEstimator::estimate(const KinematicInput& input) {
   // Pass 1: orientation only, pelvis at the origin, to find where the anchor feet are relative to it.

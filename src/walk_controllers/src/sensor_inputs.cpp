@@ -50,7 +50,8 @@ MeasuredCop measured_cop(const walk::msg::SensorState& sensor, double sole_depth
 
 std::string refusal(walk_control::UpdateStatus status, const char* layer) {
   if (status == walk_control::UpdateStatus::kOk || status == walk_control::UpdateStatus::kDisabled) return "";
-  return std::string(layer) + (status == walk_control::UpdateStatus::kRejectedTimeStep ? ": bad time step" : ": bad input");
+  return std::string(layer) +
+         (status == walk_control::UpdateStatus::kRejectedTimeStep ? ": bad time step" : ": bad input");
 }
 
 walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg) {

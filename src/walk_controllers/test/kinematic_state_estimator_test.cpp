@@ -34,7 +34,8 @@ TEST(KinematicStateEstimator, RecoversComAndFeetOfAKnownStance) {
   in.q_rad = truth.q;
   in.pelvis_orientation_in_world = Eigen::Quaterniond(tilt);
   in.planned_ankle_in_world = {Eigen::Vector3d(0.0, -0.0975, 0.055), Eigen::Vector3d(0.1, 0.0975, 0.055)};
-  for (auto support : {walk_control::Support::kDouble, walk_control::Support::kRightFoot, walk_control::Support::kLeftFoot}) {
+  for (auto support :
+       {walk_control::Support::kDouble, walk_control::Support::kRightFoot, walk_control::Support::kLeftFoot}) {
     in.support = support;
     const auto out = estimator.estimate(in);
     EXPECT_LT((out.com_in_world - Eigen::Vector3d(0.06, 0.02, 0.60)).norm(), 1e-6);

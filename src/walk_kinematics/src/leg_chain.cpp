@@ -9,8 +9,7 @@ Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& unit_axis, double angle_rad
   const double s = std::sin(angle_rad);
   const double c = std::cos(angle_rad);
   Eigen::Matrix3d skew;
-  skew << 0.0, -unit_axis.z(), unit_axis.y(), unit_axis.z(), 0.0, -unit_axis.x(), -unit_axis.y(),
-      unit_axis.x(), 0.0;
+  skew << 0.0, -unit_axis.z(), unit_axis.y(), unit_axis.z(), 0.0, -unit_axis.x(), -unit_axis.y(), unit_axis.x(), 0.0;
   return Eigen::Matrix3d::Identity() + s * skew + (1.0 - c) * skew * skew;
 }
 

@@ -79,9 +79,8 @@ LegJointVector LegIk::analyticSolution(const LegData& leg, const Eigen::Isometry
   q(ankle_roll) = std::atan2(hip_in_ankle.y(), hip_in_ankle.z());
   q(ankle_pitch) = std::atan2(-a * std::sin(q(knee)), a * std::cos(q(knee)) + b) -
                    std::atan2(hip_in_ankle.x(), std::hypot(hip_in_ankle.y(), hip_in_ankle.z()));
-  const Eigen::Matrix3d hip_rotation =
-      rotation * rotationAbout(Eigen::Vector3d::UnitX(), -q(ankle_roll)) *
-      rotationAbout(Eigen::Vector3d::UnitY(), -(q(knee) + q(ankle_pitch)));
+  const Eigen::Matrix3d hip_rotation = rotation * rotationAbout(Eigen::Vector3d::UnitX(), -q(ankle_roll)) *
+                                       rotationAbout(Eigen::Vector3d::UnitY(), -(q(knee) + q(ankle_pitch)));
   // hip_rotation = Rz(yaw) Rx(roll) Ry(pitch)
   q(hip_roll) = std::asin(std::clamp(hip_rotation(2, 1), -1.0, 1.0));
   q(hip_yaw) = std::atan2(-hip_rotation(0, 1), hip_rotation(1, 1));
@@ -93,8 +92,7 @@ void LegIk::refineWithNewton(const LegData& leg, const Eigen::Isometry3d& target
   Vector6d error;
   measureResidual(leg.chain, target, result, error);
   for (int iteration = 0; iteration < options_.max_newton_iterations; ++iteration) {
-    if (result.position_residual_m < options_.tolerance_m &&
-        result.orientation_residual_rad < options_.tolerance_m) {
+    if (result.position_residual_m < options_.tolerance_m && result.orientation_residual_rad < options_.tolerance_m) {
       return;
     }
     const Matrix6d jacobian = ankleJacobianInPelvis(leg.chain, result.q);

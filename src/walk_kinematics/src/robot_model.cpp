@@ -41,8 +41,7 @@ void readInertial(const urdf::Link& link, Frame& frame) {
   inertia_in_com_axes << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   frame.mass_kg = in.mass;
   frame.com_in_frame = link_T_com.translation();
-  frame.inertia_at_com_in_frame =
-      link_T_com.linear() * inertia_in_com_axes * link_T_com.linear().transpose();
+  frame.inertia_at_com_in_frame = link_T_com.linear() * inertia_in_com_axes * link_T_com.linear().transpose();
 }
 
 }  // namespace

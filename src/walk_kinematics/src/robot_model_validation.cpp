@@ -8,8 +8,8 @@
 namespace walk_kinematics::detail {
 
 namespace {
-constexpr std::array<const char*, kLegJointCount> kLegLinkSuffixes = {
-    "hip_yaw_link", "hip_roll_link", "thigh", "shank", "ankle_pitch_link", "foot"};
+constexpr std::array<const char*, kLegJointCount> kLegLinkSuffixes = {"hip_yaw_link", "hip_roll_link",    "thigh",
+                                                                      "shank",        "ankle_pitch_link", "foot"};
 
 std::string legPrefix(int joint_index) {
   return std::string(prefixOf(joint_index < kLegJointCount ? Leg::right : Leg::left));
@@ -71,8 +71,7 @@ void requireFramesPresent(const std::vector<Frame>& frames, const std::vector<st
   }
 }
 
-void validateLegJoint(const std::vector<Frame>& frames, int child_frame, int joint_index,
-                      const std::string& path) {
+void validateLegJoint(const std::vector<Frame>& frames, int child_frame, int joint_index, const std::string& path) {
   const Frame& child = frames[static_cast<std::size_t>(child_frame)];
   const std::string parent_name =
       child.parent < 0 ? std::string("<none>") : frames[static_cast<std::size_t>(child.parent)].name;
@@ -80,9 +79,9 @@ void validateLegJoint(const std::vector<Frame>& frames, int child_frame, int joi
   const std::string want_child = expectedChildLink(joint_index);
   if (child.name != want_child || parent_name != want_parent) {
     throw std::runtime_error(urdfContext(path) + "joint '" +
-                             std::string(kJointNames[static_cast<std::size_t>(joint_index)]) +
-                             "' connects '" + parent_name + "' -> '" + child.name + "', expected '" +
-                             want_parent + "' -> '" + want_child + "'");
+                             std::string(kJointNames[static_cast<std::size_t>(joint_index)]) + "' connects '" +
+                             parent_name + "' -> '" + child.name + "', expected '" + want_parent + "' -> '" +
+                             want_child + "'");
   }
 }
 

@@ -20,8 +20,7 @@ void requireFramesPresent(const std::vector<Frame>& frames, const std::vector<st
                           const std::string& what, const std::string& path);
 
 /// Throws if actuated joint `joint_index` does not connect the expected parent and child links.
-void validateLegJoint(const std::vector<Frame>& frames, int child_frame, int joint_index,
-                      const std::string& path);
+void validateLegJoint(const std::vector<Frame>& frames, int child_frame, int joint_index, const std::string& path);
 
 /// Throws if the limits are empty (lower >= upper) or the velocity limit is not positive.
 void validateLimits(const JointLimits& limits, int joint_index, const std::string& path);

@@ -18,9 +18,7 @@ double rotationDistance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 
 class LegIkTest : public ::testing::Test {
  protected:
-  Eigen::Isometry3d fk(Leg leg, const LegJointVector& q) const {
-    return ankleInPelvis(surenaModel().legChain(leg), q);
-  }
+  Eigen::Isometry3d fk(Leg leg, const LegJointVector& q) const { return ankleInPelvis(surenaModel().legChain(leg), q); }
   LegIk ik_{surenaModel()};
 };
 
@@ -96,16 +94,16 @@ TEST_P(LegIkLimitTest, ViolationIsReportedAndNotClamped) {
   EXPECT_LT(result.position_residual_m, kPoseTolM);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    OutOfRange, LegIkLimitTest,
-    ::testing::Values(LimitCase{Leg::right, hip_yaw, 0.30},     // right yaw upper 9.6 deg
-                      LimitCase{Leg::left, hip_yaw, -0.30},     // left mirrored: lower -9.6 deg
-                      LimitCase{Leg::right, hip_roll, 0.30},    // right roll upper 11.7 deg
-                      LimitCase{Leg::left, hip_roll, -0.30},    // left roll lower -11.7 deg
-                      LimitCase{Leg::right, hip_pitch, -0.70},  // lower -30.5 deg
-                      LimitCase{Leg::left, knee, 1.60},         // upper 83.5 deg
-                      LimitCase{Leg::right, ankle_pitch, 0.80}, // upper 40 deg
-                      LimitCase{Leg::left, ankle_roll, 0.40})); // left ankle roll upper 19 deg (mirrored)
+INSTANTIATE_TEST_SUITE_P(OutOfRange, LegIkLimitTest,
+                         ::testing::Values(LimitCase{Leg::right, hip_yaw, 0.30},      // right yaw upper 9.6 deg
+                                           LimitCase{Leg::left, hip_yaw, -0.30},      // left mirrored: lower -9.6 deg
+                                           LimitCase{Leg::right, hip_roll, 0.30},     // right roll upper 11.7 deg
+                                           LimitCase{Leg::left, hip_roll, -0.30},     // left roll lower -11.7 deg
+                                           LimitCase{Leg::right, hip_pitch, -0.70},   // lower -30.5 deg
+                                           LimitCase{Leg::left, knee, 1.60},          // upper 83.5 deg
+                                           LimitCase{Leg::right, ankle_pitch, 0.80},  // upper 40 deg
+                                           LimitCase{Leg::left, ankle_roll,
+                                                     0.40}));  // left ankle roll upper 19 deg (mirrored)
 
 TEST_F(LegIkTest, MirroredRangesAcceptTheLeftCounterpart) {
   LegJointVector q;

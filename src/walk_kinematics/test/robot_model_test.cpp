@@ -1,7 +1,7 @@
 #include "test_support.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <fstream>
 #include <sstream>
@@ -61,7 +61,8 @@ TEST(RobotModel, JointsAreInConventionOrderOnTheExpectedLinks) {
 
 TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
   const RobotModel& model = surenaModel();
-  const double right_deg[6][2] = {{-15.8, 9.6}, {-32.7, 11.7}, {-30.5, 32.1}, {0.0, 83.5}, {-50.0, 40.0}, {-21.0, 19.0}};
+  const double right_deg[6][2] = {{-15.8, 9.6}, {-32.7, 11.7}, {-30.5, 32.1},
+                                  {0.0, 83.5},  {-50.0, 40.0}, {-21.0, 19.0}};
   const bool mirrored[6] = {true, true, false, false, false, true};
   for (int k = 0; k < kLegJointCount; ++k) {
     const JointLimits& right = model.jointLimits(k);
@@ -79,8 +80,8 @@ TEST(RobotModel, MassesMatchTheBrief) {
   const RobotModel& model = surenaModel();
   EXPECT_NEAR(model.totalMassKg(), 43.75, 1e-9);
   EXPECT_DOUBLE_EQ(model.frame(model.requireFrame("pelvis")).mass_kg, 13.25);
-  const std::pair<const char*, double> per_leg[] = {{"hip_yaw_link", 3.17}, {"hip_roll_link", 2.44}, {"thigh", 5.4},
-                                                    {"shank", 2.24}, {"ankle_pitch_link", 0.19}, {"foot", 1.81}};
+  const std::pair<const char*, double> per_leg[] = {{"hip_yaw_link", 3.17}, {"hip_roll_link", 2.44},    {"thigh", 5.4},
+                                                    {"shank", 2.24},        {"ankle_pitch_link", 0.19}, {"foot", 1.81}};
   for (const char* prefix : {"r_", "l_"}) {
     for (const auto& [link, mass] : per_leg) {
       EXPECT_DOUBLE_EQ(model.frame(model.requireFrame(std::string(prefix) + link)).mass_kg, mass) << link;
@@ -91,8 +92,8 @@ TEST(RobotModel, MassesMatchTheBrief) {
 TEST(RobotModel, FixedFramesSitWhereTheConventionsSay) {
   const RobotModel& model = surenaModel();
   const std::pair<const char*, Eigen::Vector3d> in_foot[] = {
-      {"sole", {0.0, 0.0, -0.055}},        {"ft", {0.0, 0.0, 0.0}},
-      {"bump_A", {0.165, 0.075, -0.055}},  {"bump_B", {0.165, -0.075, -0.055}},
+      {"sole", {0.0, 0.0, -0.055}},         {"ft", {0.0, 0.0, 0.0}},
+      {"bump_A", {0.165, 0.075, -0.055}},   {"bump_B", {0.165, -0.075, -0.055}},
       {"bump_C", {-0.085, -0.075, -0.055}}, {"bump_D", {-0.085, 0.075, -0.055}}};
   for (const Leg leg : {Leg::right, Leg::left}) {
     for (const auto& [name, position] : in_foot) {
@@ -144,7 +145,8 @@ TEST(RobotModel, EveryInertialIsPhysicallyValid) {
     if (frame.mass_kg == 0.0) {
       continue;
     }
-    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(frame.inertia_at_com_in_frame).eigenvalues();
+    const Eigen::Vector3d moments =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(frame.inertia_at_com_in_frame).eigenvalues();
     EXPECT_GT(moments.minCoeff(), 0.0) << frame.name;
     EXPECT_LE(moments.maxCoeff(), moments.sum() - moments.maxCoeff()) << frame.name;
   }

@@ -83,8 +83,8 @@ void DcmPlanner::plan_from(double boundary_s, const DcmStepInput* steps, std::si
     const Polynomial2d transfer = plan_dcm_transition(from, to, step.single_support_begin_s - t_s);
     com_xy = append(make_polynomial_segment(t_s, step.single_support_begin_s, transfer, com_xy, omega_,
                                             SegmentTag{SegmentKind::double_support, step.step_index}));
-    com_xy = append(make_exponential_segment(step.single_support_begin_s, step.single_support_end_s,
-                                             step.vrp_xy, r.dcm_single_support_begin_xy, com_xy, omega_,
+    com_xy = append(make_exponential_segment(step.single_support_begin_s, step.single_support_end_s, step.vrp_xy,
+                                             r.dcm_single_support_begin_xy, com_xy, omega_,
                                              SegmentTag{SegmentKind::single_support, step.step_index}));
     from = exponential_boundary(r.dcm_single_support_end_xy, step.vrp_xy, omega_);
     t_s = step.single_support_end_s;

@@ -16,8 +16,7 @@ using Rhs7 = Eigen::Matrix<double, kN, 2>;
 // the coefficients are scaled back: c_j = b_j / T^j.
 
 /// Rows 0..5: position, velocity, acceleration at s = 0 and s = 1 (derivatives scaled by T^k).
-void fill_boundary_rows(const DcmBoundary& begin, const DcmBoundary& end, double duration_s, Matrix7& a,
-                        Rhs7& rhs) {
+void fill_boundary_rows(const DcmBoundary& begin, const DcmBoundary& end, double duration_s, Matrix7& a, Rhs7& rhs) {
   const DcmBoundary* ends[2] = {&begin, &end};
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 0.0 : 1.0;

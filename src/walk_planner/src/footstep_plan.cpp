@@ -58,8 +58,8 @@ void FootstepPlan::regenerate_from(std::size_t first_step, double step_length_m,
   }
 }
 
-Footstep FootstepPlan::next_step(const Eigen::Vector2d& left_xy, const Eigen::Vector2d& right_xy,
-                                 Foot swing, double step_length_m, bool is_final) const {
+Footstep FootstepPlan::next_step(const Eigen::Vector2d& left_xy, const Eigen::Vector2d& right_xy, Foot swing,
+                                 double step_length_m, bool is_final) const {
   Footstep step;
   step.swing_foot = swing;
   step.swing_from_xy = swing == Foot::left ? left_xy : right_xy;

@@ -17,10 +17,10 @@ TEST(HeelStrike, OffByDefault) {
 TEST(HeelStrike, TheToeRisesLateInTheSwingAndTheFootRollsFlatInDoubleSupport) {
   HeelStrike h;
   h.toe_up_rad = 0.087;
-  EXPECT_EQ(h.swing_pitch_rad(0.3), 0.0);                   // flat through the first half
-  EXPECT_NEAR(h.swing_pitch_rad(1.0), -0.087, 1e-12);        // toe up at touchdown
-  EXPECT_NEAR(h.landing_pitch_rad(0.0), -0.087, 1e-12);      // continuous at touchdown
-  EXPECT_NEAR(h.landing_pitch_rad(1.0), 0.0, 1e-12);         // flat at the end of double support
+  EXPECT_EQ(h.swing_pitch_rad(0.3), 0.0);                // flat through the first half
+  EXPECT_NEAR(h.swing_pitch_rad(1.0), -0.087, 1e-12);    // toe up at touchdown
+  EXPECT_NEAR(h.landing_pitch_rad(0.0), -0.087, 1e-12);  // continuous at touchdown
+  EXPECT_NEAR(h.landing_pitch_rad(1.0), 0.0, 1e-12);     // flat at the end of double support
 }
 
 TEST(HeelStrike, TheAnkleRisesSoThatTheHeelStaysWhereAFlatFootsHeelIs) {
@@ -33,7 +33,8 @@ TEST(HeelStrike, TheAnkleRisesSoThatTheHeelStaysWhereAFlatFootsHeelIs) {
   EXPECT_GT(offset.z(), 0.007);
   // The heel point, from the moved and pitched ankle, is where the flat foot's heel was.
   const Eigen::Vector3d heel_flat(-0.085, 0.0, -0.055);
-  const Eigen::Vector3d heel_pitched(-0.085 * std::cos(p) - 0.055 * std::sin(p), 0.0, 0.085 * std::sin(p) - 0.055 * std::cos(p));
+  const Eigen::Vector3d heel_pitched(-0.085 * std::cos(p) - 0.055 * std::sin(p), 0.0,
+                                     0.085 * std::sin(p) - 0.055 * std::cos(p));
   EXPECT_NEAR((offset + heel_pitched - heel_flat).norm(), 0.0, 1e-12);
   // Yawed, the forward part turns with the foot.
   const Eigen::Vector3d yawed = h.ankle_offset_m(p, M_PI / 2.0);

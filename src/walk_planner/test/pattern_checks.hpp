@@ -25,7 +25,7 @@ inline bool inside_sole(const Eigen::Vector2d& point_xy, const Eigen::Vector2d& 
 
 /// Inside the support polygon of double support: the convex hull of both soles' corners (yaw 0).
 inline bool inside_support_polygon(const Eigen::Vector2d& point_xy, const Eigen::Vector2d& left_xy,
-                                  const Eigen::Vector2d& right_xy, double margin_m = 1e-9) {
+                                   const Eigen::Vector2d& right_xy, double margin_m = 1e-9) {
   std::vector<Eigen::Vector2d> corners;
   for (const Eigen::Vector2d& ankle : {left_xy, right_xy}) {
     for (const double dx : {kSoleFront_m, -kSoleBack_m}) {

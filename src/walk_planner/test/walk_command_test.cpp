@@ -48,18 +48,20 @@ void expect_continuous_and_supported(const WalkingPattern& pattern) {
 void expect_recursion_holds_from(const WalkingPattern& pattern, std::size_t first_step) {
   const DcmPlanner& dcm = pattern.dcm_planner();
   const std::size_t n = pattern.footsteps().size();
-  EXPECT_LT((dcm.recursion(static_cast<int>(n - 1)).dcm_end_of_step_xy - pattern.footsteps().final_midpoint_xy()).norm(),
-            kRecursionTol_m);
+  EXPECT_LT(
+      (dcm.recursion(static_cast<int>(n - 1)).dcm_end_of_step_xy - pattern.footsteps().final_midpoint_xy()).norm(),
+      kRecursionTol_m);
   for (std::size_t k = first_step; k < n; ++k) {
     const StepRecursion& r = dcm.recursion(static_cast<int>(k));
     EXPECT_LT((r.vrp_xy - pattern.footsteps().step(k).stance_xy).norm(), 1e-12) << k;
-    EXPECT_LT((dcm.evaluate(pattern.timeline().single_support_begin_s(k)).dcm_xy - r.dcm_single_support_begin_xy).norm(),
-              kRecursionTol_m) << k;
+    EXPECT_LT(
+        (dcm.evaluate(pattern.timeline().single_support_begin_s(k)).dcm_xy - r.dcm_single_support_begin_xy).norm(),
+        kRecursionTol_m)
+        << k;
     if (k + 1 < n) {
       const StepRecursion& next = dcm.recursion(static_cast<int>(k + 1));
-      const Eigen::Vector2d expected =
-          next.vrp_xy + std::exp(-dcm.omega() * (next.end_of_step_s - r.end_of_step_s)) *
-                            (next.dcm_end_of_step_xy - next.vrp_xy);
+      const Eigen::Vector2d expected = next.vrp_xy + std::exp(-dcm.omega() * (next.end_of_step_s - r.end_of_step_s)) *
+                                                         (next.dcm_end_of_step_xy - next.vrp_xy);
       EXPECT_LT((r.dcm_end_of_step_xy - expected).norm(), kRecursionTol_m) << k;
     }
   }
@@ -144,8 +146,7 @@ TEST(WalkCommand, CommandsWithNothingLeftToChangeAreRefused) {
 TEST(WalkCommand, StatusesOfStartStopAndLength) {
   WalkingPattern pattern{GaitConfig{}};
   EXPECT_EQ(pattern.stop(1.0), CommandStatus::not_walking);
-  EXPECT_EQ(pattern.set_step_length(1.0, std::numeric_limits<double>::quiet_NaN()),
-            CommandStatus::invalid_step_length);
+  EXPECT_EQ(pattern.set_step_length(1.0, std::numeric_limits<double>::quiet_NaN()), CommandStatus::invalid_step_length);
   EXPECT_EQ(pattern.set_step_length(1.0, 0.5), CommandStatus::invalid_step_length);
   EXPECT_EQ(pattern.set_step_length(1.0, -0.01), CommandStatus::invalid_step_length);
   // Before the start the length applies to the whole walk.

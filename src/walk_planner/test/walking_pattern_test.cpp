@@ -8,8 +8,8 @@
 namespace walk_planner {
 namespace {
 
-using test::inside_support_polygon;
 using test::inside_sole;
+using test::inside_support_polygon;
 using test::max_jump_at_boundaries;
 
 // A boundary is sampled at t +- 1e-6 s; the quantities are continuous, so a jump is at most their

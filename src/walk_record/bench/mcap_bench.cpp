@@ -50,7 +50,8 @@ void BM_Write(benchmark::State& state) {
     state.SkipWithError("cannot open the bench file");
     return;
   }
-  const auto schema = writer.add_schema("walk::Blob", "omgidl", "module walk { struct Blob { sequence<octet> data; }; };");
+  const auto schema =
+      writer.add_schema("walk::Blob", "omgidl", "module walk { struct Blob { sequence<octet> data; }; };");
   std::uint16_t channels[kTopics];
   for (int t = 0; t < kTopics; ++t) {
     channels[t] = writer.add_channel(schema.value(), "/bench/topic_" + std::to_string(t), "cdr").value();
@@ -58,8 +59,8 @@ void BM_Write(benchmark::State& state) {
   std::uint64_t i = 0;
   for (auto _ : state) {
     const auto& payload = payloads[i % payloads.size()];
-    const auto status = writer.write(channels[i % kTopics], static_cast<std::uint32_t>(i), 1000 * i,
-                                     1000 * i, payload.data(), payload.size());
+    const auto status = writer.write(channels[i % kTopics], static_cast<std::uint32_t>(i), 1000 * i, 1000 * i,
+                                     payload.data(), payload.size());
     if (!status) {
       state.SkipWithError(status.message().c_str());
       break;

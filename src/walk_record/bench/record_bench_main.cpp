@@ -50,11 +50,16 @@ BenchArgs parse_args(int argc, char** argv) {
   BenchArgs args;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
-    if (key == "--duration") args.duration_s = std::atof(argv[i + 1]);
-    else if (key == "--rate") args.rate_hz = std::atof(argv[i + 1]);
-    else if (key == "--out") args.out_dir = argv[i + 1];
-    else if (key == "--recorder") args.recorder = argv[i + 1];
-    else throw std::invalid_argument("unexpected argument " + key);
+    if (key == "--duration")
+      args.duration_s = std::atof(argv[i + 1]);
+    else if (key == "--rate")
+      args.rate_hz = std::atof(argv[i + 1]);
+    else if (key == "--out")
+      args.out_dir = argv[i + 1];
+    else if (key == "--recorder")
+      args.recorder = argv[i + 1];
+    else
+      throw std::invalid_argument("unexpected argument " + key);
   }
   if (argc % 2 == 0) throw std::invalid_argument(std::string("missing value after ") + argv[argc - 1]);
   if (!(args.duration_s > 0.0) || !(args.rate_hz >= 10.0 && args.rate_hz <= 5000.0)) {
@@ -65,7 +70,8 @@ BenchArgs parse_args(int argc, char** argv) {
 
 runtime::QosProfile profile(const char* topic) { return walk_record::node::profile_for(*topics::find(topic)); }
 
-template <class T> struct Channel {
+template <class T>
+struct Channel {
   Channel(runtime::Participant& p, const char* topic) : name(topic), writer(p, topic, profile(topic)) {}
   void write(const T& m) { published += writer.write(m) ? 1 : 0; }
   std::string name;
@@ -95,7 +101,8 @@ double cpu_seconds_of(pid_t pid) {
 }
 
 pid_t spawn_recorder(const BenchArgs& args, const std::string& file) {
-  std::vector<std::string> argv_text{args.recorder, "--name", kRecorderName, "--set", "output=" + file, "--set", "overwrite=true"};
+  std::vector<std::string> argv_text{args.recorder,    "--name", kRecorderName,   "--set",
+                                     "output=" + file, "--set",  "overwrite=true"};
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -209,10 +216,11 @@ int main(int argc, char** argv) {
                           1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 
   std::map<std::string, std::uint64_t> published{
-      {sensor.name, sensor.published}, {truth.name, truth.published}, {reference.name, reference.published},
-      {command.name, command.published}, {correction.name, correction.published}, {status.name, status.published},
-      {launcher.name, launcher.published}, {request.name, request.published}, {reply.name, reply.published},
-      {walk.name, walk.published}};
+      {sensor.name, sensor.published},         {truth.name, truth.published},
+      {reference.name, reference.published},   {command.name, command.published},
+      {correction.name, correction.published}, {status.name, status.published},
+      {launcher.name, launcher.published},     {request.name, request.published},
+      {reply.name, reply.published},           {walk.name, walk.published}};
   int missing_topics = 0;
   std::uint64_t published_total = 0, recorded_total = 0;
   try {

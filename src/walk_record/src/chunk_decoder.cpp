@@ -6,16 +6,16 @@
 namespace walk_record::mcap {
 
 Status decompress_and_check(const ChunkView& chunk, std::vector<std::uint8_t>& records) {
-  Status decompressed = decompress_chunk(chunk.compression, chunk.records, chunk.records_size,
-                                         chunk.uncompressed_size, records);
+  Status decompressed =
+      decompress_chunk(chunk.compression, chunk.records, chunk.records_size, chunk.uncompressed_size, records);
   if (!decompressed) {
     return decompressed;
   }
   if (chunk.uncompressed_crc != 0) {
     const std::uint32_t actual = crc32(records.data(), records.size());
     if (actual != chunk.uncompressed_crc) {
-      return Status::error("chunk CRC mismatch: records hash to " + std::to_string(actual) +
-                           ", chunk says " + std::to_string(chunk.uncompressed_crc));
+      return Status::error("chunk CRC mismatch: records hash to " + std::to_string(actual) + ", chunk says " +
+                           std::to_string(chunk.uncompressed_crc));
     }
   }
   return Status::ok();

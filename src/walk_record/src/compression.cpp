@@ -14,8 +14,8 @@ Status decompress_zstd(const std::uint8_t* data, std::size_t size, std::vector<s
     return Status::error(std::string("zstd decompression failed: ") + ZSTD_getErrorName(written));
   }
   if (written != out.size()) {
-    return Status::error("zstd chunk decompressed to " + std::to_string(written) +
-                         " bytes, header says " + std::to_string(out.size()));
+    return Status::error("zstd chunk decompressed to " + std::to_string(written) + " bytes, header says " +
+                         std::to_string(out.size()));
   }
   return Status::ok();
 }
@@ -31,8 +31,7 @@ Status decompress_lz4(const std::uint8_t* data, std::size_t size, std::vector<st
   while (hint != 0 && in_position < size) {
     std::size_t out_room = out.size() - out_position;
     std::size_t in_room = size - in_position;
-    hint = LZ4F_decompress(context, out.data() + out_position, &out_room, data + in_position,
-                           &in_room, nullptr);
+    hint = LZ4F_decompress(context, out.data() + out_position, &out_room, data + in_position, &in_room, nullptr);
     if (LZ4F_isError(hint) != 0) {
       LZ4F_freeDecompressionContext(context);
       return Status::error(std::string("lz4 decompression failed: ") + LZ4F_getErrorName(hint));
@@ -45,9 +44,8 @@ Status decompress_lz4(const std::uint8_t* data, std::size_t size, std::vector<st
   }
   LZ4F_freeDecompressionContext(context);
   if (hint != 0 || out_position != out.size()) {
-    return Status::error("lz4 chunk decompressed to " + std::to_string(out_position) +
-                         " bytes (frame " + (hint == 0 ? "complete" : "incomplete") +
-                         "), header says " + std::to_string(out.size()));
+    return Status::error("lz4 chunk decompressed to " + std::to_string(out_position) + " bytes (frame " +
+                         (hint == 0 ? "complete" : "incomplete") + "), header says " + std::to_string(out.size()));
   }
   return Status::ok();
 }
@@ -56,12 +54,9 @@ Status decompress_lz4(const std::uint8_t* data, std::size_t size, std::vector<st
 
 const char* compression_name(Compression compression) {
   switch (compression) {
-    case Compression::kLz4:
-      return "lz4";
-    case Compression::kZstd:
-      return "zstd";
-    case Compression::kNone:
-      break;
+    case Compression::kLz4: return "lz4";
+    case Compression::kZstd: return "zstd";
+    case Compression::kNone: break;
   }
   return "";
 }
@@ -76,8 +71,7 @@ Result<Compression> compression_from_string(const std::string& name) {
   if (name == "zstd") {
     return Compression::kZstd;
   }
-  return Status::error("unknown MCAP chunk compression '" + name +
-                       "' (expected none, lz4 or zstd)");
+  return Status::error("unknown MCAP chunk compression '" + name + "' (expected none, lz4 or zstd)");
 }
 
 ChunkCompressor::ChunkCompressor(Compression compression, int zstd_level)
@@ -91,14 +85,11 @@ ChunkCompressor::~ChunkCompressor() { ZSTD_freeCCtx(static_cast<ZSTD_CCtx*>(zstd
 
 Status ChunkCompressor::compress(const std::uint8_t* data, std::size_t size) {
   switch (compression_) {
-    case Compression::kNone:
-      output_.assign(data, data + size);
-      return Status::ok();
+    case Compression::kNone: output_.assign(data, data + size); return Status::ok();
     case Compression::kZstd: {
       output_.resize(ZSTD_compressBound(size));
-      const std::size_t written = ZSTD_compressCCtx(static_cast<ZSTD_CCtx*>(zstd_context_),
-                                                    output_.data(), output_.size(), data, size,
-                                                    zstd_level_);
+      const std::size_t written = ZSTD_compressCCtx(static_cast<ZSTD_CCtx*>(zstd_context_), output_.data(),
+                                                    output_.size(), data, size, zstd_level_);
       if (ZSTD_isError(written) != 0) {
         return Status::error(std::string("zstd compression failed: ") + ZSTD_getErrorName(written));
       }
@@ -110,8 +101,7 @@ Status ChunkCompressor::compress(const std::uint8_t* data, std::size_t size) {
       std::memset(&preferences, 0, sizeof(preferences));
       preferences.frameInfo.contentSize = size;  // lets readers size their buffer up front
       output_.resize(LZ4F_compressFrameBound(size, &preferences));
-      const std::size_t written =
-          LZ4F_compressFrame(output_.data(), output_.size(), data, size, &preferences);
+      const std::size_t written = LZ4F_compressFrame(output_.data(), output_.size(), data, size, &preferences);
       if (LZ4F_isError(written) != 0) {
         return Status::error(std::string("lz4 compression failed: ") + LZ4F_getErrorName(written));
       }
@@ -127,8 +117,8 @@ Status decompress_chunk(const std::string& compression, const std::uint8_t* data
   out.resize(static_cast<std::size_t>(uncompressed_size));
   if (compression.empty()) {
     if (size != uncompressed_size) {
-      return Status::error("uncompressed chunk holds " + std::to_string(size) +
-                           " bytes, header says " + std::to_string(uncompressed_size));
+      return Status::error("uncompressed chunk holds " + std::to_string(size) + " bytes, header says " +
+                           std::to_string(uncompressed_size));
     }
     if (size > 0) {
       std::memcpy(out.data(), data, size);

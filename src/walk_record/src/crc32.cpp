@@ -49,9 +49,8 @@ void Crc32::update(const void* data, std::size_t size) {
   while (size >= 8) {
     const std::uint32_t low = load_le32(p) ^ crc;
     const std::uint32_t high = load_le32(p + 4);
-    crc = t[7][low & 0xFFu] ^ t[6][(low >> 8) & 0xFFu] ^ t[5][(low >> 16) & 0xFFu] ^
-          t[4][low >> 24] ^ t[3][high & 0xFFu] ^ t[2][(high >> 8) & 0xFFu] ^
-          t[1][(high >> 16) & 0xFFu] ^ t[0][high >> 24];
+    crc = t[7][low & 0xFFu] ^ t[6][(low >> 8) & 0xFFu] ^ t[5][(low >> 16) & 0xFFu] ^ t[4][low >> 24] ^
+          t[3][high & 0xFFu] ^ t[2][(high >> 8) & 0xFFu] ^ t[1][(high >> 16) & 0xFFu] ^ t[0][high >> 24];
     p += 8;
     size -= 8;
   }

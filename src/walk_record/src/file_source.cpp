@@ -33,25 +33,21 @@ Status FileSource::open(const std::string& path) {
   return Status::ok();
 }
 
-Status FileSource::read(std::uint64_t offset, std::size_t size,
-                        std::vector<std::uint8_t>& out) const {
+Status FileSource::read(std::uint64_t offset, std::size_t size, std::vector<std::uint8_t>& out) const {
   if (offset > size_ || size > size_ - offset) {
     return Status::error("'" + path_ + "': read of " + std::to_string(size) + " bytes at offset " +
-                         std::to_string(offset) + " runs past the end (" + std::to_string(size_) +
-                         " bytes)");
+                         std::to_string(offset) + " runs past the end (" + std::to_string(size_) + " bytes)");
   }
   out.resize(size);
   std::size_t done = 0;
   while (done < size) {
-    const ssize_t got = ::pread(fd_, out.data() + done, size - done,
-                                static_cast<off_t>(offset + done));
+    const ssize_t got = ::pread(fd_, out.data() + done, size - done, static_cast<off_t>(offset + done));
     if (got < 0 && errno == EINTR) {
       continue;
     }
     if (got <= 0) {
       const std::string reason = got < 0 ? std::strerror(errno) : "unexpected end of file";
-      return Status::error("'" + path_ + "': read at offset " + std::to_string(offset + done) +
-                           " failed: " + reason);
+      return Status::error("'" + path_ + "': read at offset " + std::to_string(offset + done) + " failed: " + reason);
     }
     done += static_cast<std::size_t>(got);
   }

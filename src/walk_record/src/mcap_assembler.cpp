@@ -17,8 +17,8 @@ bool same_schema(const SchemaRecord& a, const SchemaRecord& b) {
 }
 
 bool same_channel(const ChannelRecord& a, const ChannelRecord& b) {
-  return a.id == b.id && a.schema_id == b.schema_id && a.topic == b.topic &&
-         a.message_encoding == b.message_encoding && a.metadata == b.metadata;
+  return a.id == b.id && a.schema_id == b.schema_id && a.topic == b.topic && a.message_encoding == b.message_encoding &&
+         a.metadata == b.metadata;
 }
 
 void widen_time_range(StatisticsRecord& statistics, const ChunkView& chunk) {
@@ -75,7 +75,8 @@ Status McapAssembler::write_to_file(const std::uint8_t* data, std::size_t size) 
   }
   if (write_failed_) {
     // A partial record may sit at the end: appending more would hide it mid-file.
-    return Status::error("'" + path_ + "' is unusable after an earlier write failure; recover() "
+    return Status::error("'" + path_ +
+                         "' is unusable after an earlier write failure; recover() "
                          "can salvage its complete chunks");
   }
   if (in_data_section_) {
@@ -89,8 +90,7 @@ Status McapAssembler::write_to_file(const std::uint8_t* data, std::size_t size) 
     if (written <= 0) {
       write_failed_ = true;
       const std::string reason = written < 0 ? std::strerror(errno) : "wrote nothing";
-      return Status::error("write to '" + path_ + "' at offset " + std::to_string(file_offset_) +
-                           " failed: " + reason);
+      return Status::error("write to '" + path_ + "' at offset " + std::to_string(file_offset_) + " failed: " + reason);
     }
     data += written;
     size -= static_cast<std::size_t>(written);
@@ -107,8 +107,7 @@ Status McapAssembler::add_schema(const SchemaRecord& schema) {
   if (known != schemas_.end()) {
     return same_schema(known->second, schema)
                ? Status::ok()
-               : Status::error("schema id " + std::to_string(schema.id) +
-                               " already used by a different schema");
+               : Status::error("schema id " + std::to_string(schema.id) + " already used by a different schema");
   }
   schemas_[schema.id] = schema;
   statistics_.schema_count = static_cast<std::uint16_t>(schemas_.size());
@@ -125,8 +124,7 @@ Status McapAssembler::add_channel(const ChannelRecord& channel) {
   if (known != channels_.end()) {
     return same_channel(known->second, channel)
                ? Status::ok()
-               : Status::error("channel id " + std::to_string(channel.id) +
-                               " already used by a different channel");
+               : Status::error("channel id " + std::to_string(channel.id) + " already used by a different channel");
   }
   channels_[channel.id] = channel;
   statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());

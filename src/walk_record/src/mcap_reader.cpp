@@ -14,8 +14,7 @@ constexpr std::size_t kFooterRecordBytes = kRecordPrefixBytes + kFooterContentBy
 constexpr std::size_t kDataEndRecordBytes = kRecordPrefixBytes + kDataEndContentBytes;
 
 bool is_magic(const std::vector<std::uint8_t>& bytes, std::size_t at) {
-  return bytes.size() >= at + kMagic.size() &&
-         std::memcmp(bytes.data() + at, kMagic.data(), kMagic.size()) == 0;
+  return bytes.size() >= at + kMagic.size() && std::memcmp(bytes.data() + at, kMagic.data(), kMagic.size()) == 0;
 }
 
 }  // namespace
@@ -69,8 +68,9 @@ Status McapReader::read_footer() {
   Status status = file_.read(footer_offset, kFooterRecordBytes + kMagic.size(), bytes);
   if (!status) return status;
   if (!is_magic(bytes, kFooterRecordBytes)) {
-    return Status::error("trailing magic bytes missing: the file is incomplete (a crashed "
-                         "recording?); recover() can rebuild it");
+    return Status::error(
+        "trailing magic bytes missing: the file is incomplete (a crashed "
+        "recording?); recover() can rebuild it");
   }
   ByteReader in(bytes.data(), bytes.size());
   if (static_cast<Opcode>(in.u8()) != Opcode::kFooter || in.u64() != kFooterContentBytes ||
@@ -81,14 +81,13 @@ Status McapReader::read_footer() {
     return Status::error("file has no summary section (not indexed); recover() can rebuild it");
   }
   if (footer_.summary_start < kDataEndRecordBytes || footer_.summary_start > footer_offset) {
-    return Status::error("Footer summary_start " + std::to_string(footer_.summary_start) +
-                         " is outside the file");
+    return Status::error("Footer summary_start " + std::to_string(footer_.summary_start) + " is outside the file");
   }
   status = file_.read(footer_.summary_start - kDataEndRecordBytes, kDataEndRecordBytes, bytes);
   if (!status) return status;
   ByteReader data_end(bytes.data(), bytes.size());
-  if (static_cast<Opcode>(data_end.u8()) != Opcode::kDataEnd ||
-      data_end.u64() != kDataEndContentBytes || !decode_data_end(data_end, data_section_crc_)) {
+  if (static_cast<Opcode>(data_end.u8()) != Opcode::kDataEnd || data_end.u64() != kDataEndContentBytes ||
+      !decode_data_end(data_end, data_section_crc_)) {
     return Status::error("no DataEnd record right before the summary section");
   }
   return Status::ok();
@@ -97,9 +96,8 @@ Status McapReader::read_footer() {
 Status McapReader::read_summary() {
   const std::uint64_t footer_offset = file_.size() - kFooterRecordBytes - kMagic.size();
   std::vector<std::uint8_t> bytes;
-  Status status = file_.read(footer_.summary_start,
-                             static_cast<std::size_t>(footer_offset - footer_.summary_start + 25),
-                             bytes);
+  Status status =
+      file_.read(footer_.summary_start, static_cast<std::size_t>(footer_offset - footer_.summary_start + 25), bytes);
   if (!status) return status;
   // The CRC covers the summary, the summary offsets and the footer up to its crc field (25 bytes).
   if (footer_.summary_crc != 0 && crc32(bytes.data(), bytes.size()) != footer_.summary_crc) {
@@ -108,46 +106,44 @@ Status McapReader::read_summary() {
                          std::to_string(footer_.summary_crc));
   }
   const std::size_t summary_size = bytes.size() - 25;
-  return for_each_record(bytes.data(), summary_size, [&](Opcode opcode, ByteReader content,
-                                                         std::size_t offset) -> Status {
-    bool ok = true;
-    switch (opcode) {
-      case Opcode::kSchema: {
-        SchemaRecord schema;
-        ok = decode_schema(content, schema);
-        schemas_[schema.id] = std::move(schema);
-        break;
-      }
-      case Opcode::kChannel: {
-        ChannelRecord channel;
-        ok = decode_channel(content, channel);
-        channels_[channel.id] = std::move(channel);
-        break;
-      }
-      case Opcode::kStatistics:
-        ok = decode_statistics(content, statistics_);
-        has_statistics_ = true;
-        break;
-      case Opcode::kChunkIndex: {
-        ChunkIndexRecord index;
-        ok = decode_chunk_index(content, index);
-        chunk_indexes_.push_back(std::move(index));
-        break;
-      }
-      case Opcode::kSummaryOffset: {
-        SummaryOffsetRecord summary_offset;
-        ok = decode_summary_offset(content, summary_offset);
-        summary_offsets_.push_back(summary_offset);
-        break;
-      }
-      default:
-        break;  // other summary records (attachment/metadata indexes) are not used here
-    }
-    return ok ? Status::ok()
-              : Status::error("malformed summary record (opcode " +
-                              std::to_string(static_cast<int>(opcode)) + ") at file offset " +
-                              std::to_string(footer_.summary_start + offset));
-  });
+  return for_each_record(
+      bytes.data(), summary_size, [&](Opcode opcode, ByteReader content, std::size_t offset) -> Status {
+        bool ok = true;
+        switch (opcode) {
+          case Opcode::kSchema: {
+            SchemaRecord schema;
+            ok = decode_schema(content, schema);
+            schemas_[schema.id] = std::move(schema);
+            break;
+          }
+          case Opcode::kChannel: {
+            ChannelRecord channel;
+            ok = decode_channel(content, channel);
+            channels_[channel.id] = std::move(channel);
+            break;
+          }
+          case Opcode::kStatistics:
+            ok = decode_statistics(content, statistics_);
+            has_statistics_ = true;
+            break;
+          case Opcode::kChunkIndex: {
+            ChunkIndexRecord index;
+            ok = decode_chunk_index(content, index);
+            chunk_indexes_.push_back(std::move(index));
+            break;
+          }
+          case Opcode::kSummaryOffset: {
+            SummaryOffsetRecord summary_offset;
+            ok = decode_summary_offset(content, summary_offset);
+            summary_offsets_.push_back(summary_offset);
+            break;
+          }
+          default: break;  // other summary records (attachment/metadata indexes) are not used here
+        }
+        return ok ? Status::ok()
+                  : Status::error("malformed summary record (opcode " + std::to_string(static_cast<int>(opcode)) +
+                                  ") at file offset " + std::to_string(footer_.summary_start + offset));
+      });
 }
 
 const SchemaRecord* McapReader::schema_of(const ChannelRecord& channel) const {
@@ -160,24 +156,23 @@ Status McapReader::read_chunk(std::size_t chunk_number, std::vector<std::uint8_t
     return Status::error("no chunk number " + std::to_string(chunk_number));
   }
   const ChunkIndexRecord& index = chunk_indexes_[chunk_number];
-  const std::string where = "chunk " + std::to_string(chunk_number) + " at offset " +
-                            std::to_string(index.chunk_start_offset) + ": ";
+  const std::string where =
+      "chunk " + std::to_string(chunk_number) + " at offset " + std::to_string(index.chunk_start_offset) + ": ";
   std::vector<std::uint8_t> bytes;
-  Status status = file_.read(index.chunk_start_offset, static_cast<std::size_t>(index.chunk_length),
-                             bytes);
+  Status status = file_.read(index.chunk_start_offset, static_cast<std::size_t>(index.chunk_length), bytes);
   if (!status) return Status::error(where + status.message());
   ByteReader in(bytes.data(), bytes.size());
   ChunkView chunk;
-  if (static_cast<Opcode>(in.u8()) != Opcode::kChunk ||
-      in.u64() != index.chunk_length - kRecordPrefixBytes || !decode_chunk(in, chunk)) {
+  if (static_cast<Opcode>(in.u8()) != Opcode::kChunk || in.u64() != index.chunk_length - kRecordPrefixBytes ||
+      !decode_chunk(in, chunk)) {
     return Status::error(where + "no well-formed Chunk record there");
   }
   status = decompress_and_check(chunk, records);
   return status ? Status::ok() : Status::error(where + status.message());
 }
 
-Status McapReader::for_each_message_in_chunk(
-    std::size_t chunk_number, const std::function<void(const MessageView&)>& visit) const {
+Status McapReader::for_each_message_in_chunk(std::size_t chunk_number,
+                                             const std::function<void(const MessageView&)>& visit) const {
   std::vector<std::uint8_t> records;
   Status status = read_chunk(chunk_number, records);
   if (!status) return status;
@@ -187,8 +182,7 @@ Status McapReader::for_each_message_in_chunk(
                            MessageView message;
                            if (!decode_message(content, message)) {
                              return Status::error("chunk " + std::to_string(chunk_number) +
-                                                  ": malformed Message at records offset " +
-                                                  std::to_string(offset));
+                                                  ": malformed Message at records offset " + std::to_string(offset));
                            }
                            visit(message);
                            return Status::ok();

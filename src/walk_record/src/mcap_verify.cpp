@@ -22,8 +22,7 @@ Status collect_messages(const std::vector<std::uint8_t>& records, MessagesByOffs
                            if (opcode != Opcode::kMessage) return Status::ok();
                            MessageView message;
                            if (!decode_message(content, message)) {
-                             return Status::error("malformed Message at records offset " +
-                                                  std::to_string(offset));
+                             return Status::error("malformed Message at records offset " + std::to_string(offset));
                            }
                            messages[offset] = message;
                            return Status::ok();
@@ -52,8 +51,7 @@ Status McapReader::verify_data_section_crc() const {
   return Status::ok();
 }
 
-Status McapReader::verify_message_indexes(std::size_t chunk_number,
-                                          const std::vector<std::uint8_t>& records,
+Status McapReader::verify_message_indexes(std::size_t chunk_number, const std::vector<std::uint8_t>& records,
                                           std::uint64_t& message_count) const {
   const ChunkIndexRecord& index = chunk_indexes_[chunk_number];
   const std::string where = "chunk " + std::to_string(chunk_number) + ": ";
@@ -66,8 +64,7 @@ Status McapReader::verify_message_indexes(std::size_t chunk_number,
                       static_cast<std::size_t>(index.message_index_length), bytes);
   if (!status) return Status::error(where + status.message());
   std::size_t indexed = 0;
-  status = for_each_record(bytes.data(), bytes.size(),
-                           [&](Opcode opcode, ByteReader content, std::size_t) -> Status {
+  status = for_each_record(bytes.data(), bytes.size(), [&](Opcode opcode, ByteReader content, std::size_t) -> Status {
     if (opcode != Opcode::kMessageIndex) return Status::ok();
     std::uint16_t channel_id = 0;
     std::vector<MessageIndexEntry> entries;
@@ -78,9 +75,8 @@ Status McapReader::verify_message_indexes(std::size_t chunk_number,
       const auto found = messages.find(entry.offset);
       if (found == messages.end() || found->second.channel_id != channel_id ||
           found->second.log_time_ns != entry.log_time_ns) {
-        return Status::error("Message Index entry (channel " + std::to_string(channel_id) +
-                             ", offset " + std::to_string(entry.offset) +
-                             ") does not point at a matching Message");
+        return Status::error("Message Index entry (channel " + std::to_string(channel_id) + ", offset " +
+                             std::to_string(entry.offset) + ") does not point at a matching Message");
       }
     }
     indexed += entries.size();
@@ -106,12 +102,11 @@ Status McapReader::verify() const {
     status = verify_message_indexes(chunk_number, records, message_count);
     if (!status) return status;
   }
-  if (has_statistics_ && (statistics_.message_count != message_count ||
-                          statistics_.chunk_count != chunk_indexes_.size())) {
-    return Status::error("Statistics say " + std::to_string(statistics_.message_count) +
-                         " messages in " + std::to_string(statistics_.chunk_count) +
-                         " chunks; the chunks hold " + std::to_string(message_count) + " in " +
-                         std::to_string(chunk_indexes_.size()));
+  if (has_statistics_ &&
+      (statistics_.message_count != message_count || statistics_.chunk_count != chunk_indexes_.size())) {
+    return Status::error("Statistics say " + std::to_string(statistics_.message_count) + " messages in " +
+                         std::to_string(statistics_.chunk_count) + " chunks; the chunks hold " +
+                         std::to_string(message_count) + " in " + std::to_string(chunk_indexes_.size()));
   }
   return Status::ok();
 }

@@ -29,8 +29,7 @@ Status McapWriter::open(const std::string& path) {
     return Status::error("McapWriter::open('" + path + "'): already writing '" + final_path_ + "'");
   }
   if (options_.chunk_target_bytes < kMinChunkBytes || options_.chunk_target_bytes > kMaxChunkBytes) {
-    return Status::error("WriterOptions::chunk_target_bytes = " +
-                         std::to_string(options_.chunk_target_bytes) +
+    return Status::error("WriterOptions::chunk_target_bytes = " + std::to_string(options_.chunk_target_bytes) +
                          " is outside [1 KiB, 256 MiB]");
   }
   final_path_ = path;
@@ -82,9 +81,8 @@ Result<std::uint16_t> McapWriter::add_channel(std::uint16_t schema_id, const std
   return next_channel_id_++;
 }
 
-Status McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence,
-                         std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
-                         const std::uint8_t* data, std::size_t size) {
+Status McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+                         std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
   if (!is_open()) {
     return Status::error("McapWriter::write: no file is open");
   }
@@ -142,8 +140,7 @@ Status McapWriter::close() {
   }
   const std::string temporary = temporary_path(final_path_);
   if (std::rename(temporary.c_str(), final_path_.c_str()) != 0) {
-    return Status::error("cannot rename '" + temporary + "' to '" + final_path_ +
-                         "': " + std::strerror(errno));
+    return Status::error("cannot rename '" + temporary + "' to '" + final_path_ + "': " + std::strerror(errno));
   }
   return Status::ok();
 }

@@ -46,15 +46,15 @@ bool MessageCursor::load_next_chunk() {
   if (status) {
     status = for_each_record(loaded.records.data(), loaded.records.size(),
                              [&](Opcode opcode, ByteReader content, std::size_t offset) -> Status {
-      if (opcode != Opcode::kMessage) return Status::ok();
-      MessageView message;
-      if (!decode_message(content, message)) {
-        return Status::error("malformed Message at records offset " + std::to_string(offset));
-      }
-      heap_.push(Pending{message.log_time_ns, rank, offset, slot});
-      ++loaded.pending;
-      return Status::ok();
-    });
+                               if (opcode != Opcode::kMessage) return Status::ok();
+                               MessageView message;
+                               if (!decode_message(content, message)) {
+                                 return Status::error("malformed Message at records offset " + std::to_string(offset));
+                               }
+                               heap_.push(Pending{message.log_time_ns, rank, offset, slot});
+                               ++loaded.pending;
+                               return Status::ok();
+                             });
   }
   if (!status) {
     status_ = Status::error("chunk " + std::to_string(chunk_number) + ": " + status.message());
@@ -77,8 +77,7 @@ bool MessageCursor::next(MessageView& message) {
   const std::vector<ChunkIndexRecord>& indexes = reader_->chunk_indexes();
   // Open chunks until no unopened chunk can start before the earliest pending message.
   while (next_rank_ < chunk_order_.size() &&
-         (heap_.empty() ||
-          indexes[chunk_order_[next_rank_]].message_start_time_ns <= heap_.top().log_time_ns)) {
+         (heap_.empty() || indexes[chunk_order_[next_rank_]].message_start_time_ns <= heap_.top().log_time_ns)) {
     if (!load_next_chunk()) return false;
   }
   if (heap_.empty()) return false;

@@ -82,8 +82,7 @@ void encode_chunk(ByteWriter& out, const ChunkView& chunk) {
   out.raw(chunk.records, chunk.records_size);
 }
 
-void encode_message_index(ByteWriter& out, std::uint16_t channel_id,
-                          const std::vector<MessageIndexEntry>& entries) {
+void encode_message_index(ByteWriter& out, std::uint16_t channel_id, const std::vector<MessageIndexEntry>& entries) {
   const std::size_t start = out.begin_record(Opcode::kMessageIndex);
   out.u16(channel_id);
   out.u32(static_cast<std::uint32_t>(entries.size() * 16));
@@ -197,8 +196,7 @@ bool decode_chunk(ByteReader in, ChunkView& chunk) {
   return in.ok();
 }
 
-bool decode_message_index(ByteReader in, std::uint16_t& channel_id,
-                          std::vector<MessageIndexEntry>& entries) {
+bool decode_message_index(ByteReader in, std::uint16_t& channel_id, std::vector<MessageIndexEntry>& entries) {
   channel_id = in.u16();
   ByteReader array = in.sub_reader(in.u32());
   entries.clear();

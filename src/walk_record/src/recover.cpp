@@ -66,14 +66,10 @@ class Recovery {
         if (!decode_channel(content, channel)) return skip("malformed Channel", offset);
         return keep_channel(channel, offset);
       }
-      case Opcode::kChunk:
-        return keep_chunk(content, offset);
-      case Opcode::kMessageIndex:
-        return Status::ok();  // rebuilt from the chunk itself
+      case Opcode::kChunk: return keep_chunk(content, offset);
+      case Opcode::kMessageIndex: return Status::ok();  // rebuilt from the chunk itself
       default:
-        return skip("record with opcode " + std::to_string(static_cast<int>(opcode)) +
-                        " is not carried over",
-                    offset);
+        return skip("record with opcode " + std::to_string(static_cast<int>(opcode)) + " is not carried over", offset);
     }
   }
 
@@ -98,8 +94,7 @@ class Recovery {
     Status checked = check_chunk(content, chunk);
     if (!checked) {
       ++report_.chunks_dropped;
-      report_.problems.push_back("chunk at offset " + std::to_string(offset) +
-                                 " dropped: " + checked.message());
+      report_.problems.push_back("chunk at offset " + std::to_string(offset) + " dropped: " + checked.message());
       return Status::ok();
     }
     for (const SchemaRecord& schema : chunk.schemas) keep_schema(schema, offset);
@@ -107,10 +102,9 @@ class Recovery {
     std::vector<ChannelIndexRef> refs;
     std::uint64_t messages = 0;
     for (auto& [channel_id, entries] : chunk.index) {
-      std::stable_sort(entries.begin(), entries.end(),
-                       [](const MessageIndexEntry& a, const MessageIndexEntry& b) {
-                         return a.log_time_ns < b.log_time_ns;
-                       });
+      std::stable_sort(entries.begin(), entries.end(), [](const MessageIndexEntry& a, const MessageIndexEntry& b) {
+        return a.log_time_ns < b.log_time_ns;
+      });
       refs.push_back({channel_id, &entries});
       messages += entries.size();
     }
@@ -128,32 +122,30 @@ class Recovery {
     Status status = decompress_and_check(chunk.view, records_);
     if (!status) return status;
     std::map<std::uint16_t, bool> chunk_channels;
-    return for_each_record(records_.data(), records_.size(),
-                           [&](Opcode opcode, ByteReader record, std::size_t at) -> Status {
-      const std::string where = " at records offset " + std::to_string(at);
-      if (opcode == Opcode::kSchema) {
-        chunk.schemas.emplace_back();
-        return decode_schema(record, chunk.schemas.back()) ? Status::ok()
-                                                            : Status::error("bad Schema" + where);
-      }
-      if (opcode == Opcode::kChannel) {
-        chunk.channels.emplace_back();
-        if (!decode_channel(record, chunk.channels.back())) {
-          return Status::error("bad Channel" + where);
-        }
-        chunk_channels[chunk.channels.back().id] = true;
-        return Status::ok();
-      }
-      if (opcode != Opcode::kMessage) return Status::ok();
-      MessageView message;
-      if (!decode_message(record, message)) return Status::error("bad Message" + where);
-      if (!output_.has_channel(message.channel_id) && chunk_channels.count(message.channel_id) == 0) {
-        return Status::error("Message" + where + " on undefined channel " +
-                             std::to_string(message.channel_id));
-      }
-      chunk.index[message.channel_id].push_back({message.log_time_ns, at});
-      return Status::ok();
-    });
+    return for_each_record(
+        records_.data(), records_.size(), [&](Opcode opcode, ByteReader record, std::size_t at) -> Status {
+          const std::string where = " at records offset " + std::to_string(at);
+          if (opcode == Opcode::kSchema) {
+            chunk.schemas.emplace_back();
+            return decode_schema(record, chunk.schemas.back()) ? Status::ok() : Status::error("bad Schema" + where);
+          }
+          if (opcode == Opcode::kChannel) {
+            chunk.channels.emplace_back();
+            if (!decode_channel(record, chunk.channels.back())) {
+              return Status::error("bad Channel" + where);
+            }
+            chunk_channels[chunk.channels.back().id] = true;
+            return Status::ok();
+          }
+          if (opcode != Opcode::kMessage) return Status::ok();
+          MessageView message;
+          if (!decode_message(record, message)) return Status::error("bad Message" + where);
+          if (!output_.has_channel(message.channel_id) && chunk_channels.count(message.channel_id) == 0) {
+            return Status::error("Message" + where + " on undefined channel " + std::to_string(message.channel_id));
+          }
+          chunk.index[message.channel_id].push_back({message.log_time_ns, at});
+          return Status::ok();
+        });
   }
 
   Status skip(const std::string& why, std::uint64_t offset) {

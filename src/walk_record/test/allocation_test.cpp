@@ -42,8 +42,8 @@ TEST(McapWriterAllocation, WriteAllocatesOnlyWhenItClosesAChunk) {
     std::uint64_t tick = 0;
     auto write_one = [&] {
       const std::uint16_t channel = channels[tick % channels.size()];
-      const Status status = writer.write(channel, static_cast<std::uint32_t>(tick), 1000 * tick,
-                                         1000 * tick, payload.data(), payload.size());
+      const Status status = writer.write(channel, static_cast<std::uint32_t>(tick), 1000 * tick, 1000 * tick,
+                                         payload.data(), payload.size());
       ++tick;
       return status.is_ok();
     };

@@ -87,10 +87,9 @@ std::string number(double value) {
 /// The expected decoded value; uint64 as a decimal string (JavaScript decodes it as a BigInt).
 std::string to_json(const std::string& topic, int index, const Sample& sample) {
   return "{\"topic\": \"" + topic + "\", \"index\": " + std::to_string(index) +
-         ", \"value\": {\"flag\": " + std::to_string(sample.flag) + ", \"tick\": \"" +
-         std::to_string(sample.tick) + "\", \"values\": [" + number(sample.values[0]) + ", " +
-         number(sample.values[1]) + ", " + number(sample.values[2]) + "], \"name\": \"" +
-         sample.name + "\", \"mode\": " + std::to_string(sample.mode) +
+         ", \"value\": {\"flag\": " + std::to_string(sample.flag) + ", \"tick\": \"" + std::to_string(sample.tick) +
+         "\", \"values\": [" + number(sample.values[0]) + ", " + number(sample.values[1]) + ", " +
+         number(sample.values[2]) + "], \"name\": \"" + sample.name + "\", \"mode\": " + std::to_string(sample.mode) +
          ", \"gain\": " + number(static_cast<double>(sample.gain)) + "}}";
 }
 
@@ -146,8 +145,8 @@ int main(int argc, char** argv) {
       const Sample sample = make_sample(t, index);
       const std::vector<std::uint8_t> payload = serialize(sample);
       const std::uint64_t log_time_ns = 1'000'000ull * static_cast<std::uint64_t>(index) + 10 * t;
-      const auto status = writer.write(channels[t], static_cast<std::uint32_t>(index), log_time_ns,
-                                       log_time_ns, payload.data(), payload.size());
+      const auto status = writer.write(channels[t], static_cast<std::uint32_t>(index), log_time_ns, log_time_ns,
+                                       payload.data(), payload.size());
       if (!status) {
         std::fprintf(stderr, "%s\n", status.message().c_str());
         return 1;

@@ -54,8 +54,7 @@ TEST_F(CorruptedFile, FlippedByteInUncompressedChunkIsAChunkCrcMismatch) {
   EXPECT_TRUE(reader.read_chunk(0, records).is_ok());
   const Status second_chunk = reader.read_chunk(1, records);
   EXPECT_FALSE(second_chunk.is_ok());
-  EXPECT_NE(second_chunk.message().find("chunk CRC mismatch"), std::string::npos)
-      << second_chunk.message();
+  EXPECT_NE(second_chunk.message().find("chunk CRC mismatch"), std::string::npos) << second_chunk.message();
 
   MessageCursor cursor = reader.messages();
   MessageView message;
@@ -98,15 +97,13 @@ TEST_F(CorruptedFile, FlippedByteOutsideChunksIsADataSectionCrcMismatch) {
   ASSERT_TRUE(reader.open(corrupted).is_ok());
   const Status verified = reader.verify();
   EXPECT_FALSE(verified.is_ok());
-  EXPECT_NE(verified.message().find("data section CRC mismatch"), std::string::npos)
-      << verified.message();
+  EXPECT_NE(verified.message().find("data section CRC mismatch"), std::string::npos) << verified.message();
 }
 
 TEST_F(CorruptedFile, RecoverDropsOnlyTheCorruptChunk) {
   write(Compression::kNone);
   std::size_t messages_in_second = 0;
-  ASSERT_TRUE(intact_.for_each_message_in_chunk(1, [&](const MessageView&) { ++messages_in_second; })
-                  .is_ok());
+  ASSERT_TRUE(intact_.for_each_message_in_chunk(1, [&](const MessageView&) { ++messages_in_second; }).is_ok());
   const std::string corrupted = corrupt_at(records_start(intact_.chunk_indexes()[1]) + 40);
   const std::string out = test::temp_path("recovered.mcap");
   const Result<RecoveryReport> report = recover(corrupted, out);

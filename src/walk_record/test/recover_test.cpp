@@ -58,9 +58,8 @@ std::set<std::uint64_t> cut_offsets(const IntactRecording& recording) {
   for (std::uint64_t offset = 0; offset <= size; offset += 173) offsets.insert(offset);
   for (const ChunkIndexRecord& chunk : recording.chunks) {
     const std::uint64_t end = chunk.chunk_start_offset + chunk.chunk_length;
-    for (std::uint64_t at : {chunk.chunk_start_offset, chunk.chunk_start_offset + 1,
-                             chunk.chunk_start_offset + 9, end - 1, end, end + 1,
-                             end + chunk.message_index_length}) {
+    for (std::uint64_t at : {chunk.chunk_start_offset, chunk.chunk_start_offset + 1, chunk.chunk_start_offset + 9,
+                             end - 1, end, end + 1, end + chunk.message_index_length}) {
       offsets.insert(at);
     }
   }
@@ -80,8 +79,7 @@ TEST_P(TruncatedRecording, RecoversEveryMessageOfEveryCompleteChunkAtAnyCut) {
   std::size_t cuts_checked = 0;
   for (std::uint64_t offset : cut_offsets(recording)) {
     if (offset > recording.bytes.size()) continue;
-    SCOPED_TRACE("cut at byte " + std::to_string(offset) + " of " +
-                 std::to_string(recording.bytes.size()));
+    SCOPED_TRACE("cut at byte " + std::to_string(offset) + " of " + std::to_string(recording.bytes.size()));
     test::write_file(cut, recording.bytes.data(), static_cast<std::size_t>(offset));
     const Result<RecoveryReport> report = recover(cut, out);
     if (offset < recording.header_end) {
@@ -96,8 +94,7 @@ TEST_P(TruncatedRecording, RecoversEveryMessageOfEveryCompleteChunkAtAnyCut) {
       const ChunkIndexRecord& chunk = recording.chunks[i];
       if (chunk.chunk_start_offset + chunk.chunk_length <= offset) {
         ++complete_chunks;
-        expected.insert(expected.end(), recording.messages_by_chunk[i].begin(),
-                        recording.messages_by_chunk[i].end());
+        expected.insert(expected.end(), recording.messages_by_chunk[i].begin(), recording.messages_by_chunk[i].end());
       }
     }
     expected = test::in_log_time_order(expected);
@@ -126,14 +123,11 @@ TEST_P(TruncatedRecording, RecoversEveryMessageOfEveryCompleteChunkAtAnyCut) {
   EXPECT_GT(cuts_checked, 100u);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCompressions, TruncatedRecording,
-                         ::testing::Values(Compression::kNone, Compression::kLz4,
-                                           Compression::kZstd),
-                         [](const ::testing::TestParamInfo<Compression>& info) {
-                           return std::string(info.param == Compression::kNone ? "none"
-                                              : info.param == Compression::kLz4 ? "lz4"
-                                                                                 : "zstd");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    AllCompressions, TruncatedRecording, ::testing::Values(Compression::kNone, Compression::kLz4, Compression::kZstd),
+    [](const ::testing::TestParamInfo<Compression>& info) {
+      return std::string(info.param == Compression::kNone ? "none" : info.param == Compression::kLz4 ? "lz4" : "zstd");
+    });
 
 TEST(Recover, FileOfAWriterThatNeverClosedKeepsEveryFlushedChunk) {
   WriterOptions options;
@@ -158,8 +152,8 @@ TEST(Recover, FileOfAWriterThatNeverClosedKeepsEveryFlushedChunk) {
   ASSERT_TRUE(reader.open(out).is_ok());
   EXPECT_TRUE(reader.verify().is_ok());
   const std::vector<TestMessage> read = test::read_all(reader);
-  const std::vector<TestMessage> expected = test::in_log_time_order(
-      std::vector<TestMessage>(written.begin(), written.begin() + static_cast<long>(flushed)));
+  const std::vector<TestMessage> expected =
+      test::in_log_time_order(std::vector<TestMessage>(written.begin(), written.begin() + static_cast<long>(flushed)));
   ASSERT_EQ(read.size(), expected.size());
   EXPECT_TRUE(std::equal(read.begin(), read.end(), expected.begin()));
 }

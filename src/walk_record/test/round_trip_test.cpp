@@ -82,10 +82,8 @@ TEST_P(RoundTrip, ReadsBackEveryMessageSchemaAndChannel) {
 INSTANTIATE_TEST_SUITE_P(
     AllCompressions, RoundTrip,
     ::testing::Values(RoundTripCase{Compression::kNone, 4096}, RoundTripCase{Compression::kLz4, 4096},
-                      RoundTripCase{Compression::kZstd, 4096},
-                      RoundTripCase{Compression::kNone, 1 << 20},
-                      RoundTripCase{Compression::kLz4, 1 << 20},
-                      RoundTripCase{Compression::kZstd, 1 << 20}),
+                      RoundTripCase{Compression::kZstd, 4096}, RoundTripCase{Compression::kNone, 1 << 20},
+                      RoundTripCase{Compression::kLz4, 1 << 20}, RoundTripCase{Compression::kZstd, 1 << 20}),
     [](const ::testing::TestParamInfo<RoundTripCase>& info) {
       const char* name = info.param.compression == Compression::kNone  ? "none"
                          : info.param.compression == Compression::kLz4 ? "lz4"

@@ -10,31 +10,29 @@
 
 namespace walk_record::mcap::test {
 
-const char* const kRecordingTopics[kRecordingChannels] = {"/walk/sensors", "/walk/command",
-                                                          "/walk/status"};
+const char* const kRecordingTopics[kRecordingChannels] = {"/walk/sensors", "/walk/command", "/walk/status"};
 
 bool operator==(const TestMessage& a, const TestMessage& b) {
-  return a.channel_id == b.channel_id && a.sequence == b.sequence &&
-         a.log_time_ns == b.log_time_ns && a.publish_time_ns == b.publish_time_ns &&
-         a.data == b.data;
+  return a.channel_id == b.channel_id && a.sequence == b.sequence && a.log_time_ns == b.log_time_ns &&
+         a.publish_time_ns == b.publish_time_ns && a.data == b.data;
 }
 
 std::ostream& operator<<(std::ostream& out, const TestMessage& message) {
-  return out << "{channel " << message.channel_id << ", seq " << message.sequence << ", log "
-             << message.log_time_ns << " ns, " << message.data.size() << " bytes}";
+  return out << "{channel " << message.channel_id << ", seq " << message.sequence << ", log " << message.log_time_ns
+             << " ns, " << message.data.size() << " bytes}";
 }
 
 std::string temp_path(const std::string& name) {
   static int counter = 0;
-  return ::testing::TempDir() + "walk_mcap_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter++) + "_" + name;
+  return ::testing::TempDir() + "walk_mcap_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" +
+         name;
 }
 
-std::vector<TestMessage> write_recording(McapWriter& writer, const std::string& path,
-                                         int message_count) {
+std::vector<TestMessage> write_recording(McapWriter& writer, const std::string& path, int message_count) {
   std::vector<TestMessage> written;
   EXPECT_TRUE(writer.open(path).is_ok());
-  const auto sensors = writer.add_schema("walk::Sensors", "omgidl", "module walk { struct Sensors { double q[12]; }; };");
+  const auto sensors =
+      writer.add_schema("walk::Sensors", "omgidl", "module walk { struct Sensors { double q[12]; }; };");
   const auto status = writer.add_schema("walk::Status", "omgidl", "module walk { struct Status { string text; }; };");
   EXPECT_TRUE(sensors.is_ok() && status.is_ok());
   std::uint16_t channels[kRecordingChannels] = {};
@@ -77,9 +75,8 @@ std::vector<TestMessage> read_all(const McapReader& reader) {
 }
 
 std::vector<TestMessage> in_log_time_order(std::vector<TestMessage> messages) {
-  std::stable_sort(messages.begin(), messages.end(), [](const TestMessage& a, const TestMessage& b) {
-    return a.log_time_ns < b.log_time_ns;
-  });
+  std::stable_sort(messages.begin(), messages.end(),
+                   [](const TestMessage& a, const TestMessage& b) { return a.log_time_ns < b.log_time_ns; });
   return messages;
 }
 

@@ -28,8 +28,7 @@ std::string temp_path(const std::string& name);
 /// Writes `message_count` messages round-robin on three channels (two schemas) with payload
 /// sizes between 20 and 420 bytes. Log times are unique; channel 3 is stamped 2.5 us early, so
 /// arrival order is not log-time order. Returns the messages in arrival (file) order.
-std::vector<TestMessage> write_recording(McapWriter& writer, const std::string& path,
-                                         int message_count);
+std::vector<TestMessage> write_recording(McapWriter& writer, const std::string& path, int message_count);
 
 /// The schema/channel layout write_recording() uses.
 constexpr int kRecordingChannels = 3;

@@ -14,7 +14,8 @@ namespace {
 class ControllerLoop {
  public:
   ControllerLoop(NodeRuntime& node, ControllerAdapter& adapter)
-      : node_(node), adapter_(adapter),
+      : node_(node),
+        adapter_(adapter),
         writer_(node.dds(), topics::kCorrection, QosProfile::kControlLoop),
         sensor_reader_(node.dds(), topics::kSensorState, QosProfile::kControlLoop,
                        [this](const msg::SensorState& s) { sensors_.push(s), node_.loop().notify(); }),

@@ -24,15 +24,16 @@ const char* state_text(NodeState state) {
 NodeRuntime::NodeRuntime(NodeOptions options)
     : options_(std::move(options)),
       participant_(std::make_unique<Participant>(options_.name, domain_id_from_env(), ParticipantKind::kNode)) {
-  status_writer_ = std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus, QosProfile::kState);
+  status_writer_ =
+      std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus, QosProfile::kState);
   reply_writer_ = std::make_unique<Writer<walk::msg::Reply>>(*participant_, topics::kReply, QosProfile::kEvent);
-  request_reader_ = std::make_unique<Reader<walk::msg::Request>>(
-      *participant_, topics::kRequest, QosProfile::kEvent, [this](const walk::msg::Request& request) {
-        if (request.target() == options_.name) {
-          requests_.push(request);
-          loop_.notify();
-        }
-      });
+  request_reader_ = std::make_unique<Reader<walk::msg::Request>>(*participant_, topics::kRequest, QosProfile::kEvent,
+                                                                 [this](const walk::msg::Request& request) {
+                                                                   if (request.target() == options_.name) {
+                                                                     requests_.push(request);
+                                                                     loop_.notify();
+                                                                   }
+                                                                 });
   window_start_ = next_heartbeat_ = std::chrono::steady_clock::now();
   publish_status();
 }
@@ -169,8 +170,7 @@ void NodeRuntime::handle_request(const walk::msg::Request& request) {
       publish_status();
       reply(request, true, std::string("state ") + state_text(state_) + "; " + describe_parameters());
       return;
-    default:
-      reply(request, false, "this request is for the launcher, not a node");
+    default: reply(request, false, "this request is for the launcher, not a node");
   }
 }
 

@@ -17,12 +17,17 @@ NodeOptions parse_node_args(int argc, const char* const* argv, const std::string
                argc > 0 ? std::filesystem::path(argv[0]).filename().string() : default_name);
   set_up_command_line(app);
   app.add_option("--name", options.name, "node name on the DDS graph (walkctl NAME), 1 to 31 characters")
-      ->check(CLI::Validator([](const std::string& name) {
-        return name.empty() || name.size() > 31 ? std::string("expected 1 to 31 characters") : std::string();
-      }, ""))->type_name("NAME");
+      ->check(CLI::Validator(
+          [](const std::string& name) {
+            return name.empty() || name.size() > 31 ? std::string("expected 1 to 31 characters") : std::string();
+          },
+          ""))
+      ->type_name("NAME");
   app.add_option("--config", options.config_path, "YAML configuration (empty: the defaults)");
   app.add_option("--set", overrides, "override one configuration key, key.path=value (YAML value); repeatable")
-      ->type_name("KEY=VALUE")->allow_extra_args(false)->default_str("");
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->default_str("");
   app.add_flag("--inactive", "configure, then wait for `walkctl enable` instead of starting active");
   // Nothing has started yet, so --help, --version and a usage error end the process here.
   if (const auto exit_code = parse_command_line(app, argc, argv)) std::exit(*exit_code);

@@ -7,11 +7,12 @@
 namespace walk::runtime {
 
 void ParameterTable::declare(const ParameterSpec& spec, double* value) {
-  declare(spec, [value] { return *value; },
-          [value](double v) {
-            *value = v;
-            return std::string();
-          });
+  declare(
+      spec, [value] { return *value; },
+      [value](double v) {
+        *value = v;
+        return std::string();
+      });
 }
 
 void ParameterTable::declare(const ParameterSpec& spec, Getter get, Setter set) {
@@ -20,7 +21,8 @@ void ParameterTable::declare(const ParameterSpec& spec, Getter get, Setter set) 
   const double now = get();
   if (!(now >= spec.min && now <= spec.max)) {
     std::ostringstream out;
-    out << "parameter " << spec.name << " = " << now << " is outside its range [" << spec.min << ", " << spec.max << "]";
+    out << "parameter " << spec.name << " = " << now << " is outside its range [" << spec.min << ", " << spec.max
+        << "]";
     throw std::invalid_argument(out.str());
   }
   entries_.push_back({spec, std::move(get), std::move(set)});

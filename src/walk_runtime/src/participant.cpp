@@ -19,7 +19,8 @@ Duration_t seconds(double s) {
 }
 
 // Shared by both ends of a topic, so that writer and reader QoS of a profile always match.
-template <class Qos> void apply_profile(Qos& qos, QosProfile profile) {
+template <class Qos>
+void apply_profile(Qos& qos, QosProfile profile) {
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   // Data sharing off on every profile: with it, control-loop runs stalled now and then after exactly
@@ -108,8 +109,8 @@ Participant::Participant(const std::string& name, int domain_id, ParticipantKind
     const std::string mark = kNodeParticipantMark;
     qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(mark.begin(), mark.end()));
   }
-  participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
-      domain_id, qos, listener, dds::StatusMask::none());
+  participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(domain_id, qos, listener,
+                                                                                   dds::StatusMask::none());
   if (participant_ == nullptr) throw std::runtime_error(name + ": cannot create the DDS participant");
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -140,7 +141,7 @@ dds::DataWriter* Participant::create_writer(dds::Topic* topic, QosProfile profil
 }
 
 dds::DataReader* Participant::create_reader(dds::Topic* topic, QosProfile profile, dds::DataReaderListener* listener,
-                                           History history) {
+                                            History history) {
   dds::DataReader* reader = subscriber_->create_datareader(topic, reader_qos(profile, history), listener);
   if (reader == nullptr) throw std::runtime_error("cannot create a reader on " + topic->get_name());
   return reader;

@@ -11,7 +11,8 @@ using namespace walk::runtime;
 
 namespace {
 
-template <class Pred> bool eventually(Pred pred, double timeout_s = 5.0) {
+template <class Pred>
+bool eventually(Pred pred, double timeout_s = 5.0) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!pred()) {
     if (std::chrono::steady_clock::now() > until) return false;

@@ -12,8 +12,8 @@ namespace {
 /// Distance along `direction` from `origin` to the nearest terrain geom, or +inf. Rays start
 /// `backoff` behind the origin so that a point slightly inside the terrain still hits its surface
 /// (the result is then negative).
-double terrain_distance(const mjModel* m, const mjData* d, const double origin[3],
-                        const double direction[3], double backoff) {
+double terrain_distance(const mjModel* m, const mjData* d, const double origin[3], const double direction[3],
+                        double backoff) {
   mjtByte groups[mjNGROUP] = {0};
   groups[kTerrainGeomGroup] = 1;
   const double start[3] = {origin[0] - backoff * direction[0], origin[1] - backoff * direction[1],
@@ -93,8 +93,7 @@ void Simulation::read_ground_truth(GroundTruth& out) const {
       const int site = corner_site_[f][c];
       const mjtNum* r = d->site_xmat + 9 * site;
       const double sole_down[3] = {-r[2], -r[5], -r[8]};  // the corner frame's -z in world
-      out.corner_distance_m[f][c] =
-          terrain_distance(m, d, d->site_xpos + 3 * site, sole_down, kBackoffM);
+      out.corner_distance_m[f][c] = terrain_distance(m, d, d->site_xpos + 3 * site, sole_down, kBackoffM);
     }
   }
 }

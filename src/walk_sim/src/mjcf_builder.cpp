@@ -16,8 +16,7 @@ std::string bump_ray_site_name(const std::string& corner_frame) { return corner_
 
 namespace {
 
-void require_link(const urdf::ModelInterface& model, const std::string& name,
-                  const std::string& path) {
+void require_link(const urdf::ModelInterface& model, const std::string& name, const std::string& path) {
   if (!model.getLink(name)) {
     throw std::runtime_error("URDF " + path + ": required link/frame '" + name + "' is missing");
   }
@@ -30,8 +29,7 @@ void check_interface_names(const urdf::ModelInterface& model, const std::string&
   for (const char* joint : kJointNames) {
     const auto j = model.getJoint(joint);
     if (!j || j->type != urdf::Joint::REVOLUTE) {
-      throw std::runtime_error("URDF " + path + ": revolute joint '" + std::string(joint) +
-                               "' is missing");
+      throw std::runtime_error("URDF " + path + ": revolute joint '" + std::string(joint) + "' is missing");
     }
   }
   require_link(model, kImuFrame, path);
@@ -43,8 +41,7 @@ void check_interface_names(const urdf::ModelInterface& model, const std::string&
   }
 }
 
-void write_header(std::ostringstream& out, const urdf::ModelInterface& model,
-                  const MjcfOptions& options) {
+void write_header(std::ostringstream& out, const urdf::ModelInterface& model, const MjcfOptions& options) {
   out << "<mujoco model=\"" << model.getName() << "\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       << "  <option timestep=\"" << mjcf::num(options.timestep_s)
@@ -61,8 +58,7 @@ void write_header(std::ostringstream& out, const urdf::ModelInterface& model,
       << "  </asset>\n";
 }
 
-void write_actuators(std::ostringstream& out, const urdf::ModelInterface& model,
-                     const MjcfOptions& options) {
+void write_actuators(std::ostringstream& out, const urdf::ModelInterface& model, const MjcfOptions& options) {
   using mjcf::num;
   using mjcf::nums;
   out << "  <actuator>\n";
@@ -70,12 +66,11 @@ void write_actuators(std::ostringstream& out, const urdf::ModelInterface& model,
     const double kp = options.gains.kp_nm_per_rad[i];
     const double kd = options.gains.kd_nms_per_rad[i];
     out << "    <general name=\"" << kJointNames[i] << "_pd\" joint=\"" << kJointNames[i]
-        << "\" gaintype=\"fixed\" gainprm=\"" << num(kp) << "\" biastype=\"affine\" biasprm=\""
-        << nums({0, -kp, -kd}) << "\"";
+        << "\" gaintype=\"fixed\" gainprm=\"" << num(kp) << "\" biastype=\"affine\" biasprm=\"" << nums({0, -kp, -kd})
+        << "\"";
     const auto limits = model.getJoint(kJointNames[i])->limits;
     if (options.joints.limit_torque_to_urdf_effort && limits && limits->effort > 0) {
-      out << " forcelimited=\"true\" forcerange=\"" << nums({-limits->effort, limits->effort})
-          << "\"";
+      out << " forcelimited=\"true\" forcerange=\"" << nums({-limits->effort, limits->effort}) << "\"";
     }
     out << "/>\n";
   }
@@ -93,8 +88,7 @@ void write_sensors(std::ostringstream& out) {
     out << "    <force name=\"" << ft << "_force\" site=\"" << ft << "\"/>\n";
     out << "    <torque name=\"" << ft << "_torque\" site=\"" << ft << "\"/>\n";
     for (const char* corner : kBumpFrames[f]) {
-      out << "    <rangefinder name=\"" << corner << "_range\" site=\""
-          << bump_ray_site_name(corner) << "\"/>\n";
+      out << "    <rangefinder name=\"" << corner << "_range\" site=\"" << bump_ray_site_name(corner) << "\"/>\n";
     }
   }
   const std::string imu = kImuFrame;

@@ -16,8 +16,7 @@ Eigen::Vector3d to_eigen(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 Eigen::Quaterniond to_eigen(const urdf::Rotation& r) { return {r.w, r.x, r.y, r.z}; }
 
 std::string pos_quat(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
-  return "pos=\"" + nums({p.x(), p.y(), p.z()}) + "\" quat=\"" +
-         nums({q.w(), q.x(), q.y(), q.z()}) + "\"";
+  return "pos=\"" + nums({p.x(), p.y(), p.z()}) + "\" quat=\"" + nums({q.w(), q.x(), q.y(), q.z()}) + "\"";
 }
 
 bool is_bump_corner(const std::string& name) {
@@ -48,8 +47,7 @@ bool primitive(const urdf::Geometry& geometry, std::string& type, std::string& s
       type = "sphere";
       size = num(static_cast<const urdf::Sphere&>(geometry).radius);
       return true;
-    default:
-      return false;
+    default: return false;
   }
 }
 
@@ -63,20 +61,17 @@ void RobotTreeWriter::write(std::ostringstream& out) const {
   out << "    </body>\n";
 }
 
-void RobotTreeWriter::write_body(std::ostringstream& out, const urdf::Link& link,
-                                 const Frame& in_parent, const urdf::Joint* joint,
-                                 int depth) const {
+void RobotTreeWriter::write_body(std::ostringstream& out, const urdf::Link& link, const Frame& in_parent,
+                                 const urdf::Joint* joint, int depth) const {
   const std::string pad(2 * depth, ' ');
-  out << pad << "<body name=\"" << link.name << "\" "
-      << pos_quat(in_parent.position, in_parent.rotation) << ">\n";
+  out << pad << "<body name=\"" << link.name << "\" " << pos_quat(in_parent.position, in_parent.rotation) << ">\n";
   if (joint != nullptr && joint->type != urdf::Joint::FIXED) write_hinge(out, *joint, pad + "  ");
   write_link_contents(out, link, Frame{}, true, depth + 1);
   out << pad << "</body>\n";
 }
 
-void RobotTreeWriter::write_link_contents(std::ostringstream& out, const urdf::Link& link,
-                                          const Frame& frame_in_body, bool is_body_link,
-                                          int depth) const {
+void RobotTreeWriter::write_link_contents(std::ostringstream& out, const urdf::Link& link, const Frame& frame_in_body,
+                                          bool is_body_link, int depth) const {
   const std::string pad(2 * depth, ' ');
   if (is_body_link) write_inertial(out, link, pad);
   write_geoms(out, link, frame_in_body, pad);
@@ -85,8 +80,7 @@ void RobotTreeWriter::write_link_contents(std::ostringstream& out, const urdf::L
     const urdf::Joint& joint = *child->parent_joint;
     const auto& origin = joint.parent_to_joint_origin_transform;
     Frame child_frame;
-    child_frame.position = frame_in_body.position +
-                           frame_in_body.rotation * to_eigen(origin.position);
+    child_frame.position = frame_in_body.position + frame_in_body.rotation * to_eigen(origin.position);
     child_frame.rotation = frame_in_body.rotation * to_eigen(origin.rotation).normalized();
     if (joint.type == urdf::Joint::FIXED && !has_mass(*child)) {
       write_link_contents(out, *child, child_frame, false, depth);
@@ -96,8 +90,7 @@ void RobotTreeWriter::write_link_contents(std::ostringstream& out, const urdf::L
   }
 }
 
-void RobotTreeWriter::write_inertial(std::ostringstream& out, const urdf::Link& link,
-                                     const std::string& pad) const {
+void RobotTreeWriter::write_inertial(std::ostringstream& out, const urdf::Link& link, const std::string& pad) const {
   if (!has_mass(link)) return;
   const urdf::Inertial& in = *link.inertial;
   // MJCF forbids quat together with fullinertia: express the tensor in the link frame instead.
@@ -106,14 +99,13 @@ void RobotTreeWriter::write_inertial(std::ostringstream& out, const urdf::Link& 
   const Eigen::Matrix3d r = to_eigen(in.origin.rotation).normalized().toRotationMatrix();
   const Eigen::Matrix3d i_link = r * inertia * r.transpose();
   const Eigen::Vector3d com = to_eigen(in.origin.position);
-  out << pad << "<inertial pos=\"" << nums({com.x(), com.y(), com.z()}) << "\" mass=\""
-      << num(in.mass) << "\" fullinertia=\""
-      << nums({i_link(0, 0), i_link(1, 1), i_link(2, 2), i_link(0, 1), i_link(0, 2), i_link(1, 2)})
-      << "\"/>\n";
+  out << pad << "<inertial pos=\"" << nums({com.x(), com.y(), com.z()}) << "\" mass=\"" << num(in.mass)
+      << "\" fullinertia=\""
+      << nums({i_link(0, 0), i_link(1, 1), i_link(2, 2), i_link(0, 1), i_link(0, 2), i_link(1, 2)}) << "\"/>\n";
 }
 
-void RobotTreeWriter::write_geoms(std::ostringstream& out, const urdf::Link& link,
-                                  const Frame& frame_in_body, const std::string& pad) const {
+void RobotTreeWriter::write_geoms(std::ostringstream& out, const urdf::Link& link, const Frame& frame_in_body,
+                                  const std::string& pad) const {
   const auto pose_of = [&frame_in_body](const urdf::Pose& origin) {
     return pos_quat(frame_in_body.position + frame_in_body.rotation * to_eigen(origin.position),
                     frame_in_body.rotation * to_eigen(origin.rotation).normalized());
@@ -123,18 +115,14 @@ void RobotTreeWriter::write_geoms(std::ostringstream& out, const urdf::Link& lin
   for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
     const urdf::Collision& collision = *link.collision_array[i];
     if (!collision.geometry || !primitive(*collision.geometry, type, size)) {
-      throw std::runtime_error("link '" + link.name +
-                               "': collision geometry must be a box, cylinder or sphere");
+      throw std::runtime_error("link '" + link.name + "': collision geometry must be a box, cylinder or sphere");
     }
-    const std::string name =
-        collision.name.empty() ? link.name + "_collision_" + std::to_string(i) : collision.name;
+    const std::string name = collision.name.empty() ? link.name + "_collision_" + std::to_string(i) : collision.name;
     out << pad << "<geom name=\"" << name << "\" type=\"" << type << "\" size=\"" << size << "\" "
-        << pose_of(collision.origin) << " contype=\"" << kRobotContype << "\" conaffinity=\""
-        << kRobotConaffinity << "\" group=\"" << kRobotGeomGroup
-        << "\" condim=\"3\" friction=\"0.01 0.005 0.0001\" solref=\""
+        << pose_of(collision.origin) << " contype=\"" << kRobotContype << "\" conaffinity=\"" << kRobotConaffinity
+        << "\" group=\"" << kRobotGeomGroup << "\" condim=\"3\" friction=\"0.01 0.005 0.0001\" solref=\""
         << nums({contact.solref_timeconst_s, contact.solref_dampratio}) << "\" solimp=\""
-        << nums({contact.solimp[0], contact.solimp[1], contact.solimp[2]})
-        << "\" rgba=\"0.2 0.2 0.25 1\"/>\n";
+        << nums({contact.solimp[0], contact.solimp[1], contact.solimp[2]}) << "\" rgba=\"0.2 0.2 0.25 1\"/>\n";
   }
   for (std::size_t i = 0; i < link.visual_array.size(); ++i) {
     const urdf::Visual& visual = *link.visual_array[i];
@@ -144,34 +132,31 @@ void RobotTreeWriter::write_geoms(std::ostringstream& out, const urdf::Link& lin
       const urdf::Color& c = visual.material->color;
       rgba = nums({c.r, c.g, c.b, c.a > 0 ? c.a : 1.0});
     }
-    out << pad << "<geom name=\"" << link.name << "_visual_" << i << "\" type=\"" << type
-        << "\" size=\"" << size << "\" " << pose_of(visual.origin)
-        << " contype=\"0\" conaffinity=\"0\" group=\"" << kRobotGeomGroup << "\" rgba=\"" << rgba
-        << "\"/>\n";
+    out << pad << "<geom name=\"" << link.name << "_visual_" << i << "\" type=\"" << type << "\" size=\"" << size
+        << "\" " << pose_of(visual.origin) << " contype=\"0\" conaffinity=\"0\" group=\"" << kRobotGeomGroup
+        << "\" rgba=\"" << rgba << "\"/>\n";
   }
 }
 
-void RobotTreeWriter::write_sites(std::ostringstream& out, const urdf::Link& link,
-                                  const Frame& frame_in_body, const std::string& pad) const {
-  out << pad << "<site name=\"" << link.name << "\" "
-      << pos_quat(frame_in_body.position, frame_in_body.rotation) << " size=\"0.005\"/>\n";
+void RobotTreeWriter::write_sites(std::ostringstream& out, const urdf::Link& link, const Frame& frame_in_body,
+                                  const std::string& pad) const {
+  out << pad << "<site name=\"" << link.name << "\" " << pos_quat(frame_in_body.position, frame_in_body.rotation)
+      << " size=\"0.005\"/>\n";
   if (!is_bump_corner(link.name)) return;
   // Ray origin above the corner along the sole normal; the site's +z points down the sole's -z.
   const Eigen::Vector3d ray_origin =
-      frame_in_body.position +
-      frame_in_body.rotation * Eigen::Vector3d(0, 0, options_.bump_ray_offset_m);
+      frame_in_body.position + frame_in_body.rotation * Eigen::Vector3d(0, 0, options_.bump_ray_offset_m);
   const Eigen::Quaterniond down =
       frame_in_body.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-  out << pad << "<site name=\"" << bump_ray_site_name(link.name) << "\" "
-      << pos_quat(ray_origin, down) << " size=\"0.003\" rgba=\"1 0 0 1\"/>\n";
+  out << pad << "<site name=\"" << bump_ray_site_name(link.name) << "\" " << pos_quat(ray_origin, down)
+      << " size=\"0.003\" rgba=\"1 0 0 1\"/>\n";
 }
 
-void RobotTreeWriter::write_hinge(std::ostringstream& out, const urdf::Joint& joint,
-                                  const std::string& pad) const {
+void RobotTreeWriter::write_hinge(std::ostringstream& out, const urdf::Joint& joint, const std::string& pad) const {
   const JointDynamics& dyn = options_.joints;
   out << pad << "<joint name=\"" << joint.name << "\" type=\"hinge\" pos=\"0 0 0\" axis=\""
-      << nums({joint.axis.x, joint.axis.y, joint.axis.z}) << "\" armature=\""
-      << num(dyn.armature_kgm2) << "\" damping=\"" << num(dyn.damping_nms_per_rad) << "\"";
+      << nums({joint.axis.x, joint.axis.y, joint.axis.z}) << "\" armature=\"" << num(dyn.armature_kgm2)
+      << "\" damping=\"" << num(dyn.damping_nms_per_rad) << "\"";
   if (joint.type == urdf::Joint::REVOLUTE && joint.limits) {
     out << " limited=\"true\" range=\"" << nums({joint.limits->lower, joint.limits->upper}) << "\"";
   } else {

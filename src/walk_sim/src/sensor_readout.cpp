@@ -17,8 +17,8 @@ int sensor_adr(const mjModel* model, const std::string& name) {
 }  // namespace
 
 SensorReadout::SensorReadout(const mjModel* model, const SensorNoise& noise,
-                             const std::array<double, kJointCount>& encoder_offset_rad,
-                             std::uint64_t seed, double bump_ray_offset_m)
+                             const std::array<double, kJointCount>& encoder_offset_rad, std::uint64_t seed,
+                             double bump_ray_offset_m)
     : noise_(noise),
       encoder_offset_rad_(encoder_offset_rad),
       seed_(seed),
@@ -47,9 +47,7 @@ void SensorReadout::reseed() {
   unit_uniform_.reset();
 }
 
-double SensorReadout::gaussian(double sigma) {
-  return sigma > 0.0 ? sigma * unit_normal_(rng_) : 0.0;
-}
+double SensorReadout::gaussian(double sigma) { return sigma > 0.0 ? sigma * unit_normal_(rng_) : 0.0; }
 
 void SensorReadout::read(const mjModel* model, const mjData* data, SensorSample& out) {
   read_joints(data, out);
@@ -62,15 +60,13 @@ void SensorReadout::read(const mjModel* model, const mjData* data, SensorSample&
 
 void SensorReadout::read_joints(const mjData* data, SensorSample& out) {
   for (std::size_t j = 0; j < kJointCount; ++j) {
-    out.joint_position_rad[j] = data->sensordata[joint_pos_adr_[j]] + encoder_offset_rad_[j] +
-                                gaussian(noise_.joint_position_rad);
-    out.joint_velocity_rad_s[j] =
-        data->sensordata[joint_vel_adr_[j]] + gaussian(noise_.joint_velocity_rad_s);
+    out.joint_position_rad[j] =
+        data->sensordata[joint_pos_adr_[j]] + encoder_offset_rad_[j] + gaussian(noise_.joint_position_rad);
+    out.joint_velocity_rad_s[j] = data->sensordata[joint_vel_adr_[j]] + gaussian(noise_.joint_velocity_rad_s);
   }
 }
 
-void SensorReadout::read_ankle_wrench(const mjModel* model, const mjData* data, std::size_t foot,
-                                      Wrench& out) {
+void SensorReadout::read_ankle_wrench(const mjModel* model, const mjData* data, std::size_t foot, Wrench& out) {
   const int body = foot_body_[foot];
   // Foot weight in foot axes: R^T * (0, 0, -m g).
   const mjtNum* r = data->xmat + 9 * body;
@@ -90,26 +86,22 @@ void SensorReadout::read_ankle_wrench(const mjModel* model, const mjData* data, 
 void SensorReadout::read_bumps(const mjData* data, std::size_t foot, SensorSample& out) {
   for (std::size_t c = 0; c < kCornerCount; ++c) {
     const double range = data->sensordata[range_adr_[foot][c]];
-    const double distance = range < 0.0 ? std::numeric_limits<double>::infinity()
-                                        : range - bump_ray_offset_m_;
+    const double distance = range < 0.0 ? std::numeric_limits<double>::infinity() : range - bump_ray_offset_m_;
     double compression = std::clamp(kBumpTravelM - distance, 0.0, kBumpTravelM);
     compression += gaussian(noise_.bump_m);
     if (noise_.bump_quantisation_m > 0.0) {
       compression = std::round(compression / noise_.bump_quantisation_m) * noise_.bump_quantisation_m;
     }
     compression = std::clamp(compression, 0.0, kBumpTravelM);
-    const bool dropped = noise_.bump_dropout_probability > 0.0 &&
-                         unit_uniform_(rng_) < noise_.bump_dropout_probability;
+    const bool dropped = noise_.bump_dropout_probability > 0.0 && unit_uniform_(rng_) < noise_.bump_dropout_probability;
     out.bump_valid[foot][c] = !dropped;
-    out.bump_compression_m[foot][c] =
-        dropped ? std::numeric_limits<double>::quiet_NaN() : compression;
+    out.bump_compression_m[foot][c] = dropped ? std::numeric_limits<double>::quiet_NaN() : compression;
   }
 }
 
 void SensorReadout::read_imu(const mjData* data, SensorSample& out) {
   const mjtNum* quat = data->sensordata + quat_adr_;
-  double rotation_noise[3] = {gaussian(noise_.imu_orientation_rad),
-                              gaussian(noise_.imu_orientation_rad),
+  double rotation_noise[3] = {gaussian(noise_.imu_orientation_rad), gaussian(noise_.imu_orientation_rad),
                               gaussian(noise_.imu_orientation_rad)};
   double noise_quat[4];  // rotation by the noise vector (axis * angle)
   const double angle = mju_norm3(rotation_noise);
@@ -125,8 +117,7 @@ void SensorReadout::read_imu(const mjData* data, SensorSample& out) {
   for (int i = 0; i < 4; ++i) out.imu_orientation_wxyz[i] = noisy[i];
   for (int i = 0; i < 3; ++i) {
     out.imu_angular_velocity_rad_s[i] = data->sensordata[gyro_adr_ + i] + gaussian(noise_.gyro_rad_s);
-    out.imu_linear_acceleration_m_s2[i] =
-        data->sensordata[accel_adr_ + i] + gaussian(noise_.accelerometer_m_s2);
+    out.imu_linear_acceleration_m_s2[i] = data->sensordata[accel_adr_ + i] + gaussian(noise_.accelerometer_m_s2);
   }
 }
 

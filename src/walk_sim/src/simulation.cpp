@@ -80,8 +80,8 @@ Simulation::Simulation(const std::string& urdf_path, const SimConfig& config) : 
     }
   }
   pelvis_body_ = require_id(model_, mjOBJ_BODY, kBaseLink);
-  readout_ = std::make_unique<SensorReadout>(model_, config.noise, config.encoder_offset_rad,
-                                             config.noise_seed, options.bump_ray_offset_m);
+  readout_ = std::make_unique<SensorReadout>(model_, config.noise, config.encoder_offset_rad, config.noise_seed,
+                                             options.bump_ray_offset_m);
   reset(std::array<double, kJointCount>{});
 }
 
@@ -90,8 +90,7 @@ Simulation::~Simulation() {
   if (model_ != nullptr) mj_deleteModel(model_);
 }
 
-void Simulation::reset(const std::array<double, kJointCount>& standing_pose_rad, double base_x_m,
-                       double base_y_m) {
+void Simulation::reset(const std::array<double, kJointCount>& standing_pose_rad, double base_x_m, double base_y_m) {
   mj_resetData(model_, data_);
   data_->qpos[0] = base_x_m;
   data_->qpos[1] = base_y_m;
@@ -115,8 +114,7 @@ void Simulation::reset(const std::array<double, kJointCount>& standing_pose_rad,
   in_contact_ = {};
 }
 
-void Simulation::place(const Pose& base_in_world,
-                       const std::array<double, kJointCount>& joint_true_rad) {
+void Simulation::place(const Pose& base_in_world, const std::array<double, kJointCount>& joint_true_rad) {
   for (int i = 0; i < 3; ++i) data_->qpos[i] = base_in_world.position_m[i];
   for (int i = 0; i < 4; ++i) data_->qpos[3 + i] = base_in_world.orientation_wxyz[i];
   mju_normalize4(data_->qpos + 3);
@@ -196,8 +194,7 @@ StepStatus Simulation::step(int n) {
     mj_step1(model_, data_);
     ++tick_;
   }
-  return data_->warning[mjWARN_BADQACC].number > bad_before ? StepStatus::Diverged
-                                                            : StepStatus::Ok;
+  return data_->warning[mjWARN_BADQACC].number > bad_before ? StepStatus::Diverged : StepStatus::Ok;
 }
 
 void Simulation::read_sensors(SensorSample& out) {

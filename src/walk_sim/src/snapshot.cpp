@@ -33,13 +33,11 @@ class OsMesaContext {
 
 }  // namespace
 
-void save_png(const Simulation& sim, const std::string& path, int width, int height,
-              const CameraParams& camera) {
+void save_png(const Simulation& sim, const std::string& path, int width, int height, const CameraParams& camera) {
   const mjModel* m = sim.model();
-  if (width <= 0 || height <= 0 || width > m->vis.global.offwidth ||
-      height > m->vis.global.offheight) {
-    throw std::runtime_error("snapshot size " + std::to_string(width) + "x" +
-                             std::to_string(height) + " outside the model's offscreen buffer");
+  if (width <= 0 || height <= 0 || width > m->vis.global.offwidth || height > m->vis.global.offheight) {
+    throw std::runtime_error("snapshot size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " outside the model's offscreen buffer");
   }
   OsMesaContext gl(width, height);
   mjvScene scene;

@@ -8,8 +8,8 @@ namespace walk_sim {
 
 double WedgeObstacle::slope_rad() const { return std::atan2(height_m, length_m); }
 
-WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, double width_m,
-                         double height_m, double slope_rad, WedgeRise rise, double friction) {
+WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, double width_m, double height_m,
+                         double slope_rad, WedgeRise rise, double friction) {
   WedgeObstacle wedge;
   wedge.centre_x_m = centre_x_m;
   wedge.centre_y_m = centre_y_m;
@@ -67,8 +67,7 @@ Terrain randomised(const Terrain& terrain) {
   for (WedgeObstacle& wedge : out.wedges) {
     wedge.centre_x_m += jitter(r.position_range_m);
     wedge.centre_y_m += jitter(r.position_range_m);
-    const double slope = std::clamp(wedge.slope_rad() + jitter(r.slope_range_rad), kMinSlopeRad,
-                                    kMaxSlopeRad);
+    const double slope = std::clamp(wedge.slope_rad() + jitter(r.slope_range_rad), kMinSlopeRad, kMaxSlopeRad);
     wedge.height_m = std::max(kMinHeightM, wedge.height_m + jitter(r.height_range_m));
     wedge.length_m = wedge.height_m / std::tan(slope);
   }

@@ -14,29 +14,29 @@ constexpr double kWedgeThicknessM = 0.05;
 std::string contact_attributes(const ContactParams& contact, double friction) {
   using mjcf::num;
   using mjcf::nums;
-  return " contype=\"" + std::to_string(kTerrainContype) + "\" conaffinity=\"" +
-         std::to_string(kTerrainConaffinity) + "\" group=\"" + std::to_string(kTerrainGeomGroup) +
-         "\" condim=\"" + (contact.torsional_friction_m > 0.0 ? "4" : "3") + "\" friction=\"" +
+  return " contype=\"" + std::to_string(kTerrainContype) + "\" conaffinity=\"" + std::to_string(kTerrainConaffinity) +
+         "\" group=\"" + std::to_string(kTerrainGeomGroup) + "\" condim=\"" +
+         (contact.torsional_friction_m > 0.0 ? "4" : "3") + "\" friction=\"" +
          nums({friction, contact.torsional_friction_m, 0.0001}) + "\" solref=\"" +
          nums({contact.solref_timeconst_s, contact.solref_dampratio}) + "\" solimp=\"" +
          nums({contact.solimp[0], contact.solimp[1], contact.solimp[2]}) + "\"";
 }
 
-void write_box(std::ostringstream& out, const std::string& name, const BoxObstacle& box,
-               double ground_z, const ContactParams& contact) {
+void write_box(std::ostringstream& out, const std::string& name, const BoxObstacle& box, double ground_z,
+               const ContactParams& contact) {
   using mjcf::nums;
   out << "    <geom name=\"" << name << "\" type=\"box\" size=\""
       << nums({box.size_x_m / 2, box.size_y_m / 2, box.height_m / 2}) << "\" pos=\""
       << nums({box.centre_x_m, box.centre_y_m, ground_z + box.height_m / 2}) << "\" euler=\""
-      << nums({0, 0, box.yaw_rad}) << "\" rgba=\"0.8 0.5 0.3 1\""
-      << contact_attributes(contact, box.friction) << "/>\n";
+      << nums({0, 0, box.yaw_rad}) << "\" rgba=\"0.8 0.5 0.3 1\"" << contact_attributes(contact, box.friction)
+      << "/>\n";
 }
 
 // The box's top face is the incline: its centre lies at half height over the footprint centre,
 // tilted by the slope about the axis across the rise; the box hangs below it (into the ground).
 // Off the high edge the box's end face leans outward by up to height*tan(slope) at ground level.
-void write_wedge(std::ostringstream& out, const std::string& name, const WedgeObstacle& wedge,
-                 double ground_z, const ContactParams& contact) {
+void write_wedge(std::ostringstream& out, const std::string& name, const WedgeObstacle& wedge, double ground_z,
+                 const ContactParams& contact) {
   using mjcf::nums;
   const double slope = wedge.slope_rad();
   const double incline_length = std::hypot(wedge.length_m, wedge.height_m);
@@ -64,9 +64,8 @@ void write_wedge(std::ostringstream& out, const std::string& name, const WedgeOb
   const double y = wedge.centre_y_m + s * local_x + c * local_y;
   // MJCF euler defaults to intrinsic xyz: yaw first (about world z), then the tilt in the yawed frame.
   out << "    <body name=\"" << name << "_frame\" pos=\"" << nums({x, y, z}) << "\" euler=\""
-      << nums({0, 0, wedge.yaw_rad}) << "\">\n      <geom name=\"" << name
-      << "\" type=\"box\" size=\"" << nums({half_x, half_y, half_t}) << "\" euler=\""
-      << nums({roll, pitch, 0}) << "\" rgba=\"0.3 0.6 0.8 1\""
+      << nums({0, 0, wedge.yaw_rad}) << "\">\n      <geom name=\"" << name << "\" type=\"box\" size=\""
+      << nums({half_x, half_y, half_t}) << "\" euler=\"" << nums({roll, pitch, 0}) << "\" rgba=\"0.3 0.6 0.8 1\""
       << contact_attributes(contact, wedge.friction) << "/>\n    </body>\n";
 }
 
@@ -115,13 +114,11 @@ void write_unevenness(std::ostringstream& out, const Terrain& terrain, const Con
   }
 }
 
-void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain,
-                         const ContactParams& contact) {
+void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain, const ContactParams& contact) {
   using mjcf::nums;
   const double e = terrain.ground_height_error_m;
-  out << "    <geom name=\"ground\" type=\"plane\" size=\"40 40 0.1\" pos=\""
-      << nums({0, 0, std::min(0.0, e)}) << "\" material=\"ground_mat\""
-      << contact_attributes(contact, terrain.ground_friction) << "/>\n";
+  out << "    <geom name=\"ground\" type=\"plane\" size=\"40 40 0.1\" pos=\"" << nums({0, 0, std::min(0.0, e)})
+      << "\" material=\"ground_mat\"" << contact_attributes(contact, terrain.ground_friction) << "/>\n";
   if (e != 0.0) write_ground_error(out, terrain, contact);
   write_unevenness(out, terrain, contact);
   for (std::size_t i = 0; i < terrain.boxes.size(); ++i) {

@@ -17,7 +17,6 @@ inline constexpr int kTerrainGeomGroup = 0;
 inline constexpr int kRobotGeomGroup = 1;
 
 /// Writes the ground plane and obstacles as worldbody geoms.
-void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain,
-                         const ContactParams& contact);
+void write_terrain_geoms(std::ostringstream& out, const Terrain& terrain, const ContactParams& contact);
 
 }  // namespace walk_sim

@@ -60,8 +60,8 @@ double distance_to_terrain(const Terrain& terrain, const Vec3& corner, const Vec
     const double ux = along_x ? cy : -sy, uy = along_x ? sy : cy;
     const double vx = along_x ? -sy : cy, vy = along_x ? cy : sy;
     const double slope = w.height_m / w.length_m;
-    const Patch top{w.centre_x_m, w.centre_y_m, ux, uy, vx, vy, w.length_m / 2, w.width_m / 2,
-                    g + w.height_m / 2, slope};
+    const Patch top{w.centre_x_m,  w.centre_y_m,       ux,   uy, vx, vy, w.length_m / 2,
+                    w.width_m / 2, g + w.height_m / 2, slope};
     best = std::min(best, hit(top, corner, down));
   }
   return best;

@@ -10,8 +10,8 @@
 namespace walk_sim::test {
 
 /// Corners A, B, C, D in the ankle frame, at the sole (docs/conventions.md).
-inline constexpr std::array<Vec3, 4> kCornersInAnkle = {{
-    {0.165, 0.075, -0.055}, {0.165, -0.075, -0.055}, {-0.085, -0.075, -0.055}, {-0.085, 0.075, -0.055}}};
+inline constexpr std::array<Vec3, 4> kCornersInAnkle = {
+    {{0.165, 0.075, -0.055}, {0.165, -0.075, -0.055}, {-0.085, -0.075, -0.055}, {-0.085, 0.075, -0.055}}};
 inline constexpr double kBumpTravel_m = 0.02;
 
 /// Distance from `corner` along `down` (unit) to the first terrain surface: ground plane, box tops,

@@ -18,8 +18,8 @@ constexpr double kSlopeRad = 10.0 * M_PI / 180.0;
 constexpr double kWedgeHeightM = 0.025;
 constexpr double kTravelM = 0.02;
 // Corner offsets in the ankle frame (docs/conventions.md), order A, B, C, D.
-const Eigen::Vector3d kCorners[4] = {{0.165, 0.075, -0.055}, {0.165, -0.075, -0.055},
-                                     {-0.085, -0.075, -0.055}, {-0.085, 0.075, -0.055}};
+const Eigen::Vector3d kCorners[4] = {
+    {0.165, 0.075, -0.055}, {0.165, -0.075, -0.055}, {-0.085, -0.075, -0.055}, {-0.085, 0.075, -0.055}};
 
 /// Distance along direction u from p to the wedge's incline or the ground (z = 0), whichever the
 /// ray meets first where that surface exists. Wedge with yaw 0; `along_x` selects the rise axis.
@@ -44,8 +44,8 @@ double expected_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& u, con
   // Ground, outside the wedge's footprint (its box's end face leans out by height * tan(slope)).
   const double t_ground = -p.z() / u.z();
   const Eigen::Vector3d q_ground = p + t_ground * u;
-  const bool under_wedge = across_ok(q_ground) && run_of(q_ground) >= low - 1e-9 &&
-                           run_of(q_ground) <= high + kWedgeHeightM * k;
+  const bool under_wedge =
+      across_ok(q_ground) && run_of(q_ground) >= low - 1e-9 && run_of(q_ground) <= high + kWedgeHeightM * k;
   // The ground is a half-space: a corner below it reads a negative distance (fully compressed).
   if (!under_wedge) best = std::min(best, t_ground);
   return best;
@@ -66,8 +66,7 @@ TEST_P(BumpOnWedge, CompressionsMatchTheGeometry) {
   const Case c = GetParam();
   // The right ankle of the straight-legged robot is at (0, -0.0975) under a pelvis at (0, 0).
   const double ankle_y = -0.0975;
-  WedgeObstacle wedge =
-      make_wedge(0, 0, 0, 0.22, kWedgeHeightM, kSlopeRad, c.rise);
+  WedgeObstacle wedge = make_wedge(0, 0, 0, 0.22, kWedgeHeightM, kSlopeRad, c.rise);
   if (c.rise == WedgeRise::AlongX) {  // rear corners 4.5 cm up the ramp, front ones past its top
     wedge.centre_x_m = -0.13 + wedge.length_m / 2;
     wedge.centre_y_m = ankle_y;
@@ -93,8 +92,8 @@ TEST_P(BumpOnWedge, CompressionsMatchTheGeometry) {
     sim.read_sensors(sample);
     sim.read_ground_truth(truth);
     const Pose& foot = truth.foot_in_world[0];
-    const Eigen::Quaterniond r(foot.orientation_wxyz[0], foot.orientation_wxyz[1],
-                               foot.orientation_wxyz[2], foot.orientation_wxyz[3]);
+    const Eigen::Quaterniond r(foot.orientation_wxyz[0], foot.orientation_wxyz[1], foot.orientation_wxyz[2],
+                               foot.orientation_wxyz[3]);
     const Eigen::Vector3d ankle(foot.position_m[0], foot.position_m[1], foot.position_m[2]);
     const Eigen::Vector3d down = r * Eigen::Vector3d(0, 0, -1);
     for (std::size_t k = 0; k < kCornerCount; ++k) {
@@ -103,20 +102,20 @@ TEST_P(BumpOnWedge, CompressionsMatchTheGeometry) {
       EXPECT_NEAR(truth.corner_distance_m[0][k], distance, 1e-9) << "ground-truth corner distance";
       ASSERT_TRUE(sample.bump_valid[0][k]);
       EXPECT_NEAR(sample.bump_compression_m[0][k], expected, c.tolerance_m)
-          << "corner " << "ABCD"[k] << " at sole height " << sole_height;
+          << "corner "
+          << "ABCD"[k] << " at sole height " << sole_height;
       if (expected > 0.001 && expected < 0.019) ++partial_readings;
     }
   }
   EXPECT_GT(partial_readings, 20) << "the sweep must cover the sensors' working range";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Wedges, BumpOnWedge,
-    ::testing::Values(Case{WedgeRise::AlongX, 0.0, 1.0 / 2800, 1e-3},  // the required 1 mm
-                      Case{WedgeRise::AlongY, 0.0, 1.0 / 2800, 1e-3},
-                      Case{WedgeRise::AlongX, 0.08, 1.0 / 2800, 1e-3},  // foot tilted toe-down
-                      Case{WedgeRise::AlongX, 0.0, 0.0, 1e-9},  // unquantised: exact
-                      Case{WedgeRise::AlongY, 0.0, 0.0, 1e-9}));
+INSTANTIATE_TEST_SUITE_P(Wedges, BumpOnWedge,
+                         ::testing::Values(Case{WedgeRise::AlongX, 0.0, 1.0 / 2800, 1e-3},  // the required 1 mm
+                                           Case{WedgeRise::AlongY, 0.0, 1.0 / 2800, 1e-3},
+                                           Case{WedgeRise::AlongX, 0.08, 1.0 / 2800, 1e-3},  // foot tilted toe-down
+                                           Case{WedgeRise::AlongX, 0.0, 0.0, 1e-9},          // unquantised: exact
+                                           Case{WedgeRise::AlongY, 0.0, 0.0, 1e-9}));
 
 }  // namespace
 }  // namespace walk_sim

@@ -33,14 +33,21 @@ class StreamHash {
       for (bool b : f.bump_valid()) add(b ? 1.0 : 0.0);
     }
     const auto& q = s.imu().orientation();
-    add(q.w()); add(q.x()); add(q.y()); add(q.z());
+    add(q.w());
+    add(q.x());
+    add(q.y());
+    add(q.z());
     add3(s.imu().angular_velocity());
     add3(s.imu().linear_acceleration());
   }
   unsigned long long value() const { return hash_; }
 
  private:
-  void add3(const msg::Vector3& v) { add(v.x()); add(v.y()); add(v.z()); }
+  void add3(const msg::Vector3& v) {
+    add(v.x());
+    add(v.y());
+    add(v.z());
+  }
   void add(double v) {
     unsigned char bytes[sizeof v];
     std::memcpy(bytes, &v, sizeof v);
@@ -77,22 +84,24 @@ int main(int argc, char** argv) {
     StreamHash hash;
     unsigned long hashed_ticks = 0;
     long long last_hashed = -1;
-    const int code = node.spin([&] {
-      inbox.drain([&](const msg::SensorState& s) {
-        const auto tick = static_cast<long long>(s.stamp().tick());
-        if (tick > last_hashed) {  // first sight of a tick (a re-publish repeats the last one)
-          hash.add(s);
-          ++hashed_ticks;
-          last_hashed = tick;
-        }
-        command.stamp(s.stamp());
-        command.position(pose);
-        if (tick == nan_at_tick) command.position()[3] = std::numeric_limits<double>::quiet_NaN();
-        if (tick == out_of_limit_at_tick) command.position()[9] = knee_beyond_limit;
-        writer.write(command);
-        node.record_tick(s.stamp().tick());
-      });
-    }, 0.1);
+    const int code = node.spin(
+        [&] {
+          inbox.drain([&](const msg::SensorState& s) {
+            const auto tick = static_cast<long long>(s.stamp().tick());
+            if (tick > last_hashed) {  // first sight of a tick (a re-publish repeats the last one)
+              hash.add(s);
+              ++hashed_ticks;
+              last_hashed = tick;
+            }
+            command.stamp(s.stamp());
+            command.position(pose);
+            if (tick == nan_at_tick) command.position()[3] = std::numeric_limits<double>::quiet_NaN();
+            if (tick == out_of_limit_at_tick) command.position()[9] = knee_beyond_limit;
+            writer.write(command);
+            node.record_tick(s.stamp().tick());
+          });
+        },
+        0.1);
     if (!hash_file.empty()) {
       std::FILE* out = std::fopen(hash_file.c_str(), "w");
       if (!out) throw std::runtime_error(hash_file + ": cannot write");

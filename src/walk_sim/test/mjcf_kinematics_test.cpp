@@ -112,8 +112,7 @@ TEST_F(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
       ASSERT_GE(site, 0) << frame;
       const Eigen::Isometry3d expected = composer.link_in_world(frame, base, q);
       worst_position = std::max(worst_position, (site_position(d, site) - expected.translation()).norm());
-      worst_rotation = std::max(
-          worst_rotation, (site_rotation(d, site) - expected.rotation()).cwiseAbs().maxCoeff());
+      worst_rotation = std::max(worst_rotation, (site_rotation(d, site) - expected.rotation()).cwiseAbs().maxCoeff());
     }
   }
   EXPECT_LT(worst_position, 1e-9) << "metres";
@@ -177,7 +176,8 @@ TEST_F(MjcfKinematics, EachCompliantJointHasASpringInSeriesOnItsAxis) {
     const int flex = mj_name2id(m, mjOBJ_JOINT, flex_joint_name(kJointNames[i]).c_str());
     ASSERT_GE(actuated, 0);
     EXPECT_EQ(m->actuator_trnid[2 * mj_name2id(m, mjOBJ_ACTUATOR, (std::string(kJointNames[i]) + "_pd").c_str())],
-              actuated) << kJointNames[i] << ": the actuator drives the motor-side joint";
+              actuated)
+        << kJointNames[i] << ": the actuator drives the motor-side joint";
     if (compliance.stiffness_nm_per_rad[i] <= 0.0) {
       EXPECT_LT(flex, 0) << kJointNames[i] << " is rigid";
       continue;

@@ -143,7 +143,8 @@ TEST(Scenario, BadWedgeNamesTheItem) {
     load_scenario(path);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": wedges[0].rise: expected one of x y"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + ": wedges[0].rise: expected one of x y"), std::string::npos)
+        << e.what();
   }
 }
 

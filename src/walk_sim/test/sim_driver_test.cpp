@@ -136,7 +136,8 @@ TEST_F(Driver, InactivePausesLockstepAndKeepsRepublishing) {
   make(Timing::Lockstep);
   answer(10);
   driver->on_command(command(driver->tick()));
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.republish_period_s));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.republish_period_s));
   for (int i = 0; i < 5; ++i) {
     now += period + std::chrono::milliseconds(1);
     driver->update(now, false);

@@ -9,8 +9,8 @@
 #include <map>
 #include <optional>
 
-#include "sim_node_config.hpp"
 #include "bump_geometry.hpp"
+#include "sim_node_config.hpp"
 #include "walk_runtime/node.hpp"
 
 using namespace walk;
@@ -31,10 +31,17 @@ walk_sim::Pose to_pose(const msg::Pose& p) {
 }
 
 void put(std::FILE* f, double v) { std::fprintf(f, ",%.17g", v); }
-void put(std::FILE* f, const msg::Vector3& v) { put(f, v.x()); put(f, v.y()); put(f, v.z()); }
+void put(std::FILE* f, const msg::Vector3& v) {
+  put(f, v.x());
+  put(f, v.y());
+  put(f, v.z());
+}
 void put(std::FILE* f, const msg::Pose& p) {
   put(f, p.position());
-  put(f, p.orientation().w()); put(f, p.orientation().x()); put(f, p.orientation().y()); put(f, p.orientation().z());
+  put(f, p.orientation().w());
+  put(f, p.orientation().x());
+  put(f, p.orientation().y());
+  put(f, p.orientation().z());
 }
 
 void write_header(std::FILE* f) {
@@ -48,7 +55,8 @@ void write_header(std::FILE* f) {
   std::fprintf(f, ",imu_qw,imu_qx,imu_qy,imu_qz,imu_wx,imu_wy,imu_wz,imu_ax,imu_ay,imu_az");
   std::fprintf(f, ",base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,com_x,com_y,com_z");
   for (int k = 0; k < 2; ++k) std::fprintf(f, ",gt%d_fz,gt%d_sole_h", k, k);
-  for (int k = 0; k < 2; ++k) std::fprintf(f, ",foot%d_x,foot%d_y,foot%d_z,foot%d_qw,foot%d_qx,foot%d_qy,foot%d_qz", k, k, k, k, k, k, k);
+  for (int k = 0; k < 2; ++k)
+    std::fprintf(f, ",foot%d_x,foot%d_y,foot%d_z,foot%d_qw,foot%d_qx,foot%d_qy,foot%d_qz", k, k, k, k, k, k, k);
   std::fprintf(f, "\n");
 }
 
@@ -63,12 +71,18 @@ void write_row(std::FILE* f, std::uint64_t tick, const msg::SensorState& s, cons
     for (bool v : foot.bump_valid()) put(f, v ? 1.0 : 0.0);
   }
   const auto& imu = s.imu();
-  put(f, imu.orientation().w()); put(f, imu.orientation().x()); put(f, imu.orientation().y()); put(f, imu.orientation().z());
+  put(f, imu.orientation().w());
+  put(f, imu.orientation().x());
+  put(f, imu.orientation().y());
+  put(f, imu.orientation().z());
   put(f, imu.angular_velocity());
   put(f, imu.linear_acceleration());
   put(f, t.base_pose());
   put(f, t.com());
-  for (int k = 0; k < 2; ++k) { put(f, t.contact_wrench()[k].force().z()); put(f, t.sole_height_m()[k]); }
+  for (int k = 0; k < 2; ++k) {
+    put(f, t.contact_wrench()[k].force().z());
+    put(f, t.sole_height_m()[k]);
+  }
   for (int k = 0; k < 2; ++k) put(f, t.foot_pose()[k]);
   std::fprintf(f, "\n");
 }
@@ -99,9 +113,15 @@ int main(int argc, char** argv) {
     runtime::Inbox<msg::SensorState, 64> sensors;
     runtime::Inbox<msg::GroundTruth, 64> truths;
     runtime::Reader<msg::SensorState> sensor_reader(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-        [&](const msg::SensorState& s) { sensors.push(s); node.loop().notify(); });
+                                                    [&](const msg::SensorState& s) {
+                                                      sensors.push(s);
+                                                      node.loop().notify();
+                                                    });
     runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth, runtime::QosProfile::kControlLoop,
-        [&](const msg::GroundTruth& t) { truths.push(t); node.loop().notify(); });
+                                                   [&](const msg::GroundTruth& t) {
+                                                     truths.push(t);
+                                                     node.loop().notify();
+                                                   });
     node.configured();
     const auto drain = [&] {
       sensors.drain([&](const msg::SensorState& s) {
@@ -161,7 +181,8 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(first), static_cast<unsigned long long>(last), duplicates,
                    duplicate_mismatches);
       if (terrain) {
-        std::fprintf(out, "bump_in_travel=%lu\nbump_on_obstacle=%lu\nbump_near_edge_skipped=%lu\nbump_max_error_m=%.6g\n",
+        std::fprintf(out,
+                     "bump_in_travel=%lu\nbump_on_obstacle=%lu\nbump_near_edge_skipped=%lu\nbump_max_error_m=%.6g\n",
                      in_travel, on_obstacle, near_edge, max_bump_error);
       }
     }

@@ -16,8 +16,7 @@ namespace {
 
 TEST(Snapshot, WritesAPngOfTheRobotOnAWedge) {
   SimConfig config;
-  config.terrain.wedges.push_back(
-      make_wedge(0.4, -0.1, 0.3, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::AlongX));
+  config.terrain.wedges.push_back(make_wedge(0.4, -0.1, 0.3, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::AlongX));
   config.terrain.boxes.push_back(BoxObstacle{0.4, 0.25, 0.15, 0.15, 0.02, 0.0, 1.0});
   Simulation sim(test::urdf_path(), config);
   sim.reset(test::bent_knee_pose(0.5));

@@ -39,8 +39,7 @@ TEST(Standing, StaysUpTenSecondsAndFeetCarryTheWeight) {
     // Standing still, the compensated F/T equals the contact wrench (feet flat: same axes).
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(sample.ankle_wrench[f].force_n[i], truth.contact_wrench_world[f].force_n[i], 0.05);
-      EXPECT_NEAR(sample.ankle_wrench[f].torque_nm[i], truth.contact_wrench_world[f].torque_nm[i],
-                  0.01);
+      EXPECT_NEAR(sample.ankle_wrench[f].torque_nm[i], truth.contact_wrench_world[f].torque_nm[i], 0.01);
     }
     for (std::size_t c = 0; c < kCornerCount; ++c) {
       EXPECT_TRUE(sample.bump_valid[f][c]);

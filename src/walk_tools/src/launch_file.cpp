@@ -68,7 +68,8 @@ LaunchSpec load_launch_file(const std::string& path, const std::vector<config::O
     items[i].finish();
     if (root["processes"][i]["set"]) flatten(root["processes"][i]["set"], "", process.overrides);
     for (const auto& spec_of : spec.processes) {
-      if (spec_of.name == process.name) items[i].fail("name", "a name not used by another process", YAML::Node(process.name));
+      if (spec_of.name == process.name)
+        items[i].fail("name", "a name not used by another process", YAML::Node(process.name));
     }
     spec.processes.push_back(process);
   }

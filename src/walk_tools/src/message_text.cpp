@@ -20,7 +20,8 @@ std::ostream& operator<<(std::ostream& out, const msg::Wrench& w) {
 std::ostream& operator<<(std::ostream& out, const msg::TickStamp& s) {
   return out << "stamp: {tick: " << s.tick() << ", time_s: " << s.time_s() << "}\n";
 }
-template <class Array> void list(std::ostream& out, const char* name, const Array& values) {
+template <class Array>
+void list(std::ostream& out, const char* name, const Array& values) {
   out << name << ": [";
   for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
   out << "]\n";
@@ -77,7 +78,8 @@ std::string to_text(const msg::GaitReference& m) {
 
 std::string to_text(const msg::WalkCommand& m) {
   std::ostringstream out;
-  out << "id: " << m.id() << "  kind: " << static_cast<int>(m.kind()) << "  step_length_m: " << m.step_length_m() << "\n";
+  out << "id: " << m.id() << "  kind: " << static_cast<int>(m.kind()) << "  step_length_m: " << m.step_length_m()
+      << "\n";
   return out.str();
 }
 
@@ -138,8 +140,8 @@ std::string to_text(const msg::Reply& m) {
 std::string to_text(const msg::LauncherStatus& m) {
   std::ostringstream out;
   for (const auto& p : m.processes()) {
-    out << p.name().to_string() << ": " << (p.running() ? "running" : "stopped") << "  pid " << p.pid()
-        << "  restarts " << p.restarts() << "  last_exit " << p.last_exit_code() << "\n";
+    out << p.name().to_string() << ": " << (p.running() ? "running" : "stopped") << "  pid " << p.pid() << "  restarts "
+        << p.restarts() << "  last_exit " << p.last_exit_code() << "\n";
   }
   return out.str();
 }

@@ -49,7 +49,8 @@ void ProcessSupervisor::start_autostart() {
 std::string ProcessSupervisor::start(const std::string& name) {
   Managed* process = find(name);
   if (process == nullptr) return "no process named '" + name + "' in the launch file";
-  if (process->stage != Stage::kStopped && process->stage != Stage::kRestartPending) return name + " is already running";
+  if (process->stage != Stage::kStopped && process->stage != Stage::kRestartPending)
+    return name + " is already running";
   spawn(*process);
   return "";
 }
@@ -99,9 +100,8 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
   std::fprintf(stderr, "[launch] %s exited with code %d\n", process.spec.name.c_str(), process.last_exit_code);
   process.pid = 0;
   const bool failed = process.last_exit_code != 0;
-  const bool restart = !process.stop_requested &&
-                       (process.spec.restart == RestartPolicy::kAlways ||
-                        (process.spec.restart == RestartPolicy::kOnFailure && failed));
+  const bool restart = !process.stop_requested && (process.spec.restart == RestartPolicy::kAlways ||
+                                                   (process.spec.restart == RestartPolicy::kOnFailure && failed));
   if (restart) {
     process.stage = Stage::kRestartPending;
     process.deadline = Clock::now() + seconds(process.spec.restart_delay_s);

@@ -12,7 +12,7 @@ using runtime::QosProfile;
 ToolClient::ToolClient()
     : name_("walkctl_" + std::to_string(getpid())),
       participant_(std::make_unique<runtime::Participant>(name_, runtime::domain_id_from_env(),
-                                                        runtime::ParticipantKind::kPlain, &directory_)) {
+                                                          runtime::ParticipantKind::kPlain, &directory_)) {
   status_reader_ = std::make_unique<runtime::Reader<msg::NodeStatus>>(
       *participant_, topics::kNodeStatus, QosProfile::kState,
       [this](const msg::NodeStatus& s) {
@@ -35,14 +35,16 @@ ToolClient::ToolClient()
         std::lock_guard<std::mutex> lock(mutex_);
         launcher_ = s;
       });
-  reply_reader_ = std::make_unique<runtime::Reader<msg::Reply>>(
-      *participant_, topics::kReply, QosProfile::kEvent, [this](const msg::Reply& r) {
-        if (r.client() != name_) return;
-        std::lock_guard<std::mutex> lock(mutex_);
-        replies_[r.id()] = r;
-      });
-  request_writer_ = std::make_unique<runtime::Writer<msg::Request>>(*participant_, topics::kRequest, QosProfile::kEvent);
-  walk_writer_ = std::make_unique<runtime::Writer<msg::WalkCommand>>(*participant_, topics::kWalkCommand, QosProfile::kEvent);
+  reply_reader_ = std::make_unique<runtime::Reader<msg::Reply>>(*participant_, topics::kReply, QosProfile::kEvent,
+                                                                [this](const msg::Reply& r) {
+                                                                  if (r.client() != name_) return;
+                                                                  std::lock_guard<std::mutex> lock(mutex_);
+                                                                  replies_[r.id()] = r;
+                                                                });
+  request_writer_ =
+      std::make_unique<runtime::Writer<msg::Request>>(*participant_, topics::kRequest, QosProfile::kEvent);
+  walk_writer_ =
+      std::make_unique<runtime::Writer<msg::WalkCommand>>(*participant_, topics::kWalkCommand, QosProfile::kEvent);
 }
 
 ToolClient::~ToolClient() {
@@ -64,7 +66,9 @@ bool ToolClient::complete() const {
 
 std::map<std::string, msg::NodeStatus> ToolClient::nodes(double settle_s) {
   const auto start = std::chrono::steady_clock::now();
-  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   std::this_thread::sleep_for(std::chrono::duration<double>(settle_s));
   while (elapsed_s() < kMaxWait_s) {
     {

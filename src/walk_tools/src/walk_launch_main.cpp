@@ -28,17 +28,25 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   LaunchArgs args;
   std::vector<std::string> overrides;
   double duration_s = -1.0;
-  CLI::App app("Starts the processes of a launch file (config/launch/*.yaml), restarts them by policy, "
-               "starts and stops single ones on request (walkctl start/stop NAME), and on Ctrl-C or at the "
-               "end of the run stops them all: SIGINT, then SIGTERM, then SIGKILL.", "walk_launch");
+  CLI::App app(
+      "Starts the processes of a launch file (config/launch/*.yaml), restarts them by policy, "
+      "starts and stops single ones on request (walkctl start/stop NAME), and on Ctrl-C or at the "
+      "end of the run stops them all: SIGINT, then SIGTERM, then SIGKILL.",
+      "walk_launch");
   runtime::set_up_command_line(app);
   app.add_option("FILE.yaml", args.file, "the launch file")->required();
-  app.add_option("--set", overrides, "override: PROCESS.key.path=value for one process, key=value for the launch "
-                 "file (e.g. duration_s=30); repeatable")->type_name("KEY=VALUE")->default_str("");
+  app.add_option("--set", overrides,
+                 "override: PROCESS.key.path=value for one process, key=value for the launch "
+                 "file (e.g. duration_s=30); repeatable")
+      ->type_name("KEY=VALUE")
+      ->default_str("");
   app.add_option("--duration", duration_s, "stop everything after this many seconds (default: the file's duration_s)")
-      ->check(runtime::number_at_least(0.0))->type_name("S")->default_str("");
+      ->check(runtime::number_at_least(0.0))
+      ->type_name("S")
+      ->default_str("");
   app.add_option("--inactive", args.inactive, "start this process configured but not enabled; repeatable")
-      ->type_name("NAME")->default_str("");
+      ->type_name("NAME")
+      ->default_str("");
   if (const auto code = runtime::parse_command_line(app, argc, argv)) {
     exit_code = *code;
     return std::nullopt;
@@ -63,7 +71,8 @@ msg::LauncherStatus to_message(const std::vector<tools::ProcessSupervisor::Statu
 }
 
 void report_stale(const std::vector<std::string>& removed, const char* when) {
-  if (!removed.empty()) std::fprintf(stderr, "[launch] removed %zu stale shared-memory files %s\n", removed.size(), when);
+  if (!removed.empty())
+    std::fprintf(stderr, "[launch] removed %zu stale shared-memory files %s\n", removed.size(), when);
 }
 
 }  // namespace
@@ -84,7 +93,8 @@ int main(int argc, char** argv) {
   {
     runtime::NodeRuntime node(runtime::NodeOptions{topics::kLauncherName, "", {}, true});
     tools::ProcessSupervisor supervisor(spec.processes, spec.sigint_timeout_s, spec.sigterm_timeout_s);
-    runtime::Writer<msg::LauncherStatus> status_writer(node.dds(), topics::kLauncherStatus, runtime::QosProfile::kState);
+    runtime::Writer<msg::LauncherStatus> status_writer(node.dds(), topics::kLauncherStatus,
+                                                       runtime::QosProfile::kState);
     node.on_request([&](const msg::Request& request, bool& ok, std::string& message) {
       const bool is_start = request.kind() == msg::RequestKind::REQUEST_START_PROCESS;
       if (!is_start && request.kind() != msg::RequestKind::REQUEST_STOP_PROCESS) return false;
@@ -98,18 +108,20 @@ int main(int argc, char** argv) {
     supervisor.start_autostart();
     const auto started = std::chrono::steady_clock::now();
     auto last_published = started - std::chrono::seconds(1);
-    exit_code = node.spin([&] {
-      supervisor.poll();
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_published > std::chrono::milliseconds(200)) {
-        status_writer.write(to_message(supervisor.status()));
-        last_published = now;
-      }
-      const double elapsed_s = std::chrono::duration<double>(now - started).count();
-      if ((spec.duration_s > 0.0 && elapsed_s >= spec.duration_s) || supervisor.required_exited()) {
-        node.loop().request_stop();
-      }
-    }, 0.05);
+    exit_code = node.spin(
+        [&] {
+          supervisor.poll();
+          const auto now = std::chrono::steady_clock::now();
+          if (now - last_published > std::chrono::milliseconds(200)) {
+            status_writer.write(to_message(supervisor.status()));
+            last_published = now;
+          }
+          const double elapsed_s = std::chrono::duration<double>(now - started).count();
+          if ((spec.duration_s > 0.0 && elapsed_s >= spec.duration_s) || supervisor.required_exited()) {
+            node.loop().request_stop();
+          }
+        },
+        0.05);
     std::fprintf(stderr, "[launch] stopping all processes\n");
     supervisor.stop_all();
     while (!supervisor.all_stopped()) {

@@ -29,7 +29,8 @@ int fail(const std::string& message) {
 
 int list(tools::ToolClient& client) {
   const auto nodes = client.nodes(kSettle_s);
-  std::printf("%-16s %-12s %9s %10s %9s %7s %7s\n", "NODE", "STATE", "RATE_HZ", "LAST_TICK", "REJECTED", "MISSED", "FAULTS");
+  std::printf("%-16s %-12s %9s %10s %9s %7s %7s\n", "NODE", "STATE", "RATE_HZ", "LAST_TICK", "REJECTED", "MISSED",
+              "FAULTS");
   for (const auto& [name, s] : nodes) {
     std::printf("%-16s %-12s %9.1f %10llu %9lu %7lu %7lu\n", name.c_str(), tools::state_text(s.state()), s.rate_hz(),
                 static_cast<unsigned long long>(s.last_tick()), static_cast<unsigned long>(s.rejected_inputs()),
@@ -76,8 +77,9 @@ runtime::History from_now(const std::string& topic) {
 template <class T>
 int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string& topic, long count) {
   runtime::Inbox<T, 64> inbox;
-  runtime::Reader<T> reader(client.dds(), topic, runtime::profile_for(*topics::find(topic)),
-                            [&](const T& m) { inbox.push(m); }, {}, from_now(topic));
+  runtime::Reader<T> reader(
+      client.dds(), topic, runtime::profile_for(*topics::find(topic)), [&](const T& m) { inbox.push(m); }, {},
+      from_now(topic));
   long printed = 0;
   while ((count <= 0 || printed < count) && !loop.stopping()) {
     inbox.drain([&](const T& m) {
@@ -91,17 +93,19 @@ int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string&
   return 0;
 }
 
-template <class T> int hz(tools::ToolClient& client, const std::string& topic, double window_s) {
+template <class T>
+int hz(tools::ToolClient& client, const std::string& topic, double window_s) {
   std::atomic<long> received{0};
-  runtime::Reader<T> reader(client.dds(), topic, runtime::profile_for(*topics::find(topic)),
-                            [&](const T&) { ++received; }, {}, from_now(topic));
+  runtime::Reader<T> reader(
+      client.dds(), topic, runtime::profile_for(*topics::find(topic)), [&](const T&) { ++received; }, {},
+      from_now(topic));
   std::this_thread::sleep_for(std::chrono::duration<double>(kSettle_s));
   received = 0;
   const auto start = std::chrono::steady_clock::now();
   std::this_thread::sleep_for(std::chrono::duration<double>(window_s));
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: average rate %.1f Hz over %.2f s (%ld messages)\n", topic.c_str(), received.load() / elapsed, elapsed,
-              received.load());
+  std::printf("%s: average rate %.1f Hz over %.2f s (%ld messages)\n", topic.c_str(), received.load() / elapsed,
+              elapsed, received.load());
   return 0;
 }
 
@@ -124,7 +128,8 @@ CLI::Validator known_topic() {
 
 int print_topics() {
   for (const auto& t : topics::all()) {
-    std::printf("%-32s %s%s\n", std::string(t.topic).c_str(), std::string(t.type_name).c_str(), t.latched ? "  (latched)" : "");
+    std::printf("%-32s %s%s\n", std::string(t.topic).c_str(), std::string(t.type_name).c_str(),
+                t.latched ? "  (latched)" : "");
   }
   return 0;
 }
@@ -139,8 +144,10 @@ int walk_command(tools::ToolClient& client, msg::WalkCommandKind kind, double va
 
 int main(int argc, char** argv) {
   Args args;
-  CLI::App app("The command line of a running walking stack, in the conventions of `ros2 topic` and "
-               "`ros2 control` (WALK_DOMAIN_ID as every process).", "walkctl");
+  CLI::App app(
+      "The command line of a running walking stack, in the conventions of `ros2 topic` and "
+      "`ros2 control` (WALK_DOMAIN_ID as every process).",
+      "walkctl");
   runtime::set_up_command_line(app);
   app.require_subcommand(1);
   const auto with_name = [&](CLI::App* command) {
@@ -159,7 +166,8 @@ int main(int argc, char** argv) {
   auto* stop_cmd = with_name(app.add_subcommand("stop", "stop a process through the launcher"));
   auto* echo_cmd = app.add_subcommand("echo", "print the messages of a topic");
   echo_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
-  echo_cmd->add_option("--count", args.count, "stop after N messages (0: until Ctrl-C)")->check(runtime::number_at_least(0.0));
+  echo_cmd->add_option("--count", args.count, "stop after N messages (0: until Ctrl-C)")
+      ->check(runtime::number_at_least(0.0));
   auto* hz_cmd = app.add_subcommand("hz", "measure a topic's rate");
   hz_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
   hz_cmd->add_option("--window", args.window_s, "measuring window [s]")->check(runtime::number_above(0.0));
@@ -168,7 +176,9 @@ int main(int argc, char** argv) {
   auto* walk_start = walk_cmd->add_subcommand("start", "start walking the plan");
   auto* walk_stop = walk_cmd->add_subcommand("stop", "stop at the next double support");
   auto* walk_step = walk_cmd->add_subcommand("step-length", "change the step length of the next steps");
-  walk_step->add_option("METRES", args.step_length_m, "step length [m]")->required()->check(runtime::number_at_least(0.0));
+  walk_step->add_option("METRES", args.step_length_m, "step length [m]")
+      ->required()
+      ->check(runtime::number_at_least(0.0));
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   if (*topics_cmd) return print_topics();
   try {
@@ -178,14 +188,18 @@ int main(int argc, char** argv) {
     if (*enable_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_ENABLE);
     if (*disable_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_DISABLE);
     if (*get_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_GET);
-    if (*set_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_SET_PARAMETER, args.parameter, args.value);
+    if (*set_cmd)
+      return node_request(client, args.name, msg::RequestKind::REQUEST_SET_PARAMETER, args.parameter, args.value);
     if (*start_cmd) return launcher_request(client, args.name, msg::RequestKind::REQUEST_START_PROCESS);
     if (*stop_cmd) return launcher_request(client, args.name, msg::RequestKind::REQUEST_STOP_PROCESS);
     int result = 2;
     if (*echo_cmd) {
-      tools::with_topic_type(args.topic, [&](auto tag) { result = echo<typename decltype(tag)::type>(client, loop, args.topic, args.count); });
+      tools::with_topic_type(args.topic, [&](auto tag) {
+        result = echo<typename decltype(tag)::type>(client, loop, args.topic, args.count);
+      });
     } else if (*hz_cmd) {
-      tools::with_topic_type(args.topic, [&](auto tag) { result = hz<typename decltype(tag)::type>(client, args.topic, args.window_s); });
+      tools::with_topic_type(
+          args.topic, [&](auto tag) { result = hz<typename decltype(tag)::type>(client, args.topic, args.window_s); });
     } else if (*walk_start) {
       result = walk_command(client, msg::WalkCommandKind::WALK_START, 0.0, "start");
     } else if (*walk_stop) {

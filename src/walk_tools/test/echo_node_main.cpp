@@ -23,9 +23,11 @@ int main(int argc, char** argv) {
     std::unique_ptr<runtime::Reader<msg::SensorState>> sensor_reader;
     runtime::Inbox<msg::SensorState> inbox;
     if (role == "source") {
-      sensor_writer = std::make_unique<runtime::Writer<msg::SensorState>>(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop);
+      sensor_writer = std::make_unique<runtime::Writer<msg::SensorState>>(node.dds(), topics::kSensorState,
+                                                                          runtime::QosProfile::kControlLoop);
     } else {
-      correction_writer = std::make_unique<runtime::Writer<msg::Correction>>(node.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop);
+      correction_writer = std::make_unique<runtime::Writer<msg::Correction>>(node.dds(), topics::kCorrection,
+                                                                             runtime::QosProfile::kControlLoop);
       sensor_reader = std::make_unique<runtime::Reader<msg::SensorState>>(
           node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop, [&](const msg::SensorState& s) {
             inbox.push(s);
@@ -35,28 +37,31 @@ int main(int argc, char** argv) {
     node.configured();
     std::uint64_t tick = 0;
     auto next = std::chrono::steady_clock::now();
-    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
-    return node.spin([&] {
-      if (sensor_writer) {
-        while (std::chrono::steady_clock::now() >= next) {
-          msg::SensorState s;
-          s.stamp().tick(tick);
-          s.stamp().time_s(static_cast<double>(tick) / rate_hz);
-          sensor_writer->write(s);
-          node.record_tick(tick++);
-          next += period;
-        }
-        return;
-      }
-      inbox.drain([&](const msg::SensorState& s) {
-        msg::Correction c;
-        c.stamp(s.stamp());
-        c.source(node.name());
-        c.feet()[0].ankle_dz(node.active() ? gain * static_cast<double>(s.stamp().tick()) : 0.0);
-        correction_writer->write(c);
-        node.record_tick(s.stamp().tick());
-      });
-    }, role == "source" ? 0.5 / rate_hz : 0.1);
+    const auto period =
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
+    return node.spin(
+        [&] {
+          if (sensor_writer) {
+            while (std::chrono::steady_clock::now() >= next) {
+              msg::SensorState s;
+              s.stamp().tick(tick);
+              s.stamp().time_s(static_cast<double>(tick) / rate_hz);
+              sensor_writer->write(s);
+              node.record_tick(tick++);
+              next += period;
+            }
+            return;
+          }
+          inbox.drain([&](const msg::SensorState& s) {
+            msg::Correction c;
+            c.stamp(s.stamp());
+            c.source(node.name());
+            c.feet()[0].ankle_dz(node.active() ? gain * static_cast<double>(s.stamp().tick()) : 0.0);
+            correction_writer->write(c);
+            node.record_tick(s.stamp().tick());
+          });
+        },
+        role == "source" ? 0.5 / rate_hz : 0.1);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk_echo_node: %s\n", e.what());
     return 2;

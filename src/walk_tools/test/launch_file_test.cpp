@@ -30,15 +30,17 @@ processes:
 }  // namespace
 
 TEST(LaunchFile, LoadsProcessesOverridesAndPolicies) {
-  const auto spec = tools::load_launch_file(write_file("good.yaml", kGood), {{"sim.noise.seed", "7"}, {"duration_s", "9"}});
+  const auto spec =
+      tools::load_launch_file(write_file("good.yaml", kGood), {{"sim.noise.seed", "7"}, {"duration_s", "9"}});
   EXPECT_DOUBLE_EQ(spec.duration_s, 9.0);
   ASSERT_EQ(spec.processes.size(), 2u);
   const auto& sim = spec.processes[0];
   EXPECT_EQ(sim.restart, tools::RestartPolicy::kOnFailure);
   EXPECT_FALSE(spec.processes[1].autostart);
   const auto argv = tools::command_line(sim);
-  const std::vector<std::string> expected{"walk_sim", "--name", "sim", "--config", "config/sim.yaml",
-                                          "--set", "timing=lockstep", "--set", "pd.kp=3000", "--set", "noise.seed=7"};
+  const std::vector<std::string> expected{"walk_sim",    "--name",          "sim",   "--config",   "config/sim.yaml",
+                                          "--set",       "timing=lockstep", "--set", "pd.kp=3000", "--set",
+                                          "noise.seed=7"};
   EXPECT_EQ(argv, expected);
 }
 
@@ -54,9 +56,11 @@ TEST(LaunchFile, BadFilesNameTheKey) {
     }
   };
   expect_error("processes:\n  - name: a\n", "processes[0].executable: missing");
-  expect_error("processes:\n  - {name: a, executable: x, restart: sometimes}\n", "processes[0].restart: expected one of never on_failure always");
+  expect_error("processes:\n  - {name: a, executable: x, restart: sometimes}\n",
+               "processes[0].restart: expected one of never on_failure always");
   expect_error("processes:\n  - {name: a, executable: x, colour: red}\n", "unknown key(s): processes[0].colour");
-  expect_error("processes:\n  - {name: a, executable: x}\n  - {name: a, executable: y}\n", "processes[1].name: expected a name not used");
+  expect_error("processes:\n  - {name: a, executable: x}\n  - {name: a, executable: y}\n",
+               "processes[1].name: expected a name not used");
   expect_error("durration_s: 3\nprocesses: []\n", "unknown key(s): durration_s");
   expect_error("processes: []\n", "no process named 'sim'", {{"sim.kp", "1"}});
 }

@@ -25,7 +25,8 @@ ProcessSpec shell(const std::string& name, const std::string& script, RestartPol
   return spec;
 }
 
-template <class Pred> bool poll_until(ProcessSupervisor& s, Pred pred, double timeout_s) {
+template <class Pred>
+bool poll_until(ProcessSupervisor& s, Pred pred, double timeout_s) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!pred()) {
     if (std::chrono::steady_clock::now() > until) return false;
@@ -42,7 +43,8 @@ TEST(ProcessSupervisor, EscalatesToSigkillForAProcessIgnoringSignals) {
   s.start_autostart();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_EQ(s.stop("stubborn"), "");
-  ASSERT_TRUE(poll_until(s, [&] { return s.all_stopped(); }, 3.0));
+  ASSERT_TRUE(poll_until(
+      s, [&] { return s.all_stopped(); }, 3.0));
   EXPECT_EQ(s.status()[0].last_exit_code, 128 + 9);
 }
 
@@ -51,14 +53,18 @@ TEST(ProcessSupervisor, SigintStopsAWellBehavedProcess) {
   s.start_autostart();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   s.stop_all();
-  ASSERT_TRUE(poll_until(s, [&] { return s.all_stopped(); }, 1.5));
+  ASSERT_TRUE(poll_until(
+      s, [&] { return s.all_stopped(); }, 1.5));
   EXPECT_EQ(s.status()[0].last_exit_code, 0);
 }
 
 TEST(ProcessSupervisor, RestartsOnFailureOnlyAndReportsUnknownNames) {
-  ProcessSupervisor s({shell("crashy", "exit 3", RestartPolicy::kOnFailure), shell("clean", "exit 0", RestartPolicy::kOnFailure)}, 1, 1);
+  ProcessSupervisor s(
+      {shell("crashy", "exit 3", RestartPolicy::kOnFailure), shell("clean", "exit 0", RestartPolicy::kOnFailure)}, 1,
+      1);
   s.start_autostart();
-  ASSERT_TRUE(poll_until(s, [&] { return s.status()[0].restarts >= 2; }, 3.0));
+  ASSERT_TRUE(poll_until(
+      s, [&] { return s.status()[0].restarts >= 2; }, 3.0));
   EXPECT_EQ(s.status()[1].restarts, 0u);
   EXPECT_EQ(s.status()[0].last_exit_code, 3);
   EXPECT_EQ(s.start("nobody"), "no process named 'nobody' in the launch file");

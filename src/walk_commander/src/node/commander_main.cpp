@@ -53,9 +53,11 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
 
 class CommanderLoop {
  public:
-  CommanderLoop(runtime::NodeRuntime& node, const CommanderSettings& settings,
-                const walk_kinematics::RobotModel& model)
-      : node_(node), settings_(settings), commander_(model, settings.core), collector_(settings.mixer),
+  CommanderLoop(runtime::NodeRuntime& node, const CommanderSettings& settings, const walk_kinematics::RobotModel& model)
+      : node_(node),
+        settings_(settings),
+        commander_(model, settings.core),
+        collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop),
         applied_writer_(node.dds(), topics::kAppliedCorrection, runtime::QosProfile::kControlLoop),
         sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
@@ -90,7 +92,8 @@ class CommanderLoop {
   // Before the first command every running controller is expected (the lockstep roll call counts them
   // through the expected_controllers parameter); afterwards a controller joins with its first correction.
   void on_status(const msg::NodeStatus& status) {
-    const bool running = status.state() == msg::NodeState::STATE_ACTIVE || status.state() == msg::NodeState::STATE_INACTIVE;
+    const bool running =
+        status.state() == msg::NodeState::STATE_ACTIVE || status.state() == msg::NodeState::STATE_INACTIVE;
     if (!has_last_ && running && status.role() == msg::NodeRole::ROLE_CONTROLLER) {
       collector_.expect(status.name().to_string());
     }
@@ -114,9 +117,10 @@ class CommanderLoop {
     // The first command waits for every expected controller (nothing has been commanded yet; in lockstep
     // this makes tick 0 the same in every run), but not forever: a controller that runs and never
     // delivers is dropped first_command_deadline_s after the first sensor tick.
-    const bool late = has_last_
-        ? Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s)
-        : Clock::now() - first_sensor_time_ > std::chrono::duration<double>(settings_.first_command_deadline_s);
+    const bool late =
+        has_last_
+            ? Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s)
+            : Clock::now() - first_sensor_time_ > std::chrono::duration<double>(settings_.first_command_deadline_s);
     if (!collector_.complete(tick) && !late) return;
     if (late) node_.count_missed_deadline();
     compute(*pending_, *reference);

@@ -3,8 +3,8 @@
 // first correction on, until its status says it finished or failed, or its status writer is gone
 // (liveliness lost: the process died). Before the first command a controller is also expected from
 // its status (expect(): the lockstep roll call, docs/timing.md), so tick 0 mixes every layer of the
-// launch whatever the order their first corrections arrive in. One that misses a tick's deadline is dropped: the mixer decays
-// its last correction to zero; it rejoins (blending in) as soon as it delivers on time again.
+// launch whatever the order their first corrections arrive in. One that misses a tick's deadline is dropped: the mixer
+// decays its last correction to zero; it rejoins (blending in) as soon as it delivers on time again.
 #include <array>
 #include <cstdint>
 #include <string>

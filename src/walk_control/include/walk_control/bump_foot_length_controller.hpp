@@ -36,8 +36,8 @@ struct BumpFootLengthInput {
 };
 
 struct BumpFootLengthOutput {
-  PerFoot<double> du_m{};      ///< eq. (7): added to each ankle height; > 0 lifts the foot
-  PerFoot<bool> active{};      ///< the error was used this tick (otherwise e = 0, decaying)
+  PerFoot<double> du_m{};  ///< eq. (7): added to each ankle height; > 0 lifts the foot
+  PerFoot<bool> active{};  ///< the error was used this tick (otherwise e = 0, decaying)
   UpdateStatus status = UpdateStatus::kOk;
 };
 

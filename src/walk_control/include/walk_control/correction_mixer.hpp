@@ -42,10 +42,10 @@ struct MixOutput {
 ///   on a change between live and not live: residual = previous contribution - target (continuity);
 ///   residual *= a;   contribution = target + residual.
 /// So a dropped source decays as exp(-t/tau) from its last value and a rejoining one blends from where
-/// the decay had got to, over the same tau (a source joining for the first time blends in from zero); the step per tick at either event is at most
-/// (1 - a) * |previous contribution - target| (plus, once, 1e-9 when a residual that small is snapped to
-/// zero). The sum is saturated to sum_limits.
-/// Sources are registered at configuration time; mix() does not allocate.
+/// the decay had got to, over the same tau (a source joining for the first time blends in from zero); the step per tick
+/// at either event is at most (1 - a) * |previous contribution - target| (plus, once, 1e-9 when a residual that small
+/// is snapped to zero). The sum is saturated to sum_limits. Sources are registered at configuration time; mix() does
+/// not allocate.
 class CorrectionMixer {
  public:
   static constexpr std::size_t kCapacity = 8;

@@ -33,10 +33,10 @@ struct GaitPhase {
 
 /// What a controller's update did this tick. Never thrown: returned beside the output.
 enum class UpdateStatus {
-  kOk,              ///< inputs used, layer enabled
-  kDisabled,        ///< layer disabled: integrated with e = 0, output decaying to zero
-  kRejectedInput,   ///< a non-finite input was replaced by e = 0 for this tick
-  kRejectedTimeStep ///< dt not finite or not > 0: output held
+  kOk,               ///< inputs used, layer enabled
+  kDisabled,         ///< layer disabled: integrated with e = 0, output decaying to zero
+  kRejectedInput,    ///< a non-finite input was replaced by e = 0 for this tick
+  kRejectedTimeStep  ///< dt not finite or not > 0: output held
 };
 
 }  // namespace walk_control

@@ -15,9 +15,9 @@ struct JointLimits {
 };
 
 enum class LimiterStatus {
-  kOk,                ///< target used (possibly clamped, see the masks)
-  kRejectedNonFinite, ///< a target or dt was NaN/inf: previous command held
-  kNotInitialized,    ///< reset() not called yet: no command exists to hold or rate-limit from
+  kOk,                 ///< target used (possibly clamped, see the masks)
+  kRejectedNonFinite,  ///< a target or dt was NaN/inf: previous command held
+  kNotInitialized,     ///< reset() not called yet: no command exists to hold or rate-limit from
 };
 
 struct LimiterOutput {

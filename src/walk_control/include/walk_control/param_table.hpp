@@ -32,8 +32,7 @@ template <typename Params>
 using ParamTable = std::vector<ParamSpec<Params>>;
 
 namespace detail {
-std::string out_of_range_message(std::string_view name, double value, double min, double max,
-                                 std::string_view unit);
+std::string out_of_range_message(std::string_view name, double value, double min, double max, std::string_view unit);
 std::string unknown_name_message(std::string_view name, const std::vector<std::string_view>& known);
 std::string not_live_message(std::string_view name);
 }  // namespace detail
@@ -57,8 +56,8 @@ enum class Edit { kConfigure, kLive };
 /// Sets `name` to `value` after checking name, range and (for live edits) the live flag; leaves params
 /// unchanged on error.
 template <typename Params>
-ErrorMessage set_param_in(Params& params, const ParamTable<Params>& table, std::string_view name,
-                          double value, Edit edit) {
+ErrorMessage set_param_in(Params& params, const ParamTable<Params>& table, std::string_view name, double value,
+                          Edit edit) {
   const ParamSpec<Params>* spec = find_param(table, name);
   if (spec == nullptr) {
     std::vector<std::string_view> known;
@@ -72,8 +71,7 @@ ErrorMessage set_param_in(Params& params, const ParamTable<Params>& table, std::
 }
 
 template <typename Params>
-std::optional<double> get_param_in(const Params& params, const ParamTable<Params>& table,
-                                   std::string_view name) {
+std::optional<double> get_param_in(const Params& params, const ParamTable<Params>& table, std::string_view name) {
   const ParamSpec<Params>* spec = find_param(table, name);
   if (spec == nullptr) return std::nullopt;
   return params.*(spec->field);

@@ -40,7 +40,7 @@ struct ZmpComInput {
 };
 
 struct ZmpComOutput {
-  Eigen::Vector2d com_offset_xy_m{Eigen::Vector2d::Zero()};  ///< eq. (15): added to the planned CoM
+  Eigen::Vector2d com_offset_xy_m{Eigen::Vector2d::Zero()};      ///< eq. (15): added to the planned CoM
   Eigen::Vector2d velocity_xy_m_per_s{Eigen::Vector2d::Zero()};  ///< eq. (14): u this tick
   UpdateStatus status = UpdateStatus::kOk;
 };

@@ -21,12 +21,13 @@ template <class Controller>
 void declare_params(walk::runtime::ParameterTable& table, Controller& controller) {
   using Params = std::decay_t<decltype(controller.params())>;
   for (const auto& spec : Params::describe()) {
-    table.declare({spec.name, spec.unit, spec.min, spec.max, spec.live_tunable, spec.description},
-                  [&controller, spec] { return controller.params().*(spec.field); },
-                  [&controller, spec](double value) {
-                    const auto error = controller.set_param(spec.name, value);
-                    return error ? *error : std::string();
-                  });
+    table.declare(
+        {spec.name, spec.unit, spec.min, spec.max, spec.live_tunable, spec.description},
+        [&controller, spec] { return controller.params().*(spec.field); },
+        [&controller, spec](double value) {
+          const auto error = controller.set_param(spec.name, value);
+          return error ? *error : std::string();
+        });
   }
 }
 

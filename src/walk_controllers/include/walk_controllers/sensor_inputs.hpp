@@ -1,7 +1,7 @@
 #pragma once
 // Wire messages -> the inputs the walk_control cores take (shared by the four layer processes).
-#include "walk_control/bump_geometry.hpp"
 #include <string>
+#include "walk_control/bump_geometry.hpp"
 
 #include "walk_config/config_reader.hpp"
 #include "walk_control/foot.hpp"

@@ -36,8 +36,8 @@ struct LegIkResult {
 class LegIk {
  public:
   struct Options {
-    double tolerance_m = 1e-10;             ///< Newton stops when position and orientation errors are below
-    double limit_tolerance_rad = 1e-9;      ///< slack on joint ranges for round-off only
+    double tolerance_m = 1e-10;         ///< Newton stops when position and orientation errors are below
+    double limit_tolerance_rad = 1e-9;  ///< slack on joint ranges for round-off only
     int max_newton_iterations = 10;
   };
 
@@ -59,8 +59,7 @@ class LegIk {
     std::array<double, kLegJointCount> upper_rad{};
   };
 
-  LegJointVector analyticSolution(const LegData& leg, const Eigen::Isometry3d& ankle_in_pelvis,
-                                  bool& reachable) const;
+  LegJointVector analyticSolution(const LegData& leg, const Eigen::Isometry3d& ankle_in_pelvis, bool& reachable) const;
   void refineWithNewton(const LegData& leg, const Eigen::Isometry3d& target, LegIkResult& result) const;
   void checkLimits(const LegData& leg, LegIkResult& result) const;
 

@@ -23,10 +23,10 @@ struct JointLimits {
 /// Every URDF link is a frame. Frames are stored parents-first, so a single forward pass computes all poses.
 struct Frame {
   std::string name;
-  int parent = -1;                                       ///< -1 only for the root (pelvis)
+  int parent = -1;                                                   ///< -1 only for the root (pelvis)
   Eigen::Isometry3d parent_T_joint = Eigen::Isometry3d::Identity();  ///< URDF joint origin
   Eigen::Vector3d axis_in_joint = Eigen::Vector3d::UnitZ();          ///< unit axis, revolute only
-  int joint_index = -1;                                  ///< 0..11 for the actuated joints, -1 for fixed
+  int joint_index = -1;                                              ///< 0..11 for the actuated joints, -1 for fixed
   double mass_kg = 0.0;
   Eigen::Vector3d com_in_frame = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia_at_com_in_frame = Eigen::Matrix3d::Zero();  ///< [kg m^2]
@@ -47,13 +47,9 @@ class RobotModel {
   /// Like findFrame, but throws std::runtime_error naming the frame and the file when it is absent.
   int requireFrame(const std::string& name) const;
 
-  const JointLimits& jointLimits(int joint_index) const {
-    return limits_.at(static_cast<std::size_t>(joint_index));
-  }
+  const JointLimits& jointLimits(int joint_index) const { return limits_.at(static_cast<std::size_t>(joint_index)); }
   /// Frame index of the child link of each actuated joint (the link the joint moves).
-  int jointChildFrame(int joint_index) const {
-    return joint_child_frame_.at(static_cast<std::size_t>(joint_index));
-  }
+  int jointChildFrame(int joint_index) const { return joint_child_frame_.at(static_cast<std::size_t>(joint_index)); }
   const LegChain& legChain(Leg leg) const { return leg_chains_[static_cast<std::size_t>(leg)]; }
   /// Frame index of the foot link (ankle frame) of a leg.
   int footFrame(Leg leg) const { return foot_frame_[static_cast<std::size_t>(leg)]; }

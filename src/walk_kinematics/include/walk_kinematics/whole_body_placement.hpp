@@ -27,7 +27,7 @@ struct PlacementOutput {
   JointVector q = JointVector::Zero();  ///< right 0-5, left 6-11 (copied from the leg results)
   LegIkResult right_leg;
   LegIkResult left_leg;
-  double com_error_m = 0.0;  ///< |c_desired - c(q, world_T_pelvis)|
+  double com_error_m = 0.0;                  ///< |c_desired - c(q, world_T_pelvis)|
   double reach_shortened_m[2] = {0.0, 0.0};  ///< right, left: how far soft reach pulled each ankle back
   int iterations = 0;
 };

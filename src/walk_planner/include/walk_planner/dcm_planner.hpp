@@ -50,8 +50,8 @@ class DcmPlanner {
   /// Keeps the pattern before boundary_s and plans from there: a transition to the first step's
   /// single support, the steps, and the final stop over final_transfer_s. steps[0] must begin its
   /// single support after boundary_s; count >= 1 and count <= max_steps.
-  void plan_from(double boundary_s, const DcmStepInput* steps, std::size_t count,
-                 const Eigen::Vector2d& final_vrp_xy, double final_transfer_s);
+  void plan_from(double boundary_s, const DcmStepInput* steps, std::size_t count, const Eigen::Vector2d& final_vrp_xy,
+                 double final_transfer_s);
 
   const DcmSegment& segment_at(double t_s) const;
   DcmState evaluate(double t_s) const { return evaluate_segment(segment_at(t_s), t_s, omega_); }

@@ -38,9 +38,9 @@ struct DcmSegment {
   double begin_s = 0.0;
   double end_s = 0.0;
   SegmentTag tag;
-  Polynomial2d dcm_polynomial;  ///< P
-  Polynomial2d com_polynomial;  ///< Q
-  Polynomial2d zmp_polynomial;  ///< P - P'/omega
+  Polynomial2d dcm_polynomial;                                ///< P
+  Polynomial2d com_polynomial;                                ///< Q
+  Polynomial2d zmp_polynomial;                                ///< P - P'/omega
   Eigen::Vector2d dcm_exponential = Eigen::Vector2d::Zero();  ///< E
   Eigen::Vector2d com_decay = Eigen::Vector2d::Zero();        ///< H
 };

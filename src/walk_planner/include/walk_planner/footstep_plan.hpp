@@ -16,7 +16,7 @@ struct Footstep {
   Eigen::Vector2d swing_from_xy = Eigen::Vector2d::Zero();  ///< swing foot before lift-off
   Eigen::Vector2d swing_to_xy = Eigen::Vector2d::Zero();    ///< swing foot at touchdown
   Eigen::Vector2d stance_xy = Eigen::Vector2d::Zero();      ///< the stance foot, fixed during the step
-  bool is_final = false;  ///< the step that brings the feet side by side
+  bool is_final = false;                                    ///< the step that brings the feet side by side
 };
 
 /// Footholds of a straight walk: the robot starts with the feet side by side at x = 0,
@@ -44,8 +44,8 @@ class FootstepPlan {
   void regenerate_from(std::size_t first_step, double step_length_m, bool stop);
 
  private:
-  Footstep next_step(const Eigen::Vector2d& left_xy, const Eigen::Vector2d& right_xy, Foot swing,
-                     double step_length_m, bool is_final) const;
+  Footstep next_step(const Eigen::Vector2d& left_xy, const Eigen::Vector2d& right_xy, Foot swing, double step_length_m,
+                     bool is_final) const;
 
   double step_width_m_;
   double first_step_fraction_;

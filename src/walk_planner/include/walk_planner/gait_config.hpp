@@ -12,27 +12,27 @@ inline Foot other_foot(Foot foot) { return foot == Foot::left ? Foot::right : Fo
 /// Every parameter of the walking pattern. Plain data; check it with validate() before use.
 /// Units are SI unless the name says otherwise. Defaults are the authors' gait (design brief, sec. 2).
 struct GaitConfig {
-  double step_length_m = 0.25;     ///< forward distance stance ankle -> swing touchdown [m], 0..0.40
+  double step_length_m = 0.25;  ///< forward distance stance ankle -> swing touchdown [m], 0..0.40
   /// The first step from standstill is this fraction of step_length_m, (0, 1]. 1 is the paper's
   /// gait; with it the first swing leg lands 0.22 m ahead of the pelvis, at full stretch. 0.5 (the
   /// usual half first step) was measured to make this simulation fall (docs/decisions.md).
   double first_step_fraction = 1.0;
-  double step_width_m = 0.195;     ///< lateral distance between the two ankles [m], 0.17..0.40
-  double step_time_s = 0.9;        ///< one step = single support + double support [s]
-  double double_support_s = 0.1;   ///< double support between two steps [s], 0 < ds < step_time_s
-  int num_steps = 10;              ///< swings, including the final side-by-side step, 1..kMaxSteps
-  Foot first_swing = Foot::left;   ///< foot that swings first
-  double com_height_m = 0.68;      ///< constant CoM height while walking (sets omega) [m]
+  double step_width_m = 0.195;         ///< lateral distance between the two ankles [m], 0.17..0.40
+  double step_time_s = 0.9;            ///< one step = single support + double support [s]
+  double double_support_s = 0.1;       ///< double support between two steps [s], 0 < ds < step_time_s
+  int num_steps = 10;                  ///< swings, including the final side-by-side step, 1..kMaxSteps
+  Foot first_swing = Foot::left;       ///< foot that swings first
+  double com_height_m = 0.68;          ///< constant CoM height while walking (sets omega) [m]
   double initial_com_height_m = 0.71;  ///< CoM height at t = 0, lowered before walking [m]
-  double com_lowering_s = 2.0;     ///< duration of the CoM lowering, from t = 0 [s]
-  double swing_height_m = 0.03;    ///< swing-foot apex above the ground at mid-swing [m], 0..0.20
-  double initial_transfer_s = 0.6; ///< double support moving the DCM onto the first stance foot [s]
-  double final_transfer_s = 1.0;   ///< double support bringing DCM and CoM to rest between the feet [s]
-  double total_mass_kg = 43.8;     ///< robot mass carried by the feet [kg]
-  double ankle_height_m = 0.055;   ///< ankle joint above the sole [m]
-  double touchdown_toe_up_rad = 0.0;  ///< heel strike (heel_strike.hpp): toe up at touchdown, [0, 0.2]; 0 = flat
-  double heel_back_m = 0.085;      ///< ankle to the sole's rear edge [m] (the heel strike's pivot)
-  double gravity_mps2 = 9.81;      ///< gravitational acceleration [m/s^2]
+  double com_lowering_s = 2.0;         ///< duration of the CoM lowering, from t = 0 [s]
+  double swing_height_m = 0.03;        ///< swing-foot apex above the ground at mid-swing [m], 0..0.20
+  double initial_transfer_s = 0.6;     ///< double support moving the DCM onto the first stance foot [s]
+  double final_transfer_s = 1.0;       ///< double support bringing DCM and CoM to rest between the feet [s]
+  double total_mass_kg = 43.8;         ///< robot mass carried by the feet [kg]
+  double ankle_height_m = 0.055;       ///< ankle joint above the sole [m]
+  double touchdown_toe_up_rad = 0.0;   ///< heel strike (heel_strike.hpp): toe up at touchdown, [0, 0.2]; 0 = flat
+  double heel_back_m = 0.085;          ///< ankle to the sole's rear edge [m] (the heel strike's pivot)
+  double gravity_mps2 = 9.81;          ///< gravitational acceleration [m/s^2]
 };
 
 /// Hard limits that validate() enforces (also used by the live step-length command).

@@ -18,8 +18,7 @@ struct FootMotion {
 /// Outside [0, duration] the foot rests at the nearer end. Cheap, no allocation.
 class SwingFoot {
  public:
-  SwingFoot(const Eigen::Vector2d& from_xy, const Eigen::Vector2d& to_xy, double apex_height_m,
-            double duration_s);
+  SwingFoot(const Eigen::Vector2d& from_xy, const Eigen::Vector2d& to_xy, double apex_height_m, double duration_s);
 
   FootMotion at(double time_since_liftoff_s) const;
 

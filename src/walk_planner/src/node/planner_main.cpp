@@ -19,7 +19,9 @@ namespace {
 class PlannerLoop {
  public:
   PlannerLoop(runtime::NodeRuntime& node, const walk_planner::GaitConfig& gait, double auto_start_s)
-      : node_(node), pattern_(gait), auto_start_s_(auto_start_s),
+      : node_(node),
+        pattern_(gait),
+        auto_start_s_(auto_start_s),
         writer_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop),
         sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
                        [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),

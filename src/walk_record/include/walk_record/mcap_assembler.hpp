@@ -63,7 +63,7 @@ class McapAssembler {
   bool write_failed_ = false;
   std::uint64_t file_offset_ = 0;  // bytes already written to the file
   ByteWriter staging_;             // bytes of the current call, not yet written
-  bool in_data_section_ = false;  // the data-section CRC covers magic, Header, ... up to DataEnd
+  bool in_data_section_ = false;   // the data-section CRC covers magic, Header, ... up to DataEnd
   Crc32 data_section_crc_;
   std::map<std::uint16_t, SchemaRecord> schemas_;
   std::map<std::uint16_t, ChannelRecord> channels_;

@@ -52,8 +52,7 @@ class McapReader {
   Status read_footer();
   Status read_summary();
   Status verify_data_section_crc() const;
-  Status verify_message_indexes(std::size_t chunk_number,
-                                const std::vector<std::uint8_t>& records,
+  Status verify_message_indexes(std::size_t chunk_number, const std::vector<std::uint8_t>& records,
                                 std::uint64_t& message_count) const;
 
   FileSource file_;

@@ -19,7 +19,7 @@ struct WriterOptions {
   /// A chunk is closed (compressed, written, flushed) once its uncompressed records reach this.
   /// Bigger compresses better; smaller loses less on a crash. Range [1 KiB, 256 MiB].
   std::size_t chunk_target_bytes = std::size_t{1} << 20;
-  int zstd_level = 1;  ///< zstd's fastest standard level: the recorder favours CPU over ratio
+  int zstd_level = 1;   ///< zstd's fastest standard level: the recorder favours CPU over ratio
   std::string profile;  ///< "" (no well-known profile: DDS topics, OMG IDL schemas)
   std::string library = "walk_record";
   bool sync_each_chunk = false;  ///< fdatasync after each chunk (power-loss safety, slower)
@@ -44,8 +44,7 @@ class McapWriter {
 
   Status open(const std::string& path);
   /// Registers a schema (e.g. name "walk::Sample", encoding "omgidl", data = IDL text).
-  Result<std::uint16_t> add_schema(const std::string& name, const std::string& encoding,
-                                   const std::string& data);
+  Result<std::uint16_t> add_schema(const std::string& name, const std::string& encoding, const std::string& data);
   /// Registers a channel; schema_id 0 means "no schema".
   Result<std::uint16_t> add_channel(std::uint16_t schema_id, const std::string& topic,
                                     const std::string& message_encoding,

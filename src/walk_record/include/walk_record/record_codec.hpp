@@ -23,8 +23,7 @@ void encode_chunk(ByteWriter& out, const ChunkView& chunk);
 /// A Chunk record without its records bytes (which the caller writes right after it), so that a
 /// chunk's data need not be copied into the output buffer.
 void encode_chunk_header(ByteWriter& out, const ChunkView& chunk);
-void encode_message_index(ByteWriter& out, std::uint16_t channel_id,
-                          const std::vector<MessageIndexEntry>& entries);
+void encode_message_index(ByteWriter& out, std::uint16_t channel_id, const std::vector<MessageIndexEntry>& entries);
 void encode_chunk_index(ByteWriter& out, const ChunkIndexRecord& index);
 void encode_statistics(ByteWriter& out, const StatisticsRecord& statistics);
 void encode_summary_offset(ByteWriter& out, const SummaryOffsetRecord& offset);
@@ -41,8 +40,7 @@ bool decode_schema(ByteReader content, SchemaRecord& schema);
 bool decode_channel(ByteReader content, ChannelRecord& channel);
 bool decode_message(ByteReader content, MessageView& message);
 bool decode_chunk(ByteReader content, ChunkView& chunk);
-bool decode_message_index(ByteReader content, std::uint16_t& channel_id,
-                          std::vector<MessageIndexEntry>& entries);
+bool decode_message_index(ByteReader content, std::uint16_t& channel_id, std::vector<MessageIndexEntry>& entries);
 bool decode_chunk_index(ByteReader content, ChunkIndexRecord& index);
 bool decode_statistics(ByteReader content, StatisticsRecord& statistics);
 bool decode_summary_offset(ByteReader content, SummaryOffsetRecord& offset);

@@ -44,9 +44,9 @@ struct HeaderRecord {
 };
 
 struct SchemaRecord {
-  std::uint16_t id = 0;  ///< never 0 (0 means "no schema")
-  std::string name;      ///< e.g. "walk::Sample"
-  std::string encoding;  ///< e.g. "omgidl"
+  std::uint16_t id = 0;            ///< never 0 (0 means "no schema")
+  std::string name;                ///< e.g. "walk::Sample"
+  std::string encoding;            ///< e.g. "omgidl"
   std::vector<std::uint8_t> data;  ///< e.g. the IDL text
 };
 
@@ -87,8 +87,8 @@ struct MessageIndexEntry {
 struct ChunkIndexRecord {
   std::uint64_t message_start_time_ns = 0;
   std::uint64_t message_end_time_ns = 0;
-  std::uint64_t chunk_start_offset = 0;  ///< from the start of the file
-  std::uint64_t chunk_length = 0;        ///< whole record, prefix included
+  std::uint64_t chunk_start_offset = 0;                          ///< from the start of the file
+  std::uint64_t chunk_length = 0;                                ///< whole record, prefix included
   std::map<std::uint16_t, std::uint64_t> message_index_offsets;  ///< channel -> file offset
   std::uint64_t message_index_length = 0;
   std::string compression;

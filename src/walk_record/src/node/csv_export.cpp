@@ -11,7 +11,8 @@
 namespace walk_record::node {
 namespace {
 
-template <class T> RowDecoder decoder_of() {
+template <class T>
+RowDecoder decoder_of() {
   auto support = std::make_shared<typename walk::msg::TypeSupportOf<T>::type>();
   auto sample = std::make_shared<T>();
   return [support, sample](const std::uint8_t* data, std::size_t size, FlatRow& row) {

@@ -10,8 +10,10 @@
 
 int main(int argc, char** argv) {
   std::string file, out_dir;
-  CLI::App app("Writes one CSV per recorded topic (OUTDIR/walk.sensor.state.csv, ...): log_time_ns, "
-               "publish_time_ns, then every field flattened, e.g. feet[0].ankle_wrench.force.z.", "walk_export");
+  CLI::App app(
+      "Writes one CSV per recorded topic (OUTDIR/walk.sensor.state.csv, ...): log_time_ns, "
+      "publish_time_ns, then every field flattened, e.g. feet[0].ankle_wrench.force.z.",
+      "walk_export");
   walk::runtime::set_up_command_line(app);
   app.add_option("FILE.mcap", file, "the recording")->required();
   app.add_option("OUTDIR", out_dir, "folder for the CSV files (created; existing files are replaced)")->required();
@@ -32,7 +34,8 @@ int main(int argc, char** argv) {
     if (topic.file.empty()) {
       std::printf("%-30s no rows%s\n", topic.topic.c_str(), topic.undecodable ? " (undecodable)" : "");
     } else {
-      std::printf("%-30s %8llu rows -> %s\n", topic.topic.c_str(), static_cast<unsigned long long>(topic.rows), topic.file.c_str());
+      std::printf("%-30s %8llu rows -> %s\n", topic.topic.c_str(), static_cast<unsigned long long>(topic.rows),
+                  topic.file.c_str());
     }
     if (topic.undecodable > 0) {
       std::fprintf(stderr, "walk_export: %s: %llu messages did not decode\n", topic.topic.c_str(),

@@ -26,9 +26,11 @@ struct PlayArgs {
 std::optional<PlayArgs> parse_args(int argc, char** argv, int& exit_code) {
   PlayArgs args;
   std::string topics;
-  CLI::App app("Re-publishes a recording on its topics (WALK_DOMAIN_ID as every process). By default every "
-               "recorded topic is played except walk/node/request and walk/planner/command, which would act on "
-               "a live system (name them in --topics, or '*', to play them too).", "walk_play");
+  CLI::App app(
+      "Re-publishes a recording on its topics (WALK_DOMAIN_ID as every process). By default every "
+      "recorded topic is played except walk/node/request and walk/planner/command, which would act on "
+      "a live system (name them in --topics, or '*', to play them too).",
+      "walk_play");
   runtime::set_up_command_line(app);
   app.add_option("FILE.mcap", args.file, "the recording")->required();
   auto* rate = app.add_option("--rate", args.options.rate, "playback speed factor")->check(runtime::number_above(0.0));
@@ -65,7 +67,8 @@ int main(int argc, char** argv) {
     if (!played) throw std::runtime_error(played.status().message());
     const auto& report = played.value();
     for (const auto& topic : report.skipped_topics) std::fprintf(stderr, "walk_play: not played: %s\n", topic.c_str());
-    for (const auto& topic : report.topics_without_reader) std::fprintf(stderr, "walk_play: no reader on %s\n", topic.c_str());
+    for (const auto& topic : report.topics_without_reader)
+      std::fprintf(stderr, "walk_play: no reader on %s\n", topic.c_str());
     std::printf("walk_play: %llu messages written, %llu refused, %llu not acknowledged%s\n",
                 static_cast<unsigned long long>(report.written), static_cast<unsigned long long>(report.failed),
                 static_cast<unsigned long long>(report.unacknowledged), report.interrupted ? " (interrupted)" : "");

@@ -41,7 +41,8 @@ Player::Player(walk::runtime::Participant& participant, const mcap::McapReader& 
       skipped_.push_back(channel.topic);
       continue;
     }
-    writers_[id] = std::make_unique<RawTopicWriter>(participant, publisher_, channel.topic, schema->name, profile_of(channel));
+    writers_[id] =
+        std::make_unique<RawTopicWriter>(participant, publisher_, channel.topic, schema->name, profile_of(channel));
   }
   bool any = false;
   for (const auto& writer : writers_) any = any || writer != nullptr;

@@ -24,7 +24,8 @@ std::uint64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
 
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
 dds::DataReaderQos recorder_qos(const walk::topics::TopicInfo& topic) {
@@ -59,7 +60,11 @@ bool stamp_tick(const std::uint8_t* payload, std::size_t size, std::uint64_t& ti
 RawTopicReader::RawTopicReader(walk::runtime::Participant& participant, dds::Subscriber* subscriber,
                                const walk::topics::TopicInfo& topic, std::uint16_t channel_id, RecordQueue& queue,
                                const std::atomic<bool>& recording, OnTick on_tick)
-    : subscriber_(subscriber), topic_(topic.topic), channel_id_(channel_id), queue_(queue), recording_(recording),
+    : subscriber_(subscriber),
+      topic_(topic.topic),
+      channel_id_(channel_id),
+      queue_(queue),
+      recording_(recording),
       on_tick_(std::move(on_tick)) {
   dds::Topic* dds_topic = participant.topic(topic_, raw_type_support(topic.type_name));
   reader_ = subscriber_->create_datareader(dds_topic, recorder_qos(topic), this);

@@ -31,7 +31,8 @@ dds::DataWriterQos player_qos(walk::runtime::QosProfile profile) {
 }
 
 eprosima::fastrtps::Time_t time_of(std::uint64_t ns) {
-  return eprosima::fastrtps::Time_t(static_cast<int32_t>(ns / 1000000000ull), static_cast<uint32_t>(ns % 1000000000ull));
+  return eprosima::fastrtps::Time_t(static_cast<int32_t>(ns / 1000000000ull),
+                                    static_cast<uint32_t>(ns % 1000000000ull));
 }
 
 }  // namespace

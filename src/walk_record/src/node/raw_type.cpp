@@ -30,7 +30,8 @@ class BorrowedPayload {
   rtps::SerializedPayload_t payload_;
 };
 
-template <class T> std::unique_ptr<TopicDataType> make() {
+template <class T>
+std::unique_ptr<TopicDataType> make() {
   return std::make_unique<typename walk::msg::TypeSupportOf<T>::type>();
 }
 

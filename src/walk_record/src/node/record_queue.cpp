@@ -32,7 +32,8 @@ bool RecordQueue::push(const QueuedMessage& header, const std::uint8_t* data, st
 bool RecordQueue::take(RecordBatch& out, double timeout_s) {
   out.clear();
   std::unique_lock<std::mutex> lock(mutex_);
-  ready_.wait_for(lock, std::chrono::duration<double>(timeout_s), [this] { return closed_ || pending_.bytes.size() > max_pending_bytes_ / 2; });
+  ready_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                  [this] { return closed_ || pending_.bytes.size() > max_pending_bytes_ / 2; });
   if (closed_ && pending_.messages.empty()) return false;
   std::swap(out, pending_);
   return true;

@@ -34,8 +34,8 @@ walk_record::mcap::Compression compression_named(const std::string& name) {
 
 RecorderOptions read_options(const config::ConfigReader& cfg, bool& overwrite) {
   RecorderOptions options;
-  options.output_path = walk_record::node::expand_output_path(cfg.text_or("output", "runs/recording-{stamp}.mcap"),
-                                                              std::time(nullptr));
+  options.output_path =
+      walk_record::node::expand_output_path(cfg.text_or("output", "runs/recording-{stamp}.mcap"), std::time(nullptr));
   overwrite = cfg.flag_or("overwrite", false);
   std::vector<std::string> allow, block;
   if (cfg.has("topics")) {
@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
     node.on_deactivate([&] { recorder.set_recording(false); });
     node.configured();
     recorder.set_recording(node.active());
-    std::fprintf(stderr, "walk_record: recording %zu topics to %s\n", recorder.counts().size(), options.output_path.c_str());
+    std::fprintf(stderr, "walk_record: recording %zu topics to %s\n", recorder.counts().size(),
+                 options.output_path.c_str());
 
     std::uint64_t dropped_reported = 0;
     const int code = node.spin([&] {
@@ -134,7 +135,8 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(c.lost));
     }
     if (!closed) {
-      std::fprintf(stderr, "walk_record: closing %s failed: %s\n", options.output_path.c_str(), closed.message().c_str());
+      std::fprintf(stderr, "walk_record: closing %s failed: %s\n", options.output_path.c_str(),
+                   closed.message().c_str());
       return 1;
     }
     std::fprintf(stderr, "walk_record: closed %s (%llu dropped, %llu lost upstream)\n", options.output_path.c_str(),

@@ -75,7 +75,8 @@ std::vector<LeftoverRecovery> recover_leftovers(const std::string& directory) {
   if (!fs::is_directory(directory, error)) return out;
   std::vector<std::string> leftovers;
   for (const auto& entry : fs::directory_iterator(directory, error)) {
-    if (entry.is_regular_file() && ends_with(entry.path().string(), kTmpSuffix)) leftovers.push_back(entry.path().string());
+    if (entry.is_regular_file() && ends_with(entry.path().string(), kTmpSuffix))
+      leftovers.push_back(entry.path().string());
   }
   const std::set<std::string> open_files = leftovers.empty() ? std::set<std::string>{} : files_open_anywhere();
   for (const std::string& tmp : leftovers) {

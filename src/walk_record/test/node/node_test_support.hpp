@@ -12,14 +12,16 @@
 namespace walk_record::node::test {
 
 // The bytes a typed DataWriter puts on the wire for `sample` (encapsulation header included).
-template <class T> std::vector<std::uint8_t> serialized(const T& sample) {
+template <class T>
+std::vector<std::uint8_t> serialized(const T& sample) {
   typename walk::msg::TypeSupportOf<T>::type support;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(support.m_typeSize);
   if (!support.serialize(const_cast<T*>(&sample), &payload)) throw std::runtime_error("serialize failed");
   return std::vector<std::uint8_t>(payload.data, payload.data + payload.length);
 }
 
-template <class T> T deserialized(const std::uint8_t* data, std::size_t size) {
+template <class T>
+T deserialized(const std::uint8_t* data, std::size_t size) {
   typename walk::msg::TypeSupportOf<T>::type support;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
   std::copy(data, data + size, payload.data);
@@ -29,7 +31,8 @@ template <class T> T deserialized(const std::uint8_t* data, std::size_t size) {
   return sample;
 }
 
-template <class Pred> bool eventually(Pred pred, double timeout_s = 10.0) {
+template <class Pred>
+bool eventually(Pred pred, double timeout_s = 10.0) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!pred()) {
     if (std::chrono::steady_clock::now() > until) return false;

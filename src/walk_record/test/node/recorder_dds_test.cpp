@@ -118,7 +118,8 @@ TEST(RecorderDds, PlayerRepublishesWhatTypedReadersDecode) {
     ASSERT_TRUE(writer.open(path).is_ok());
     const auto sensor_schema = writer.add_schema("walk::msg::SensorState", "omgidl", walk::msg::idl_text());
     const auto correction_schema = writer.add_schema("walk::msg::Correction", "omgidl", walk::msg::idl_text());
-    const auto sensor = writer.add_channel(sensor_schema.value(), "walk/sensor/state", "cdr", {{"qos_profile", "control_loop"}});
+    const auto sensor =
+        writer.add_channel(sensor_schema.value(), "walk/sensor/state", "cdr", {{"qos_profile", "control_loop"}});
     const auto correction = writer.add_channel(correction_schema.value(), "walk/control/correction", "cdr");
     for (std::uint64_t tick = 0; tick < 100; ++tick) {
       const auto s = test::serialized(bench::sensor_state(tick));
@@ -138,13 +139,13 @@ TEST(RecorderDds, PlayerRepublishesWhatTypedReadersDecode) {
                                                  std::lock_guard<std::mutex> lock(mutex);
                                                  sensors.push_back(s);
                                                });
-  Reader<walk::msg::Correction> correction_reader(system, walk::topics::kCorrection, QosProfile::kControlLoop,
-                                                  [&](const walk::msg::Correction& c) {
-                                                    std::lock_guard<std::mutex> lock(mutex);
-                                                    const int source = static_cast<int>(c.stamp().tick() % 2);
-                                                    corrections_match = corrections_match && c == bench::correction(c.stamp().tick(), source);
-                                                    ++corrections_by_source[c.source().to_string()];
-                                                  });
+  Reader<walk::msg::Correction> correction_reader(
+      system, walk::topics::kCorrection, QosProfile::kControlLoop, [&](const walk::msg::Correction& c) {
+        std::lock_guard<std::mutex> lock(mutex);
+        const int source = static_cast<int>(c.stamp().tick() % 2);
+        corrections_match = corrections_match && c == bench::correction(c.stamp().tick(), source);
+        ++corrections_by_source[c.source().to_string()];
+      });
   Participant playing("test_player", kDomain + 1);
   mcap::McapReader reader;
   ASSERT_TRUE(reader.open(path).is_ok());
@@ -182,7 +183,8 @@ TEST(RecorderDds, PlayerKeepsRecordedSpacingScaledByRate) {
     const auto channel = writer.add_channel(schema.value(), "walk/commander/joint_command", "cdr");
     for (std::uint64_t tick = 0; tick < 50; ++tick) {
       const auto bytes = test::serialized(bench::joint_command(tick));
-      ASSERT_TRUE(writer.write(channel.value(), 0, 5000000000 + kSpacing_ns * tick, 1, bytes.data(), bytes.size()).is_ok());
+      ASSERT_TRUE(
+          writer.write(channel.value(), 0, 5000000000 + kSpacing_ns * tick, 1, bytes.data(), bytes.size()).is_ok());
     }
     ASSERT_TRUE(writer.close().is_ok());
   }

@@ -17,11 +17,13 @@
 
 namespace walk::runtime {
 
-template <class T> eprosima::fastdds::dds::TypeSupport type_support() {
+template <class T>
+eprosima::fastdds::dds::TypeSupport type_support() {
   return eprosima::fastdds::dds::TypeSupport(new typename walk::msg::TypeSupportOf<T>::type());
 }
 
-template <class T> class Writer : public eprosima::fastdds::dds::DataWriterListener {
+template <class T>
+class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
   Writer(Participant& participant, const std::string& topic, QosProfile profile) : participant_(participant) {
     writer_ = participant.create_writer(participant.topic(topic, type_support<T>()), profile, this);
@@ -59,7 +61,8 @@ template <class T> class Writer : public eprosima::fastdds::dds::DataWriterListe
   std::atomic<int> matched_{0};
 };
 
-template <class T> class Reader : public eprosima::fastdds::dds::DataReaderListener {
+template <class T>
+class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using OnSample = std::function<void(const T&)>;
   // Called with the key fields filled when an instance lost all its writers (keyed types only).

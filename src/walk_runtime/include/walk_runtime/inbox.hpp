@@ -7,7 +7,8 @@
 
 namespace walk::runtime {
 
-template <class T, std::size_t Capacity = 16> class Inbox {
+template <class T, std::size_t Capacity = 16>
+class Inbox {
  public:
   void push(const T& message) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -21,7 +22,8 @@ template <class T, std::size_t Capacity = 16> class Inbox {
   }
   // Calls `handle` for each queued message, oldest first, outside of the DDS thread's way: the lock is
   // held only to copy one message out.
-  template <class F> void drain(F&& handle) {
+  template <class F>
+  void drain(F&& handle) {
     for (;;) {
       {
         std::lock_guard<std::mutex> lock(mutex_);

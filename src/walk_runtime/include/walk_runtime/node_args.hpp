@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "walk_interfaces/topics.hpp"
 #include "walk_config/overrides.hpp"
+#include "walk_interfaces/topics.hpp"
 
 namespace walk::runtime {
 
@@ -13,7 +13,7 @@ struct NodeOptions {
   std::string name;
   std::string config_path;  // empty: defaults only
   std::vector<config::Override> overrides;
-  bool start_active = true;  // --inactive: configure, then wait for `walkctl enable`
+  bool start_active = true;                                    // --inactive: configure, then wait for `walkctl enable`
   walk::msg::NodeRole role = walk::msg::NodeRole::ROLE_OTHER;  // set by the process, not the command line
 };
 

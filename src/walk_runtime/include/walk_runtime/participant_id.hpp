@@ -24,7 +24,8 @@ std::uint32_t user_unicast_port(int domain_id, int participant_id);
 // `start` (wrapping); ids whose metatraffic port equals a domain's discovery multicast port are skipped.
 // Returns -1 (let Fast DDS choose) when the domain's port range leaves no room or every id is taken.
 inline constexpr int kMaxParticipantIds = 1000;
-int choose_participant_id(int domain_id, std::uint32_t start, const std::function<bool(std::uint32_t port)>& port_taken);
+int choose_participant_id(int domain_id, std::uint32_t start,
+                          const std::function<bool(std::uint32_t port)>& port_taken);
 
 // The same for this machine: a port is taken while its segment file exists in `shm_dir`, or once this
 // process has handed it out (thread-safe).

@@ -21,7 +21,7 @@ inline constexpr double kControlDeadline_s = 1.0;
 inline constexpr double kLivelinessLease_s = 0.5;
 inline constexpr int kControlLoopHistoryDepth = 32;
 inline constexpr double kReliableHeartbeatPeriod_s = 0.1;  // RTPS heartbeat of reliable writers
-inline constexpr double kDiscoveryAnnouncement_s = 0.5;  // participant announcements
-inline constexpr int kMaxInstances = 256;  // nodes per keyed state topic (NodeStatus)
+inline constexpr double kDiscoveryAnnouncement_s = 0.5;    // participant announcements
+inline constexpr int kMaxInstances = 256;                  // nodes per keyed state topic (NodeStatus)
 
 }  // namespace walk::runtime

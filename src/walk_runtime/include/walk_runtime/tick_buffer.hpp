@@ -7,7 +7,8 @@
 
 namespace walk::runtime {
 
-template <class T, std::size_t N = 8> class TickBuffer {
+template <class T, std::size_t N = 8>
+class TickBuffer {
  public:
   void put(std::uint64_t tick, const T& message) {
     Slot& slot = slots_[tick % N];

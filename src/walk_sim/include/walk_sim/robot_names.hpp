@@ -19,8 +19,7 @@ inline constexpr const char* kImuFrame = "imu";
 inline constexpr std::array<const char*, kFootCount> kFootLinks = {"r_foot", "l_foot"};
 inline constexpr std::array<const char*, kFootCount> kSoleFrames = {"r_sole", "l_sole"};
 inline constexpr std::array<const char*, kFootCount> kFtFrames = {"r_ft", "l_ft"};
-inline constexpr std::array<std::array<const char*, kCornerCount>, kFootCount> kBumpFrames = {{
-    {"r_bump_A", "r_bump_B", "r_bump_C", "r_bump_D"},
-    {"l_bump_A", "l_bump_B", "l_bump_C", "l_bump_D"}}};
+inline constexpr std::array<std::array<const char*, kCornerCount>, kFootCount> kBumpFrames = {
+    {{"r_bump_A", "r_bump_B", "r_bump_C", "r_bump_D"}, {"l_bump_A", "l_bump_B", "l_bump_C", "l_bump_D"}}};
 
 }  // namespace walk_sim

@@ -32,8 +32,8 @@ struct SensorSample {
   std::array<std::array<double, kCornerCount>, kFootCount> bump_compression_m{};
   std::array<std::array<bool, kCornerCount>, kFootCount> bump_valid{};
   QuatWxyz imu_orientation_wxyz{1, 0, 0, 0};  ///< pelvis in world
-  Vec3 imu_angular_velocity_rad_s{};           ///< pelvis axes
-  Vec3 imu_linear_acceleration_m_s2{};         ///< specific force, pelvis axes (+9.81 z at rest)
+  Vec3 imu_angular_velocity_rad_s{};          ///< pelvis axes
+  Vec3 imu_linear_acceleration_m_s2{};        ///< specific force, pelvis axes (+9.81 z at rest)
 };
 
 /// Simulator-only truth: never an input to a controller.
@@ -43,7 +43,7 @@ struct GroundTruth {
   Pose base_in_world;
   Vec3 base_linear_velocity_world_m_s{};
   Vec3 base_angular_velocity_world_rad_s{};
-  Vec3 com_world_m{};  ///< whole-body centre of mass
+  Vec3 com_world_m{};                                    ///< whole-body centre of mass
   std::array<double, kJointCount> joint_position_rad{};  ///< true joint angles
   /// Sum of the contact forces on each foot, world axes, torque about that foot's ankle origin.
   std::array<Wrench, kFootCount> contact_wrench_world{};

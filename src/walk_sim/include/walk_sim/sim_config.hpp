@@ -51,8 +51,8 @@ inline std::string flex_joint_name(const char* joint) { return std::string(joint
 
 /// Sole-ground contact, MuJoCo soft-constraint parameters.
 struct ContactParams {
-  double solref_timeconst_s = 0.004;  ///< >= 2 timesteps at 1 kHz (MuJoCo's stability rule)
-  double solref_dampratio = 1.0;      ///< critically damped: no bounce
+  double solref_timeconst_s = 0.004;                ///< >= 2 timesteps at 1 kHz (MuJoCo's stability rule)
+  double solref_dampratio = 1.0;                    ///< critically damped: no bounce
   std::array<double, 3> solimp{0.95, 0.99, 0.001};  ///< dmin, dmax, width [m]
   /// MuJoCo's soft friction lets a loaded sole creep under a torque well inside the friction cone
   /// (measured: 1-3 deg of stance-foot yaw per step from the swing leg's reaction); the noslip

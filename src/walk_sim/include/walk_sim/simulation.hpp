@@ -37,8 +37,7 @@ class Simulation {
   /// Places the robot at rest in `standing_pose` (joint targets too), base upright above (x, y),
   /// lowered so that the lowest sole point touches the true ground plane (obstacles ignored).
   /// Re-seeds the sensor noise, so runs after reset() are reproducible.
-  void reset(const std::array<double, kJointCount>& standing_pose_rad, double base_x_m = 0.0,
-             double base_y_m = 0.0);
+  void reset(const std::array<double, kJointCount>& standing_pose_rad, double base_x_m = 0.0, double base_y_m = 0.0);
   /// Teleports the robot to a base pose and true joint angles, at rest, with the drivers holding
   /// them (for tests and scenario set-up; the physics resumes from there).
   void place(const Pose& base_in_world, const std::array<double, kJointCount>& joint_true_rad);

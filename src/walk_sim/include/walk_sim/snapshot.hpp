@@ -12,8 +12,8 @@ namespace walk_sim {
 struct CameraParams {
   std::array<double, 3> lookat_m{0.0, 0.0, 0.45};
   double distance_m = 2.2;
-  double azimuth_deg = 135.0;   ///< about world z, 0 = looking along +x
-  double elevation_deg = -15.0; ///< negative looks down
+  double azimuth_deg = 135.0;    ///< about world z, 0 = looking along +x
+  double elevation_deg = -15.0;  ///< negative looks down
 };
 
 /// Renders the current state to an RGB PNG. width/height at most 1920 x 1080 (the model's

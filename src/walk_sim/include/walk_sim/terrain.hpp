@@ -31,9 +31,9 @@ struct WedgeObstacle {
   double centre_x_m = 0.0;
   double centre_y_m = 0.0;
   double yaw_rad = 0.0;
-  double length_m = 0.15;  ///< horizontal run along the rise direction
-  double width_m = 0.3;    ///< across the rise direction
-  double height_m = 0.025; ///< height of the high edge above the ground
+  double length_m = 0.15;   ///< horizontal run along the rise direction
+  double width_m = 0.3;     ///< across the rise direction
+  double height_m = 0.025;  ///< height of the high edge above the ground
   WedgeRise rise = WedgeRise::AlongX;
   double friction = 1.0;
 
@@ -41,16 +41,16 @@ struct WedgeObstacle {
 };
 
 /// A wedge of the given height and slope (the run follows from them).
-WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, double width_m,
-                         double height_m, double slope_rad, WedgeRise rise, double friction = 1.0);
+WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, double width_m, double height_m,
+                         double slope_rad, WedgeRise rise, double friction = 1.0);
 
 /// Seeded jitter applied once when the terrain is built. Uniform in [-range, +range].
 struct TerrainRandomisation {
   bool enabled = false;
   std::uint32_t seed = 0;
-  double position_range_m = 0.0;   ///< on centre x and y
-  double height_range_m = 0.0;     ///< on every obstacle height (kept >= 1 mm)
-  double slope_range_rad = 0.0;    ///< on wedge slopes (height kept, run recomputed)
+  double position_range_m = 0.0;  ///< on centre x and y
+  double height_range_m = 0.0;    ///< on every obstacle height (kept >= 1 mm)
+  double slope_range_rad = 0.0;   ///< on wedge slopes (height kept, run recomputed)
 };
 
 /// An uneven floor: strips across the path (along world y), each raised by a seeded random height in
@@ -65,9 +65,9 @@ struct GroundUnevenness {
 };
 
 struct Terrain {
-  double ground_height_error_m = 0.0;  ///< true ground z beyond the ramp (the plan assumes 0)
-  double ground_error_start_x_m = 0.2; ///< x0: where the ground starts to leave z = 0
-  double ground_error_ramp_m = 0.5;    ///< over this run it reaches the error (a gentle slope)
+  double ground_height_error_m = 0.0;   ///< true ground z beyond the ramp (the plan assumes 0)
+  double ground_error_start_x_m = 0.2;  ///< x0: where the ground starts to leave z = 0
+  double ground_error_ramp_m = 0.5;     ///< over this run it reaches the error (a gentle slope)
   GroundUnevenness unevenness;
   double ground_friction = 1.0;
   std::vector<BoxObstacle> boxes;

@@ -11,7 +11,9 @@
 namespace walk_sim::node {
 
 DdsTickSink::DdsTickSink(walk::runtime::NodeRuntime& node, const Simulation& sim, std::vector<Snapshot> snapshots)
-    : node_(node), sim_(sim), snapshots_(std::move(snapshots)),
+    : node_(node),
+      sim_(sim),
+      snapshots_(std::move(snapshots)),
       sensor_writer_(node.dds(), walk::topics::kSensorState, walk::runtime::QosProfile::kControlLoop),
       truth_writer_(node.dds(), walk::topics::kGroundTruth, walk::runtime::QosProfile::kControlLoop) {
   std::sort(snapshots_.begin(), snapshots_.end(),
@@ -41,9 +43,7 @@ void DdsTickSink::holding_measured() {
   std::fprintf(stderr, "[%s] no new command: holding the measured joint positions\n", node_.name().c_str());
 }
 
-void DdsTickSink::diverged(std::uint64_t tick) {
-  node_.fail("physics diverged at tick " + std::to_string(tick));
-}
+void DdsTickSink::diverged(std::uint64_t tick) { node_.fail("physics diverged at tick " + std::to_string(tick)); }
 
 void DdsTickSink::flush() {
   sensor_writer_.wait_for_acks(1.0);

@@ -13,8 +13,7 @@ using walk::config::ConfigReader;
 constexpr double kDegToRad = M_PI / 180.0;
 
 std::array<double, kJointCount> joint_array(const ConfigReader& cfg, const std::string& key,
-                                            const std::array<double, kJointCount>& fallback,
-                                            double min, double max) {
+                                            const std::array<double, kJointCount>& fallback, double min, double max) {
   if (!cfg.has(key)) {
     cfg.number_or(key, 0.0, min, max);  // marks the key as read
     return fallback;
@@ -177,7 +176,7 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
                       std::to_string(c.control_rate_hz));
   }
   c.timing = root.choice_or("timing", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? Timing::Lockstep
-                                                                                        : Timing::Realtime;
+                                                                                          : Timing::Realtime;
   c.urdf_path = root.text_or("urdf", c.urdf_path);
   c.scenario_path = root.text_or("scenario", "");
   c.max_sim_time_s = root.number_or("max_sim_time_s", 0.0, 0.0, 1e6);

@@ -21,7 +21,11 @@ Clock::duration seconds(double s) {
 
 SimDriver::SimDriver(const SimNodeConfig& config, Simulation& sim, const JointArray& initial_pose,
                      const JointRanges& ranges, const Vec3& sole_in_foot_m, TickSink& sink)
-    : config_(config), sim_(sim), initial_pose_(initial_pose), ranges_(ranges), sole_in_foot_m_(sole_in_foot_m),
+    : config_(config),
+      sim_(sim),
+      initial_pose_(initial_pose),
+      ranges_(ranges),
+      sole_in_foot_m_(sole_in_foot_m),
       sink_(sink) {
   if (config_.max_sim_time_s > 0.0) {
     max_ticks_ = static_cast<std::uint64_t>(std::llround(config_.max_sim_time_s * config_.control_rate_hz));

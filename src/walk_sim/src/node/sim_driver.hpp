@@ -35,8 +35,8 @@ class TickSink {
 
 class SimDriver {
  public:
-  SimDriver(const SimNodeConfig& config, Simulation& sim, const JointArray& initial_pose,
-            const JointRanges& ranges, const Vec3& sole_in_foot_m, TickSink& sink);
+  SimDriver(const SimNodeConfig& config, Simulation& sim, const JointArray& initial_pose, const JointRanges& ranges,
+            const Vec3& sole_in_foot_m, TickSink& sink);
 
   /// Resets the robot to the initial pose at the scenario placement and publishes tick 0.
   void start(Clock::time_point now);

@@ -31,16 +31,20 @@ int main(int argc, char** argv) {
         return std::string();
       };
     };
-    node.parameters().declare({"stiffness_scale", "", 0.2, 5.0, true, "factor on every joint's PD kp"},
-                              [&] { return kp_scale; }, scale_setter(kp_scale));
-    node.parameters().declare({"damping_scale", "", 0.2, 5.0, true, "factor on every joint's PD kd"},
-                              [&] { return kd_scale; }, scale_setter(kd_scale));
+    node.parameters().declare(
+        {"stiffness_scale", "", 0.2, 5.0, true, "factor on every joint's PD kp"}, [&] { return kp_scale; },
+        scale_setter(kp_scale));
+    node.parameters().declare(
+        {"damping_scale", "", 0.2, 5.0, true, "factor on every joint's PD kd"}, [&] { return kd_scale; },
+        scale_setter(kd_scale));
     double compliance_scale = config.sim.compliance.scale;
     node.parameters().declare(
-        {"compliance_scale", "", 0.0, 5.0, true, "structural compliance / its calibrated value (0 = rigid, at start only)"},
+        {"compliance_scale", "", 0.0, 5.0, true,
+         "structural compliance / its calibrated value (0 = rigid, at start only)"},
         [&] { return compliance_scale; },
         [&](double value) {
-          if (config.sim.compliance.scale <= 0.0) return std::string("built rigid (compliance.scale 0): restart to add it");
+          if (config.sim.compliance.scale <= 0.0)
+            return std::string("built rigid (compliance.scale 0): restart to add it");
           if (value <= 0.0) return std::string("0 (rigid) only at start: set compliance.scale 0 in the config");
           compliance_scale = value;
           sim.set_compliance_scale(value);
@@ -67,9 +71,9 @@ int main(int argc, char** argv) {
                                                    [&](const msg::NodeStatus& s) { statuses.push(s), wake(); });
     runtime::Reader<msg::LauncherStatus> table_reader(node.dds(), topics::kLauncherStatus, runtime::QosProfile::kState,
                                                       [&](const msg::LauncherStatus& t) { tables.push(t), wake(); });
-    runtime::Reader<msg::RecordProgress> progress_reader(node.dds(), topics::kRecordProgress,
-                                                         runtime::QosProfile::kControlLoop,
-                                                         [&](const msg::RecordProgress& p) { progress.push(p), wake(); });
+    runtime::Reader<msg::RecordProgress> progress_reader(
+        node.dds(), topics::kRecordProgress, runtime::QosProfile::kControlLoop,
+        [&](const msg::RecordProgress& p) { progress.push(p), wake(); });
     const auto recorders = [&] { return progress_reader.alive_writers(); };
     const auto take_gate_inputs = [&] {
       statuses.drain([&](const msg::NodeStatus& s) { gate.roll().on_status(s); });
@@ -81,21 +85,23 @@ int main(int argc, char** argv) {
     bool started = false;
     const double idle_s = config.timing == Timing::Realtime ? 0.25 * config.tick_period_s() : 0.01;
     bool readers_ready = config.start_after_readers == 0;
-    const int code = node.spin([&] {
-      take_gate_inputs();
-      if (!started) {
-        std::string why;
-        if (lockstep && !gate.may_start(Clock::now(), recorders(), why)) return;
-        if (!why.empty()) std::fprintf(stderr, "[%s] lockstep start: %s\n", node.name().c_str(), why.c_str());
-        driver.start(Clock::now());
-        started = true;
-      }
-      commands.drain([&](const msg::JointCommand& c) { driver.on_command(c); });
-      readers_ready = readers_ready || sink.sensor_readers() >= config.start_after_readers;
-      const bool may_step = !lockstep || gate.may_step(driver.tick(), recorders());
-      driver.update(Clock::now(), node.active() && readers_ready, may_step);
-      if (driver.finished()) node.loop().request_stop();
-    }, idle_s);
+    const int code = node.spin(
+        [&] {
+          take_gate_inputs();
+          if (!started) {
+            std::string why;
+            if (lockstep && !gate.may_start(Clock::now(), recorders(), why)) return;
+            if (!why.empty()) std::fprintf(stderr, "[%s] lockstep start: %s\n", node.name().c_str(), why.c_str());
+            driver.start(Clock::now());
+            started = true;
+          }
+          commands.drain([&](const msg::JointCommand& c) { driver.on_command(c); });
+          readers_ready = readers_ready || sink.sensor_readers() >= config.start_after_readers;
+          const bool may_step = !lockstep || gate.may_step(driver.tick(), recorders());
+          driver.update(Clock::now(), node.active() && readers_ready, may_step);
+          if (driver.finished()) node.loop().request_stop();
+        },
+        idle_s);
 
     // Lockstep: the recording holds the last tick before the simulator leaves (at most 5 s).
     const auto until = Clock::now() + std::chrono::seconds(5);

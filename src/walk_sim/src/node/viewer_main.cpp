@@ -66,31 +66,33 @@ int main(int argc, char** argv) {
                                                    [&](const msg::GroundTruth& g) { truths.push(g); });
     node.configured();
     unsigned long frames = 0;
-    const int code = node.spin([&] {
-      sensors.drain([&](const msg::SensorState& s) {
-        for (std::size_t j = 0; j < walk_sim::kJointNames.size(); ++j) {
-          d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, walk_sim::kJointNames[j])]] = s.joint_position()[j];
-        }
-        node.record_tick(s.stamp().tick());
-      });
-      truths.drain([&](const msg::GroundTruth& g) {
-        const auto& p = g.base_pose();
-        const double qpos[7] = {p.position().x(), p.position().y(), p.position().z(), p.orientation().w(),
-                                p.orientation().x(), p.orientation().y(), p.orientation().z()};
-        for (int i = 0; i < 7; ++i) d->qpos[i] = qpos[i];
-      });
-      mj_kinematics(m, d);
-      for (int i = 0; i < 3; ++i) window.camera.lookat[i] = d->qpos[i];
-      window.camera.lookat[2] = 0.4;
-      mjrRect viewport{0, 0, 0, 0};
-      glfwGetFramebufferSize(window.handle, &viewport.width, &viewport.height);
-      mjv_updateScene(m, d, &window.option, nullptr, &window.camera, mjCAT_ALL, &window.scene);
-      mjr_render(viewport, &window.scene, &window.context);
-      glfwSwapBuffers(window.handle);
-      glfwPollEvents();
-      ++frames;
-      if (glfwWindowShouldClose(window.handle)) node.loop().request_stop();
-    }, 1.0 / 60.0);
+    const int code = node.spin(
+        [&] {
+          sensors.drain([&](const msg::SensorState& s) {
+            for (std::size_t j = 0; j < walk_sim::kJointNames.size(); ++j) {
+              d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, walk_sim::kJointNames[j])]] = s.joint_position()[j];
+            }
+            node.record_tick(s.stamp().tick());
+          });
+          truths.drain([&](const msg::GroundTruth& g) {
+            const auto& p = g.base_pose();
+            const double qpos[7] = {p.position().x(),    p.position().y(),    p.position().z(),   p.orientation().w(),
+                                    p.orientation().x(), p.orientation().y(), p.orientation().z()};
+            for (int i = 0; i < 7; ++i) d->qpos[i] = qpos[i];
+          });
+          mj_kinematics(m, d);
+          for (int i = 0; i < 3; ++i) window.camera.lookat[i] = d->qpos[i];
+          window.camera.lookat[2] = 0.4;
+          mjrRect viewport{0, 0, 0, 0};
+          glfwGetFramebufferSize(window.handle, &viewport.width, &viewport.height);
+          mjv_updateScene(m, d, &window.option, nullptr, &window.camera, mjCAT_ALL, &window.scene);
+          mjr_render(viewport, &window.scene, &window.context);
+          glfwSwapBuffers(window.handle);
+          glfwPollEvents();
+          ++frames;
+          if (glfwWindowShouldClose(window.handle)) node.loop().request_stop();
+        },
+        1.0 / 60.0);
     std::fprintf(stderr, "[%s] drew %lu frames\n", node.name().c_str(), frames);
     mjv_freeScene(&window.scene);
     mjr_freeContext(&window.context);

@@ -20,23 +20,39 @@ std::string to_text(const msg::LauncherStatus& m);
 std::string to_text(const msg::RecordProgress& m);
 const char* state_text(msg::NodeState state);
 
-template <class T> struct TypeTag { using type = T; };
+template <class T>
+struct TypeTag {
+  using type = T;
+};
 
 // Calls f(TypeTag<T>{}) with the type of `topic`; false when the topic is not one of the system's.
-template <class F> bool with_topic_type(const std::string& topic, F&& f) {
+template <class F>
+bool with_topic_type(const std::string& topic, F&& f) {
   using namespace walk::topics;
-  if (topic == kSensorState) f(TypeTag<msg::SensorState>{});
-  else if (topic == kGroundTruth) f(TypeTag<msg::GroundTruth>{});
-  else if (topic == kGaitReference) f(TypeTag<msg::GaitReference>{});
-  else if (topic == kWalkCommand) f(TypeTag<msg::WalkCommand>{});
-  else if (topic == kCorrection || topic == kAppliedCorrection) f(TypeTag<msg::Correction>{});
-  else if (topic == kJointCommand) f(TypeTag<msg::JointCommand>{});
-  else if (topic == kNodeStatus) f(TypeTag<msg::NodeStatus>{});
-  else if (topic == kRequest) f(TypeTag<msg::Request>{});
-  else if (topic == kReply) f(TypeTag<msg::Reply>{});
-  else if (topic == kLauncherStatus) f(TypeTag<msg::LauncherStatus>{});
-  else if (topic == kRecordProgress) f(TypeTag<msg::RecordProgress>{});
-  else return false;
+  if (topic == kSensorState)
+    f(TypeTag<msg::SensorState>{});
+  else if (topic == kGroundTruth)
+    f(TypeTag<msg::GroundTruth>{});
+  else if (topic == kGaitReference)
+    f(TypeTag<msg::GaitReference>{});
+  else if (topic == kWalkCommand)
+    f(TypeTag<msg::WalkCommand>{});
+  else if (topic == kCorrection || topic == kAppliedCorrection)
+    f(TypeTag<msg::Correction>{});
+  else if (topic == kJointCommand)
+    f(TypeTag<msg::JointCommand>{});
+  else if (topic == kNodeStatus)
+    f(TypeTag<msg::NodeStatus>{});
+  else if (topic == kRequest)
+    f(TypeTag<msg::Request>{});
+  else if (topic == kReply)
+    f(TypeTag<msg::Reply>{});
+  else if (topic == kLauncherStatus)
+    f(TypeTag<msg::LauncherStatus>{});
+  else if (topic == kRecordProgress)
+    f(TypeTag<msg::RecordProgress>{});
+  else
+    return false;
   return true;
 }
 

@@ -26,9 +26,9 @@ std::string csv_cell(const std::string& text);
 
 struct TopicExport {
   std::string topic;
-  std::string file;              // empty: topic not exported (unknown type)
+  std::string file;  // empty: topic not exported (unknown type)
   std::uint64_t rows = 0;
-  std::uint64_t undecodable = 0; // messages left out because they did not decode
+  std::uint64_t undecodable = 0;  // messages left out because they did not decode
 };
 
 // Writes OUT_DIR/<topic>.csv for every channel of `reader` with messages. Creates OUT_DIR.

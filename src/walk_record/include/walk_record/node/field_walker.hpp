@@ -62,12 +62,14 @@ template <class T, std::size_t N>
 void flatten(FlatRow& row, const std::string& path, const std::array<T, N>& items) {
   for (std::size_t i = 0; i < N; ++i) flatten(row, path + "[" + std::to_string(i) + "]", items[i]);
 }
-template <class T> void flatten(FlatRow& row, const std::string& path, const std::vector<T>& items) {
+template <class T>
+void flatten(FlatRow& row, const std::string& path, const std::vector<T>& items) {
   for (std::size_t i = 0; i < items.size(); ++i) flatten(row, path + "[" + std::to_string(i) + "]", items[i]);
 }
 
 // The columns of a whole message: field paths start without a leading dot.
-template <class T> FlatRow flatten_message(const T& message) {
+template <class T>
+FlatRow flatten_message(const T& message) {
   FlatRow row;
   flatten(row, "", message);
   return row;

@@ -16,18 +16,18 @@
 namespace walk_record::node {
 
 struct PlayOptions {
-  double rate = 1.0;                 // 2 = twice as fast; ignored with `fast`
+  double rate = 1.0;  // 2 = twice as fast; ignored with `fast`
   bool fast = false;
-  TopicSelection selection;          // of the recorded topics
-  double wait_for_readers_s = 3.0;   // before the first message: until every topic has a reader
-  double ack_timeout_s = 5.0;        // --fast, and the final wait before returning
+  TopicSelection selection;         // of the recorded topics
+  double wait_for_readers_s = 3.0;  // before the first message: until every topic has a reader
+  double ack_timeout_s = 5.0;       // --fast, and the final wait before returning
 };
 
 struct PlayReport {
   std::uint64_t written = 0;
-  std::uint64_t failed = 0;                  // refused by DDS
-  std::uint64_t unacknowledged = 0;          // --fast: a reader did not acknowledge within the timeout
-  std::vector<std::string> skipped_topics;   // not a type of the system, or not selected
+  std::uint64_t failed = 0;                 // refused by DDS
+  std::uint64_t unacknowledged = 0;         // --fast: a reader did not acknowledge within the timeout
+  std::vector<std::string> skipped_topics;  // not a type of the system, or not selected
   std::vector<std::string> topics_without_reader;
   bool interrupted = false;
 };

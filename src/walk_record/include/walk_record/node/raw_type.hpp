@@ -42,7 +42,7 @@ class RawPubSubType : public eprosima::fastdds::dds::TopicDataType {
 
  private:
   std::unique_ptr<eprosima::fastdds::dds::TopicDataType> generated_;
-  std::mutex key_mutex_;   // getKey may be called from the writer's and DDS's threads
+  std::mutex key_mutex_;        // getKey may be called from the writer's and DDS's threads
   void* key_sample_ = nullptr;  // generated sample reused to decode keys
 };
 

@@ -78,7 +78,7 @@ class Recorder {
   mutable std::mutex error_mutex_;
   std::string write_error_;
   std::mutex progress_mutex_;
-  std::int64_t newest_sensor_tick_ = -1;   // -1: none yet
+  std::int64_t newest_sensor_tick_ = -1;  // -1: none yet
   std::int64_t newest_command_tick_ = -1;
   std::int64_t reported_tick_ = -1;
   const RawTopicReader* command_reader_ = nullptr;

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "walk_interfaces/topics.hpp"
-#include "walk_runtime/topic_profile.hpp"
 #include "walk_runtime/qos.hpp"
+#include "walk_runtime/topic_profile.hpp"
 
 namespace walk_record::node {
 
