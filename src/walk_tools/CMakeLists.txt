@@ -4,12 +4,13 @@ find_package(walk_cmake REQUIRED)
 walk_package_setup()
 find_package(walk_runtime REQUIRED)
 walk_add_library(walk_tools src/launch_file.cpp src/process_supervisor.cpp src/tool_client.cpp src/node_directory.cpp
-  src/message_text.cpp
+  src/message_text.cpp src/rate_stats.cpp
   DEPS walk_runtime::walk_runtime)
 walk_add_executable(walk_launch src/walk_launch_main.cpp DEPS walk_tools)
 walk_add_executable(walkctl src/walkctl_main.cpp DEPS walk_tools)
 walk_add_executable(walk_echo_node test/echo_node_main.cpp DEPS walk_tools)
-walk_add_gtest(walk_tools_test test/launch_file_test.cpp test/process_supervisor_test.cpp DEPS walk_tools)
+walk_add_gtest(walk_tools_test test/launch_file_test.cpp test/process_supervisor_test.cpp test/rate_stats_test.cpp
+  DEPS walk_tools)
 walk_add_man_page(walk_launch "starts and supervises the processes of a launch file")
 walk_add_man_page(walkctl "the command line of a running walking stack")
 walk_export_package(DEPENDENCIES walk_runtime)

@@ -26,6 +26,14 @@ check "source runs near 100 Hz" eventually near_100hz 10
 check "relay answers ticks with gain * tick" eventually \
   "walkctl echo walk/control/correction --count 1 | awk '/^stamp/ {gsub(/[,}]/,\"\"); t=\$3} /^right/ {gsub(/[,{}]/,\"\"); exit !(\$3 == t * 0.001)}'" 10
 
+hz_near_100() {  # walkctl hz: the average and the period's spread, as ros2 topic hz prints them
+  walkctl hz walk/control/correction --window 1 | awk '
+    /average rate/ { rate = $4 } /period min/ { min = $3; max = $6 }
+    END { exit !(rate > 80 && rate < 120 && min > 0 && max >= min) }'
+}
+check "walkctl hz reports the rate and the period's min and max" eventually hz_near_100 10
+check "walkctl echo --once prints one message" eventually "[ \$(walkctl echo walk/control/correction --once | grep -c '^stamp') -eq 1 ]" 10
+
 check "disable is acknowledged" contains "$(walkctl disable relay)" "state inactive"
 check "an inactive relay sends zero" eventually "walkctl echo walk/control/correction --count 1 | grep -q 'ankle_dz: 0,'" 5
 check "status reads back inactive" contains "$(walkctl get relay)" "relay: inactive"

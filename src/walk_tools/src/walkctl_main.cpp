@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -14,6 +15,7 @@
 #include "walk_runtime/inbox.hpp"
 #include "walk_runtime/topic_profile.hpp"
 #include "walk_tools/message_text.hpp"
+#include "walk_tools/rate_stats.hpp"
 #include "walk_tools/tool_client.hpp"
 
 using namespace walk;
@@ -95,17 +97,34 @@ int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string&
 
 template <class T>
 int hz(tools::ToolClient& client, const std::string& topic, double window_s) {
-  std::atomic<long> received{0};
-  runtime::Reader<T> reader(
-      client.dds(), topic, runtime::profile_for(*topics::find(topic)), [&](const T&) { ++received; }, {},
-      from_now(topic));
-  std::this_thread::sleep_for(std::chrono::duration<double>(kSettle_s));
-  received = 0;
+  std::mutex mutex;  // the reader's listener thread appends, this thread reads at the end
+  std::vector<double> arrival_s;
+  bool counting = false;
   const auto start = std::chrono::steady_clock::now();
+  runtime::Reader<T> reader(
+      client.dds(), topic, runtime::profile_for(*topics::find(topic)),
+      [&](const T&) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (counting)
+          arrival_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      },
+      {}, from_now(topic));
+  std::this_thread::sleep_for(std::chrono::duration<double>(kSettle_s));
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    counting = true;
+  }
   std::this_thread::sleep_for(std::chrono::duration<double>(window_s));
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: average rate %.1f Hz over %.2f s (%ld messages)\n", topic.c_str(), received.load() / elapsed,
-              elapsed, received.load());
+  tools::RateStats stats;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    counting = false;
+    stats = tools::rate_stats(arrival_s);
+  }
+  std::printf("%s: average rate %.1f Hz over %.2f s (%zu messages)\n", topic.c_str(), stats.rate_hz, window_s,
+              stats.messages);
+  std::printf("  period min %.6f s, max %.6f s, std dev %.6f s\n", stats.min_period_s, stats.max_period_s,
+              stats.std_dev_period_s);
   return 0;
 }
 
@@ -166,8 +185,9 @@ int main(int argc, char** argv) {
   auto* stop_cmd = with_name(app.add_subcommand("stop", "stop a process through the launcher"));
   auto* echo_cmd = app.add_subcommand("echo", "print the messages of a topic");
   echo_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
-  echo_cmd->add_option("--count", args.count, "stop after N messages (0: until Ctrl-C)")
-      ->check(runtime::number_at_least(0.0));
+  auto* count = echo_cmd->add_option("--count", args.count, "stop after N messages (0: until Ctrl-C)")
+                    ->check(runtime::number_at_least(0.0));
+  echo_cmd->add_flag("--once", "print one message and stop (--count 1)")->excludes(count);
   auto* hz_cmd = app.add_subcommand("hz", "measure a topic's rate");
   hz_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
   hz_cmd->add_option("--window", args.window_s, "measuring window [s]")->check(runtime::number_above(0.0));
@@ -181,6 +201,7 @@ int main(int argc, char** argv) {
       ->check(runtime::number_at_least(0.0));
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   if (*topics_cmd) return print_topics();
+  if (echo_cmd->count("--once") > 0) args.count = 1;
   try {
     runtime::EventLoop loop;  // Ctrl-C ends `echo` cleanly, so DDS removes its shared memory
     tools::ToolClient client;
