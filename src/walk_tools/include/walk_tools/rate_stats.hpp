@@ -8,7 +8,7 @@ namespace walk::tools {
 
 struct RateStats {
   std::size_t messages = 0;
-  double rate_hz = 0.0;      ///< (messages - 1) / (last - first arrival); 0 with fewer than two
+  double rate_hz = 0.0;  ///< (messages - 1) / (last - first arrival); 0 with fewer than two
   double min_period_s = 0.0;
   double max_period_s = 0.0;
   double std_dev_period_s = 0.0;  ///< population standard deviation of the periods
