@@ -43,7 +43,17 @@ out=$(walkctl set relay gain 500; echo "rc=$?")
 check "out-of-range set is refused with the range" contains "$out" "gain: 500 is outside \[0, 100\]"
 check "refused set exits non-zero" contains "$out" "rc=1"
 check "live set is applied" contains "$(walkctl set relay gain 0.002)" "set gain"
-check "status shows the new value" contains "$(walkctl get relay)" "gain = 0.002"
+check "status shows the new value" contains "$(walkctl get relay)" "gain = 0.002 m per tick"
+check "walkctl params shows unit, range, live and description" \
+  contains "$(walkctl params relay)" "gain *0.002 *m per tick *\[0, 100\] *yes *ankle_dz per tick"
+dump="$(mktemp).yaml"
+walkctl param dump relay >"$dump"
+check "walkctl param dump writes the value as YAML" grep -q "^gain: 0.002  # m per tick" "$dump"
+walk_echo_node --name relay_copy --config "$dump" --set role=relay >/dev/null 2>&1 &
+copy=$!
+check "a node started from the dump has the dumped value" \
+  eventually "walkctl get relay_copy | grep -q 'gain = 0.002'" $UP_TIMEOUT_S
+kill -INT $copy; wait $copy; rm -f "$dump"
 
 out=$(walkctl enable nobody 2>&1; echo "rc=$?")
 check "unknown node: clear message" contains "$out" "no node named 'nobody'"

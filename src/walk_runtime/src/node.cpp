@@ -107,6 +107,8 @@ void NodeRuntime::publish_status() {
     value.min(entry.spec.min);
     value.max(entry.spec.max);
     value.live(entry.spec.live);
+    value.unit(entry.spec.unit.substr(0, 15));
+    value.description(entry.spec.description.substr(0, 95));
     status.parameters().push_back(value);
   }
   status_writer_->write(status);

@@ -1,5 +1,6 @@
 #include "walk_tools/message_text.hpp"
 
+#include <iomanip>
 #include <sstream>
 
 namespace walk::tools {
@@ -116,8 +117,36 @@ std::string to_text(const msg::NodeStatus& m) {
   if (m.message().size() != 0) out << "  (" << m.message().to_string() << ")";
   out << "\n";
   for (const auto& p : m.parameters()) {
-    out << "  " << p.name().to_string() << " = " << p.value() << "  [" << p.min() << ", " << p.max() << "]"
-        << (p.live() ? "" : " (not live)") << "\n";
+    out << "  " << p.name().to_string() << " = " << p.value() << (p.unit().size() ? " " : "") << p.unit().to_string()
+        << "  [" << p.min() << ", " << p.max() << "]" << (p.live() ? "" : " (not live)") << "\n";
+  }
+  return out.str();
+}
+
+std::string parameter_table(const msg::NodeStatus& m) {
+  std::ostringstream out;
+  out << std::left << std::setw(20) << "PARAMETER" << std::setw(12) << "VALUE" << std::setw(12) << "UNIT"
+      << std::setw(22) << "RANGE" << std::setw(6) << "LIVE"
+      << "DESCRIPTION\n";
+  for (const auto& p : m.parameters()) {
+    std::ostringstream range;
+    range << "[" << p.min() << ", " << p.max() << "]";
+    out << std::setw(20) << p.name().to_string() << std::setw(12) << p.value() << std::setw(12) << p.unit().to_string()
+        << std::setw(22) << range.str() << std::setw(6) << (p.live() ? "yes" : "no") << p.description().to_string()
+        << "\n";
+  }
+  return out.str();
+}
+
+std::string parameter_yaml(const msg::NodeStatus& m) {
+  std::ostringstream out;
+  out << "# Parameters of " << m.name().to_string() << " (walkctl param dump): load with --config FILE\n";
+  out.precision(12);  // enough for any configured value, without binary noise (0.04, not 0.0400...01)
+  for (const auto& p : m.parameters()) {
+    out << p.name().to_string() << ": " << p.value() << "  # ";
+    if (p.unit().size()) out << p.unit().to_string() << ", ";
+    out << "[" << p.min() << ", " << p.max() << "]" << (p.live() ? "" : ", not live") << "; "
+        << p.description().to_string() << "\n";
   }
   return out.str();
 }

@@ -64,6 +64,13 @@ int node_request(tools::ToolClient& client, const std::string& name, msg::Reques
   return answer.ok ? 0 : 1;
 }
 
+// Prints a node's parameters from its status (`print`: parameter_table or parameter_yaml).
+int parameters(tools::ToolClient& client, const std::string& name, std::string (*print)(const msg::NodeStatus&)) {
+  if (!client.wait_for_node(name, tools::ToolClient::kMaxWait_s)) return fail("no node named '" + name + "'");
+  std::fputs(print(client.nodes(0.3).at(name)).c_str(), stdout);
+  return 0;
+}
+
 int launcher_request(tools::ToolClient& client, const std::string& name, msg::RequestKind kind) {
   const auto answer = client.request(topics::kLauncherName, kind, name);
   if (!answer.replied) return fail("no launcher answered (is walk_launch running?)");
@@ -181,6 +188,11 @@ int main(int argc, char** argv) {
   auto* set_cmd = with_name(app.add_subcommand("set", "set a live parameter (range-checked by the node)"));
   set_cmd->add_option("PARAM", args.parameter, "parameter name (walkctl get NAME)")->required();
   set_cmd->add_option("VALUE", args.value, "new value, a number")->required();
+  auto* params_cmd =
+      with_name(app.add_subcommand("params", "a node's parameters: value, unit, range, live, description"));
+  auto* param_cmd = app.add_subcommand("param", "parameter files");
+  param_cmd->require_subcommand(1);
+  auto* dump_cmd = with_name(param_cmd->add_subcommand("dump", "a node's parameters as YAML (a layer's --config)"));
   auto* start_cmd = with_name(app.add_subcommand("start", "start a process through the launcher"));
   auto* stop_cmd = with_name(app.add_subcommand("stop", "stop a process through the launcher"));
   auto* echo_cmd = app.add_subcommand("echo", "print the messages of a topic");
@@ -211,6 +223,8 @@ int main(int argc, char** argv) {
     if (*get_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_GET);
     if (*set_cmd)
       return node_request(client, args.name, msg::RequestKind::REQUEST_SET_PARAMETER, args.parameter, args.value);
+    if (*params_cmd) return parameters(client, args.name, tools::parameter_table);
+    if (*dump_cmd) return parameters(client, args.name, tools::parameter_yaml);
     if (*start_cmd) return launcher_request(client, args.name, msg::RequestKind::REQUEST_START_PROCESS);
     if (*stop_cmd) return launcher_request(client, args.name, msg::RequestKind::REQUEST_STOP_PROCESS);
     int result = 2;

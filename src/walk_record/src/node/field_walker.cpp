@@ -125,6 +125,8 @@ void flatten(FlatRow& row, const std::string& path, const msg::ParameterValue& m
   flatten(row, join(path, "min"), m.min());
   flatten(row, join(path, "max"), m.max());
   flatten(row, join(path, "live"), m.live());
+  flatten(row, join(path, "unit"), m.unit());
+  flatten(row, join(path, "description"), m.description());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::NodeStatus& m) {
   flatten(row, join(path, "name"), m.name());

@@ -71,7 +71,7 @@ TEST(FieldWalker, ColumnCountsOfTheFixedSizeTypes) {
   EXPECT_EQ(flatten_message(bench::request(1)).cells.size(), 6u);
   EXPECT_EQ(flatten_message(bench::reply(1)).cells.size(), 5u);
   EXPECT_EQ(flatten_message(bench::walk_command(1)).cells.size(), 3u);
-  EXPECT_EQ(flatten_message(bench::node_status(1, 0)).cells.size(), 9u + 2 * 5);
+  EXPECT_EQ(flatten_message(bench::node_status(1, 0)).cells.size(), 9u + 2 * 7);
   EXPECT_EQ(flatten_message(bench::launcher_status(1)).cells.size(), 3u * 5);
 }
 
@@ -141,7 +141,7 @@ TEST(CsvExport, OneFilePerTopicRowsInLogTimeOrder) {
   const auto status_lines = lines_of(dir + "/csv/walk.node.status.csv");
   ASSERT_EQ(status_lines.size(), 3u) << "header + 2 rows; the undecodable message is left out";
   const auto status_header = split_csv_line(status_lines[0]);
-  ASSERT_EQ(status_header.size(), 2u + 9 + 2 * 5);
+  ASSERT_EQ(status_header.size(), 2u + 9 + 2 * 7);  // two parameters of 7 fields (name .. description)
   EXPECT_EQ(status_header[10], "parameters[0].name") << "sequence columns keep the IDL's field order";
   EXPECT_EQ(status_header.back(), "message");
   const auto short_row = split_csv_line(status_lines[1]);

@@ -19,6 +19,10 @@ std::string to_text(const msg::Reply& m);
 std::string to_text(const msg::LauncherStatus& m);
 std::string to_text(const msg::RecordProgress& m);
 const char* state_text(msg::NodeState state);
+// A node's parameters: a table (name, value, unit, range, live, description; walkctl params), and YAML
+// "name: value  # unit, range; description" (walkctl param dump; a layer loads it as its --config).
+std::string parameter_table(const msg::NodeStatus& m);
+std::string parameter_yaml(const msg::NodeStatus& m);
 
 template <class T>
 struct TypeTag {
