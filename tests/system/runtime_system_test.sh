@@ -13,6 +13,12 @@ refused() {  # refused OPTION ARGS...: exit 2, the shared error shape naming OPT
 }
 check "walkctl refuses --count abc" refused --count echo walk/sensor/state --count abc
 check "walkctl refuses walk step-length abc" refused METRES walk step-length abc
+# A process that refuses its configuration (exit 2) is not restarted, even under restart: on_failure.
+bad_log=$(mktemp)
+walk_launch tests/system/echo_pair.launch.yaml --set relay.rate_hz=-5 --duration 3 >"$bad_log" 2>&1
+check "a refused configuration is reported and not restarted" grep -q "relay refused its configuration (exit 2): not restarted" "$bad_log"
+check "the misconfigured relay was started once" test "$(grep -c 'started relay' "$bad_log")" -eq 1
+rm -f "$bad_log"
 log=$(mktemp)
 walk_launch tests/system/echo_pair.launch.yaml --duration 60 >"$log" 2>&1 &
 launcher=$!

@@ -90,6 +90,7 @@ void ProcessSupervisor::spawn(Managed& process) {
     _exit(127);
   }
   process.pid = pid;
+  process.started = Clock::now();
   process.stage = Stage::kRunning;
   process.stop_requested = false;
   std::fprintf(stderr, "[launch] started %s (pid %d)\n", process.spec.name.c_str(), pid);
@@ -100,11 +101,22 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
   std::fprintf(stderr, "[launch] %s exited with code %d\n", process.spec.name.c_str(), process.last_exit_code);
   process.pid = 0;
   const bool failed = process.last_exit_code != 0;
-  const bool restart = !process.stop_requested && (process.spec.restart == RestartPolicy::kAlways ||
-                                                   (process.spec.restart == RestartPolicy::kOnFailure && failed));
+  const bool misconfigured = process.last_exit_code == kConfigurationError;
+  const bool restart =
+      !process.stop_requested && !misconfigured &&
+      (process.spec.restart == RestartPolicy::kAlways || (process.spec.restart == RestartPolicy::kOnFailure && failed));
+  if (misconfigured && !process.stop_requested && process.spec.restart != RestartPolicy::kNever) {
+    std::fprintf(stderr, "[launch] %s refused its configuration (exit 2): not restarted\n", process.spec.name.c_str());
+  }
   if (restart) {
+    const auto now = Clock::now();
+    const bool quick = std::chrono::duration<double>(now - process.started).count() < kStableRun_s;
+    process.next_delay_s =
+        quick && process.next_delay_s > 0.0
+            ? std::min(2.0 * process.next_delay_s, std::max(kMaxRestartDelay_s, process.spec.restart_delay_s))
+            : process.spec.restart_delay_s;
     process.stage = Stage::kRestartPending;
-    process.deadline = Clock::now() + seconds(process.spec.restart_delay_s);
+    process.deadline = now + seconds(process.next_delay_s);
     return;
   }
   process.stage = Stage::kStopped;

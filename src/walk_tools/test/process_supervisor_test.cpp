@@ -69,3 +69,21 @@ TEST(ProcessSupervisor, RestartsOnFailureOnlyAndReportsUnknownNames) {
   EXPECT_EQ(s.status()[0].last_exit_code, 3);
   EXPECT_EQ(s.start("nobody"), "no process named 'nobody' in the launch file");
 }
+
+TEST(ProcessSupervisor, AConfigurationErrorIsNotRestartedAndQuickFailuresBackOff) {
+  ProcessSupervisor s(
+      {shell("misconfigured", "exit 2", RestartPolicy::kAlways), shell("crashy", "exit 3", RestartPolicy::kOnFailure)},
+      1, 1);
+  s.start_autostart();
+  // crashy: 0.05 s, then 0.1, 0.2, 0.4 ... between restarts; in 1 s it restarts about 4 times, not 20.
+  const auto begin = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - begin < std::chrono::seconds(1)) {
+    s.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(s.status()[0].restarts, 0u) << "exit 2 means the config was refused: restarting cannot help";
+  EXPECT_EQ(s.status()[0].last_exit_code, 2);
+  EXPECT_FALSE(s.status()[0].running);
+  EXPECT_GE(s.status()[1].restarts, 2u);
+  EXPECT_LE(s.status()[1].restarts, 6u) << "the restart delay doubles after each quick failure";
+}

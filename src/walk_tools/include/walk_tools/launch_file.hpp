@@ -7,7 +7,8 @@
 //       executable: walk_sim  # found on PATH (install/bin after `source install/setup.bash`)
 //       config: config/sim.yaml
 //       set: {timing: lockstep}
-//       restart: on_failure   # never | on_failure | always
+//       restart: on_failure   # never | on_failure | always; never after exit 2 (configuration refused);
+//                             # restart_delay_s (0.5) doubles after each run under 10 s, up to 8 s
 //       autostart: true       # false: listed, started only by `walkctl start NAME`
 //       required: false       # true: the run ends when it exits for good
 #include <string>

@@ -1,7 +1,9 @@
 #pragma once
-// Starts, watches, restarts and stops the processes of a launch file. Non-blocking: poll() reaps exits,
-// applies the restart policy and escalates a stop from SIGINT to SIGTERM to SIGKILL, so the launcher's
-// loop keeps answering requests while a process winds down.
+// Starts, watches, restarts and stops the processes of a launch file. Restarts back off (the delay
+// doubles after each run shorter than kStableRun_s, up to kMaxRestartDelay_s) and never follow exit
+// code 2, the stack's "refused its command line or configuration": restarting would fail the same way. Non-blocking:
+// poll() reaps exits, applies the restart policy and escalates a stop from SIGINT to SIGTERM to SIGKILL, so the
+// launcher's loop keeps answering requests while a process winds down.
 #include <sys/types.h>
 
 #include <chrono>
@@ -49,7 +51,12 @@ class ProcessSupervisor {
     int last_exit_code = 0;
     bool stop_requested = false;
     Clock::time_point deadline;
+    Clock::time_point started;
+    double next_delay_s = 0.0;  // the restart back-off: restart_delay_s, doubled per quick failure
   };
+  static constexpr double kStableRun_s = 10.0;
+  static constexpr double kMaxRestartDelay_s = 8.0;
+  static constexpr int kConfigurationError = 2;
   Managed* find(const std::string& name);
   void spawn(Managed& process);
   void on_exit(Managed& process, int wait_status);
