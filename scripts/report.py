@@ -185,7 +185,8 @@ def snapshot_lines(run_dir, runs):
     step planned onto it; scripts/snapshot_times.py), side by side per run."""
     lines = []
     for run in runs:
-        shots = sorted(f for f in os.listdir(os.path.join(run_dir, run.name)) if f.startswith("snapshot_"))
+        folder = os.path.join(run_dir, run.name)
+        shots = sorted(f for f in os.listdir(folder) if f.startswith("snapshot_")) if os.path.isdir(folder) else []
         if shots:
             lines += ["%s, at mid-stance of the step planned onto each wedge (MuJoCo render):" % run.name, "",
                       " ".join("![%s %s](%s/%s)" % (run.name, f, run.name, f) for f in shots), ""]

@@ -28,4 +28,11 @@ err=$(walk_play some.mcap --rate fast 2>&1)
 check "walk_play names --rate in a bad number" contains "$err" "walk_play: error: --rate: expected a number > 0, got 'fast'"
 err=$(walk_launch config/launch/walk_full.yaml --duration -3 2>&1)
 check "walk_launch refuses a negative --duration" contains "$err" "walk_launch: error: --duration: expected a number >= 0"
+err=$(walk_bump_layer --set no_equals_sign 2>&1); rc=$?
+check "a malformed --set is a usage error (exit 2), not a crash" test $rc -eq 2
+check "the malformed --set is named" contains "$err" "walk_bump_layer: error: --set"
+err=$(walk_launch config/launch/walk_full.yaml --set no_equals_sign 2>&1); rc=$?
+check "walk_launch: a malformed --set is a usage error" eval '[ $rc -eq 2 ] && contains "$err" "walk_launch: error: --set"'
+err=$(walkctl set bump_layer kp nan 2>&1); rc=$?
+check "walkctl set refuses a value that is not finite" eval '[ $rc -eq 2 ] && contains "$err" "VALUE: expected a number"'
 echo "command_line: all checks passed"

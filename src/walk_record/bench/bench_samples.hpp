@@ -82,6 +82,8 @@ inline walk::msg::NodeStatus node_status(std::uint64_t tick, int node) {
     value.value(0.5 * p);
     value.max(10.0);
     value.live(true);
+    value.unit("1/s");
+    value.description("bench gain " + std::to_string(p));
     m.parameters().push_back(value);
   }
   m.message("bench, node " + std::to_string(node));

@@ -1,8 +1,11 @@
 #include "walk_runtime/command_line.hpp"
 
+#include "walk_config/overrides.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #ifndef WALK_VERSION
@@ -50,6 +53,20 @@ CLI::Validator number_check(double min, bool inclusive) {
 }  // namespace
 
 CLI::Validator number_at_least(double min) { return number_check(min, true); }
+CLI::Validator finite_number() { return number_check(-std::numeric_limits<double>::max(), true); }
+
+CLI::Validator config_override() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        try {
+          config::parse_override(text);
+          return std::string();
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+      },
+      "KEY=VALUE");
+}
 CLI::Validator number_above(double min) { return number_check(min, false); }
 
 int command_line_error(const std::string& program, const std::string& message) {

@@ -25,6 +25,7 @@ NodeOptions parse_node_args(int argc, const char* const* argv, const std::string
       ->type_name("NAME");
   app.add_option("--config", options.config_path, "YAML configuration (empty: the defaults)");
   app.add_option("--set", overrides, "override one configuration key, key.path=value (YAML value); repeatable")
+      ->check(config_override())
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)
       ->default_str("");

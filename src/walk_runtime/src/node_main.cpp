@@ -15,9 +15,12 @@ int run_node(int argc, char** argv, const std::string& default_name, walk::msg::
   try {
     return body(node);
   } catch (const std::exception& e) {
+    // Exit 2 only for a configuration the process refused (the launcher does not restart those);
+    // a failure after configuring is 1, which a restart policy may retry.
+    const bool configured = node.state() != walk::msg::NodeState::STATE_UNCONFIGURED;
     std::fprintf(stderr, "[%s] %s\n", options.name.c_str(), e.what());
     node.fail(e.what());
-    return 2;
+    return configured ? 1 : 2;
   }
 }
 

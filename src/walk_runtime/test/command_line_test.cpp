@@ -26,6 +26,13 @@ TEST(CommandLine, NumbersAreParsedAndChecked) {
   EXPECT_EQ(parse({"walk_test", "--bogus"}).exit_code, 2);
 }
 
+TEST(CommandLine, FiniteNumbersAndOverridesAreChecked) {
+  EXPECT_EQ(walk::runtime::finite_number()("nan"), "expected a number >= -1.79769e+308, got 'nan'");
+  EXPECT_EQ(walk::runtime::finite_number()("-3.5"), "");
+  EXPECT_EQ(walk::runtime::config_override()("gains.kp=1"), "");
+  EXPECT_FALSE(walk::runtime::config_override()("no_equals_sign").empty());
+}
+
 TEST(CommandLine, ErrorsNameTheProgramAndTheOption) {
   testing::internal::CaptureStderr();
   parse({"walk_test", "--rate", "abc"});

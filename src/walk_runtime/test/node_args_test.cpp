@@ -19,6 +19,8 @@ TEST(NodeArgs, UnknownAndIncompleteOptionsExitWithTheSharedErrorShape) {
   const char* incomplete[] = {"walk_x", "--config"};
   EXPECT_EXIT(walk::runtime::parse_node_args(2, incomplete, "n"), testing::ExitedWithCode(2),
               "walk_x: error: --config");
+  const char* bad_set[] = {"walk_x", "--set", "no_equals_sign"};
+  EXPECT_EXIT(walk::runtime::parse_node_args(3, bad_set, "n"), testing::ExitedWithCode(2), "walk_x: error: --set");
   const char* long_name[] = {"walk_x", "--name", "a_name_of_thirty_two_characters_"};
   EXPECT_EXIT(walk::runtime::parse_node_args(3, long_name, "n"), testing::ExitedWithCode(2), "1 to 31 characters");
 }

@@ -140,7 +140,8 @@ std::string parameter_table(const msg::NodeStatus& m) {
 
 std::string parameter_yaml(const msg::NodeStatus& m) {
   std::ostringstream out;
-  out << "# Parameters of " << m.name().to_string() << " (walkctl param dump): load with --config FILE\n";
+  out << "# Parameters of " << m.name().to_string() << " (walkctl param dump). A feedback layer loads this as its\n"
+      << "# --config (its other keys keep their defaults); other nodes' parameters are not all config keys.\n";
   out.precision(12);  // enough for any configured value, without binary noise (0.04, not 0.0400...01)
   for (const auto& p : m.parameters()) {
     out << p.name().to_string() << ": " << p.value() << "  # ";

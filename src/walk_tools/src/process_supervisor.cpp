@@ -111,10 +111,12 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
   if (restart) {
     const auto now = Clock::now();
     const bool quick = std::chrono::duration<double>(now - process.started).count() < kStableRun_s;
-    process.next_delay_s =
-        quick && process.next_delay_s > 0.0
-            ? std::min(2.0 * process.next_delay_s, std::max(kMaxRestartDelay_s, process.spec.restart_delay_s))
-            : process.spec.restart_delay_s;
+    // Quick failures in a row double the delay (from at least kMinBackOff_s, so a restart_delay_s of 0 backs
+    // off too); a run that lasted starts again from restart_delay_s.
+    process.next_delay_s = quick && process.restarts > 0
+                               ? std::min(std::max(2.0 * process.next_delay_s, kMinBackOff_s),
+                                          std::max(kMaxRestartDelay_s, process.spec.restart_delay_s))
+                               : process.spec.restart_delay_s;
     process.stage = Stage::kRestartPending;
     process.deadline = now + seconds(process.next_delay_s);
     return;

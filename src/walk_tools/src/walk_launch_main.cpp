@@ -27,7 +27,7 @@ struct LaunchArgs {
 std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   LaunchArgs args;
   std::vector<std::string> overrides;
-  double duration_s = -1.0;
+  std::string duration_s;  // the text, as the launch file's duration_s (checked as a number below)
   CLI::App app(
       "Starts the processes of a launch file (config/launch/*.yaml), restarts them by policy, "
       "starts and stops single ones on request (walkctl start/stop NAME), and on Ctrl-C or at the "
@@ -38,6 +38,7 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   app.add_option("--set", overrides,
                  "override: PROCESS.key.path=value for one process, key=value for the launch "
                  "file (e.g. duration_s=30); repeatable")
+      ->check(runtime::config_override())
       ->type_name("KEY=VALUE")
       ->default_str("");
   app.add_option("--duration", duration_s, "stop everything after this many seconds (default: the file's duration_s)")
@@ -52,7 +53,7 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
     return std::nullopt;
   }
   for (const auto& text : overrides) args.overrides.push_back(config::parse_override(text));
-  if (duration_s >= 0.0) args.overrides.push_back({"duration_s", std::to_string(duration_s)});
+  if (!duration_s.empty()) args.overrides.push_back({"duration_s", duration_s});  // wins over --set duration_s
   return args;
 }
 

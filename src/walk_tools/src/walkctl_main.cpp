@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
   auto* get_cmd = with_name(app.add_subcommand("get", "a node's state and parameters"));
   auto* set_cmd = with_name(app.add_subcommand("set", "set a live parameter (range-checked by the node)"));
   set_cmd->add_option("PARAM", args.parameter, "parameter name (walkctl get NAME)")->required();
-  set_cmd->add_option("VALUE", args.value, "new value, a number")->required();
+  set_cmd->add_option("VALUE", args.value, "new value, a finite number")->required()->check(runtime::finite_number());
   auto* params_cmd =
       with_name(app.add_subcommand("params", "a node's parameters: value, unit, range, live, description"));
   auto* param_cmd = app.add_subcommand("param", "parameter files");

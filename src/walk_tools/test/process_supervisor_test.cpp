@@ -75,7 +75,7 @@ TEST(ProcessSupervisor, AConfigurationErrorIsNotRestartedAndQuickFailuresBackOff
       {shell("misconfigured", "exit 2", RestartPolicy::kAlways), shell("crashy", "exit 3", RestartPolicy::kOnFailure)},
       1, 1);
   s.start_autostart();
-  // crashy: 0.05 s, then 0.1, 0.2, 0.4 ... between restarts; in 1 s it restarts about 4 times, not 20.
+  // crashy: 0 s, then 0.1, 0.2, 0.4 ... between restarts; in 1 s it restarts about 4 times, not hundreds.
   const auto begin = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - begin < std::chrono::seconds(1)) {
     s.poll();

@@ -53,7 +53,7 @@ export function benchExpected(topic, m) {
       return {
         name: `bench_node${node}`, state: 2, role: 0, last_tick: m.last_tick, rate_hz: 1000, rejected_inputs: 0,
         missed_deadlines: 0, faults: 0,
-        parameters: [0, 1].map((p) => ({ name: `gain${p}`, value: 0.5 * p, min: 0, max: 10, live: true })),
+        parameters: [0, 1].map((p) => ({ name: `gain${p}`, value: 0.5 * p, min: 0, max: 10, live: true, unit: "1/s", description: `bench gain ${p}` })),
         message: `bench, node ${node}`,
       };
     }

@@ -34,8 +34,9 @@ struct AnkleOrientationParams {
   /// kinematic sole tilt carries the link deflection the encoders do not see (about 0.5 deg under load
   /// here), and following it shortened every step (measured: feet 5 cm behind the plan after 10 steps).
   double stance_deadband_rad = 0.02;
-  /// Balance law in stance (replaces the stance law above when > 0; not in the paper, see the class
-  /// comment): ankle admittance toward the CoP that rights the body [rad/s per m of CoP error]. 0 = off.
+  /// Balance law in stance (needs stance_above_n > 0, which says what "loaded" is; replaces the stance law
+  /// above when > 0; not in the paper, see the class comment): ankle admittance toward the CoP that rights
+  /// the body [rad/s per m of CoP error]. 0 = off.
   double balance_gain = 0.0;
   /// Desired CoP = this x the body's capture offset (com height x (tilt + tilt rate / omega)) [-].
   double balance_dcm_gain = 1.5;

@@ -70,6 +70,7 @@ std::string short_topic(const std::string& topic) { return topic.rfind("walk/", 
 }  // namespace
 
 int main(int argc, char** argv) {
+  bool configured = false;  // exit 2 (configuration refused: not restarted) only before this
   try {
     runtime::NodeOptions node_options = runtime::parse_node_args(argc, argv, "recorder");
     node_options.role = msg::NodeRole::ROLE_RECORDER;
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
     node.on_activate([&] { recorder.set_recording(true); });
     node.on_deactivate([&] { recorder.set_recording(false); });
     node.configured();
+    configured = true;
     recorder.set_recording(node.active());
     std::fprintf(stderr, "walk_record: recording %zu topics to %s\n", recorder.counts().size(),
                  options.output_path.c_str());
@@ -145,6 +147,6 @@ int main(int argc, char** argv) {
     return code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk_record: %s\n", e.what());
-    return 2;
+    return configured ? 1 : 2;
   }
 }

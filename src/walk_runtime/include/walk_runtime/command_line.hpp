@@ -24,6 +24,9 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const
 /// number, at least (or above) the bound.
 CLI::Validator number_at_least(double min);
 CLI::Validator number_above(double min);
+CLI::Validator finite_number();
+/// A `--set KEY=VALUE` item (config::parse_override's syntax), refused with its message.
+CLI::Validator config_override();
 
 /// Prints `message` in the shared error shape for `program`; returns 2, the exit code of usage errors.
 int command_line_error(const std::string& program, const std::string& message);

@@ -57,7 +57,7 @@ void DdsTickSink::take_due_snapshots(double time_s) {
     try {
       GroundTruth truth;
       sim_.read_ground_truth(truth);
-      CameraParams camera;  // follows the robot: the pelvis from the side, a little ahead
+      CameraParams camera;  // follows the robot: looks at the point under the pelvis, 0.35 m up
       camera.lookat_m = {truth.base_in_world.position_m[0], truth.base_in_world.position_m[1], 0.35};
       camera.distance_m = 1.6;
       save_png(sim_, shot.file, 800, 600, camera);

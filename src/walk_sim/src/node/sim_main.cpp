@@ -12,6 +12,7 @@ using namespace walk;
 using namespace walk_sim::node;
 
 int main(int argc, char** argv) {
+  bool configured = false;  // exit 2 (configuration refused: not restarted) only before this
   try {
     runtime::NodeRuntime node(runtime::parse_node_args(argc, argv, "sim"));
     const SimNodeConfig config = load_sim_node_config(node.load_config());
@@ -82,6 +83,7 @@ int main(int argc, char** argv) {
     };
 
     node.configured();
+    configured = true;
     bool started = false;
     const double idle_s = config.timing == Timing::Realtime ? 0.25 * config.tick_period_s() : 0.01;
     bool readers_ready = config.start_after_readers == 0;
@@ -117,6 +119,6 @@ int main(int argc, char** argv) {
     return node.state() == runtime::NodeState::STATE_ERROR ? 1 : code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk_sim: %s\n", e.what());
-    return 2;
+    return configured ? 1 : 2;
   }
 }

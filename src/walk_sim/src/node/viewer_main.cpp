@@ -47,6 +47,7 @@ bool open_window(const mjModel* m, Window& w) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bool configured = false;  // exit 2 (configuration refused: not restarted) only before this
   try {
     runtime::NodeRuntime node(runtime::parse_node_args(argc, argv, "viewer"));
     const auto config = walk_sim::node::load_sim_node_config(node.load_config());
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth, runtime::QosProfile::kControlLoop,
                                                    [&](const msg::GroundTruth& g) { truths.push(g); });
     node.configured();
+    configured = true;
     unsigned long frames = 0;
     const int code = node.spin(
         [&] {
@@ -101,6 +103,6 @@ int main(int argc, char** argv) {
     return code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk_viewer: %s\n", e.what());
-    return 2;
+    return configured ? 1 : 2;
   }
 }

@@ -56,6 +56,7 @@ class ProcessSupervisor {
   };
   static constexpr double kStableRun_s = 10.0;
   static constexpr double kMaxRestartDelay_s = 8.0;
+  static constexpr double kMinBackOff_s = 0.1;
   static constexpr int kConfigurationError = 2;
   Managed* find(const std::string& name);
   void spawn(Managed& process);
