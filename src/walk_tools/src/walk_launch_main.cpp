@@ -27,7 +27,7 @@ struct LaunchArgs {
 std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   LaunchArgs args;
   std::vector<std::string> overrides;
-  std::string duration_s;  // the text, as the launch file's duration_s (checked as a number below)
+  std::string duration_s;  // passed as the launch file's duration_s, text unchanged (its validator checks it)
   CLI::App app(
       "Starts the processes of a launch file (config/launch/*.yaml), restarts them by policy, "
       "starts and stops single ones on request (walkctl start/stop NAME), and on Ctrl-C or at the "
