@@ -13,4 +13,7 @@ walk_add_gtest(walk_tools_test test/launch_file_test.cpp test/process_supervisor
   DEPS walk_tools)
 walk_add_man_page(walk_launch "starts and supervises the processes of a launch file")
 walk_add_man_page(walkctl "the command line of a running walking stack")
+# Bash completion for walkctl (commands, topics; nodes and parameters from the live graph).
+install(FILES ${WALK_SOURCE_ROOT}/config/bash/walkctl-completion.bash
+        DESTINATION share/bash-completion/completions RENAME walkctl)
 walk_export_package(DEPENDENCIES walk_runtime)

@@ -25,6 +25,17 @@ launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
 
 check "both nodes come up active" eventually "nodes_active relay source" $UP_TIMEOUT_S
+# Bash completion (installed with walk_tools): commands, topics, and nodes and parameters from the graph.
+completes() {  # completes "WORDS..." EXPECTED: the last word completed gives EXPECTED among the answers
+  local words=($1)
+  source "$(dirname "$(command -v walkctl)")/../share/bash-completion/completions/walkctl"
+  COMP_WORDS=("${words[@]}"); COMP_CWORD=$((${#words[@]} - 1)); _walkctl
+  printf '%s\n' "${COMPREPLY[@]}" | grep -qx -- "$2"
+}
+check "completion: commands" completes "walkctl hz" hz
+check "completion: topics" completes "walkctl echo walk/sensor/st" walk/sensor/state
+check "completion: node names from the live graph" eventually 'completes "walkctl disable rel" relay' 10
+check "completion: parameters of a node" eventually 'completes "walkctl set relay ga" gain' 10
 # The rate is measured over each 0.5 s heartbeat window; the first window may predate the first tick.
 near_100hz() { walkctl list | awk '/^source/ { exit !($3 > 80 && $3 < 120) }'; }
 check "source runs near 100 Hz" eventually near_100hz 10
