@@ -28,28 +28,31 @@ ticks = [int(r["stamp.tick"]) for r in mine]
 gaps = [(t0, t1) for t0, t1 in zip(ticks, ticks[1:]) if t1 - t0 > 10]
 if not gaps:
     sys.exit("FAIL: %s never stopped delivering (ticks %d..%d)" % (a.layer, ticks[0], ticks[-1]))
-# The longest gap is the stop and restart (seconds); short ones are ticks skipped under load.
-drop_tick, back_tick = max(gaps, key=lambda g: g[1] - g[0])
-last = next(r for r in mine if int(r["stamp.tick"]) == drop_tick)
-last_value = max(abs(float(last[k])) for k in a.fields)
-print("%s stopped after tick %d, back at tick %d; its last correction, largest of %s: %.4f"
-      % (a.layer, drop_tick, back_tick, " ".join(a.fields), last_value))
-
+# Every gap of more than 0.05 s is a stop and restart (the test may stop the layer more than once, so that
+# at least one stop lands while its correction is large: in real time the stop's timing is not ours).
 applied = {int(r["stamp.tick"]): r for r in rows(a.dir, "walk/commander/applied_correction")}
-worst, at = 0.0, None
-for t in range(drop_tick - 20, back_tick + 200):
-    if t in applied and t - 1 in applied:
-        for key in a.fields:
-            step = abs(float(applied[t][key]) - float(applied[t - 1][key]))
-            if step > worst:
-                worst, at = step, t
-print("largest per-tick change of the applied correction from the drop to 1 s after the rejoin: %.5f at tick %s"
-      % (worst, at))
 failed = []
-if last_value < a.min_last:
-    failed.append("the layer's last correction %.4f is below %.4f: a step could not show" % (last_value, a.min_last))
-if worst > a.max_step:
-    failed.append("applied correction stepped %.5f > %.5f in one tick" % (worst, a.max_step))
+largest_last = 0.0
+for drop_tick, back_tick in gaps:
+    last = next(r for r in mine if int(r["stamp.tick"]) == drop_tick)
+    last_value = max(abs(float(last[k])) for k in a.fields)
+    largest_last = max(largest_last, last_value)
+    worst, at = 0.0, None
+    for t in range(drop_tick - 20, back_tick + 200):
+        if t in applied and t - 1 in applied:
+            for key in a.fields:
+                step = abs(float(applied[t][key]) - float(applied[t - 1][key]))
+                if step > worst:
+                    worst, at = step, t
+    print("%s stopped after tick %d, back at tick %d; last correction (largest of %s) %.4f; largest per-tick "
+          "change of the applied correction from the drop to 1 s after the rejoin %.5f at tick %s"
+          % (a.layer, drop_tick, back_tick, " ".join(a.fields), last_value, worst, at))
+    if worst > a.max_step:
+        failed.append("applied correction stepped %.5f > %.5f in one tick (stop after tick %d)"
+                      % (worst, a.max_step, drop_tick))
+if largest_last < a.min_last:
+    failed.append("no stop landed with the layer's correction above %.4f (largest %.4f): a step could not show"
+                  % (a.min_last, largest_last))
 for f in failed:
     print("FAIL: " + f)
 sys.exit(1 if failed else 0)

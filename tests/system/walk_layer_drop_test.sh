@@ -29,12 +29,22 @@ big_bump() {
     /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.005) found = 1 }
     END { exit !found }'
 }
+# In real time the stop lands a second or so after the correction was seen large, and once in a while it
+# has shrunk by then; so a second stop follows if the walk still has steps left. Every drop is checked for
+# steps, and at least one must have landed large (check_layer_drop.py).
 check "the bump layer's correction grows above 5 mm" eventually big_bump 20
 check "stop the bump layer through the launcher" contains "$(walkctl stop bump_layer)" "stopping bump_layer"
 check "disable the ankle orientation layer live" contains "$(walkctl disable ankle_orientation)" "state inactive"
 sleep 1
 check "start the bump layer again" contains "$(walkctl start bump_layer)" "started bump_layer"
 check "enable the ankle orientation layer again" contains "$(walkctl enable ankle_orientation)" "state active"
+if eventually big_bump 6 2>/dev/null; then
+  check "second stop of the bump layer" contains "$(walkctl stop bump_layer)" "stopping bump_layer"
+  sleep 1
+  check "second start of the bump layer" contains "$(walkctl start bump_layer)" "started bump_layer"
+else
+  echo "note: no second stop (the walk had no large bump correction left)"
+fi
 wait $launcher
 trap - EXIT
 check "the run ended by the simulator reaching its end time" grep -q "sim exited with code 0" "$log"
