@@ -110,7 +110,7 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
   constexpr double kDesiredAngle_rad = 0.0;  // alpha_d: sole parallel to the ground
   AnkleOrientationOutput out;
   out.status = input.enabled ? UpdateStatus::kOk : UpdateStatus::kDisabled;
-  const Eigen::Vector2d cop_d = righting_cop(input);
+  const Eigen::Vector2d cop_d = params_.balance_gain > 0.0 ? righting_cop(input) : Eigen::Vector2d::Zero();
   for (std::size_t i = 0; i < kFootCount; ++i) {
     const bool loaded = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n;
     if (input.enabled && loaded && params_.balance_gain > 0.0 && input.cop_valid[i]) {

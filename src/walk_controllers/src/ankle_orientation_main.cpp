@@ -33,8 +33,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
         walk_controllers::measured_cop(sensor, walk_control::ZmpEstimatorConfig{}.sole_depth_m, kMinCopFz_n);
     input.cop_in_ankle_m = cop.in_ankle_m;
     input.cop_valid = cop.valid;
-    const auto& q = sensor.imu().orientation();
-    input.body_tilt = walk_control::tilt_of(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix());
+    input.body_tilt = walk_control::tilt_of(walk_controllers::imu_orientation(sensor).toRotationMatrix());
     input.body_roll_rate_rad_s = sensor.imu().angular_velocity().x();
     input.body_pitch_rate_rad_s = sensor.imu().angular_velocity().y();
     input.com_height_m = reference.com().z();
@@ -46,8 +45,9 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     const auto readings = walk_controllers::bump_readings(sensor);
     for (std::size_t f = 0; f < 2; ++f) input.bump[f] = geometry_.estimate(readings[f]);
     input.fz_n = walk_controllers::measured_fz(sensor);
-    if (controller_.params().balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
-    if (controller_.params().stance_above_n > 0.0) {  // the kinematics only for the stance law
+    const auto& params = controller_.params();
+    if (params.balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
+    if (params.stance_above_n > 0.0 && params.balance_gain <= 0.0) {  // the kinematics only for the stance law
       const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
       for (std::size_t f = 0; f < 2; ++f)
         input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());

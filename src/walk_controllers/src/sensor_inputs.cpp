@@ -58,11 +58,15 @@ walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& c
   return walk_kinematics::RobotModel::loadUrdfFile(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
 }
 
+Eigen::Quaterniond imu_orientation(const walk::msg::SensorState& sensor) {
+  const auto& q = sensor.imu().orientation();
+  return {q.w(), q.x(), q.y(), q.z()};
+}
+
 KinematicInput kinematic_input(const walk::msg::SensorState& sensor) {
   KinematicInput kin;
   for (int j = 0; j < 12; ++j) kin.q_rad(j) = sensor.joint_position()[static_cast<std::size_t>(j)];
-  const auto& q = sensor.imu().orientation();
-  kin.pelvis_orientation_in_world = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  kin.pelvis_orientation_in_world = imu_orientation(sensor);
   return kin;
 }
 

@@ -1,7 +1,5 @@
 #include "walk_runtime/command_line.hpp"
 
-#include "walk_config/overrides.hpp"
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,6 +53,8 @@ CLI::Validator number_check(double min, bool inclusive) {
 CLI::Validator number_at_least(double min) { return number_check(min, true); }
 CLI::Validator finite_number() { return number_check(-std::numeric_limits<double>::max(), true); }
 
+CLI::Validator number_above(double min) { return number_check(min, false); }
+
 CLI::Validator config_override() {
   return CLI::Validator(
       [](const std::string& text) {
@@ -65,9 +65,21 @@ CLI::Validator config_override() {
           return std::string(e.what());
         }
       },
-      "KEY=VALUE");
+      "");  // the option's type name already says KEY=VALUE
 }
-CLI::Validator number_above(double min) { return number_check(min, false); }
+
+CLI::Option* add_overrides_option(CLI::App& app, std::vector<config::Override>& out, const std::string& help) {
+  return app
+      .add_option_function<std::vector<std::string>>(
+          "--set",
+          [&out](const std::vector<std::string>& items) {
+            for (const auto& item : items) out.push_back(config::parse_override(item));  // checked: cannot throw
+          },
+          help)
+      ->check(config_override())
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
 
 int command_line_error(const std::string& program, const std::string& message) {
   std::fprintf(stderr, "%s: error: %s\nRun with --help for more information.\n", program.c_str(), message.c_str());

@@ -10,7 +10,6 @@ namespace walk::runtime {
 NodeOptions parse_node_args(int argc, const char* const* argv, const std::string& default_name) {
   NodeOptions options;
   options.name = default_name;
-  std::vector<std::string> overrides;
   CLI::App app("A process of the walking stack ('" + default_name +
                    "' by default). Its parameters: `walkctl get NAME` while it runs, and the comments of its "
                    "--config file (config/).",
@@ -24,16 +23,12 @@ NodeOptions parse_node_args(int argc, const char* const* argv, const std::string
           ""))
       ->type_name("NAME");
   app.add_option("--config", options.config_path, "YAML configuration (empty: the defaults)");
-  app.add_option("--set", overrides, "override one configuration key, key.path=value (YAML value); repeatable")
-      ->check(config_override())
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false)
-      ->default_str("");
+  add_overrides_option(app, options.overrides,
+                       "override one configuration key, key.path=value (YAML value); repeatable");
   app.add_flag("--inactive", "configure, then wait for `walkctl enable` instead of starting active");
   // Nothing has started yet, so --help, --version and a usage error end the process here.
   if (const auto exit_code = parse_command_line(app, argc, argv)) std::exit(*exit_code);
   options.start_active = app.count("--inactive") == 0;
-  for (const auto& text : overrides) options.overrides.push_back(config::parse_override(text));
   return options;
 }
 

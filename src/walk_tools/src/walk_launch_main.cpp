@@ -26,7 +26,6 @@ struct LaunchArgs {
 // Parses the command line; nullopt: main returns `exit_code` (--help, --version, a usage error).
 std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   LaunchArgs args;
-  std::vector<std::string> overrides;
   std::string duration_s;  // passed as the launch file's duration_s, text unchanged (its validator checks it)
   CLI::App app(
       "Starts the processes of a launch file (config/launch/*.yaml), restarts them by policy, "
@@ -35,12 +34,9 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
       "walk_launch");
   runtime::set_up_command_line(app);
   app.add_option("FILE.yaml", args.file, "the launch file")->required();
-  app.add_option("--set", overrides,
-                 "override: PROCESS.key.path=value for one process, key=value for the launch "
-                 "file (e.g. duration_s=30); repeatable")
-      ->check(runtime::config_override())
-      ->type_name("KEY=VALUE")
-      ->default_str("");
+  runtime::add_overrides_option(app, args.overrides,
+                                "override: PROCESS.key.path=value for one process, key=value for the launch "
+                                "file (e.g. duration_s=30); repeatable");
   app.add_option("--duration", duration_s, "stop everything after this many seconds (default: the file's duration_s)")
       ->check(runtime::number_at_least(0.0))
       ->type_name("S")
@@ -52,7 +48,6 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
     exit_code = *code;
     return std::nullopt;
   }
-  for (const auto& text : overrides) args.overrides.push_back(config::parse_override(text));
   if (!duration_s.empty()) args.overrides.push_back({"duration_s", duration_s});  // wins over --set duration_s
   return args;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -48,15 +49,18 @@ int list(tools::ToolClient& client) {
   return 0;
 }
 
-// Sends a request to a node that must exist; an unknown name is a clear error.
+// Waits for a node that must exist; an unknown name is a clear error naming the running ones.
+std::optional<std::string> missing_node(tools::ToolClient& client, const std::string& name) {
+  if (client.wait_for_node(name, tools::ToolClient::kMaxWait_s)) return std::nullopt;
+  std::string known;
+  for (const auto& [n, s] : client.nodes(0.0)) known += (known.empty() ? "" : ", ") + n;
+  return "no node named '" + name + "' (running: " + (known.empty() ? "none" : known) + ")";
+}
+
+// Sends a request to a node that must exist.
 int node_request(tools::ToolClient& client, const std::string& name, msg::RequestKind kind,
                  const std::string& parameter = "", double value = 0.0) {
-  if (!client.wait_for_node(name, tools::ToolClient::kMaxWait_s)) {
-    const auto nodes = client.nodes(0.0);
-    std::string known;
-    for (const auto& [n, s] : nodes) known += (known.empty() ? "" : ", ") + n;
-    return fail("no node named '" + name + "' (running: " + (known.empty() ? "none" : known) + ")");
-  }
+  if (const auto error = missing_node(client, name)) return fail(*error);
   const auto answer = client.request(name, kind, parameter, value);
   if (!answer.replied) return fail(name + " did not answer");
   std::printf("%s: %s\n", name.c_str(), answer.message.c_str());
@@ -66,7 +70,7 @@ int node_request(tools::ToolClient& client, const std::string& name, msg::Reques
 
 // Prints a node's parameters from its status (`print`: parameter_table or parameter_yaml).
 int parameters(tools::ToolClient& client, const std::string& name, std::string (*print)(const msg::NodeStatus&)) {
-  if (!client.wait_for_node(name, tools::ToolClient::kMaxWait_s)) return fail("no node named '" + name + "'");
+  if (const auto error = missing_node(client, name)) return fail(*error);
   std::fputs(print(client.nodes(0.3).at(name)).c_str(), stdout);
   return 0;
 }

@@ -26,6 +26,8 @@ struct MeasuredCop {
 MeasuredCop measured_cop(const walk::msg::SensorState& sensor, double sole_depth_m, double min_fz_n);
 // The robot model of a layer's config (`urdf`, default config/robot/surena_v.urdf).
 walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg);
+// The IMU's orientation of the pelvis in world.
+Eigen::Quaterniond imu_orientation(const walk::msg::SensorState& sensor);
 // Encoder angles and IMU orientation; the support and the planned anchor are left at their defaults.
 KinematicInput kinematic_input(const walk::msg::SensorState& sensor);
 // What a layer process reports for a core's update status: "" when the inputs were used (or the layer

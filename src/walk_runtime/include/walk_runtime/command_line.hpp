@@ -7,6 +7,9 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "walk_config/overrides.hpp"
 
 namespace walk::runtime {
 
@@ -27,6 +30,9 @@ CLI::Validator number_above(double min);
 CLI::Validator finite_number();
 /// A `--set KEY=VALUE` item (config::parse_override's syntax), refused with its message.
 CLI::Validator config_override();
+
+/// The repeatable `--set KEY=VALUE` option (each item checked by config_override, then parsed into `out`).
+CLI::Option* add_overrides_option(CLI::App& app, std::vector<config::Override>& out, const std::string& help);
 
 /// Prints `message` in the shared error shape for `program`; returns 2, the exit code of usage errors.
 int command_line_error(const std::string& program, const std::string& message);
