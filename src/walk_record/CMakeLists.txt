@@ -55,6 +55,7 @@ endif()
 
 # --- DDS recorder, player and exporter ---------------------------------------------------------------
 find_package(walk_runtime REQUIRED)
+find_package(walk_fields REQUIRED)
 walk_add_library(walk_record_node
   src/node/raw_type.cpp
   src/node/topic_selection.cpp
@@ -64,9 +65,8 @@ walk_add_library(walk_record_node
   src/node/recording_files.cpp
   src/node/raw_topic_writer.cpp
   src/node/player.cpp
-  src/node/field_walker.cpp
   src/node/csv_export.cpp
-  DEPS walk_mcap walk_runtime::walk_runtime)
+  DEPS walk_mcap walk_runtime::walk_runtime walk_fields::walk_fields)
 # fastdds_thread_id.cpp replaces a Fast DDS function by interposition: only in executables.
 walk_add_executable(walk_record src/node/recorder_main.cpp src/node/fastdds_thread_id.cpp DEPS walk_record_node)
 walk_add_executable(walk_play src/node/play_main.cpp DEPS walk_record_node)
@@ -93,4 +93,4 @@ walk_add_executable(walk_record_bench bench/record_bench_main.cpp DEPS walk_reco
 walk_add_man_page(walk_record "the DDS topic recorder (MCAP)")
 walk_add_man_page(walk_play "re-publishes an MCAP recording on its DDS topics")
 walk_add_man_page(walk_export "writes one CSV per topic of an MCAP recording")
-walk_export_package(DEPENDENCIES walk_runtime)
+walk_export_package(DEPENDENCIES walk_runtime walk_fields)

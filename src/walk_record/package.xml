@@ -12,6 +12,7 @@
   <depend>walk_cmake</depend>
   <depend>walk_interfaces</depend>
   <depend>walk_runtime</depend>
+  <depend>walk_fields</depend>
   <depend>libzstd-dev</depend>
   <depend>liblz4-dev</depend>
   <test_depend>gtest</test_depend>

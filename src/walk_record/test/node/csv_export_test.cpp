@@ -10,6 +10,7 @@
 #include "walk_record/node/csv_export.hpp"
 
 using namespace walk_record::node;
+using walk::fields::flatten_message;
 namespace bench = walk_record::bench;
 namespace mcap = walk_record::mcap;
 

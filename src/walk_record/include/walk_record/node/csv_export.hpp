@@ -1,18 +1,20 @@
 #pragma once
 // walk_export: one CSV file per topic of a recording, one row per message in log-time order.
-// Columns: log_time_ns, publish_time_ns, then every field flattened (field_walker.hpp). The payload
-// is decoded with the generated C++ type named by the channel's schema, so the CSV shows what the
-// stack's own processes would read. A sequence field gets as many columns as its longest instance
-// in the file; shorter rows leave the extra cells empty.
+// Columns: log_time_ns, publish_time_ns, then every field flattened (walk_fields/field_walker.hpp).
+// The payload is decoded with the generated C++ type named by the channel's schema, so the CSV shows
+// what the stack's own processes would read. A sequence field gets as many columns as its longest
+// instance in the file; shorter rows leave the extra cells empty.
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "walk_fields/field_walker.hpp"
 #include "walk_record/mcap_reader.hpp"
-#include "walk_record/node/field_walker.hpp"
 
 namespace walk_record::node {
+
+using walk::fields::FlatRow;
 
 // Decodes one payload into its flattened fields; false when the bytes do not decode as that type.
 using RowDecoder = std::function<bool(const std::uint8_t* data, std::size_t size, FlatRow& row)>;

@@ -1,10 +1,9 @@
-#include "walk_record/node/field_walker.hpp"
+#include "walk_fields/field_walker.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 
-namespace walk_record::node {
-namespace msg = walk::msg;
+namespace walk::fields {
 
 namespace {
 
@@ -174,4 +173,4 @@ void flatten(FlatRow& row, const std::string& path, const msg::LauncherStatus& m
   flatten(row, join(path, "processes"), m.processes());
 }
 
-}  // namespace walk_record::node
+}  // namespace walk::fields

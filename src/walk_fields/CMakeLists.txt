@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.16)
+project(walk_fields CXX)
+find_package(walk_cmake REQUIRED)
+walk_package_setup()
+find_package(walk_interfaces REQUIRED)
+walk_add_library(walk_fields src/field_walker.cpp src/field_selection.cpp DEPS walk_interfaces::walk_interfaces)
+walk_add_gtest(walk_fields_test test/field_selection_test.cpp DEPS walk_fields)
+walk_export_package(DEPENDENCIES walk_interfaces)
