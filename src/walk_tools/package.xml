@@ -7,5 +7,6 @@
   <license>MIT</license>
   <depend>walk_cmake</depend>
   <depend>walk_runtime</depend>
+  <depend>walk_fields</depend>
   <export><build_type>cmake</build_type></export>
 </package>

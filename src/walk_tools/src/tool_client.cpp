@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <sstream>
 #include <thread>
 
 namespace walk::tools {
@@ -79,6 +80,24 @@ std::map<std::string, msg::NodeStatus> ToolClient::nodes(double settle_s) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   return nodes_;
+}
+
+TopicEndpoints ToolClient::topic_endpoints(const std::string& topic, double settle_s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(settle_s));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(kMaxWait_s - settle_s);
+  const auto quiet = std::chrono::duration<double>(kQuiet_s);
+  auto changes = directory_.changes();
+  auto last_change = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < until && std::chrono::steady_clock::now() - last_change < quiet) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (directory_.changes() != changes) {
+      changes = directory_.changes();
+      last_change = std::chrono::steady_clock::now();
+    }
+  }
+  std::ostringstream own_prefix;
+  own_prefix << participant_->raw()->guid().guidPrefix;
+  return directory_.endpoints(topic, own_prefix.str());
 }
 
 bool ToolClient::wait_for_node(const std::string& name, double timeout_s) {

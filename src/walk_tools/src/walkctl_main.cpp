@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "walk_fields/field_selection.hpp"
 #include "walk_runtime/command_line.hpp"
 #include "walk_runtime/dds_io.hpp"
 #include "walk_runtime/event_loop.hpp"
@@ -87,23 +88,52 @@ runtime::History from_now(const std::string& topic) {
   return topics::find(topic)->latched ? runtime::History::kWithHistory : runtime::History::kFromNow;
 }
 
+// One message as `path: value` lines (the field walker's paths; only those under `field` when given),
+// then a separator. nullopt when `field` selects nothing in it.
 template <class T>
-int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string& topic, long count) {
+std::optional<std::string> message_lines(const T& message, const std::string& field) {
+  const fields::FlatRow all = fields::flatten_message(message);
+  const fields::FlatRow shown = field.empty() ? all : fields::select_fields(all, field);
+  if (shown.cells.empty()) return std::nullopt;
+  std::string text;
+  for (const auto& [path, value] : shown.cells) text += path + ": " + value + "\n";
+  return text + "---\n";
+}
+
+template <class T>
+std::string unknown_field(const T& message, const std::string& topic, const std::string& field) {
+  std::string offered;
+  for (const auto& path : fields::nearby_fields(fields::flatten_message(message), field)) {
+    offered += (offered.empty() ? "" : ", ") + path;
+  }
+  return "no field '" + field + "' in " + topic + " (" + std::string(topics::find(topic)->type_name) +
+         "); fields there: " + offered;
+}
+
+template <class T>
+int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string& topic, long count,
+         const std::string& field) {
   runtime::Inbox<T, 64> inbox;
   runtime::Reader<T> reader(
       client.dds(), topic, runtime::profile_for(*topics::find(topic)), [&](const T& m) { inbox.push(m); }, {},
       from_now(topic));
   long printed = 0;
-  while ((count <= 0 || printed < count) && !loop.stopping()) {
+  std::optional<std::string> error;
+  while ((count <= 0 || printed < count) && !loop.stopping() && !error) {
     inbox.drain([&](const T& m) {
-      if (count > 0 && printed >= count) return;
-      std::cout << tools::to_text(m) << "---\n";
+      if ((count > 0 && printed >= count) || error) return;
+      const auto lines = message_lines(m, field);
+      if (!lines) {
+        error = unknown_field(m, topic, field);
+        return;
+      }
+      std::cout << *lines;
       ++printed;
     });
     std::cout.flush();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  return 0;
+  return error ? fail(*error) : 0;
 }
 
 template <class T>
@@ -139,19 +169,46 @@ int hz(tools::ToolClient& client, const std::string& topic, double window_s) {
   return 0;
 }
 
+void print_endpoints(const char* what, const std::vector<tools::Endpoint>& endpoints) {
+  std::printf("%s: %zu\n", what, endpoints.size());
+  for (const auto& e : endpoints) {
+    std::printf("  %-20s guid prefix %s  host %s  pid %s  (%s, %s)\n",
+                e.participant.empty() ? "?" : e.participant.c_str(), e.guid_prefix.c_str(),
+                e.host.empty() ? "?" : e.host.c_str(), e.process.empty() ? "?" : e.process.c_str(),
+                e.reliability.c_str(), e.durability.c_str());
+  }
+}
+
+// The topic's type and QoS profile (the system's table), and its writers and readers from discovery.
+int topic_info(tools::ToolClient& client, const std::string& topic) {
+  const topics::TopicInfo& info = *topics::find(topic);
+  const tools::TopicEndpoints endpoints = client.topic_endpoints(topic, kSettle_s);
+  std::printf("Topic: %s\nType: %s\nQoS profile: %s\n", topic.c_str(), std::string(info.type_name).c_str(),
+              tools::qos_text(runtime::profile_for(info)).c_str());
+  print_endpoints("Writers", endpoints.writers);
+  print_endpoints("Readers", endpoints.readers);
+  return 0;
+}
+
 /// What the command line asked for (filled by CLI11, which checks every number and topic first).
 struct Args {
-  std::string name, parameter, topic;
+  std::string name, parameter, topic, field;
   double value = 0.0;
   long count = 0;
   double window_s = 2.0;
   double step_length_m = 0.0;
 };
 
+std::string known_topics() {
+  std::string names;
+  for (const auto& t : topics::all()) names += (names.empty() ? "" : ", ") + std::string(t.topic);
+  return names;
+}
+
 CLI::Validator known_topic() {
   return CLI::Validator(
       [](const std::string& topic) {
-        return topics::find(topic) ? std::string() : "unknown topic '" + topic + "' (see walkctl topics)";
+        return topics::find(topic) ? std::string() : "unknown topic '" + topic + "' (known: " + known_topics() + ")";
       },
       "TOPIC");
 }
@@ -185,7 +242,13 @@ int main(int argc, char** argv) {
     return command;
   };
   auto* list_cmd = app.add_subcommand("list", "nodes and processes: state, rate, last tick, counters");
-  auto* topics_cmd = app.add_subcommand("topics", "every topic of the system and its type");
+  auto* topics_cmd = app.add_subcommand("topics", "every topic of the system and its type (same as topic list)");
+  auto* topic_cmd = app.add_subcommand("topic", "topics: list, info");
+  topic_cmd->require_subcommand(1);
+  auto* topic_list_cmd = topic_cmd->add_subcommand("list", "every topic of the system and its type");
+  auto* topic_info_cmd = topic_cmd->add_subcommand(
+      "info", "a topic's type, QoS profile, and the writers and readers on it (from DDS discovery)");
+  topic_info_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
   auto* enable_cmd = with_name(app.add_subcommand("enable", "enable a node (a layer's correction blends in)"));
   auto* disable_cmd = with_name(app.add_subcommand("disable", "disable a node (a layer's correction decays to 0)"));
   auto* get_cmd = with_name(app.add_subcommand("get", "a node's state and parameters"));
@@ -199,11 +262,16 @@ int main(int argc, char** argv) {
   auto* dump_cmd = with_name(param_cmd->add_subcommand("dump", "a node's parameters as YAML (a layer's --config)"));
   auto* start_cmd = with_name(app.add_subcommand("start", "start a process through the launcher"));
   auto* stop_cmd = with_name(app.add_subcommand("stop", "stop a process through the launcher"));
-  auto* echo_cmd = app.add_subcommand("echo", "print the messages of a topic");
+  auto* echo_cmd = app.add_subcommand("echo", "print a topic's messages, every field (or --field) as path: value");
   echo_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
   auto* count = echo_cmd->add_option("--count", args.count, "stop after N messages (0: until Ctrl-C)")
                     ->check(runtime::number_at_least(0.0));
   echo_cmd->add_flag("--once", "print one message and stop (--count 1)")->excludes(count);
+  echo_cmd
+      ->add_option("--field", args.field,
+                   "print only this field and those below it, named as walk_export's columns: stamp.tick, "
+                   "imu.orientation, joint_position[3] (or joint_position.3); checked against the first message")
+      ->type_name("PATH");
   auto* hz_cmd = app.add_subcommand("hz", "measure a topic's rate");
   hz_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());
   hz_cmd->add_option("--window", args.window_s, "measuring window [s]")->check(runtime::number_above(0.0));
@@ -216,12 +284,13 @@ int main(int argc, char** argv) {
       ->required()
       ->check(runtime::number_at_least(0.0));
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
-  if (*topics_cmd) return print_topics();
+  if (*topics_cmd || *topic_list_cmd) return print_topics();
   if (echo_cmd->count("--once") > 0) args.count = 1;
   try {
     runtime::EventLoop loop;  // Ctrl-C ends `echo` cleanly, so DDS removes its shared memory
     tools::ToolClient client;
     if (*list_cmd) return list(client);
+    if (*topic_info_cmd) return topic_info(client, args.topic);
     if (*enable_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_ENABLE);
     if (*disable_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_DISABLE);
     if (*get_cmd) return node_request(client, args.name, msg::RequestKind::REQUEST_GET);
@@ -233,12 +302,14 @@ int main(int argc, char** argv) {
     if (*stop_cmd) return launcher_request(client, args.name, msg::RequestKind::REQUEST_STOP_PROCESS);
     int result = 2;
     if (*echo_cmd) {
-      tools::with_topic_type(args.topic, [&](auto tag) {
-        result = echo<typename decltype(tag)::type>(client, loop, args.topic, args.count);
+      const bool known = tools::with_topic_type(args.topic, [&](auto tag) {
+        result = echo<typename decltype(tag)::type>(client, loop, args.topic, args.count, args.field);
       });
+      if (!known) return fail("walkctl cannot decode the type of " + args.topic + " (tools::with_topic_type)");
     } else if (*hz_cmd) {
-      tools::with_topic_type(
+      const bool known = tools::with_topic_type(
           args.topic, [&](auto tag) { result = hz<typename decltype(tag)::type>(client, args.topic, args.window_s); });
+      if (!known) return fail("walkctl cannot decode the type of " + args.topic + " (tools::with_topic_type)");
     } else if (*walk_start) {
       result = walk_command(client, msg::WalkCommandKind::WALK_START, 0.0, "start");
     } else if (*walk_stop) {

@@ -1,23 +1,15 @@
 #pragma once
-// Human-readable text of every message type (walkctl echo), and a dispatch from a topic name to its
-// type, so tools can subscribe to any topic of the system by name.
+// A node's status and parameters as text (walkctl get, params, param dump), and a dispatch from a topic
+// name to its type, so tools can subscribe to any topic of the system by name. Messages themselves are
+// printed field by field by the field walker (walk_fields), for every type alike.
 #include <string>
 
 #include "walk_interfaces/topics.hpp"
 
 namespace walk::tools {
 
-std::string to_text(const msg::SensorState& m);
-std::string to_text(const msg::GroundTruth& m);
-std::string to_text(const msg::GaitReference& m);
-std::string to_text(const msg::WalkCommand& m);
-std::string to_text(const msg::Correction& m);
-std::string to_text(const msg::JointCommand& m);
+// One line of state and counters, then one line per parameter.
 std::string to_text(const msg::NodeStatus& m);
-std::string to_text(const msg::Request& m);
-std::string to_text(const msg::Reply& m);
-std::string to_text(const msg::LauncherStatus& m);
-std::string to_text(const msg::RecordProgress& m);
 const char* state_text(msg::NodeState state);
 // A node's parameters: a table (name, value, unit, range, live, description; walkctl params), and YAML
 // "name: value  # unit, range; description" (walkctl param dump; a layer loads it as its --config).

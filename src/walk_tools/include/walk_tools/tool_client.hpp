@@ -1,6 +1,6 @@
 #pragma once
 // What walkctl (and the system tests) use to talk to a running system: latched node and launcher
-// status, requests with replies, walk commands.
+// status, requests with replies, walk commands, and the endpoints of a topic from discovery.
 #include <map>
 #include <memory>
 #include <mutex>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "walk_runtime/dds_io.hpp"
-#include "walk_tools/node_directory.hpp"
+#include "walk_tools/topic_graph.hpp"
 
 namespace walk::tools {
 
@@ -37,13 +37,18 @@ class ToolClient {
   // Waits for the planner to be there, sends, waits for the acknowledgement.
   bool walk_command(msg::WalkCommandKind kind, double step_length_m, double timeout_s = 5.0);
 
+  // The writers and readers on `topic` other than this tool's own: waits `settle_s`, then until
+  // discovery has been quiet for kQuiet_s (endpoints arrive after their participant), at most kMaxWait_s.
+  TopicEndpoints topic_endpoints(const std::string& topic, double settle_s);
+  static constexpr double kQuiet_s = 0.5;
+
   runtime::Participant& dds() { return *participant_; }
 
  private:
   bool complete() const;  // with mutex_ held
 
   std::string name_;
-  NodeDirectory directory_;  // declared first: it must outlive the participant that calls it
+  TopicGraph directory_;  // declared first: it must outlive the participant that calls it
   std::unique_ptr<runtime::Participant> participant_;
   std::mutex mutex_;
   std::map<std::string, msg::NodeStatus> nodes_;
