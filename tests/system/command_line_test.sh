@@ -24,6 +24,8 @@ for option in --name --config --set --inactive; do check "node --help lists $opt
 check "walk_bump_layer --help shows the default name" contains "$help" "bump_layer"
 # Subcommands have their own help; numbers are checked with the option named.
 check "walkctl set --help lists VALUE" contains "$(walkctl set --help)" "VALUE"
+check "walkctl echo --help lists --field" contains "$(walkctl echo --help)" "--field PATH"
+check "walkctl topic info --help lists TOPIC" contains "$(walkctl topic info --help)" "TOPIC"
 err=$(walk_play some.mcap --rate fast 2>&1)
 check "walk_play names --rate in a bad number" contains "$err" "walk_play: error: --rate: expected a number > 0, got 'fast'"
 err=$(walk_launch config/launch/walk_full.yaml --duration -3 2>&1)

@@ -35,6 +35,13 @@ nodes_active() {
   table=$(walkctl list) || return 1
   for name in "$@"; do grep -qE "^$name +active" <<<"$table" || { echo "$table"; return 1; }; done
 }
+# completes "WORDS..." EXPECTED: completing the last word (the installed walkctl completion) offers EXPECTED.
+completes() {
+  local words=($1)
+  source "$(dirname "$(command -v walkctl)")/../share/bash-completion/completions/walkctl"
+  COMP_WORDS=("${words[@]}"); COMP_CWORD=$((${#words[@]} - 1)); _walkctl
+  printf '%s\n' "${COMPREPLY[@]}" | grep -qx -- "$2"
+}
 # Process start-up and discovery are wall-clock: on a loaded 2-core machine (scripts/test --load 2)
 # a start takes seconds and each walkctl call up to 5 s, so waits for a process to come up allow this.
 UP_TIMEOUT_S=40

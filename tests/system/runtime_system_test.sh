@@ -26,12 +26,6 @@ trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
 
 check "both nodes come up active" eventually "nodes_active relay source" $UP_TIMEOUT_S
 # Bash completion (installed with walk_tools): commands, topics, and nodes and parameters from the graph.
-completes() {  # completes "WORDS..." EXPECTED: the last word completed gives EXPECTED among the answers
-  local words=($1)
-  source "$(dirname "$(command -v walkctl)")/../share/bash-completion/completions/walkctl"
-  COMP_WORDS=("${words[@]}"); COMP_CWORD=$((${#words[@]} - 1)); _walkctl
-  printf '%s\n' "${COMPREPLY[@]}" | grep -qx -- "$2"
-}
 check "completion: commands" completes "walkctl hz" hz
 check "completion: topics" completes "walkctl echo walk/sensor/st" walk/sensor/state
 check "completion: node names from the live graph" eventually 'completes "walkctl disable rel" relay' 10
@@ -40,8 +34,11 @@ check "completion: parameters of a node" eventually 'completes "walkctl set rela
 near_100hz() { walkctl list | awk '/^source/ { exit !($3 > 80 && $3 < 120) }'; }
 check "source runs near 100 Hz" eventually near_100hz 10
 
-check "relay answers ticks with gain * tick" eventually \
-  "walkctl echo walk/control/correction --count 1 | awk '/^stamp/ {gsub(/[,}]/,\"\"); t=\$3} /^right/ {gsub(/[,{}]/,\"\"); exit !(\$3 == t * 0.001)}'" 10
+relay_answer() {  # echo prints path: value lines (the field walker's paths, as walk_export's columns)
+  walkctl echo walk/control/correction --count 1 | awk -F': ' '
+    $1 == "stamp.tick" { t = $2 } $1 == "feet[0].ankle_dz" { d = $2 } END { exit !(t > 0 && d == t * 0.001) }'
+}
+check "relay answers ticks with gain * tick" eventually relay_answer 10
 
 hz_near_100() {  # walkctl hz: the average and the period's spread, as ros2 topic hz prints them
   walkctl hz walk/control/correction --window 1 | awk '
@@ -49,10 +46,10 @@ hz_near_100() {  # walkctl hz: the average and the period's spread, as ros2 topi
     END { exit !(rate > 80 && rate < 120 && min > 0 && max >= min) }'
 }
 check "walkctl hz reports the rate and the period's min and max" eventually hz_near_100 10
-check "walkctl echo --once prints one message" eventually "[ \$(walkctl echo walk/control/correction --once | grep -c '^stamp') -eq 1 ]" 10
+check "walkctl echo --once prints one message" eventually "[ \$(walkctl echo walk/control/correction --once | grep -c '^stamp.tick: ') -eq 1 ]" 10
 
 check "disable is acknowledged" contains "$(walkctl disable relay)" "state inactive"
-check "an inactive relay sends zero" eventually "walkctl echo walk/control/correction --count 1 | grep -q 'ankle_dz: 0,'" 5
+check "an inactive relay sends zero" eventually "walkctl echo walk/control/correction --count 1 | grep -q '^feet\[0\]\.ankle_dz: 0$'" 5
 check "status reads back inactive" contains "$(walkctl get relay)" "relay: inactive"
 check "enable is acknowledged" contains "$(walkctl enable relay)" "state active"
 

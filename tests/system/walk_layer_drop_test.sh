@@ -25,8 +25,8 @@ check "all eight nodes come up" eventually all_up $UP_TIMEOUT_S
 # Wait until the bump layer's correction is large (at least 5 mm), then stop its process at once.
 big_bump() {
   timeout 5 walkctl echo walk/control/correction --count 24 | awk '
-    /^source:/ { src = $2 }
-    /^(right|left):/ && src == "bump_layer" { gsub(/[,{}]/, ""); v = $3 < 0 ? -$3 : $3; if (v > 0.005) found = 1 }
+    /^source: / { src = $2 }
+    /^feet\[[01]\]\.ankle_dz: / && src == "bump_layer" { v = $2 < 0 ? -$2 : $2; if (v > 0.005) found = 1 }
     END { exit !found }'
 }
 # In real time the stop lands a second or so after the correction was seen large, and once in a while it
