@@ -1,6 +1,7 @@
 #include "walk_runtime/node.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace walk::runtime {
@@ -21,9 +22,9 @@ const char* state_text(NodeState state) {
 
 }  // namespace
 
-NodeRuntime::NodeRuntime(NodeOptions options)
-    : options_(std::move(options)),
-      participant_(std::make_unique<Participant>(options_.name, domain_id_from_env(), ParticipantKind::kNode)) {
+NodeRuntime::NodeRuntime(NodeOptions options) : options_(std::move(options)) {
+  if (options_.check_config) return;  // no DDS: the configuration is checked, then the process exits
+  participant_ = std::make_unique<Participant>(options_.name, domain_id_from_env(), ParticipantKind::kNode);
   status_writer_ =
       std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus, QosProfile::kState);
   reply_writer_ = std::make_unique<Writer<walk::msg::Reply>>(*participant_, topics::kReply, QosProfile::kEvent);
@@ -39,6 +40,7 @@ NodeRuntime::NodeRuntime(NodeOptions options)
 }
 
 NodeRuntime::~NodeRuntime() {
+  if (!participant_) return;
   state_ = NodeState::STATE_FINALIZED;
   publish_status();
   status_writer_->wait_for_acks(0.2);
@@ -46,6 +48,18 @@ NodeRuntime::~NodeRuntime() {
   reply_writer_.reset();
   status_writer_.reset();
   participant_.reset();
+}
+
+Participant& NodeRuntime::dds() {
+  if (!participant_) end_config_check();
+  return *participant_;
+}
+
+void NodeRuntime::end_config_check() const {
+  const std::string source = options_.config_path.empty() ? "no --config" : options_.config_path;
+  std::printf("[%s] configuration OK (%s, %zu --set)\n", options_.name.c_str(), source.c_str(),
+              options_.overrides.size());
+  std::exit(0);  // nothing long-running has started: the stack needs no unwinding
 }
 
 config::ConfigReader NodeRuntime::load_config() const {
@@ -58,6 +72,7 @@ config::ConfigReader NodeRuntime::load_config() const {
 }
 
 void NodeRuntime::configured() {
+  if (options_.check_config) end_config_check();
   transition(NodeState::STATE_INACTIVE);
   if (options_.start_active) transition(NodeState::STATE_ACTIVE);
 }
@@ -89,6 +104,7 @@ void NodeRuntime::record_tick(std::uint64_t tick) {
 }
 
 void NodeRuntime::publish_status() {
+  if (!status_writer_) return;  // --check-config: not on the DDS graph
   walk::msg::NodeStatus status;
   status.name(options_.name);
   status.state(state_);
@@ -177,6 +193,7 @@ void NodeRuntime::handle_request(const walk::msg::Request& request) {
 }
 
 int NodeRuntime::spin(const std::function<void()>& on_wake, double idle_period_s) {
+  if (options_.check_config) end_config_check();
   while (loop_.wait(idle_period_s)) {
     requests_.drain([this](const walk::msg::Request& request) { handle_request(request); });
     on_wake();

@@ -26,6 +26,8 @@ NodeOptions parse_node_args(int argc, const char* const* argv, const std::string
   add_overrides_option(app, options.overrides,
                        "override one configuration key, key.path=value (YAML value); repeatable");
   app.add_flag("--inactive", "configure, then wait for `walkctl enable` instead of starting active");
+  app.add_flag("--check-config", options.check_config,
+               "read and check the configuration and --set overrides, then exit: 0 valid, 2 refused (no DDS)");
   // Nothing has started yet, so --help, --version and a usage error end the process here.
   if (const auto exit_code = parse_command_line(app, argc, argv)) std::exit(*exit_code);
   options.start_active = app.count("--inactive") == 0;

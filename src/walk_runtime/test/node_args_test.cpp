@@ -10,6 +10,9 @@ TEST(NodeArgs, ParsesEveryOption) {
   ASSERT_EQ(options.overrides.size(), 1u);
   EXPECT_EQ(options.overrides[0].key_path, "gains.kp");
   EXPECT_FALSE(options.start_active);
+  EXPECT_FALSE(options.check_config);
+  const char* check[] = {"walk_x", "--check-config"};
+  EXPECT_TRUE(walk::runtime::parse_node_args(2, check, "default").check_config);
 }
 
 TEST(NodeArgs, UnknownAndIncompleteOptionsExitWithTheSharedErrorShape) {

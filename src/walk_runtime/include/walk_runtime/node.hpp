@@ -5,6 +5,11 @@
 // Lifecycle (after ros2_control): UNCONFIGURED -> configure() -> INACTIVE <-> ACTIVE; a fault -> ERROR.
 // `walkctl enable/disable NAME` moves between INACTIVE and ACTIVE. What "inactive" means is the node's
 // own: a controller keeps publishing with its error forced to zero, so its output decays smoothly.
+//
+// --check-config (walk_launch --check): the node makes no participant. Every node reads and checks its
+// whole configuration before it creates its first reader or writer, so the first call of dds(),
+// configured() or spin() means the configuration passed: the process prints "[NAME] configuration OK"
+// and exits 0 there. A refused configuration throws before that, and exits 2 as in a normal start.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -32,7 +37,7 @@ class NodeRuntime {
   NodeRuntime& operator=(const NodeRuntime&) = delete;
 
   const std::string& name() const { return options_.name; }
-  Participant& dds() { return *participant_; }
+  Participant& dds();  // under --check-config: exits 0 (see above)
   EventLoop& loop() { return loop_; }
   ParameterTable& parameters() { return parameters_; }
 
@@ -72,6 +77,7 @@ class NodeRuntime {
   void transition(NodeState next);
   void publish_status();
   std::string describe_parameters() const;
+  [[noreturn]] void end_config_check() const;
 
   NodeOptions options_;
   EventLoop loop_;  // first: blocks signals before DDS starts its threads

@@ -1,6 +1,7 @@
 #pragma once
 // The command line every process of the stack accepts:
-//   PROGRAM [--name NAME] [--config FILE.yaml] [--set key.path=value]... [--inactive] [--help] [--version]
+//   PROGRAM [--name NAME] [--config FILE.yaml] [--set key.path=value]... [--inactive] [--check-config]
+//           [--help] [--version]
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct NodeOptions {
   std::string config_path;  // empty: defaults only
   std::vector<config::Override> overrides;
   bool start_active = true;                                    // --inactive: configure, then wait for `walkctl enable`
+  bool check_config = false;                                   // --check-config: check, exit 0/2, no DDS (node.hpp)
   walk::msg::NodeRole role = walk::msg::NodeRole::ROLE_OTHER;  // set by the process, not the command line
 };
 
