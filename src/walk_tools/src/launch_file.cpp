@@ -2,10 +2,17 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
 #include "walk_config/config_reader.hpp"
 
 namespace walk::tools {
 namespace {
+
+namespace fs = std::filesystem;
 
 RestartPolicy restart_policy(const config::ConfigReader& item) {
   const std::string text = item.choice_or("restart", "never", {"never", "on_failure", "always"});
@@ -46,33 +53,193 @@ ProcessSpec load_process(const config::ConfigReader& item) {
   return spec;
 }
 
+bool is_arg_name(const std::string& name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  for (const char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+std::string joined(const std::set<std::string>& names) {
+  std::string out;
+  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out.empty() ? "none" : out;
+}
+
+YAML::Node load_mapping(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw config::ConfigError(path + ": cannot open the file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw config::ConfigError(path + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw config::ConfigError(path + ": expected a mapping at the top level");
+  return root;
+}
+
+// Reads a launch file and the files it includes into one LaunchSpec, with the args of the whole tree.
+class LaunchLoader {
+ public:
+  explicit LaunchLoader(const LaunchArgs& command_line_args) : values_(command_line_args) {}
+
+  void load(const std::string& path, const std::vector<config::Override>& launch_level, LaunchSpec& spec) {
+    const bool top = chain_.empty();
+    chain_.push_back(fs::weakly_canonical(path).string());
+    YAML::Node root = load_mapping(path);
+    config::apply_overrides(root, launch_level, path);
+    declare_args(root, path);
+    substitute_all(root, "", path);
+    const config::ConfigReader cfg(root, path);
+    if (cfg.has("args")) (void)cfg.section("args");  // read above, before the substitution
+    const double duration_s = cfg.number_or("duration_s", 0.0, 0.0, 1e6);
+    const double sigint_timeout_s = cfg.number_or("sigint_timeout_s", 5.0, 0.0, 60.0);
+    const double sigterm_timeout_s = cfg.number_or("sigterm_timeout_s", 5.0, 0.0, 60.0);
+    if (top) {  // an included file's are checked, the top file's hold
+      spec.duration_s = duration_s;
+      spec.sigint_timeout_s = sigint_timeout_s;
+      spec.sigterm_timeout_s = sigterm_timeout_s;
+    }
+    const auto includes = cfg.texts_or("include", {});
+    for (std::size_t i = 0; i < includes.size(); ++i) include(cfg, i, includes[i], spec);
+    if (cfg.has("processes") || includes.empty()) add_processes(cfg, root, spec);
+    cfg.finish();
+    chain_.pop_back();
+  }
+
+  // After the whole tree: every --arg must be declared by one of its files.
+  void check_command_line_args(const LaunchArgs& command_line_args, const std::string& path) const {
+    for (const auto& [name, value] : command_line_args) {
+      if (declared_.count(name) == 0)
+        throw config::ConfigError(path + ": --arg " + name + ": expected an arg the launch declares (" +
+                                  joined(declared_) + "), got '" + name + "'");
+    }
+  }
+
+ private:
+  // The file's args: (a mapping NAME: default) join the values unless already set (--arg, an includer).
+  void declare_args(const YAML::Node& root, const std::string& path) {
+    if (!root["args"]) return;
+    const YAML::Node args = root["args"];
+    if (!args.IsMap()) throw config::ConfigError(path + ": args: expected a mapping NAME: default");
+    for (const auto& item : args) {
+      const std::string name = item.first.Scalar();
+      if (!is_arg_name(name))
+        throw config::ConfigError(path + ": args." + name + ": expected a name of letters, digits and '_'");
+      if (!item.second.IsNull() && !item.second.IsScalar())
+        throw config::ConfigError(path + ": args." + name + ": expected a default value (text, a number), got " +
+                                  (item.second.IsMap() ? "a mapping" : "a list"));
+      declared_.insert(name);
+      if (values_.count(name) != 0) continue;
+      if (item.second.IsNull())
+        throw config::ConfigError(path + ": args." + name + ": no default, so expected --arg " + name +
+                                  "=VALUE on the command line");
+      values_[name] = item.second.Scalar();
+    }
+  }
+
+  // $(var NAME) -> the arg's value, in every string value (the defaults under args: stay as written).
+  void substitute_all(YAML::Node node, const std::string& key_path, const std::string& path) {
+    if (node.IsScalar()) {
+      if (node.Scalar().find("$(") != std::string::npos) node = substitute(node.Scalar(), key_path, path);
+    } else if (node.IsMap()) {
+      for (auto item : node) {
+        const std::string key = item.first.Scalar();
+        if (key_path.empty() && key == "args") continue;
+        substitute_all(item.second, key_path.empty() ? key : key_path + "." + key, path);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i)
+        substitute_all(node[i], key_path + "[" + std::to_string(i) + "]", path);
+    }
+  }
+
+  std::string substitute(const std::string& text, const std::string& key_path, const std::string& path) const {
+    std::string out;
+    std::size_t at = 0;
+    for (std::size_t start; (start = text.find("$(", at)) != std::string::npos;) {
+      const std::size_t end = text.find(')', start);
+      const std::string expression = text.substr(start, end == std::string::npos ? end : end + 1 - start);
+      const std::string name = expression.rfind("$(var ", 0) == 0 && end != std::string::npos
+                                   ? expression.substr(6, expression.size() - 7)
+                                   : std::string();
+      if (!is_arg_name(name))
+        throw config::ConfigError(path + ": " + key_path + ": expected $(var NAME), got \"" + expression + "\"");
+      const auto value = values_.find(name);
+      if (value == values_.end())
+        throw config::ConfigError(path + ": " + key_path + ": " + expression +
+                                  ": expected an arg declared under args: (" + joined(declared_) + "), got '" + name +
+                                  "'");
+      out += text.substr(at, start - at) + value->second;
+      at = end + 1;
+    }
+    return out + text.substr(at);
+  }
+
+  void include(const config::ConfigReader& cfg, std::size_t index, const std::string& file, LaunchSpec& spec) {
+    const std::string key = "include[" + std::to_string(index) + "]";
+    const fs::path target = fs::path(cfg.file()).parent_path() / file;
+    const std::string canonical = fs::weakly_canonical(target).string();
+    for (const auto& open : chain_) {
+      if (open != canonical) continue;
+      std::string cycle;
+      for (const auto& link : chain_) cycle += link + " -> ";
+      throw config::ConfigError(cfg.file() + ": " + key + ": include cycle: " + cycle + canonical);
+    }
+    try {
+      load(target.lexically_normal().string(), {}, spec);
+    } catch (const config::ConfigError& e) {
+      throw config::ConfigError(cfg.file() + ": " + key + ": " + e.what());
+    }
+  }
+
+  void add_processes(const config::ConfigReader& cfg, const YAML::Node& root, LaunchSpec& spec) {
+    const auto items = cfg.sections("processes");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      ProcessSpec process = load_process(items[i]);
+      items[i].finish();
+      if (root["processes"][i]["set"]) flatten(root["processes"][i]["set"], "", process.overrides);
+      const auto taken = file_of_process_.find(process.name);
+      if (taken != file_of_process_.end())
+        throw config::ConfigError(items[i].file() + ": " + items[i].path_of("name") +
+                                  ": expected a name not used by another process, got \"" + process.name +
+                                  "\" (also in " + taken->second + ")");
+      file_of_process_[process.name] = cfg.file();
+      spec.processes.push_back(process);
+    }
+  }
+
+  LaunchArgs values_;
+  std::set<std::string> declared_;
+  std::vector<std::string> chain_;  // the files being read, includer first: one seen again is a cycle
+  std::map<std::string, std::string> file_of_process_;
+};
+
 }  // namespace
 
-LaunchSpec load_launch_file(const std::string& path, const std::vector<config::Override>& overrides) {
+std::pair<std::string, std::string> parse_launch_arg(const std::string& item) {
+  const std::size_t equals = item.find('=');
+  const std::string name = item.substr(0, equals);
+  if (equals == std::string::npos || !is_arg_name(name))
+    throw config::ConfigError("expected NAME=VALUE (NAME of letters, digits and '_'), got '" + item + "'");
+  return {name, item.substr(equals + 1)};
+}
+
+LaunchSpec load_launch_file(const std::string& path, const std::vector<config::Override>& overrides,
+                            const LaunchArgs& args) {
   // Split the overrides: launch-level keys stay here, "PROCESS.key" ones go to that process.
   std::vector<config::Override> launch_level;
   std::vector<config::Override> per_process;
   for (const auto& o : overrides) {
     (o.key_path.find('.') == std::string::npos ? launch_level : per_process).push_back(o);
   }
-  const auto cfg = config::ConfigReader::load(path, launch_level);
   LaunchSpec spec;
   spec.file = path;
-  spec.duration_s = cfg.number_or("duration_s", 0.0, 0.0, 1e6);
-  spec.sigint_timeout_s = cfg.number_or("sigint_timeout_s", 5.0, 0.0, 60.0);
-  spec.sigterm_timeout_s = cfg.number_or("sigterm_timeout_s", 5.0, 0.0, 60.0);
-  const YAML::Node root = YAML::LoadFile(path);
-  const auto items = cfg.sections("processes");
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    ProcessSpec process = load_process(items[i]);
-    items[i].finish();
-    if (root["processes"][i]["set"]) flatten(root["processes"][i]["set"], "", process.overrides);
-    for (const auto& spec_of : spec.processes) {
-      if (spec_of.name == process.name)
-        items[i].fail("name", "a name not used by another process", YAML::Node(process.name));
-    }
-    spec.processes.push_back(process);
-  }
+  LaunchLoader loader(args);
+  loader.load(path, launch_level, spec);
+  loader.check_command_line_args(args, path);
   for (const auto& o : per_process) {
     const std::string target = o.key_path.substr(0, o.key_path.find('.'));
     bool found = false;
@@ -84,7 +251,6 @@ LaunchSpec load_launch_file(const std::string& path, const std::vector<config::O
     }
     if (!found) throw config::ConfigError(path + ": --set " + o.key_path + ": no process named '" + target + "'");
   }
-  cfg.finish();
   return spec;
 }
 

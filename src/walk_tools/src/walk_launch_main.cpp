@@ -1,7 +1,7 @@
-// walk_launch FILE.yaml [--set key=value]... [--duration S] [--inactive NAME]...
+// walk_launch FILE.yaml [--set key=value]... [--arg NAME=VALUE]... [--duration S] [--inactive NAME]... [--check]
 // Starts the processes of a launch file, restarts them by policy, starts/stops single ones on request
 // over DDS (walkctl start/stop NAME), and on Ctrl-C or the end of the run stops them all as ROS 2 launch
-// does: SIGINT, then SIGTERM, then SIGKILL.
+// does: SIGINT, then SIGTERM, then SIGKILL. --check only checks every process's configuration.
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -10,6 +10,7 @@
 #include "walk_runtime/command_line.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/shm_hygiene.hpp"
+#include "walk_tools/config_check.hpp"
 #include "walk_tools/launch_file.hpp"
 #include "walk_tools/process_supervisor.hpp"
 
@@ -20,17 +21,33 @@ namespace {
 struct LaunchArgs {
   std::string file;
   std::vector<config::Override> overrides;
+  tools::LaunchArgs launch_args;      // --arg NAME=VALUE: the values of the files' args
   std::vector<std::string> inactive;  // processes to start with --inactive (configured, not enabled)
+  bool check = false;                 // --check: check each process's configuration, start nothing
 };
+
+CLI::Validator launch_arg() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        try {
+          tools::parse_launch_arg(text);
+          return std::string();
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+      },
+      "");
+}
 
 // Parses the command line; nullopt: main returns `exit_code` (--help, --version, a usage error).
 std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   LaunchArgs args;
   std::string duration_s;  // passed as the launch file's duration_s, text unchanged (its validator checks it)
   CLI::App app(
-      "Starts the processes of a launch file (config/launch/*.yaml), restarts them by policy, "
-      "starts and stops single ones on request (walkctl start/stop NAME), and on Ctrl-C or at the "
-      "end of the run stops them all: SIGINT, then SIGTERM, then SIGKILL.",
+      "Starts the processes of a launch file (config/launch/*.yaml; the format, with include: and args:, "
+      "in walk_tools/launch_file.hpp), restarts them by policy, starts and stops single ones on request "
+      "(walkctl start/stop NAME), and on Ctrl-C or at the end of the run stops them all: SIGINT, then "
+      "SIGTERM, then SIGKILL. Exit 2: the launch file or a process's configuration was refused.",
       "walk_launch");
   runtime::set_up_command_line(app);
   app.add_option("FILE.yaml", args.file, "the launch file")->required();
@@ -41,6 +58,21 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
       ->check(runtime::number_at_least(0.0))
       ->type_name("S")
       ->default_str("");
+  app.add_option_function<std::vector<std::string>>(
+         "--arg",
+         [&args](const std::vector<std::string>& items) {
+           for (const auto& item : items) {
+             auto [name, value] = tools::parse_launch_arg(item);  // checked: cannot throw
+             args.launch_args[name] = value;                      // the last one of a name wins
+           }
+         },
+         "the value of an arg the launch file declares (args:), used for its $(var NAME); repeatable")
+      ->check(launch_arg())
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
+  app.add_flag("--check", args.check,
+               "start nothing, join no DDS domain: run each process with --check-config, which reads and checks "
+               "its config and --set overrides; one line per process, exit 0 all valid, 2 any refused");
   app.add_option("--inactive", args.inactive, "start this process configured but not enabled; repeatable")
       ->type_name("NAME")
       ->default_str("");
@@ -66,6 +98,24 @@ msg::LauncherStatus to_message(const std::vector<tools::ProcessSupervisor::Statu
   return out;
 }
 
+// --check: one line per process; a refused one in the shared error shape, naming the launch file.
+int check_processes(const tools::LaunchSpec& spec) {
+  int refused = 0;
+  for (const auto& process : spec.processes) {
+    const auto check = tools::check_config(process);
+    if (check.ok) {
+      std::printf("ok: %s (%s%s)\n", process.name.c_str(), process.executable.c_str(),
+                  process.config.empty() ? "" : (" --config " + process.config).c_str());
+      std::fflush(stdout);  // in order with the errors on stderr
+    } else {
+      ++refused;
+      std::fprintf(stderr, "walk_launch: error: %s: process %s: %s\n", spec.file.c_str(), process.name.c_str(),
+                   check.reason.c_str());
+    }
+  }
+  return refused == 0 ? 0 : 2;
+}
+
 void report_stale(const std::vector<std::string>& removed, const char* when) {
   if (!removed.empty())
     std::fprintf(stderr, "[launch] removed %zu stale shared-memory files %s\n", removed.size(), when);
@@ -79,11 +129,12 @@ int main(int argc, char** argv) {
   if (!args) return usage_exit_code;
   tools::LaunchSpec spec;
   try {
-    spec = tools::load_launch_file(args->file, args->overrides);
+    spec = tools::load_launch_file(args->file, args->overrides, args->launch_args);
     for (const auto& name : args->inactive) tools::start_inactive(spec, name);
   } catch (const std::exception& e) {
     return runtime::command_line_error("walk_launch", e.what());
   }
+  if (args->check) return check_processes(spec);
   report_stale(runtime::remove_stale_shm(), "before the run");
   int exit_code = 0;
   {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "walk_config/config_reader.hpp"
@@ -70,4 +71,96 @@ TEST(LaunchFile, StartInactiveAddsTheFlagOrNamesTheUnknownProcess) {
   tools::start_inactive(spec, "bump");
   EXPECT_EQ(tools::command_line(spec.processes[1]).back(), "--inactive");
   EXPECT_THROW(tools::start_inactive(spec, "nobody"), config::ConfigError);
+}
+
+namespace {
+
+// A fresh directory per test, for launch files that include each other by relative path.
+std::string fresh_dir() {
+  char pattern[] = "/tmp/walk_launch_include_test_XXXXXX";
+  return mkdtemp(pattern);
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string load_error(const std::string& path, const tools::LaunchArgs& args = {}) {
+  try {
+    tools::load_launch_file(path, {}, args);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kBase = R"(args: {rate: 100, role: source}
+processes:
+  - name: source
+    executable: walk_echo_node
+    set: {role: $(var role), rate_hz: $(var rate)}
+)";
+
+}  // namespace
+
+TEST(LaunchFile, ArgsAreSubstitutedAndIncludedProcessesComeFirst) {
+  const std::string dir = fresh_dir();
+  write(dir + "/base.yaml", kBase);
+  write(dir + "/main.yaml", R"yaml(args: {out: runs/a.mcap, rate: 50, part: base}
+include: [$(var part).yaml]
+processes:
+  - name: recorder
+    executable: walk_record
+    config: $(var part)/$(var part).yaml
+    set: {output: "$(var out)"}
+    args: [--x=$(var rate)]
+)yaml");
+  const auto spec = tools::load_launch_file(dir + "/main.yaml", {{"source.gain", "2"}}, {{"out", "/tmp/o.mcap"}});
+  ASSERT_EQ(spec.processes.size(), 2u);
+  const std::vector<std::string> source{"walk_echo_node", "--name",     "source", "--set", "role=source",
+                                        "--set",          "rate_hz=50", "--set",  "gain=2"};
+  EXPECT_EQ(tools::command_line(spec.processes[0]), source);  // the includer's rate, the base's role
+  const std::vector<std::string> recorder{"walk_record",    "--name", "recorder",           "--config",
+                                          "base/base.yaml", "--set",  "output=/tmp/o.mcap", "--x=50"};
+  EXPECT_EQ(tools::command_line(spec.processes[1]), recorder);
+}
+
+TEST(LaunchFile, AnIncludedFileRunsAloneWithItsOwnDefaults) {
+  const std::string dir = fresh_dir();
+  write(dir + "/base.yaml", kBase);
+  const auto spec = tools::load_launch_file(dir + "/base.yaml", {}, {{"rate", "7"}});
+  EXPECT_EQ(tools::command_line(spec.processes[0])[6], "rate_hz=7");
+}
+
+TEST(LaunchFile, ArgAndIncludeErrorsNameTheFileAndKey) {
+  const std::string dir = fresh_dir();
+  write(dir + "/base.yaml", kBase);
+  const auto error_of = [&](const std::string& text, const tools::LaunchArgs& args = {}) {
+    write(dir + "/main.yaml", text);
+    return load_error(dir + "/main.yaml", args);
+  };
+  const auto expect_in = [](const std::string& error, const std::string& fragment) {
+    EXPECT_NE(error.find(fragment), std::string::npos) << error;
+  };
+  const std::string one = "processes:\n  - {name: a, executable: $(var exe)}\n";
+  expect_in(error_of(one), "main.yaml: processes[0].executable: $(var exe): expected an arg declared under args:");
+  expect_in(error_of("args: {exe: x}\n" + one, {{"colour", "red"}}),
+            "main.yaml: --arg colour: expected an arg the launch declares (exe)");
+  expect_in(error_of("args: {exe: }\n" + one), "main.yaml: args.exe: no default, so expected --arg exe=VALUE");
+  EXPECT_EQ(error_of("args: {exe: }\n" + one, {{"exe", "x"}}), "no error");
+  expect_in(error_of("processes:\n  - {name: a, executable: $(env HOME)}\n"),
+            "main.yaml: processes[0].executable: expected $(var NAME), got \"$(env HOME)\"");
+  expect_in(error_of("include: [base.yaml]\nprocesses:\n  - {name: source, executable: x}\n"),
+            "main.yaml: processes[0].name: expected a name not used by another process, got \"source\" (also in " +
+                dir + "/base.yaml)");
+  expect_in(error_of("include: [nowhere.yaml]\n"), "main.yaml: include[0]: " + dir + "/nowhere.yaml: cannot open");
+  expect_in(error_of("include: [base.yaml]\n", {{"rate", "fast"}}), "no error");  // the node checks rate_hz
+  write(dir + "/loop.yaml", "include: [main.yaml]\n");
+  expect_in(error_of("include: [loop.yaml]\n"), "loop.yaml: include[0]: include cycle: " + dir + "/main.yaml -> " +
+                                                    dir + "/loop.yaml -> " + dir + "/main.yaml");
+}
+
+TEST(LaunchFile, LaunchArgsOnTheCommandLineAreNameEqualsValue) {
+  EXPECT_EQ(tools::parse_launch_arg("course=a=b.yaml"), (std::pair<std::string, std::string>{"course", "a=b.yaml"}));
+  EXPECT_THROW(tools::parse_launch_arg("course"), config::ConfigError);
+  EXPECT_THROW(tools::parse_launch_arg("1x=2"), config::ConfigError);
+  EXPECT_THROW(tools::parse_launch_arg("a.b=2"), config::ConfigError);
 }

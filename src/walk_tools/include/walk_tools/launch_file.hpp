@@ -2,15 +2,29 @@
 // A launch file: which processes to start, with which config and overrides, for how long, and what to
 // do when one exits. Example (config/launch/*.yaml):
 //   duration_s: 20            # 0 = until Ctrl-C
+//   args: {course: config/sim/course.yaml, seed: 1}   # defaults; `walk_launch FILE --arg seed=7`
+//   include: [base.launch.yaml]   # relative to this file; its processes come first
 //   processes:
 //     - name: sim             # node name, also what `walkctl start/stop` calls it
 //       executable: walk_sim  # found on PATH (install/bin after `source install/setup.bash`)
-//       config: config/sim.yaml
-//       set: {timing: lockstep}
+//       config: config/sim.yaml   # relative to the working directory
+//       set: {timing: lockstep, scenario: $(var course)}
+//       args: [--extra, flag] # more argv for the executable
 //       restart: on_failure   # never | on_failure | always; never after exit 2 (configuration refused);
 //                             # restart_delay_s (0.5) doubles after each run under 10 s, up to 8 s
 //       autostart: true       # false: listed, started only by `walkctl start NAME`
 //       required: false       # true: the run ends when it exits for good
+//
+// Args (as ROS 2 launch's `arg` and `$(var NAME)`): `$(var NAME)` is replaced in every string value of
+// the file (not in keys, not in the defaults under args:) by the arg's value: from `--arg NAME=VALUE`,
+// else the default of the first file that declares it (the including file before the included one). A
+// default of nothing (`args: {course: }`) must be given with --arg. An undeclared `$(var X)`, an --arg
+// no file declares, and any other `$(...)` are errors.
+// Include: each listed file's processes join this launch; an included file sees the includer's args
+// and may declare more (with defaults, so it also runs alone); its duration_s and timeouts are checked
+// but the top file's hold. Two processes of one name, or a file that includes itself through any
+// chain, are errors naming the files.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,9 +54,18 @@ struct LaunchSpec {
   std::vector<ProcessSpec> processes;
 };
 
-// Loads and validates a launch file. `overrides`: "duration_s=5" sets a launch key; "sim.timing=x"
-// becomes `--set timing=x` for the process named sim. Throws config::ConfigError.
-LaunchSpec load_launch_file(const std::string& path, const std::vector<config::Override>& overrides = {});
+// Values of args from the command line (`--arg NAME=VALUE`), by name.
+using LaunchArgs = std::map<std::string, std::string>;
+
+// Loads and validates a launch file and what it includes. `overrides`: "duration_s=5" sets a key of
+// the top file; "sim.timing=x" becomes `--set timing=x` for the process named sim. `args` replace the
+// files' defaults. Throws config::ConfigError.
+LaunchSpec load_launch_file(const std::string& path, const std::vector<config::Override>& overrides = {},
+                            const LaunchArgs& args = {});
+
+// Parses "NAME=VALUE" (NAME: letters, digits, '_'; not starting with a digit). Throws
+// config::ConfigError on anything else.
+std::pair<std::string, std::string> parse_launch_arg(const std::string& item);
 
 // Makes process `name` start configured but inactive (its --inactive flag), e.g. a layer to be enabled
 // later with `walkctl enable`. Throws config::ConfigError naming the launch file for an unknown name.
