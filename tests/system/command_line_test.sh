@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every installed executable of the stack shares one command line (walk_runtime/command_line.hpp):
 # --help exits 0 with its usage and options, --version prints "NAME VERSION", an unknown option exits 2
-# in the shared error shape, and its man page was generated at build time. No DDS work is done.
+# in the shared error shape, and its man page was generated at build time. No DDS work is done, except
+# by the last part: a launch file with include: and args: runs for a few seconds.
 source "$(dirname "$0")/lib.sh"
 man_dir="$(dirname "$(command -v walkctl)")/../share/man/man1"
 programs=(walk_sim walk_planner walk_force_layer walk_bump_layer walk_ankle_orientation walk_zmp_admittance
@@ -37,4 +38,64 @@ err=$(walk_launch config/launch/walk_full.yaml --set no_equals_sign 2>&1); rc=$?
 check "walk_launch: a malformed --set is a usage error" eval '[ $rc -eq 2 ] && contains "$err" "walk_launch: error: --set"'
 err=$(walkctl set bump_layer kp nan 2>&1); rc=$?
 check "walkctl set refuses a value that is not finite" eval '[ $rc -eq 2 ] && contains "$err" "VALUE: expected a number"'
+
+# walk_launch --check: every process checks its own config and set: keys (--check-config), and none
+# joins DDS: with an impossible domain id, any participant would fail the check.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for file in config/launch/*.yaml; do
+  out=$(WALK_DOMAIN_ID=999 walk_launch --check "$file" 2>&1); rc=$?
+  check "walk_launch --check $file exits 0 without DDS" eval '[ $rc -eq 0 ] || { echo "$out"; false; }'
+  check "walk_launch --check $file: one ok line per process" \
+    test "$(grep -c '^ok: ' <<<"$out")" -eq "$(grep -c '^  - name:' "$file")"
+done
+{ cat config/control/bump_layer.yaml; echo "kp_per_s: 10"; } >"$tmp/bump.yaml"
+cat >"$tmp/broken.launch.yaml" <<END
+processes:
+  - {name: planner, executable: walk_planner, config: config/gait/walk_1kmh.yaml}
+  - {name: bump_layer, executable: walk_bump_layer, config: $tmp/bump.yaml}
+  - {name: sim, executable: walk_sim, config: config/sim/sim.yaml, set: {max_sim_time_s: -4}}
+END
+out=$(WALK_DOMAIN_ID=999 walk_launch --check "$tmp/broken.launch.yaml" 2>&1); rc=$?
+check "walk_launch --check exits 2 on a refused config" eval '[ $rc -eq 2 ] || { echo "$out"; false; }'
+check "--check: the valid process is ok" contains "$out" "^ok: planner (walk_planner --config config/gait/walk_1kmh.yaml)"
+check "--check names the launch file, the config file and the unknown key" contains "$out" \
+  "^walk_launch: error: $tmp/broken.launch.yaml: process bump_layer: .*$tmp/bump.yaml: unknown key(s): kp_per_s"
+check "--check names the set: key out of range" contains "$out" \
+  "^walk_launch: error: $tmp/broken.launch.yaml: process sim: .*max_sim_time_s: expected a number in"
+out=$(walk_launch --check config/launch/walk_full.yaml --set zmp_admittance.no_such_gain=1 2>&1); rc=$?
+check "--check: a command-line --set is checked by its process" eval '[ $rc -eq 2 ] &&
+  contains "$out" "process zmp_admittance: .*unknown key(s): no_such_gain"'
+
+# include: and args: ($(var NAME)), launched: the recorder writes where --arg out says, the included
+# source publishes at the includer's rate; a value the source refuses shows the process saw it.
+cat >"$tmp/source.launch.yaml" <<'END'
+args: {rate: 100}
+processes:
+  - {name: source, executable: walk_echo_node, set: {role: source, rate_hz: $(var rate)}}
+END
+cat >"$tmp/main.launch.yaml" <<'END'
+args: {out: runs/never-written.mcap, rate: 50}
+include: [source.launch.yaml]
+processes:
+  - {name: recorder, executable: walk_record, set: {output: "$(var out)", chunk_kib: 64}}
+END
+out=$(walk_launch --check "$tmp/main.launch.yaml" --arg rate=5000 2>&1); rc=$?
+check "--check: the included process refuses the substituted value" eval '[ $rc -eq 2 ] &&
+  contains "$out" "process source: .*rate_hz: expected a number in \[1, 1000\], got \"5000\""'
+err=$(walk_launch "$tmp/main.launch.yaml" --arg colour=red 2>&1); rc=$?
+check "an --arg no file declares is refused (exit 2)" eval '[ $rc -eq 2 ] && contains "$err" "--arg colour: expected an arg"'
+log="$tmp/launch.log"
+walk_launch "$tmp/main.launch.yaml" --arg out="$tmp/args.mcap" --duration 6 >"$log" 2>&1
+check "the launch with include: and args: ends cleanly" test $? -eq 0
+check "the recorder wrote to the --arg path" test -s "$tmp/args.mcap"
+walk_export "$tmp/args.mcap" "$tmp/csv" >/dev/null 2>&1
+check "the included source's ticks were recorded" test "$(wc -l <"$tmp/csv/walk.sensor.state.csv")" -gt 2
+# The echo source stamps tick k at k / rate_hz: 50 Hz, the includer's rate, not the included default.
+at_50_hz() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+           { n++; d = $col["stamp.time_s"] * 50 - $col["stamp.tick"]; if (d > 1e-6 || d < -1e-6) bad++ }
+           END { exit !(n > 0 && bad == 0) }' "$1"
+}
+check "the included source ran at the includer's rate (\$(var rate) = 50)" at_50_hz "$tmp/csv/walk.sensor.state.csv"
 echo "command_line: all checks passed"
