@@ -5,6 +5,9 @@ processes:
   - name: recorder
     executable: walk_record
     set: {output: "runs/walk_open_loop-{stamp}.mcap"}
+  - name: state_publisher   # the frame trees for Foxglove's 3D panel (walk/tf/*)
+    executable: walk_state_publisher
+    restart: on_failure
   - name: sim
     executable: walk_sim
     config: config/sim/sim.yaml

@@ -16,6 +16,9 @@ const std::array<TopicInfo, kTopicCount>& all() {
       {kReply, "walk::msg::Reply", false},
       {kLauncherStatus, "walk::msg::LauncherStatus", true},
       {kRecordProgress, "walk::msg::RecordProgress", false},
+      {kGroundTruthTransforms, "foxglove::FrameTransforms", false},
+      {kEstimatedTransforms, "foxglove::FrameTransforms", false},
+      {kLog, "foxglove::Log", false},
   }};
   return table;
 }

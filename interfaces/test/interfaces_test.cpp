@@ -17,13 +17,17 @@ TEST(Interfaces, TopicTableNamesTheRegisteredTypes) {
   EXPECT_EQ(walk::topics::find(walk::topics::kSensorState)->type_name, registered_name<walk::msg::SensorState>());
   EXPECT_EQ(walk::topics::find(walk::topics::kCorrection)->type_name, registered_name<walk::msg::Correction>());
   EXPECT_EQ(walk::topics::find(walk::topics::kNodeStatus)->type_name, registered_name<walk::msg::NodeStatus>());
+  EXPECT_EQ(walk::topics::find(walk::topics::kEstimatedTransforms)->type_name,
+            registered_name<foxglove::FrameTransforms>());
+  EXPECT_EQ(walk::topics::find(walk::topics::kLog)->type_name, registered_name<foxglove::Log>());
   EXPECT_EQ(walk::topics::find("walk/no/such"), nullptr);
 }
 
 TEST(Interfaces, EveryTopicTypeIsInTheEmbeddedIdl) {
-  const std::string idl = walk::msg::idl_text();
   for (const auto& info : walk::topics::all()) {
     const std::string type(info.type_name);
+    ASSERT_NE(walk::msg::idl_text_of(type), nullptr) << type;
+    const std::string idl = walk::msg::idl_text_of(type);
     const std::string shortname = type.substr(type.rfind(':') + 1);
     EXPECT_NE(idl.find("struct " + shortname + " {"), std::string::npos) << shortname;
   }

@@ -16,6 +16,8 @@
 //   --csv DIR            walk_export's CSV files in DIR hold exactly the decoded messages
 //   --min topic=N        at least N messages on topic (repeatable)
 //   --topic-table FILE   the system's topics and types as `walkctl topics` prints them
+//   --foxglove           the robot model (robot_description + .urdf attachment) and both frame trees
+//                        (walk/tf/*) as Foxglove's 3D panel needs them (lib/foxglove_checks.mjs)
 // Always: schema per topic as in topics.cpp (name, omgidl), cdr channels, qos_profile metadata,
 // publish time <= log time. The last line reads "N passed, M failed".
 import { readFile } from "node:fs/promises";
@@ -26,6 +28,8 @@ import { loadDecompressHandlers } from "@mcap/support";
 import { benchExpected } from "./lib/bench_values.mjs";
 import { check, decoderFor, readBoth, runChecks, sameValue, show } from "./lib/checks.mjs";
 import { cellMatches, flatten, parseCsv } from "./lib/flatten.mjs";
+import { checkRobotDescription, checkTransforms, ROBOT_DESCRIPTION, ROBOT_DESCRIPTION_TYPE }
+  from "./lib/foxglove_checks.mjs";
 
 // interfaces/src/topics.cpp, restated (the check must not trust the file for what it should hold);
 // --topic-table FILE (the output of `walkctl topics`) replaces it with the installed system's table.
@@ -41,6 +45,9 @@ let TYPE_OF_TOPIC = {
   "walk/node/request": "walk::msg::Request",
   "walk/node/reply": "walk::msg::Reply",
   "walk/launcher/status": "walk::msg::LauncherStatus",
+  "walk/tf/ground_truth": "foxglove::FrameTransforms",
+  "walk/tf/estimated": "foxglove::FrameTransforms",
+  "walk/log": "foxglove::Log",
 };
 const NOT_RECORDED = ["walk/record/progress"];
 const PER_TICK_TOPICS = ["walk/sensor/state", "walk/sim/ground_truth", "walk/planner/reference",
@@ -58,6 +65,7 @@ function parseArgs(argv) {
     else if (a === "--relay") args.relay = value();
     else if (a === "--gain") args.gain = Number(value());
     else if (a === "--bench") args.bench = true;
+    else if (a === "--foxglove") args.foxglove = true;
     else if (a === "--csv") args.csv = value();
     else if (a === "--topic-table") args.topicTable = value();
     else if (a === "--min") {
@@ -73,6 +81,11 @@ function parseArgs(argv) {
 function checkChannels(reader) {
   for (const channel of reader.channelsById.values()) {
     const schema = reader.schemasById.get(channel.schemaId);
+    if (channel.topic === ROBOT_DESCRIPTION) {  // written by the recorder itself, not a DDS topic
+      check(schema?.name === ROBOT_DESCRIPTION_TYPE && schema?.encoding === "omgidl" && channel.messageEncoding === "cdr",
+        `${channel.topic}: schema ${schema?.name} (${schema?.encoding}), ${channel.messageEncoding} messages`);
+      continue;
+    }
     check(TYPE_OF_TOPIC[channel.topic] !== undefined, `channel ${channel.topic} is a topic of the system`);
     check(schema?.name === TYPE_OF_TOPIC[channel.topic], `${channel.topic} schema ${schema?.name}`);
     check(schema?.encoding === "omgidl", `${channel.topic} schema encoding ${schema?.encoding}`);
@@ -186,6 +199,7 @@ function checkBench(byTopic, recorder) {
 
 async function checkCsv(byTopic, dir) {
   for (const [topic, list] of byTopic) {
+    if (topic === ROBOT_DESCRIPTION) continue;  // one string, the URDF: walk_export writes no CSV of it
     const file = join(dir, `${topic.replaceAll("/", ".")}.csv`);
     const rows = parseCsv(await readFile(file, "utf8"));
     const [header, ...body] = rows;
@@ -220,7 +234,7 @@ async function main() {
     TYPE_OF_TOPIC = Object.fromEntries(lines.map((l) => l.trim().split(/\s+/).slice(0, 2)));
     check(Object.keys(TYPE_OF_TOPIC).length > 0, `topic table ${args.topicTable} lists topics`);
   }
-  const { reader, messages } = await readBoth(args.file, await loadDecompressHandlers());
+  const { reader, messages, attachments } = await readBoth(args.file, await loadDecompressHandlers());
   check(reader.header.library === "walk_record", `header library "${reader.header.library}"`);
   checkChannels(reader);
   const byTopic = decodeAll(reader, messages);
@@ -232,6 +246,7 @@ async function main() {
   if (args.relay) checkRelay(byTopic, args.relay, args.gain);
   if (args.bench) checkBench(byTopic, args.recorder);
   if (args.csv) await checkCsv(byTopic, args.csv);
+  if (args.foxglove) checkTransforms(byTopic, checkRobotDescription(byTopic, attachments));
   const summary = [...byTopic].map(([t, l]) => `${t} ${l.length}`).join(", ");
   console.log(`verified ${args.file}: ${messages.length} messages decoded (${summary})`);
 }

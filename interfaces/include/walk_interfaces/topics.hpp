@@ -3,6 +3,8 @@
 #include <array>
 #include <string_view>
 
+#include "foxglove_msgs.h"
+#include "foxglove_msgsPubSubTypes.h"
 #include "walk_msgs.h"
 #include "walk_msgsPubSubTypes.h"
 
@@ -21,6 +23,12 @@ inline constexpr const char* kRequest = "walk/node/request";
 inline constexpr const char* kReply = "walk/node/reply";
 inline constexpr const char* kLauncherStatus = "walk/launcher/status";
 inline constexpr const char* kRecordProgress = "walk/record/progress";
+// For Foxglove's 3D panel (foxglove::FrameTransforms): every URDF link from the simulator's truth, and
+// the same tree as the robot believes it (frames prefixed "estimated/"; walk_state_publisher).
+inline constexpr const char* kGroundTruthTransforms = "walk/tf/ground_truth";
+inline constexpr const char* kEstimatedTransforms = "walk/tf/estimated";
+// Every process's output lines (foxglove::Log), published by walk_launch.
+inline constexpr const char* kLog = "walk/log";
 
 // Name the launcher answers to on walk/node/request.
 inline constexpr const char* kLauncherName = "launcher";
@@ -32,7 +40,7 @@ struct TopicInfo {
 };
 
 // Every topic of the system, for the recorder and walkctl.
-inline constexpr std::size_t kTopicCount = 12;
+inline constexpr std::size_t kTopicCount = 15;
 const std::array<TopicInfo, kTopicCount>& all();
 const TopicInfo* find(std::string_view topic);
 
@@ -59,4 +67,12 @@ WALK_TYPE_SUPPORT(Reply)
 WALK_TYPE_SUPPORT(LauncherStatus)
 WALK_TYPE_SUPPORT(RecordProgress)
 #undef WALK_TYPE_SUPPORT
+template <>
+struct TypeSupportOf<foxglove::FrameTransforms> {
+  using type = foxglove::FrameTransformsPubSubType;
+};
+template <>
+struct TypeSupportOf<foxglove::Log> {
+  using type = foxglove::LogPubSubType;
+};
 }  // namespace walk::msg

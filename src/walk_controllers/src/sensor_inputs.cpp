@@ -70,4 +70,14 @@ KinematicInput kinematic_input(const walk::msg::SensorState& sensor) {
   return kin;
 }
 
+KinematicInput kinematic_input(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference) {
+  KinematicInput kin = kinematic_input(sensor);
+  kin.support = gait_phase(reference).support;
+  for (std::size_t f = 0; f < 2; ++f) {
+    const auto& p = reference.ankle_pose()[f].position();
+    kin.planned_ankle_in_world[f] = Eigen::Vector3d(p.x(), p.y(), p.z());
+  }
+  return kin;
+}
+
 }  // namespace walk_controllers

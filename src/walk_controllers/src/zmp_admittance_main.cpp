@@ -25,10 +25,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
-    walk_controllers::KinematicInput kin = walk_controllers::kinematic_input(sensor);
-    kin.support = walk_controllers::gait_phase(reference).support;
-    for (std::size_t f = 0; f < 2; ++f) kin.planned_ankle_in_world[f] = vec(reference.ankle_pose()[f].position());
-    const auto state = estimator_->estimate(kin);
+    const auto state = estimator_->estimate(walk_controllers::kinematic_input(sensor, reference));
 
     walk_control::PerFoot<walk_control::FootWrench> wrenches{};
     for (std::size_t f = 0; f < 2; ++f) {

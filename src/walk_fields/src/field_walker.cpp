@@ -88,6 +88,7 @@ void flatten(FlatRow& row, const std::string& path, const msg::GroundTruth& m) {
   flatten(row, join(path, "sole_height_m"), m.sole_height_m());
   flatten(row, join(path, "foot_pose"), m.foot_pose());
   flatten(row, join(path, "joint_deflection"), m.joint_deflection());
+  flatten(row, join(path, "joint_position"), m.joint_position());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::GaitReference& m) {
   flatten(row, join(path, "stamp"), m.stamp());
@@ -171,6 +172,40 @@ void flatten(FlatRow& row, const std::string& path, const msg::RecordProgress& m
 }
 void flatten(FlatRow& row, const std::string& path, const msg::LauncherStatus& m) {
   flatten(row, join(path, "processes"), m.processes());
+}
+
+void flatten(FlatRow& row, const std::string& path, const foxglove::Time& m) {
+  flatten(row, join(path, "sec"), static_cast<std::uint32_t>(m.sec()));
+  flatten(row, join(path, "nsec"), static_cast<std::uint32_t>(m.nsec()));
+}
+void flatten(FlatRow& row, const std::string& path, const foxglove::Vector3& m) {
+  flatten(row, join(path, "x"), m.x());
+  flatten(row, join(path, "y"), m.y());
+  flatten(row, join(path, "z"), m.z());
+}
+void flatten(FlatRow& row, const std::string& path, const foxglove::Quaternion& m) {
+  flatten(row, join(path, "x"), m.x());
+  flatten(row, join(path, "y"), m.y());
+  flatten(row, join(path, "z"), m.z());
+  flatten(row, join(path, "w"), m.w());
+}
+void flatten(FlatRow& row, const std::string& path, const foxglove::FrameTransform& m) {
+  flatten(row, join(path, "timestamp"), m.timestamp());
+  flatten(row, join(path, "parent_frame_id"), m.parent_frame_id());
+  flatten(row, join(path, "child_frame_id"), m.child_frame_id());
+  flatten(row, join(path, "translation"), m.translation());
+  flatten(row, join(path, "rotation"), m.rotation());
+}
+void flatten(FlatRow& row, const std::string& path, const foxglove::FrameTransforms& m) {
+  flatten(row, join(path, "transforms"), m.transforms());
+}
+void flatten(FlatRow& row, const std::string& path, const foxglove::Log& m) {
+  flatten(row, join(path, "timestamp"), m.timestamp());
+  flatten(row, join(path, "level"), static_cast<std::uint32_t>(m.level()));
+  flatten(row, join(path, "message"), m.message());
+  flatten(row, join(path, "name"), m.name());
+  flatten(row, join(path, "file"), m.file());
+  flatten(row, join(path, "line"), static_cast<std::uint32_t>(m.line()));
 }
 
 }  // namespace walk::fields

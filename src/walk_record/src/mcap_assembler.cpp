@@ -51,6 +51,7 @@ Status McapAssembler::open(const std::string& path, const HeaderRecord& header) 
   schemas_.clear();
   channels_.clear();
   chunk_indexes_.clear();
+  attachment_indexes_.clear();
   statistics_ = StatisticsRecord();
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
@@ -132,6 +133,23 @@ Status McapAssembler::add_channel(const ChannelRecord& channel) {
   return flush_staging();
 }
 
+Status McapAssembler::add_attachment(const AttachmentRecord& attachment) {
+  AttachmentIndexRecord index;
+  index.offset = file_offset_;
+  index.log_time_ns = attachment.log_time_ns;
+  index.create_time_ns = attachment.create_time_ns;
+  index.data_size = attachment.data.size();
+  index.name = attachment.name;
+  index.media_type = attachment.media_type;
+  encode_attachment(staging_, attachment);
+  index.length = staging_.size();
+  const Status written = flush_staging();
+  if (!written) return written;
+  attachment_indexes_.push_back(std::move(index));
+  statistics_.attachment_count = static_cast<std::uint32_t>(attachment_indexes_.size());
+  return Status::ok();
+}
+
 Status McapAssembler::add_chunk(const ChunkView& chunk, const std::vector<ChannelIndexRef>& indexes) {
   ChunkIndexRecord index;
   index.message_start_time_ns = chunk.message_start_time_ns;
@@ -192,6 +210,9 @@ void McapAssembler::stage_summary(std::vector<SummaryOffsetRecord>& offsets) {
   group(Opcode::kStatistics, [&] { encode_statistics(staging_, statistics_); });
   group(Opcode::kChunkIndex, [&] {
     for (const ChunkIndexRecord& index : chunk_indexes_) encode_chunk_index(staging_, index);
+  });
+  group(Opcode::kAttachmentIndex, [&] {
+    for (const AttachmentIndexRecord& index : attachment_indexes_) encode_attachment_index(staging_, index);
   });
 }
 

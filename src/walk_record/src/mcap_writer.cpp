@@ -81,6 +81,11 @@ Result<std::uint16_t> McapWriter::add_channel(std::uint16_t schema_id, const std
   return next_channel_id_++;
 }
 
+Status McapWriter::add_attachment(const AttachmentRecord& attachment) {
+  const Status added = assembler_.add_attachment(attachment);
+  return added ? added : Status::error("add_attachment('" + attachment.name + "'): " + added.message());
+}
+
 Status McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
                          std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
   if (!is_open()) {

@@ -1,5 +1,7 @@
 #include "walk_record/record_codec.hpp"
 
+#include "walk_record/crc32.hpp"
+
 namespace walk_record::mcap {
 namespace {
 
@@ -64,6 +66,31 @@ void encode_message(ByteWriter& out, const MessageView& message) {
   out.u64(message.log_time_ns);
   out.u64(message.publish_time_ns);
   out.raw(message.data, message.size);
+}
+
+void encode_attachment(ByteWriter& out, const AttachmentRecord& attachment) {
+  const std::size_t start = out.begin_record(Opcode::kAttachment);
+  const std::size_t content_start = out.size();
+  out.u64(attachment.log_time_ns);
+  out.u64(attachment.create_time_ns);
+  out.string(attachment.name);
+  out.string(attachment.media_type);
+  out.u64(attachment.data.size());
+  out.raw(attachment.data.data(), attachment.data.size());
+  out.u32(crc32(out.data() + content_start, out.size() - content_start));
+  out.end_record(start);
+}
+
+void encode_attachment_index(ByteWriter& out, const AttachmentIndexRecord& index) {
+  const std::size_t start = out.begin_record(Opcode::kAttachmentIndex);
+  out.u64(index.offset);
+  out.u64(index.length);
+  out.u64(index.log_time_ns);
+  out.u64(index.create_time_ns);
+  out.u64(index.data_size);
+  out.string(index.name);
+  out.string(index.media_type);
+  out.end_record(start);
 }
 
 void encode_chunk_header(ByteWriter& out, const ChunkView& chunk) {

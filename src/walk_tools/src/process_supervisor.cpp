@@ -1,9 +1,12 @@
 #include "walk_tools/process_supervisor.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdarg>
 #include <cstdio>
 #include <thread>
 
@@ -14,10 +17,23 @@ ProcessSupervisor::Clock::duration seconds(double s) {
   return std::chrono::duration_cast<ProcessSupervisor::Clock::duration>(std::chrono::duration<double>(s));
 }
 
+std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string formatted(const char* format, ...) {
+  char text[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  return text;
+}
+
 }  // namespace
 
-ProcessSupervisor::ProcessSupervisor(std::vector<ProcessSpec> specs, double sigint_timeout_s, double sigterm_timeout_s)
-    : sigint_timeout_s_(sigint_timeout_s), sigterm_timeout_s_(sigterm_timeout_s) {
+ProcessSupervisor::ProcessSupervisor(std::vector<ProcessSpec> specs, double sigint_timeout_s, double sigterm_timeout_s,
+                                     OnOutputLine on_output_line)
+    : sigint_timeout_s_(sigint_timeout_s),
+      sigterm_timeout_s_(sigterm_timeout_s),
+      on_output_line_(std::move(on_output_line)) {
   for (auto& spec : specs) {
     Managed process;
     process.spec = std::move(spec);
@@ -73,8 +89,14 @@ void ProcessSupervisor::stop_all() {
 
 void ProcessSupervisor::spawn(Managed& process) {
   const auto args = command_line(process.spec);
+  int out[2] = {-1, -1}, err[2] = {-1, -1};
+  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0) {
+    report("[launch] cannot create output pipes for " + process.spec.name + ": its output goes straight through");
+  }
   const pid_t pid = fork();
   if (pid == 0) {
+    if (out[1] >= 0) dup2(out[1], STDOUT_FILENO);
+    if (err[1] >= 0) dup2(err[1], STDERR_FILENO);
     setpgid(0, 0);  // its own group: the terminal's Ctrl-C reaches the launcher, which stops it in order
     sigset_t none;
     sigemptyset(&none);
@@ -89,16 +111,61 @@ void ProcessSupervisor::spawn(Managed& process) {
     std::fprintf(stderr, "[launch] cannot start %s: executable '%s' not found\n", process.spec.name.c_str(), argv[0]);
     _exit(127);
   }
+  for (int fd : {out[1], err[1]})
+    if (fd >= 0) close(fd);
+  process.out = {out[0], stdout, {}};
+  process.err = {err[0], stderr, {}};
+  for (int fd : {out[0], err[0]})
+    if (fd >= 0) fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
   process.pid = pid;
   process.started = Clock::now();
   process.stage = Stage::kRunning;
   process.stop_requested = false;
-  std::fprintf(stderr, "[launch] started %s (pid %d)\n", process.spec.name.c_str(), pid);
+  report(formatted("[launch] started %s (pid %d)", process.spec.name.c_str(), pid));
+}
+
+void ProcessSupervisor::report(const std::string& line) {
+  std::fprintf(stderr, "%s\n", line.c_str());
+  if (on_output_line_) on_output_line_("launch", line);
+}
+
+void ProcessSupervisor::emit(const std::string& name, const OutputPipe& pipe, const std::string& line) {
+  std::fprintf(pipe.copy_to, "%s\n", line.c_str());
+  if (on_output_line_) on_output_line_(name, line);
+}
+
+// Copies what the pipe holds now (until_closed: until the child's end is closed too) line by line.
+void ProcessSupervisor::pump(const std::string& name, OutputPipe& pipe, bool until_closed) {
+  if (pipe.fd < 0) return;
+  const auto on_line = [&](const std::string& line) { emit(name, pipe, line); };
+  char buffer[4096];
+  for (int idle = 0; idle < 50;) {
+    const ssize_t n = read(pipe.fd, buffer, sizeof buffer);
+    if (n > 0) {
+      pipe.lines.feed(buffer, static_cast<std::size_t>(n), on_line);
+      continue;
+    }
+    if (n == 0 || (errno != EAGAIN && errno != EINTR)) return close_pipe(name, pipe);
+    if (!until_closed) return;
+    // The child is gone but a process it started may still hold the pipe: wait a little, then let go.
+    ++idle;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  close_pipe(name, pipe);
+}
+
+void ProcessSupervisor::close_pipe(const std::string& name, OutputPipe& pipe) {
+  pipe.lines.finish([&](const std::string& line) { emit(name, pipe, line); });
+  std::fflush(pipe.copy_to);
+  close(pipe.fd);
+  pipe.fd = -1;
 }
 
 void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
+  pump(process.spec.name, process.out, true);
+  pump(process.spec.name, process.err, true);
   process.last_exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
-  std::fprintf(stderr, "[launch] %s exited with code %d\n", process.spec.name.c_str(), process.last_exit_code);
+  report(formatted("[launch] %s exited with code %d", process.spec.name.c_str(), process.last_exit_code));
   process.pid = 0;
   const bool failed = process.last_exit_code != 0;
   const bool misconfigured = process.last_exit_code == kConfigurationError;
@@ -106,7 +173,7 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
       !process.stop_requested && !misconfigured &&
       (process.spec.restart == RestartPolicy::kAlways || (process.spec.restart == RestartPolicy::kOnFailure && failed));
   if (misconfigured && !process.stop_requested && process.spec.restart != RestartPolicy::kNever) {
-    std::fprintf(stderr, "[launch] %s refused its configuration (exit 2): not restarted\n", process.spec.name.c_str());
+    report(formatted("[launch] %s refused its configuration (exit 2): not restarted", process.spec.name.c_str()));
   }
   if (restart) {
     const auto now = Clock::now();
@@ -131,12 +198,12 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
 void ProcessSupervisor::escalate(Managed& process, Clock::time_point now) {
   if (now < process.deadline) return;
   if (process.stage == Stage::kSigint) {
-    std::fprintf(stderr, "[launch] %s ignored SIGINT; sending SIGTERM\n", process.spec.name.c_str());
+    report(formatted("[launch] %s ignored SIGINT; sending SIGTERM", process.spec.name.c_str()));
     kill(process.pid, SIGTERM);
     process.stage = Stage::kSigterm;
     process.deadline = now + seconds(sigterm_timeout_s_);
   } else if (process.stage == Stage::kSigterm) {
-    std::fprintf(stderr, "[launch] %s ignored SIGTERM; sending SIGKILL\n", process.spec.name.c_str());
+    report(formatted("[launch] %s ignored SIGTERM; sending SIGKILL", process.spec.name.c_str()));
     kill(process.pid, SIGKILL);
     process.stage = Stage::kSigkill;
   }
@@ -146,6 +213,8 @@ void ProcessSupervisor::poll() {
   const auto now = Clock::now();
   for (auto& process : processes_) {
     if (process.pid != 0) {
+      pump(process.spec.name, process.out, false);
+      pump(process.spec.name, process.err, false);
       int wait_status = 0;
       if (waitpid(process.pid, &wait_status, WNOHANG) == process.pid) {
         on_exit(process, wait_status);

@@ -12,6 +12,7 @@
 #include "walk_runtime/shm_hygiene.hpp"
 #include "walk_tools/config_check.hpp"
 #include "walk_tools/launch_file.hpp"
+#include "walk_tools/output_lines.hpp"
 #include "walk_tools/process_supervisor.hpp"
 
 using namespace walk;
@@ -116,6 +117,19 @@ int check_processes(const tools::LaunchSpec& spec) {
   return refused == 0 ? 0 : 2;
 }
 
+// One output line of a process (or of the launcher: "launch") for walk/log, stamped with the wall clock.
+foxglove::Log to_log(const std::string& process, const std::string& line) {
+  const auto now_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  foxglove::Log log;
+  log.timestamp().sec(static_cast<std::uint32_t>(now_ns / 1000000000));
+  log.timestamp().nsec(static_cast<std::uint32_t>(now_ns % 1000000000));
+  log.level(static_cast<foxglove::LogLevel>(tools::log_level_of(line)));
+  log.message(line);
+  log.name(process);
+  return log;
+}
+
 void report_stale(const std::vector<std::string>& removed, const char* when) {
   if (!removed.empty())
     std::fprintf(stderr, "[launch] removed %zu stale shared-memory files %s\n", removed.size(), when);
@@ -139,7 +153,12 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   {
     runtime::NodeRuntime node(runtime::NodeOptions{topics::kLauncherName, "", {}, true});
-    tools::ProcessSupervisor supervisor(spec.processes, spec.sigint_timeout_s, spec.sigterm_timeout_s);
+    // Every line the processes print, and the launcher's own, also goes out on walk/log.
+    runtime::Writer<foxglove::Log> log_writer(node.dds(), topics::kLog, runtime::QosProfile::kEvent);
+    tools::ProcessSupervisor supervisor(spec.processes, spec.sigint_timeout_s, spec.sigterm_timeout_s,
+                                        [&log_writer](const std::string& process, const std::string& line) {
+                                          log_writer.write(to_log(process, line));
+                                        });
     runtime::Writer<msg::LauncherStatus> status_writer(node.dds(), topics::kLauncherStatus,
                                                        runtime::QosProfile::kState);
     node.on_request([&](const msg::Request& request, bool& ok, std::string& message) {

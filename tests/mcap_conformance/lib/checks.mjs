@@ -129,12 +129,16 @@ export async function readIndexed(path, decompressHandlers) {
     check(messages.every((m, i) => i === 0 || messages[i - 1].logTime <= m.logTime),
       "indexed reader yields messages in log-time order");
 
+    const attachments = [];
+    for await (const attachment of reader.readAttachments({ validateCrcs: true })) attachments.push(attachment);
+    check(attachments.length === reader.attachmentIndexes.length,
+      `${attachments.length} attachments read, ${reader.attachmentIndexes.length} indexed`);
     const bytes = await readFile(path);
     const dataEnd = Number(reader.dataEndOffset);
     check(reader.dataSectionCrc != undefined, "DataEnd carries a data-section CRC");
     check(crc32(bytes.subarray(0, dataEnd)) === reader.dataSectionCrc,
       "data-section CRC (node:zlib) matches DataEnd");
-    return { reader, messages };
+    return { reader, messages, attachments };
   } finally {
     await handle.close();
   }
@@ -160,7 +164,7 @@ export function readStream(bytes, decompressHandlers) {
 
 /** Both readers agree on every message's bytes. */
 export async function readBoth(path, decompressHandlers) {
-  const { reader, messages } = await readIndexed(path, decompressHandlers);
+  const { reader, messages, attachments } = await readIndexed(path, decompressHandlers);
   const streamed = readStream(await readFile(path), decompressHandlers);
   check(streamed.length === messages.length,
     `stream reader read ${streamed.length} messages, indexed reader ${messages.length}`);
@@ -168,7 +172,7 @@ export async function readBoth(path, decompressHandlers) {
   const streamedByKey = new Map(streamed.map((m) => [key(m), m]));
   check(messages.every((m) => Buffer.compare(Buffer.from(m.data), Buffer.from(streamedByKey.get(key(m))?.data ?? [])) === 0),
     "stream and indexed readers return the same message bytes");
-  return { reader, messages };
+  return { reader, messages, attachments };
 }
 
 /** The payload padded with zeros to a multiple of 4 bytes. RTPS pads serialized data to 4 bytes on

@@ -30,6 +30,8 @@ walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& c
 Eigen::Quaterniond imu_orientation(const walk::msg::SensorState& sensor);
 // Encoder angles and IMU orientation; the support and the planned anchor are left at their defaults.
 KinematicInput kinematic_input(const walk::msg::SensorState& sensor);
+// The same, anchored where the reference puts the supporting foot (or both feet's mean).
+KinematicInput kinematic_input(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference);
 // What a layer process reports for a core's update status: "" when the inputs were used (or the layer
 // is disabled and decaying), else why they were refused.
 std::string refusal(walk_control::UpdateStatus status, const char* layer);

@@ -56,6 +56,13 @@ void flatten(FlatRow& row, const std::string& path, const msg::WalkCommand& m);
 void flatten(FlatRow& row, const std::string& path, const msg::ProcessInfo& m);
 void flatten(FlatRow& row, const std::string& path, const msg::LauncherStatus& m);
 void flatten(FlatRow& row, const std::string& path, const msg::RecordProgress& m);
+// Foxglove's types (interfaces/idl/foxglove_msgs.idl); the log level as its integer, like other enums.
+void flatten(FlatRow& row, const std::string& path, const foxglove::Time& m);
+void flatten(FlatRow& row, const std::string& path, const foxglove::Vector3& m);
+void flatten(FlatRow& row, const std::string& path, const foxglove::Quaternion& m);
+void flatten(FlatRow& row, const std::string& path, const foxglove::FrameTransform& m);
+void flatten(FlatRow& row, const std::string& path, const foxglove::FrameTransforms& m);
+void flatten(FlatRow& row, const std::string& path, const foxglove::Log& m);
 
 // Arrays and sequences.
 template <class T, std::size_t N>

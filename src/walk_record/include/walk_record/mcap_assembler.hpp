@@ -20,7 +20,8 @@ struct ChannelIndexRef {
 
 /// Lays out an indexed MCAP file (mcap.dev/spec, "File Structure"):
 ///   Magic, Header, data section (Schema, Channel, Chunk + its Message Index records), DataEnd,
-///   summary (Schema, Channel, Statistics, Chunk Index groups), Summary Offsets, Footer, Magic.
+///   summary (Schema, Channel, Statistics, Chunk Index, Attachment Index groups), Summary Offsets,
+///   Footer, Magic.
 /// It keeps what the summary needs (schemas, channels, chunk indexes, statistics) and the running
 /// data-section CRC. Every add_* call goes to the file at once (write(), no user-space buffering), so a
 /// crash loses nothing that was handed over. Shared by McapWriter and recover().
@@ -37,6 +38,8 @@ class McapAssembler {
   /// a different record with a known id is an error.
   Status add_schema(const SchemaRecord& schema);
   Status add_channel(const ChannelRecord& channel);
+  /// Writes an Attachment record to the data section (indexed in the summary).
+  Status add_attachment(const AttachmentRecord& attachment);
   /// Writes a Chunk record (records already compressed as `chunk.compression` says), then one
   /// Message Index record per entry of `indexes`, and flushes them together.
   Status add_chunk(const ChunkView& chunk, const std::vector<ChannelIndexRef>& indexes);
@@ -68,6 +71,7 @@ class McapAssembler {
   std::map<std::uint16_t, SchemaRecord> schemas_;
   std::map<std::uint16_t, ChannelRecord> channels_;
   std::vector<ChunkIndexRecord> chunk_indexes_;
+  std::vector<AttachmentIndexRecord> attachment_indexes_;
   StatisticsRecord statistics_;
 };
 

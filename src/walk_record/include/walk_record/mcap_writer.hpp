@@ -49,6 +49,8 @@ class McapWriter {
   Result<std::uint16_t> add_channel(std::uint16_t schema_id, const std::string& topic,
                                     const std::string& message_encoding,
                                     const std::map<std::string, std::string>& metadata = {});
+  /// Writes a file attachment (e.g. the robot's URDF) to the data section at once.
+  Status add_attachment(const AttachmentRecord& attachment);
   /// Appends one message. Returns an error (never throws) for an unknown channel, a closed
   /// writer, or a failed chunk write.
   Status write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,

@@ -25,6 +25,9 @@ void encode_chunk(ByteWriter& out, const ChunkView& chunk);
 void encode_chunk_header(ByteWriter& out, const ChunkView& chunk);
 void encode_message_index(ByteWriter& out, std::uint16_t channel_id, const std::vector<MessageIndexEntry>& entries);
 void encode_chunk_index(ByteWriter& out, const ChunkIndexRecord& index);
+/// The record's crc field covers every byte of its content before it.
+void encode_attachment(ByteWriter& out, const AttachmentRecord& attachment);
+void encode_attachment_index(ByteWriter& out, const AttachmentIndexRecord& index);
 void encode_statistics(ByteWriter& out, const StatisticsRecord& statistics);
 void encode_summary_offset(ByteWriter& out, const SummaryOffsetRecord& offset);
 void encode_data_end(ByteWriter& out, std::uint32_t data_section_crc);

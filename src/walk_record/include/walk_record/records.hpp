@@ -79,6 +79,25 @@ struct ChunkView {
   std::size_t records_size = 0;
 };
 
+struct AttachmentRecord {
+  std::uint64_t log_time_ns = 0;
+  std::uint64_t create_time_ns = 0;
+  std::string name;        ///< e.g. "surena_v.urdf"
+  std::string media_type;  ///< e.g. "application/xml"
+  std::vector<std::uint8_t> data;
+};
+
+/// Where an attachment sits in the file (summary section), for readers that list attachments.
+struct AttachmentIndexRecord {
+  std::uint64_t offset = 0;  ///< of the Attachment record, from the start of the file
+  std::uint64_t length = 0;  ///< whole record, prefix included
+  std::uint64_t log_time_ns = 0;
+  std::uint64_t create_time_ns = 0;
+  std::uint64_t data_size = 0;
+  std::string name;
+  std::string media_type;
+};
+
 struct MessageIndexEntry {
   std::uint64_t log_time_ns = 0;
   std::uint64_t offset = 0;  ///< from the start of the uncompressed chunk records

@@ -76,6 +76,8 @@ RowDecoder row_decoder_for(const std::string& schema_name) {
   if (schema_name == "walk::msg::Reply") return decoder_of<Reply>();
   if (schema_name == "walk::msg::LauncherStatus") return decoder_of<LauncherStatus>();
   if (schema_name == "walk::msg::RecordProgress") return decoder_of<RecordProgress>();
+  if (schema_name == "foxglove::FrameTransforms") return decoder_of<foxglove::FrameTransforms>();
+  if (schema_name == "foxglove::Log") return decoder_of<foxglove::Log>();
   return {};
 }
 

@@ -50,12 +50,15 @@ std::unique_ptr<TopicDataType> make_generated_type(std::string_view type_name) {
   if (type_name == "walk::msg::Reply") return make<Reply>();
   if (type_name == "walk::msg::LauncherStatus") return make<LauncherStatus>();
   if (type_name == "walk::msg::RecordProgress") return make<RecordProgress>();
+  if (type_name == "foxglove::FrameTransforms") return make<foxglove::FrameTransforms>();
+  if (type_name == "foxglove::Log") return make<foxglove::Log>();
   return nullptr;
 }
 
 eprosima::fastdds::dds::TypeSupport raw_type_support(std::string_view type_name) {
   auto generated = make_generated_type(type_name);
-  if (!generated) throw std::invalid_argument("no type named '" + std::string(type_name) + "' in walk_msgs.idl");
+  if (!generated)
+    throw std::invalid_argument("no type named '" + std::string(type_name) + "' in walk_msgs.idl or foxglove_msgs.idl");
   return eprosima::fastdds::dds::TypeSupport(new RawPubSubType(std::move(generated)));
 }
 

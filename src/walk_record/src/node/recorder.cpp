@@ -1,6 +1,10 @@
 #include "walk_record/node/recorder.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -23,6 +27,29 @@ const char* profile_name(walk::runtime::QosProfile profile) {
 }
 
 constexpr double kFilePollPeriod_s = 0.02;
+constexpr const char* kRobotDescriptionTopic = "robot_description";
+constexpr const char* kStringType = "std_msgs::msg::String";
+constexpr const char* kStringIdl = "module std_msgs { module msg { struct String { string data; }; }; };\n";
+
+void check(const mcap::Status& status) {
+  if (!status) throw std::runtime_error(status.message());
+}
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
+}
+
+// One string field in XCDR1 little endian: encapsulation header, uint32 length with the NUL, bytes, NUL.
+std::vector<std::uint8_t> cdr_string_message(const std::string& text) {
+  std::vector<std::uint8_t> out = {0x00, 0x01, 0x00, 0x00};
+  const auto length = static_cast<std::uint32_t>(text.size() + 1);
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(length >> (8 * i)));
+  out.insert(out.end(), text.begin(), text.end());
+  out.push_back(0);
+  return out;
+}
 
 }  // namespace
 
@@ -34,6 +61,7 @@ Recorder::Recorder(walk::runtime::Participant& participant, RecorderOptions opti
   if (subscriber_ == nullptr) throw std::runtime_error("cannot create the recorder's DDS subscriber");
   // The file thread owns the writer from here on; channels are added before it starts.
   add_channels(participant);
+  if (!options_.robot_description_path.empty()) add_robot_description(options_.robot_description_path);
   file_thread_ = std::thread([this] { write_loop(); });
 }
 
@@ -41,11 +69,12 @@ Recorder::~Recorder() { close(); }
 
 void Recorder::add_channels(walk::runtime::Participant& participant) {
   std::map<std::string, std::uint16_t> schema_of_type;
-  const std::string idl = walk::msg::idl_text();
   for (const auto& topic : options_.selection.of_system()) {
     if (topic.topic == walk::topics::kRecordProgress) continue;  // our own report to the driver
     const std::string type(topic.type_name);
     if (schema_of_type.count(type) == 0) {
+      const char* idl = walk::msg::idl_text_of(type);
+      if (idl == nullptr) throw std::runtime_error("no IDL defines the type " + type);
       auto schema = writer_.add_schema(type, "omgidl", idl);
       if (!schema) throw std::runtime_error(schema.status().message());
       schema_of_type[type] = schema.value();
@@ -62,6 +91,27 @@ void Recorder::add_channels(walk::runtime::Participant& participant) {
     }
   }
   if (readers_.empty()) throw std::runtime_error("no topic of the system is selected by topics.allow / topics.block");
+}
+
+// The URDF as an attachment (what MCAP tools list) and as a latched-style channel with one message
+// (what Foxglove's 3D panel reads a robot model from), stamped now.
+void Recorder::add_robot_description(const std::string& urdf_path) {
+  std::ifstream file(urdf_path, std::ios::binary);
+  const std::string urdf((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (!file || urdf.empty()) throw std::runtime_error("cannot read the robot description '" + urdf_path + "'");
+  const std::uint64_t now = now_ns();
+  mcap::AttachmentRecord attachment;
+  attachment.log_time_ns = attachment.create_time_ns = now;
+  attachment.name = std::filesystem::path(urdf_path).filename().string();
+  attachment.media_type = "application/xml";
+  attachment.data.assign(urdf.begin(), urdf.end());
+  check(writer_.add_attachment(attachment));
+  const auto schema = writer_.add_schema(kStringType, "omgidl", kStringIdl);
+  check(schema.status());
+  const auto channel = writer_.add_channel(schema.value(), kRobotDescriptionTopic, "cdr", {{"dds_type", kStringType}});
+  check(channel.status());
+  const std::vector<std::uint8_t> cdr = cdr_string_message(urdf);
+  check(writer_.write(channel.value(), 0, now, now, cdr.data(), cdr.size()));
 }
 
 RawTopicReader::OnTick Recorder::progress_observer(const std::string& topic) {

@@ -6,6 +6,7 @@
 //   compression: zstd                     # zstd | lz4 | none
 //   chunk_kib: 1024                       # chunk size: bigger compresses better, a crash loses one
 //   queue_mib: 64                         # how far the file thread may fall behind before drops
+//   robot_description: config/robot/surena_v.urdf   # URDF embedded for Foxglove's 3D panel; "" = none
 // Active = recording; `walkctl disable recorder` pauses (samples discarded), enable resumes.
 // Status: rejected_inputs = messages that did not reach the file; parameters n/<topic> = messages
 // recorded per topic (read-only); message = file, total and drops.
@@ -48,6 +49,11 @@ RecorderOptions read_options(const config::ConfigReader& cfg, bool& overwrite) {
   options.writer.compression = compression_named(cfg.choice_or("compression", "zstd", {"zstd", "lz4", "none"}));
   options.writer.chunk_target_bytes = static_cast<std::size_t>(cfg.integer_or("chunk_kib", 1024, 1, 262144)) << 10;
   options.queue_bytes = static_cast<std::size_t>(cfg.integer_or("queue_mib", 64, 1, 4096)) << 20;
+  options.robot_description_path = cfg.text_or("robot_description", "config/robot/surena_v.urdf");
+  if (!options.robot_description_path.empty() && !std::filesystem::is_regular_file(options.robot_description_path)) {
+    cfg.fail("robot_description", "a readable URDF file (or \"\" for none)",
+             YAML::Node(options.robot_description_path));
+  }
   cfg.finish();
   return options;
 }
@@ -77,15 +83,16 @@ int main(int argc, char** argv) {
     runtime::NodeRuntime node(node_options);
     bool overwrite = false;
     RecorderOptions options = read_options(node.load_config(), overwrite);
+    // walk/record/progress: how far the recording is complete; a lockstep simulator keeps close to it.
+    runtime::Writer<msg::RecordProgress> progress_writer(node.dds(), topics::kRecordProgress,
+                                                         runtime::QosProfile::kControlLoop);
+    // Only now touch the disk: under --check-config the first node.dds() above has already ended the check.
     const auto directory = std::filesystem::path(options.output_path).parent_path();
     if (!directory.empty()) std::filesystem::create_directories(directory);
     recover_leftovers_near(options.output_path);
     // After recovery: a recovered file may now hold the configured name (a recorder restarted by the
     // launcher after a crash), and a .tmp still there belongs to a live recorder.
     if (!overwrite) options.output_path = walk_record::node::free_output_path(options.output_path);
-    // walk/record/progress: how far the recording is complete; a lockstep simulator keeps close to it.
-    runtime::Writer<msg::RecordProgress> progress_writer(node.dds(), topics::kRecordProgress,
-                                                         runtime::QosProfile::kControlLoop);
     options.on_progress = [&progress_writer](std::uint64_t tick) {
       msg::RecordProgress progress;
       progress.stamp().tick(tick);

@@ -89,6 +89,7 @@ void to_message(const GroundTruth& truth, const walk::msg::TickStamp& stamp, con
     out.foot_pose()[f] = pose(truth.foot_in_world[f]);
   }
   out.joint_deflection(truth.joint_deflection_rad);
+  out.joint_position(truth.joint_position_rad);
 }
 
 }  // namespace walk_sim::node

@@ -47,6 +47,10 @@ bool with_topic_type(const std::string& topic, F&& f) {
     f(TypeTag<msg::LauncherStatus>{});
   else if (topic == kRecordProgress)
     f(TypeTag<msg::RecordProgress>{});
+  else if (topic == kGroundTruthTransforms || topic == kEstimatedTransforms)
+    f(TypeTag<foxglove::FrameTransforms>{});
+  else if (topic == kLog)
+    f(TypeTag<foxglove::Log>{});
   else
     return false;
   return true;

@@ -4,13 +4,19 @@
 // code 2, the stack's "refused its command line or configuration": restarting would fail the same way. Non-blocking:
 // poll() reaps exits, applies the restart policy and escalates a stop from SIGINT to SIGTERM to SIGKILL, so the
 // launcher's loop keeps answering requests while a process winds down.
+// Each child's stdout and stderr come back through pipes: poll() copies them line by line to the
+// launcher's own stdout and stderr and hands every line (and the launcher's own "[launch]" lines) to the
+// output callback, which walk_launch publishes on walk/log.
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "walk_tools/launch_file.hpp"
+#include "walk_tools/output_lines.hpp"
 
 namespace walk::tools {
 
@@ -18,7 +24,11 @@ class ProcessSupervisor {
  public:
   using Clock = std::chrono::steady_clock;
 
-  ProcessSupervisor(std::vector<ProcessSpec> specs, double sigint_timeout_s, double sigterm_timeout_s);
+  // process = the launch file's name, or "launch" for the launcher's own lines.
+  using OnOutputLine = std::function<void(const std::string& process, const std::string& line)>;
+
+  ProcessSupervisor(std::vector<ProcessSpec> specs, double sigint_timeout_s, double sigterm_timeout_s,
+                    OnOutputLine on_output_line = {});
   ~ProcessSupervisor();  // stops everything still running, blocking
 
   void start_autostart();
@@ -43,6 +53,12 @@ class ProcessSupervisor {
 
  private:
   enum class Stage { kStopped, kRunning, kSigint, kSigterm, kSigkill, kRestartPending };
+  // One of a child's output pipes (read end, non-blocking) and the launcher stream it is copied to.
+  struct OutputPipe {
+    int fd = -1;
+    std::FILE* copy_to = nullptr;
+    LineSplitter lines;
+  };
   struct Managed {
     ProcessSpec spec;
     Stage stage = Stage::kStopped;
@@ -53,6 +69,8 @@ class ProcessSupervisor {
     Clock::time_point deadline;
     Clock::time_point started;
     double next_delay_s = 0.0;  // the restart back-off: restart_delay_s, doubled per quick failure
+    OutputPipe out;
+    OutputPipe err;
   };
   static constexpr double kStableRun_s = 10.0;
   static constexpr double kMaxRestartDelay_s = 8.0;
@@ -62,10 +80,15 @@ class ProcessSupervisor {
   void spawn(Managed& process);
   void on_exit(Managed& process, int wait_status);
   void escalate(Managed& process, Clock::time_point now);
+  void report(const std::string& line);
+  void pump(const std::string& name, OutputPipe& pipe, bool until_closed);
+  void close_pipe(const std::string& name, OutputPipe& pipe);
+  void emit(const std::string& name, const OutputPipe& pipe, const std::string& line);
 
   std::vector<Managed> processes_;
   double sigint_timeout_s_;
   double sigterm_timeout_s_;
+  OnOutputLine on_output_line_;
   bool required_exited_ = false;
   int required_exit_code_ = 0;
 };

@@ -2,7 +2,9 @@
 // Records the selected topics of the system into one MCAP file (zstd chunks): a RawTopicReader per
 // topic pushes payloads into a RecordQueue from the DDS threads, and one file thread drains the
 // queue into the McapWriter. Schema per type: name = the IDL's fully qualified type, encoding
-// omgidl, data = the whole walk_msgs.idl text; channel message encoding cdr.
+// omgidl, data = the whole IDL file that defines it (walk_msgs.idl or foxglove_msgs.idl); channel
+// message encoding cdr. The robot's URDF, when given, goes in as an attachment and as the one message
+// of a `robot_description` channel (std_msgs::msg::String, ROS's convention), for Foxglove's 3D panel.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -24,6 +26,7 @@ struct RecorderOptions {
   TopicSelection selection;
   mcap::WriterOptions writer;
   std::size_t queue_bytes = std::size_t{64} << 20;  // the file thread may fall this far behind
+  std::string robot_description_path;               // URDF to embed; "" = none
   // Called (on a DDS thread) when the recorder has received the sensor state and, if anyone commands,
   // the joint command of every tick up to the argument: the source of walk/record/progress.
   std::function<void(std::uint64_t)> on_progress;
@@ -62,6 +65,7 @@ class Recorder {
 
  private:
   void add_channels(walk::runtime::Participant& participant);
+  void add_robot_description(const std::string& urdf_path);
   RawTopicReader::OnTick progress_observer(const std::string& topic);
   void report_progress();
   void write_loop();
