@@ -172,6 +172,7 @@ function checkRelay(byTopic, name, gain) {
 
 function checkBench(byTopic, recorder) {
   for (const [topic, all] of byTopic) {
+    if (topic === ROBOT_DESCRIPTION) continue;  // the recorder's own (checked by --foxglove)
     // The recorder's own statuses are in the file too; everything else came from the bench.
     const list = all.filter(({ value }) => topic !== "walk/node/status" || value.name !== recorder);
     const wrong = list.filter(({ value }) => !sameValue(value, benchExpected(topic, value)));

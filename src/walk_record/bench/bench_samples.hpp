@@ -103,6 +103,37 @@ inline walk::msg::LauncherStatus launcher_status(std::uint64_t tick) {
   return m;
 }
 
+// Two frames: world -> bench_pelvis moving along x, bench_pelvis -> bench_foot fixed.
+inline foxglove::FrameTransforms frame_transforms(std::uint64_t tick) {
+  foxglove::Time stamp;
+  stamp.sec(static_cast<uint32_t>(tick / 1000));
+  stamp.nsec(static_cast<uint32_t>((tick % 1000) * 1000000));
+  foxglove::FrameTransforms m;
+  for (int i = 0; i < 2; ++i) {
+    foxglove::FrameTransform t;
+    t.timestamp(stamp);
+    t.parent_frame_id(i == 0 ? "world" : "bench_pelvis");
+    t.child_frame_id(i == 0 ? "bench_pelvis" : "bench_foot");
+    t.translation().x(i == 0 ? 1e-3 * static_cast<double>(tick) : 0.0);
+    t.translation().y(i == 0 ? 0.0 : -0.1);
+    t.translation().z(i == 0 ? 0.7 : -0.6);
+    t.rotation().w(1.0);
+    m.transforms().push_back(t);
+  }
+  return m;
+}
+
+inline foxglove::Log log_line(std::uint64_t n) {
+  foxglove::Log m;
+  m.timestamp().sec(static_cast<uint32_t>(n));
+  m.level(foxglove::LogLevel::WARNING);
+  m.message("bench line " + std::to_string(n) + ", with a comma");
+  m.name("bench");
+  m.file("bench.cpp");
+  m.line(static_cast<uint32_t>(n));
+  return m;
+}
+
 inline walk::msg::Request request(std::uint64_t id) {
   walk::msg::Request m;
   m.id(id);

@@ -160,6 +160,8 @@ int main(int argc, char** argv) {
   Channel<msg::Request> request(participant, topics::kRequest);
   Channel<msg::Reply> reply(participant, topics::kReply);
   Channel<msg::WalkCommand> walk(participant, topics::kWalkCommand);
+  Channel<foxglove::FrameTransforms> transforms(participant, topics::kEstimatedTransforms);
+  Channel<foxglove::Log> log(participant, topics::kLog);
 
   const pid_t recorder = spawn_recorder(args, file);
   const auto spawned = Clock::now();
@@ -167,7 +169,8 @@ int main(int argc, char** argv) {
                        reference.writer.wait_for_readers(1, 5) && command.writer.wait_for_readers(1, 5) &&
                        correction.writer.wait_for_readers(1, 5) && status.writer.wait_for_readers(1, 5) &&
                        launcher.writer.wait_for_readers(1, 5) && request.writer.wait_for_readers(1, 5) &&
-                       reply.writer.wait_for_readers(1, 5) && walk.writer.wait_for_readers(1, 5);
+                       reply.writer.wait_for_readers(1, 5) && walk.writer.wait_for_readers(1, 5) &&
+                       transforms.writer.wait_for_readers(1, 5) && log.writer.wait_for_readers(1, 5);
   if (!matched) {
     kill(recorder, SIGKILL);
     waitpid(recorder, nullptr, 0);
@@ -198,6 +201,8 @@ int main(int argc, char** argv) {
       reply.write(bench::reply(tick / per_second));
     }
     if (tick % (5 * per_second) == 0) walk.write(bench::walk_command(tick / per_second));
+    if (tick % 4 == 0) transforms.write(bench::frame_transforms(tick));
+    if (tick % per_second == 0) log.write(bench::log_line(tick / per_second));
     next += period;
     std::this_thread::sleep_until(next);
   }
@@ -220,7 +225,8 @@ int main(int argc, char** argv) {
       {reference.name, reference.published},   {command.name, command.published},
       {correction.name, correction.published}, {status.name, status.published},
       {launcher.name, launcher.published},     {request.name, request.published},
-      {reply.name, reply.published},           {walk.name, walk.published}};
+      {reply.name, reply.published},           {walk.name, walk.published},
+      {transforms.name, transforms.published}, {log.name, log.published}};
   int missing_topics = 0;
   std::uint64_t published_total = 0, recorded_total = 0;
   try {

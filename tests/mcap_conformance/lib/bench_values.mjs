@@ -26,7 +26,7 @@ export function benchExpected(topic, m) {
       stamp: stamp(m.stamp.tick), base_pose: pose(), base_linear_velocity: vector(),
       base_angular_velocity: vector(), com: vector(0, 0, 0.68), contact_wrench: [wrench(), wrench()],
       sole_height_m: [0, tickValue(m.stamp.tick, 1)], foot_pose: [pose(), pose()],
-      joint_deflection: new Array(12).fill(0),
+      joint_deflection: new Array(12).fill(0), joint_position: new Array(12).fill(0),
     };
     case "walk/planner/reference": {
       const ankle = [pose(), pose()];
@@ -71,6 +71,23 @@ export function benchExpected(topic, m) {
       message: 'reply, with a comma and "quotes"',
     };
     case "walk/planner/command": return { id: m.id, kind: 2, step_length_m: 0.25 };
+    case "walk/tf/estimated": {
+      // The tick from the first stamp; every other field follows from it.
+      const { sec, nsec } = m.transforms[0]?.timestamp ?? { sec: 0, nsec: 0 };
+      const tick = BigInt(sec) * 1000n + BigInt(Math.round(nsec / 1e6));
+      const timestamp = { sec: Number(tick / 1000n), nsec: Number(tick % 1000n) * 1000000 };
+      const transform = (parent, child, translation) => ({
+        timestamp, parent_frame_id: parent, child_frame_id: child, translation, rotation: { x: 0, y: 0, z: 0, w: 1 },
+      });
+      return {
+        transforms: [transform("world", "bench_pelvis", vector(Number(tick) * 1e-3, 0, 0.7)),
+          transform("bench_pelvis", "bench_foot", vector(0, -0.1, -0.6))],
+      };
+    }
+    case "walk/log": return {
+      timestamp: { sec: m.line, nsec: 0 }, level: 3, message: `bench line ${m.line}, with a comma`, name: "bench",
+      file: "bench.cpp", line: m.line,
+    };
     default: return undefined;
   }
 }
