@@ -23,6 +23,7 @@ walk_system_test(walk_layer_drop walk_layer_drop_test.sh 42)
 walk_system_test(walk_determinism walk_determinism_test.sh 43)
 walk_system_test(walk_compliance walk_compliance_test.sh 44)
 walk_system_test(courses_campaign courses_campaign_test.sh 45)
+walk_system_test(doc_examples doc_examples_test.sh 47)
 walk_system_test(record_bench record_bench_test.sh 32)
 set_tests_properties(record_bench PROPERTIES SKIP_RETURN_CODE 77)
 # The layout of every C++ file (.clang-format); `scripts/format` fixes what this reports.
