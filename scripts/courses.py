@@ -38,7 +38,8 @@ def walk(scenario, inactive, run_dir, sim_time_s, domain, overrides=()):
     cmd = ["walk_launch", "config/launch/walk_full.yaml", "--duration", "600",
            "--set", "sim.scenario=" + scenario, "--set", "sim.max_sim_time_s=%g" % sim_time_s,
            "--set", "recorder.output=" + mcap, "--set", "recorder.overwrite=true"]
-    for name in inactive:
+    # The frame trees are for looking at a run in Foxglove; a campaign only judges, so they stay off.
+    for name in list(inactive) + ["state_publisher"]:
         cmd += ["--inactive", name]
     for override in overrides:
         cmd += ["--set", override]

@@ -26,6 +26,8 @@ walk_system_test(courses_campaign courses_campaign_test.sh 45)
 walk_system_test(doc_examples doc_examples_test.sh 47)
 walk_system_test(record_bench record_bench_test.sh 32)
 set_tests_properties(record_bench PROPERTIES SKIP_RETURN_CODE 77)
+walk_system_test(foxglove_recording foxglove_recording_test.sh 48)
+set_tests_properties(foxglove_recording PROPERTIES SKIP_RETURN_CODE 77)
 # The layout of every C++ file (.clang-format); `scripts/format` fixes what this reports.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/format --check
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)
