@@ -3,6 +3,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <fstream>
 #include <thread>
 
@@ -86,4 +87,20 @@ TEST(ProcessSupervisor, AConfigurationErrorIsNotRestartedAndQuickFailuresBackOff
   EXPECT_FALSE(s.status()[0].running);
   EXPECT_GE(s.status()[1].restarts, 2u);
   EXPECT_LE(s.status()[1].restarts, 6u) << "the restart delay doubles after each quick failure";
+}
+
+TEST(ProcessSupervisor, HandsOnEveryLineAChildPrintsWithItsName) {
+  std::vector<std::pair<std::string, std::string>> lines;
+  ProcessSupervisor s({shell("talker", "echo 'to stdout'; echo 'to stderr' >&2; printf 'no newline'")}, 1.0, 1.0,
+                      [&](const std::string& process, const std::string& line) { lines.emplace_back(process, line); });
+  s.start_autostart();
+  ASSERT_TRUE(poll_until(
+      s, [&] { return s.all_stopped(); }, 3.0));
+  const auto has = [&](const std::string& process, const std::string& line) {
+    return std::find(lines.begin(), lines.end(), std::make_pair(process, line)) != lines.end();
+  };
+  EXPECT_TRUE(has("talker", "to stdout"));
+  EXPECT_TRUE(has("talker", "to stderr"));
+  EXPECT_TRUE(has("talker", "no newline"));  // the rest, handed on when the child is gone
+  EXPECT_TRUE(has("launch", "[launch] talker exited with code 0"));
 }
