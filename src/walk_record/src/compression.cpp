@@ -50,6 +50,41 @@ Status decompress_lz4(const std::uint8_t* data, std::size_t size, std::vector<st
   return Status::ok();
 }
 
+// Largest output per input byte: an lz4 match grows by 255 bytes per length byte; a zstd RLE block
+// (3-byte header, 1 byte) expands to 128 KiB.
+constexpr std::uint64_t kLz4MaxRatio = 255;
+constexpr std::uint64_t kZstdMaxRatio = 32768;
+
+Status check_uncompressed_size(const std::string& compression, const std::uint8_t* data, std::size_t size,
+                               std::uint64_t uncompressed_size) {
+  const std::string header_says = ", header says " + std::to_string(uncompressed_size);
+  if (uncompressed_size > kMaxUncompressedChunkBytes) {
+    return Status::error("chunk of " + std::to_string(uncompressed_size) + " bytes uncompressed exceeds the limit of " +
+                         std::to_string(kMaxUncompressedChunkBytes));
+  }
+  if (compression.empty()) {
+    if (size != uncompressed_size) {
+      return Status::error("uncompressed chunk holds " + std::to_string(size) + " bytes" + header_says);
+    }
+  } else if (compression == "zstd") {
+    const unsigned long long content = ZSTD_getFrameContentSize(data, size);
+    if (content == ZSTD_CONTENTSIZE_ERROR) return Status::error("zstd chunk does not start with a zstd frame");
+    if (content != ZSTD_CONTENTSIZE_UNKNOWN && content != uncompressed_size) {
+      return Status::error("zstd frame holds " + std::to_string(content) + " bytes" + header_says);
+    }
+    if (uncompressed_size / kZstdMaxRatio > size) {
+      return Status::error("zstd chunk of " + std::to_string(size) + " bytes cannot hold" + header_says);
+    }
+  } else if (compression == "lz4") {
+    if (uncompressed_size / kLz4MaxRatio > size) {
+      return Status::error("lz4 chunk of " + std::to_string(size) + " bytes cannot hold" + header_says);
+    }
+  } else {
+    return Status::error("unsupported chunk compression '" + compression + "'");
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
 const char* compression_name(Compression compression) {
@@ -114,12 +149,15 @@ Status ChunkCompressor::compress(const std::uint8_t* data, std::size_t size) {
 
 Status decompress_chunk(const std::string& compression, const std::uint8_t* data, std::size_t size,
                         std::uint64_t uncompressed_size, std::vector<std::uint8_t>& out) {
+  // The header's size comes from the file: check it against what the bytes can hold before
+  // allocating it (a flipped bit must not become a request for terabytes).
+  Status plausible = check_uncompressed_size(compression, data, size, uncompressed_size);
+  if (!plausible) {
+    out.clear();
+    return plausible;
+  }
   out.resize(static_cast<std::size_t>(uncompressed_size));
   if (compression.empty()) {
-    if (size != uncompressed_size) {
-      return Status::error("uncompressed chunk holds " + std::to_string(size) + " bytes, header says " +
-                           std::to_string(uncompressed_size));
-    }
     if (size > 0) {
       std::memcpy(out.data(), data, size);
     }

@@ -119,5 +119,27 @@ TEST_F(CorruptedFile, RecoverDropsOnlyTheCorruptChunk) {
   EXPECT_EQ(test::read_all(reader).size(), 300u - messages_in_second);
 }
 
+// Found by fuzz_mcap_reader: the chunk's uncompressed size was allocated as the file said, so a
+// flipped high bit threw std::length_error (or asked for gigabytes) out of read_chunk and recover().
+TEST_F(CorruptedFile, ImplausibleUncompressedSizeIsAnErrorNotAnAllocation) {
+  for (Compression compression : {Compression::kNone, Compression::kLz4, Compression::kZstd}) {
+    write(compression);
+    const ChunkIndexRecord& first = intact_.chunk_indexes()[0];
+    for (const std::uint64_t byte : {7u, 3u}) {  // size + 2^56 * k, and + 2^24 * k (tens of MiB)
+      const std::string corrupted = corrupt_at(first.chunk_start_offset + 9 + 16 + byte);
+      McapReader reader;
+      ASSERT_TRUE(reader.open(corrupted).is_ok());
+      std::vector<std::uint8_t> records;
+      const Status status = reader.read_chunk(0, records);
+      EXPECT_FALSE(status.is_ok()) << compression_name(compression);
+      EXPECT_NE(status.message().find("chunk 0"), std::string::npos) << status.message();
+      EXPECT_LT(records.capacity(), std::size_t{1} << 20) << status.message();
+      const Result<RecoveryReport> report = recover(corrupted, test::temp_path("recovered.mcap"));
+      ASSERT_TRUE(report.is_ok()) << report.status().message();
+      EXPECT_EQ(report.value().chunks_dropped, 1u) << compression_name(compression);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace walk_record::mcap

@@ -40,9 +40,13 @@ class ChunkCompressor {
   std::vector<std::uint8_t> output_;
 };
 
+/// Largest uncompressed chunk a reader accepts: twice the writer's largest chunk target (256 MiB).
+constexpr std::uint64_t kMaxUncompressedChunkBytes = std::uint64_t{512} << 20;
+
 /// Decompresses a chunk's records given its compression name, into `out` resized to
 /// `uncompressed_size`. Fails (with the reason) on an unknown name, corrupt data or a size that
-/// does not match.
+/// does not match. A size the compressed bytes cannot hold (the frame's own content size, the
+/// format's largest ratio, kMaxUncompressedChunkBytes) fails before anything is allocated.
 Status decompress_chunk(const std::string& compression, const std::uint8_t* data, std::size_t size,
                         std::uint64_t uncompressed_size, std::vector<std::uint8_t>& out);
 
