@@ -54,4 +54,30 @@ TEST(Interfaces, SerializedRoundTripKeepsValues) {
   EXPECT_DOUBLE_EQ(out.feet()[1].bump_compression_m()[2], 0.013);
 }
 
+// Found by fuzz_cdr_topics: the generated deserialize() threw fastcdr's BadParamException for these,
+// which Fast DDS does not catch in a reader's take(); the checked type support refuses them instead.
+TEST(Interfaces, MalformedPayloadsAreRefusedNotThrown) {
+  walk::msg::Reply in;
+  walk::msg::ReplyPubSubType generated;
+  walk::msg::TypeSupportOf<walk::msg::Reply>::type checked;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(generated.m_typeSize);
+  ASSERT_TRUE(generated.serialize(&in, &payload));
+  // The one byte that differs when a boolean is set, set to 2 (neither false nor true).
+  in.ok(true);
+  eprosima::fastrtps::rtps::SerializedPayload_t with_true(generated.m_typeSize);
+  ASSERT_TRUE(generated.serialize(&in, &with_true));
+  ASSERT_EQ(payload.length, with_true.length);
+  std::uint32_t flag = 0;
+  while (flag < payload.length && payload.data[flag] == with_true.data[flag]) ++flag;
+  ASSERT_LT(flag, payload.length);
+  walk::msg::Reply out;
+  payload.data[flag] = 2;
+  EXPECT_THROW(generated.deserialize(&payload, &out), eprosima::fastcdr::exception::Exception);
+  EXPECT_FALSE(checked.deserialize(&payload, &out));
+  payload.data[flag] = 0;
+  EXPECT_TRUE(checked.deserialize(&payload, &out));
+  payload.data[1] = 0x07;  // encapsulation kind: neither CDR_BE (0) nor CDR_LE (1)
+  EXPECT_FALSE(checked.deserialize(&payload, &out));
+}
+
 }  // namespace

@@ -3,6 +3,8 @@
 #include <array>
 #include <string_view>
 
+#include <fastcdr/exceptions/Exception.h>
+
 #include "foxglove_msgs.h"
 #include "foxglove_msgsPubSubTypes.h"
 #include "walk_msgs.h"
@@ -47,13 +49,29 @@ const TopicInfo* find(std::string_view topic);
 }  // namespace walk::topics
 
 namespace walk::msg {
-// Maps a message type to its generated Fast DDS type support.
+// A generated type support whose deserialize() refuses (returns false) every malformed payload. The
+// generated one catches only a short payload: others (an unknown encapsulation, a boolean byte that is
+// neither 0 nor 1) throw fastcdr's BadParamException, which Fast DDS does not catch in a reader's
+// take(), so one such sample from any writer ended the receiving process (found by fuzz_cdr_topics).
+template <class Generated>
+class CheckedPubSubType : public Generated {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return Generated::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      return false;
+    }
+  }
+};
+
+// Maps a message type to its (checked) generated Fast DDS type support.
 template <class T>
 struct TypeSupportOf;
-#define WALK_TYPE_SUPPORT(T)    \
-  template <>                   \
-  struct TypeSupportOf<T> {     \
-    using type = T##PubSubType; \
+#define WALK_TYPE_SUPPORT(T)                       \
+  template <>                                      \
+  struct TypeSupportOf<T> {                        \
+    using type = CheckedPubSubType<T##PubSubType>; \
   };
 WALK_TYPE_SUPPORT(SensorState)
 WALK_TYPE_SUPPORT(GroundTruth)
@@ -69,10 +87,10 @@ WALK_TYPE_SUPPORT(RecordProgress)
 #undef WALK_TYPE_SUPPORT
 template <>
 struct TypeSupportOf<foxglove::FrameTransforms> {
-  using type = foxglove::FrameTransformsPubSubType;
+  using type = CheckedPubSubType<foxglove::FrameTransformsPubSubType>;
 };
 template <>
 struct TypeSupportOf<foxglove::Log> {
-  using type = foxglove::LogPubSubType;
+  using type = CheckedPubSubType<foxglove::LogPubSubType>;
 };
 }  // namespace walk::msg
