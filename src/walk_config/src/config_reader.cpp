@@ -1,6 +1,7 @@
 #include "walk_config/config_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,11 +26,15 @@ std::string range_text(double min, double max) {
 ConfigReader ConfigReader::load(const std::string& path, const std::vector<Override>& overrides) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file");
+  // A directory opens, then its first read throws std::ios_base::failure (found by fuzzing).
+  if (std::filesystem::is_directory(path)) throw ConfigError(path + ": is a directory, expected a YAML file");
   YAML::Node root;
   try {
     root = YAML::Load(in);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ": not valid YAML: " + e.what());
+  } catch (const std::ios_base::failure& e) {
+    throw ConfigError(path + ": cannot read the file: " + e.what());
   }
   if (!root.IsMap()) throw ConfigError(path + ": expected a mapping at the top level, got " + describe(root));
   apply_overrides(root, overrides, path);
@@ -192,8 +197,12 @@ std::vector<ConfigReader> ConfigReader::sections(const std::string& key) const {
 
 void ConfigReader::finish() const {
   std::string unknown;
+  std::set<std::string> seen;
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    // A key that is not text (`[a, b]: 1`) can never have been read; as<std::string>() would throw.
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : describe(item.first) + " as a key";
+    // yaml-cpp keeps both of two equal keys and node[key] reads the first: the second would be ignored.
+    if (!seen.insert(key).second) throw ConfigError(file_ + ": " + path_of(key) + ": given twice");
     if (!read_keys_->count(key)) unknown += (unknown.empty() ? "" : ", ") + path_of(key);
   }
   if (!unknown.empty()) throw ConfigError(file_ + ": unknown key(s): " + unknown);

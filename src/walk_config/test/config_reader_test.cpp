@@ -65,10 +65,28 @@ TEST(ConfigReader, UnknownKeysAreRejected) {
   EXPECT_NE(msg.find("unknown key(s): rate_hz, gains, limits, obstacles"), std::string::npos) << msg;
 }
 
+// Found by fuzzing: a key that is not text made finish() throw yaml-cpp's "bad conversion", which
+// names neither the file nor the key.
+TEST(ConfigReader, AKeyThatIsNotTextIsAnUnknownKey) {
+  const ConfigReader cfg(YAML::Load("[a, b]: 1\nname: x\n"), "odd.yaml");
+  cfg.text("name");
+  EXPECT_EQ(error_of([&] { cfg.finish(); }), "odd.yaml: unknown key(s): a list as a key");
+}
+
+// Found by fuzzing: of two equal keys the first was read and the second silently ignored.
+TEST(ConfigReader, AKeyGivenTwiceIsAnError) {
+  const ConfigReader cfg(YAML::Load("gains: {kp: 1, kp: 2}\n"), "twice.yaml");
+  const ConfigReader gains = cfg.section("gains");
+  EXPECT_EQ(gains.number("kp", 0, 10), 1.0);
+  EXPECT_EQ(error_of([&] { gains.finish(); }), "twice.yaml: gains.kp: given twice");
+}
+
 TEST(ConfigReader, MalformedAndAbsentFilesAreNamed) {
   EXPECT_NE(error_of([] { ConfigReader::load("test/data/broken.yaml"); }).find("test/data/broken.yaml: not valid YAML"),
             std::string::npos);
   EXPECT_EQ(error_of([] { ConfigReader::load("test/data/none.yaml"); }), "test/data/none.yaml: cannot open the file");
+  // Found by fuzzing (an include: of "."): reading a directory threw std::ios_base::failure.
+  EXPECT_EQ(error_of([] { ConfigReader::load("test/data"); }), "test/data: is a directory, expected a YAML file");
 }
 
 TEST(Overrides, SetNestedValuesBeforeValidation) {
