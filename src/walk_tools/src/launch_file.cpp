@@ -14,6 +14,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Bounds on what a launch file can make the loader do: YAML aliases can nest a mapping in itself or
+// repeat a value exponentially, and include: can name one file many times over (found by fuzzing).
+constexpr int kMaxDepth = 64;
+constexpr std::size_t kMaxValues = 100000;  // values walked in one file
+constexpr std::size_t kMaxFiles = 256;      // launch files read for one launch
+
 RestartPolicy restart_policy(const config::ConfigReader& item) {
   const std::string text = item.choice_or("restart", "never", {"never", "on_failure", "always"});
   if (text == "always") return RestartPolicy::kAlways;
@@ -22,11 +28,15 @@ RestartPolicy restart_policy(const config::ConfigReader& item) {
 }
 
 // The overrides of one process, from its `set:` mapping (flattened to dotted keys).
-void flatten(const YAML::Node& node, const std::string& prefix, std::vector<config::Override>& out) {
+void flatten(const YAML::Node& node, const std::string& prefix, std::vector<config::Override>& out, int depth,
+             const std::string& path) {
+  if (depth > kMaxDepth)
+    throw config::ConfigError(path + ": " + prefix + ": nested deeper than " + std::to_string(kMaxDepth) +
+                              " levels (a YAML alias inside itself?)");
   for (const auto& item : node) {
     const std::string key = prefix.empty() ? item.first.Scalar() : prefix + "." + item.first.Scalar();
     if (item.second.IsMap()) {
-      flatten(item.second, key, out);
+      flatten(item.second, key, out, depth + 1, path);
     } else {
       YAML::Emitter emitter;
       emitter << YAML::Flow << item.second;
@@ -70,11 +80,15 @@ std::string joined(const std::set<std::string>& names) {
 YAML::Node load_mapping(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw config::ConfigError(path + ": cannot open the file");
+  // A directory opens, then its first read throws std::ios_base::failure (found by fuzzing).
+  if (std::filesystem::is_directory(path)) throw config::ConfigError(path + ": is a directory, expected a YAML file");
   YAML::Node root;
   try {
     root = YAML::Load(in);
   } catch (const YAML::Exception& e) {
     throw config::ConfigError(path + ": not valid YAML: " + e.what());
+  } catch (const std::ios_base::failure& e) {
+    throw config::ConfigError(path + ": cannot read the file: " + e.what());
   }
   if (!root.IsMap()) throw config::ConfigError(path + ": expected a mapping at the top level");
   return root;
@@ -87,11 +101,15 @@ class LaunchLoader {
 
   void load(const std::string& path, const std::vector<config::Override>& launch_level, LaunchSpec& spec) {
     const bool top = chain_.empty();
+    if (++files_read_ > kMaxFiles)
+      throw config::ConfigError(path + ": more than " + std::to_string(kMaxFiles) +
+                                " launch files read through include: (one file included many times over?)");
     chain_.push_back(fs::weakly_canonical(path).string());
     YAML::Node root = load_mapping(path);
     config::apply_overrides(root, launch_level, path);
     declare_args(root, path);
-    substitute_all(root, "", path);
+    values_walked_ = 0;
+    substitute_all(root, "", path, 0);
     const config::ConfigReader cfg(root, path);
     if (cfg.has("args")) (void)cfg.section("args");  // read above, before the substitution
     const double duration_s = cfg.number_or("duration_s", 0.0, 0.0, 1e6);
@@ -141,18 +159,24 @@ class LaunchLoader {
   }
 
   // $(var NAME) -> the arg's value, in every string value (the defaults under args: stay as written).
-  void substitute_all(YAML::Node node, const std::string& key_path, const std::string& path) {
+  void substitute_all(YAML::Node node, const std::string& key_path, const std::string& path, int depth) {
+    if (depth > kMaxDepth)
+      throw config::ConfigError(path + ": " + key_path + ": nested deeper than " + std::to_string(kMaxDepth) +
+                                " levels (a YAML alias inside itself?)");
+    if (++values_walked_ > kMaxValues)
+      throw config::ConfigError(path + ": more than " + std::to_string(kMaxValues) +
+                                " values (YAML aliases repeating aliases?)");
     if (node.IsScalar()) {
       if (node.Scalar().find("$(") != std::string::npos) node = substitute(node.Scalar(), key_path, path);
     } else if (node.IsMap()) {
       for (auto item : node) {
         const std::string key = item.first.Scalar();
         if (key_path.empty() && key == "args") continue;
-        substitute_all(item.second, key_path.empty() ? key : key_path + "." + key, path);
+        substitute_all(item.second, key_path.empty() ? key : key_path + "." + key, path, depth + 1);
       }
     } else if (node.IsSequence()) {
       for (std::size_t i = 0; i < node.size(); ++i)
-        substitute_all(node[i], key_path + "[" + std::to_string(i) + "]", path);
+        substitute_all(node[i], key_path + "[" + std::to_string(i) + "]", path, depth + 1);
     }
   }
 
@@ -200,7 +224,8 @@ class LaunchLoader {
     for (std::size_t i = 0; i < items.size(); ++i) {
       ProcessSpec process = load_process(items[i]);
       items[i].finish();
-      if (root["processes"][i]["set"]) flatten(root["processes"][i]["set"], "", process.overrides);
+      if (root["processes"][i]["set"])
+        flatten(root["processes"][i]["set"], "", process.overrides, 0, items[i].path_of("set"));
       const auto taken = file_of_process_.find(process.name);
       if (taken != file_of_process_.end())
         throw config::ConfigError(items[i].file() + ": " + items[i].path_of("name") +
@@ -215,6 +240,8 @@ class LaunchLoader {
   std::set<std::string> declared_;
   std::vector<std::string> chain_;  // the files being read, includer first: one seen again is a cycle
   std::map<std::string, std::string> file_of_process_;
+  std::size_t files_read_ = 0;
+  std::size_t values_walked_ = 0;
 };
 
 }  // namespace

@@ -158,6 +158,40 @@ TEST(LaunchFile, ArgAndIncludeErrorsNameTheFileAndKey) {
                                                     dir + "/loop.yaml -> " + dir + "/main.yaml");
 }
 
+// Found by fuzzing: a YAML alias inside itself overflowed the stack, aliases of aliases or one file
+// included many times over made the loader work for ever. Each is now an error naming the file.
+TEST(LaunchFile, AliasLoopsAndIncludeExplosionsAreErrors) {
+  const std::string dir = fresh_dir();
+  const auto error_of = [&](const std::string& text) {
+    write(dir + "/main.yaml", text);
+    return load_error(dir + "/main.yaml");
+  };
+  const auto expect_in = [](const std::string& error, const std::string& fragment) {
+    EXPECT_NE(error.find(fragment), std::string::npos) << error;
+  };
+  expect_in(error_of("processes:\n  - {name: a, executable: x, set: &s {a: *s}}\n"),
+            "main.yaml: processes[0].set.a.a.a");
+  expect_in(error_of("processes:\n  - {name: a, executable: x, set: &s {a: *s}}\n"),
+            "levels (a YAML alias inside itself?)");
+  std::string aliases = "x0: &x0 [v, v, v, v, v, v, v, v, v, v]\n";
+  for (int i = 1; i < 8; ++i) {
+    aliases += "x" + std::to_string(i) + ": &x" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) aliases += (j ? ", *x" : "*x") + std::to_string(i - 1);
+    aliases += "]\n";
+  }
+  expect_in(error_of(aliases), "main.yaml: more than 100000 values");
+  const auto includes = [](const std::string& file, int times) {
+    std::string list = "include: [" + file;
+    for (int j = 1; j < times; ++j) list += ", " + file;
+    return list + "]\nprocesses: []\n";
+  };
+  write(dir + "/leaf.yaml", "processes: []\n");
+  write(dir + "/part.yaml", includes("leaf.yaml", 40));
+  expect_in(error_of(includes("part.yaml", 7)), "more than 256 launch files read through include:");
+  expect_in(error_of("include: [.]\n"), "main.yaml: include[0]: " + dir);
+  expect_in(error_of("include: [.]\n"), ": is a directory, expected a YAML file");
+}
+
 TEST(LaunchFile, LaunchArgsOnTheCommandLineAreNameEqualsValue) {
   EXPECT_EQ(tools::parse_launch_arg("course=a=b.yaml"), (std::pair<std::string, std::string>{"course", "a=b.yaml"}));
   EXPECT_THROW(tools::parse_launch_arg("course"), config::ConfigError);
