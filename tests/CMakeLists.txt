@@ -28,6 +28,11 @@ walk_system_test(record_bench record_bench_test.sh 32)
 set_tests_properties(record_bench PROPERTIES SKIP_RETURN_CODE 77)
 walk_system_test(foxglove_recording foxglove_recording_test.sh 48)
 set_tests_properties(foxglove_recording PROPERTIES SKIP_RETURN_CODE 77)
+# The libFuzzer targets of tests/fuzz, a few seconds each (scripts/fuzz runs them longer); skips
+# without clang's fuzzer runtime.
+add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/fuzz --smoke 10
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)
+set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The layout of every C++ file (.clang-format); `scripts/format` fixes what this reports.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/format --check
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)

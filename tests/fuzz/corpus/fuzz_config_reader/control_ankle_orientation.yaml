@@ -1,0 +1,27 @@
+# Ankle orientation controller (paper eqs. 8-12; Table I: kp 0.0158, kr 6, on encoder counts).
+# Eq. (8) is (two corners) - (other two) in counts: for a sole angle alpha that is
+#   2 * spacing * alpha * 2800 counts/m, spacing 0.25 m (pitch, toe-heel) or 0.15 m (roll),
+# so kp_pitch = 0.0158 * 1400 = 22.12 /s and kp_roll = 0.0158 * 840 = 13.272 /s.
+kp_pitch: 22.12         # 1/s
+kp_roll: 13.272         # 1/s
+kr: 6.0                 # 1/s
+max_angle: 0.25         # rad
+# Stance law (not in the paper; off: docs/decisions.md has its measured effect): above this load
+# (F/T Fz) a foot follows the ground under it (IMU + kinematics + corners) without the leak. 0 = off,
+# the paper's law in every phase. Try it live: walkctl set ankle_orientation stance_above 150
+stance_above: 0.0       # N
+# Stance law only: a ground tilt below this is level, larger ones are reduced by it (the kinematic sole
+# tilt carries about 0.5 deg of link deflection the encoders cannot see).
+stance_deadband: 0.02   # rad
+# Balance law (not in the paper; off: docs/decisions.md has its measured effect). With stance_above > 0,
+# a loaded foot stops integrating the corners and drives its F/T centre of pressure to where it rights
+# the body: cop_d = balance_dcm_gain * h * (tilt + tilt rate / omega), by an ankle admittance of
+# balance_gain rad/s per metre of CoP error beyond balance_deadband. Replaces the stance law when > 0.
+# Try it: walkctl set ankle_orientation stance_above 150; walkctl set ankle_orientation balance_gain 3
+balance_gain: 0.0       # rad/(s m)
+balance_dcm_gain: 1.5
+balance_deadband: 0.02  # m
+# Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
+# sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
+in_travel_threshold_m: 0.001
+min_corners_for_plane: 3

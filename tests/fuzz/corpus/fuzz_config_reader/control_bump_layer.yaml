@@ -1,0 +1,14 @@
+# Foot-length controller, bump-sensor layer (paper eqs. 4-7; Table I: kp 0.005, kr 1, on encoder counts).
+# The bump encoder gives about 2800 counts per metre (28 counts/cm), so in SI
+#   kp = 0.005 m/s per count * 2800 counts/m = 14 /s   (error in metres, output in metres).
+kp: 14.0                   # 1/s
+kr: 1.0                    # 1/s
+max_lift: 0.04              # m
+# Lift-only (the authors' code acts on early contact only). The paper's symmetric law is max_lower 0.02:
+# on the compliant robot (compliance_scale 1, 3 seeds) it raised the mean touchdown peak to 1.27 x weight
+# against 1.22 with the layer off and left the feet 5 cm short; lift-only gives 0.64-0.68 (docs/decisions.md).
+max_lower: 0.0              # m
+# Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
+# sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
+in_travel_threshold_m: 0.001
+min_corners_for_plane: 3

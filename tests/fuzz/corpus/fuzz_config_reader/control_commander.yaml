@@ -1,0 +1,19 @@
+# IK / joint commander.
+urdf: config/robot/surena_v.urdf
+blend_time_s: 1.0             # start-up blend from the measured joints to the first IK solution
+velocity_limit_scale: 1.0     # fraction of the URDF joint velocity limits
+soft_reach_band_m: 0.004      # ankle targets within 2 x this of full leg reach are pulled back smoothly, so a
+                              # knee never snaps straight (open loop: final feet 0.13 m off without, 2 mm
+                              # with; 2, 3, 5, 6 mm gave 38, 19, 16, 35 mm: docs/decisions.md)
+pelvis_pitch_rad: 0.0         # constant pelvis pitch (+ forward); -0.1 frees the hip flexion limit at a
+                              # lower CoM, but that walk fell here (docs/decisions.md)
+correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
+                              # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
+first_command_deadline_s: 10  # the first command waits for every running controller (lockstep roll
+                              # call, docs/timing.md), at most this long
+decay_time_constant_s: 0.2    # a dropped controller's last correction decays with this time constant
+sum_limits:                   # saturation of the summed correction
+  ankle_dz_m: 0.08
+  d_pitch_rad: 0.35
+  d_roll_rad: 0.35
+  com_offset_m: [0.12, 0.08, 0.05]

@@ -1,0 +1,6 @@
+include: [b.yaml]
+#---
+include: [c.yaml]
+#---
+include: [a.yaml]
+processes: []

@@ -1,0 +1,4 @@
+processes:
+  - name: &x [*x]
+    executable: a
+    set: &y {a: *y}

@@ -1,0 +1,4 @@
+include: [!b.ya,–l]
+'--include: [c.yaml]
+#---
+iclude: [a.sses:
