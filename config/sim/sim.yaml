@@ -60,6 +60,25 @@ noise:
   imu_orientation_rad: 0.0005
   gyro_rad_s: 0.002
   accelerometer_m_s2: 0.02
+# Injected sensor faults (docs/decisions.md, "Sensor faults"), after the noise, from their own generator
+# (so the noise above draws the same numbers with or without them). All off here. Corners are named
+# r_A .. r_D, l_A .. l_D (docs/conventions.md); the sim's status message lists what is injected. Live:
+# walkctl set sim fault_bump_dead MASK (and fault_bump_stuck, _noisy, _dropping; MASK: bits r_A 1, r_B 2,
+# r_C 4, r_D 8, l_A 16, l_B 32, l_C 64, l_D 128; 0 = none), fault_bump_noise_m, fault_bump_dropout_rate,
+# fault_r_ft_spike_rate, fault_l_ft_spike_rate, fault_ft_spike_n, fault_r_ft_bias_n, fault_l_ft_bias_n,
+# fault_imu_drift_x / _y / _z.
+faults:
+  seed: 1
+  bump_dead: []               # read 0 (and valid): look like a corner in the air
+  bump_stuck: []              # hold the reading they had when the fault began
+  bump_noisy: []              # extra gaussian noise of bump_noise_m, clamped to the travel
+  bump_noise_m: 0.003
+  bump_dropping: []           # flagged invalid (bump_valid false, NaN) with probability bump_dropout_rate per tick
+  bump_dropout_rate: 0.3
+  ft_spike_rate: [0, 0]       # right, left: probability per tick of a one-tick Fz spike of +-ft_spike_n
+  ft_spike_n: 400
+  ft_bias_n: [0, 0]           # right, left: constant offset on Fz [N]
+  imu_drift_rad_per_s: [0, 0, 0]  # the IMU orientation's error grows at this rate (pelvis axes); gyro true
 encoder_offset_rad: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]  # encoder = true + offset (unmodelled error)
 ground_height_error_m: 0.0    # true ground z under the later steps; the robot starts on z = 0 (the plan)
 ground_error_start_x_m: 0.2   # world x where the floor starts to leave z = 0 ...

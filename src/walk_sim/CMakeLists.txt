@@ -21,6 +21,7 @@ walk_add_library(walk_sim
   src/mjcf_builder.cpp
   src/model_loader.cpp
   src/sensor_readout.cpp
+  src/sensor_faults.cpp
   src/simulation.cpp
   src/ground_truth.cpp
   DEPS urdfdom::urdfdom_model)
@@ -45,6 +46,7 @@ walk_add_gtest(walk_sim_terrain_test test/terrain_test.cpp DEPS ${WALK_SIM_TEST_
 walk_add_gtest(walk_sim_kinematics_test test/mjcf_kinematics_test.cpp DEPS ${WALK_SIM_TEST_DEPS}
   walk_kinematics::walk_kinematics)
 walk_add_gtest(walk_sim_standing_test test/standing_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
+walk_add_gtest(walk_sim_sensor_faults_test test/sensor_faults_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_determinism_test test/determinism_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 walk_add_gtest(walk_sim_bump_wedge_test test/bump_wedge_test.cpp DEPS ${WALK_SIM_TEST_DEPS})
 if(WALK_SIM_HAS_RENDER)
@@ -65,7 +67,8 @@ add_library(walk_sim_node STATIC
   src/node/sim_messages.cpp
   src/node/sim_driver.cpp
   src/node/lockstep_gate.cpp
-  src/node/dds_tick_sink.cpp)
+  src/node/dds_tick_sink.cpp
+  src/node/fault_parameters.cpp)
 target_include_directories(walk_sim_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/node)
 target_link_libraries(walk_sim_node PUBLIC walk_sim walk_runtime::walk_runtime walk_kinematics::walk_kinematics)
 target_compile_options(walk_sim_node PRIVATE -Wall -Wextra -Wpedantic)

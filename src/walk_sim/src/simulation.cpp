@@ -51,7 +51,8 @@ double lowest_collision_point_z(const mjModel* m, const mjData* d, int body) {
 
 }  // namespace
 
-Simulation::Simulation(const std::string& urdf_path, const SimConfig& config) : config_(config) {
+Simulation::Simulation(const std::string& urdf_path, const SimConfig& config)
+    : config_(config), faults_(config.faults) {
   const MjcfOptions options = mjcf_options(config);
   config_.terrain = randomised(config.terrain);
   mjcf_ = MjcfBuilder(urdf_path).build(options, config_.terrain);
@@ -110,6 +111,7 @@ void Simulation::reset(const std::array<double, kJointCount>& standing_pose_rad,
   mj_forward(model_, data_);
   tick_ = 0;
   readout_->reseed();
+  faults_.reset();
   contact_wrench_world_ = {};
   in_contact_ = {};
 }
@@ -201,6 +203,7 @@ void Simulation::read_sensors(SensorSample& out) {
   readout_->read(model_, data_, out);
   out.tick = tick_;
   out.time_s = data_->time;
+  faults_.apply(out);  // after the normal noise, from their own generator
 }
 
 double Simulation::time_s() const { return data_->time; }

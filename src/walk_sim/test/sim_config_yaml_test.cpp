@@ -44,6 +44,28 @@ TEST(SimConfigYaml, RepositoryConfigLoads) {
   EXPECT_TRUE(c.sim.terrain.wedges.empty());
 }
 
+TEST(SimConfigYaml, RepositoryConfigInjectsNoFault) { EXPECT_FALSE(test::repo_sim_config().sim.faults.any()); }
+
+TEST(SimConfigYaml, FaultsSection) {
+  const SimNodeConfig c = from_text(
+      "faults: {bump_dead: [r_B], bump_stuck: [l_D], bump_noise_m: 0.004, ft_spike_rate: [0.1, 0],"
+      " ft_bias_n: [0, 50], imu_drift_rad_per_s: [0, 0.01, 0], seed: 3}");
+  EXPECT_TRUE(c.sim.faults.bump_dead[0][1]);
+  EXPECT_TRUE(c.sim.faults.bump_stuck[1][3]);
+  EXPECT_FALSE(c.sim.faults.bump_dead[0][0]);
+  EXPECT_DOUBLE_EQ(c.sim.faults.bump_noise_m, 0.004);
+  EXPECT_DOUBLE_EQ(c.sim.faults.ft_spike_rate[0], 0.1);
+  EXPECT_DOUBLE_EQ(c.sim.faults.ft_bias_n[1], 50.0);
+  EXPECT_DOUBLE_EQ(c.sim.faults.imu_drift_rad_per_s[1], 0.01);
+  EXPECT_EQ(c.sim.faults.seed, 3u);
+  EXPECT_NE(error_of("faults: {bump_dead: [r_E]}").find("faults.bump_dead: expected corners among r_A"),
+            std::string::npos);
+  EXPECT_NE(error_of("faults: {ft_bias_n: [0]}").find("faults.ft_bias_n"), std::string::npos);
+  EXPECT_NE(error_of("faults: {bump_dropout_rate: 2}").find("faults.bump_dropout_rate: expected a number in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of("faults: {dead: [r_A]}").find("unknown key(s): faults.dead"), std::string::npos);
+}
+
 TEST(SimConfigYaml, EmptyConfigGivesDefaults) {
   const SimNodeConfig c = from_text("{}");
   EXPECT_EQ(c.control_rate_hz, 200);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "walk_sim/robot_names.hpp"
+#include "walk_sim/sensor_faults.hpp"
 #include "walk_sim/terrain.hpp"
 
 namespace walk_sim {
@@ -87,6 +88,7 @@ struct SimConfig {
   Compliance compliance;
   ContactParams contact;
   SensorNoise noise;
+  SensorFaultConfig faults;  ///< injected faults, after the noise (all off by default)
   /// Unmodelled encoder error: encoder = q_true + offset. The driver servos the encoder onto the
   /// target, so the true joint settles at target - offset while the reading says target.
   std::array<double, kJointCount> encoder_offset_rad{};

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "walk_sim/sensor_faults.hpp"
 #include "walk_sim/sensor_sample.hpp"
 #include "walk_sim/sim_config.hpp"
 
@@ -50,6 +51,9 @@ class Simulation {
   /// Live rescale of the structural compliance (stiffness = calibrated / scale, scale > 0). No effect
   /// when the model was built without compliance (scale 0 in the config).
   void set_compliance_scale(double scale);
+  /// Live change of the injected sensor faults (walkctl set sim fault_...).
+  void set_sensor_faults(const SensorFaultConfig& faults) { faults_.set_config(faults); }
+  const SensorFaults& sensor_faults() const { return faults_; }
   /// Deflection of each joint's elastic element [rad] (0 where rigid): ground truth, never a sensor.
   std::array<double, kJointCount> deflection_rad() const;
   /// Advances n physics steps; no allocation.
@@ -76,6 +80,7 @@ class Simulation {
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
   std::unique_ptr<SensorReadout> readout_;
+  SensorFaults faults_;
   std::array<int, kJointCount> joint_qpos_adr_{};
   std::array<int, kJointCount> joint_dof_adr_{};
   std::array<int, kJointCount> actuator_id_{};

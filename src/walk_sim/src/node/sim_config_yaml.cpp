@@ -74,6 +74,44 @@ void read_noise(const ConfigReader& cfg, SensorNoise& noise) {
   cfg.finish();
 }
 
+PerFootCorner<bool> read_corners(const ConfigReader& cfg, const std::string& key) {
+  PerFootCorner<bool> out{};
+  for (const std::string& name : cfg.texts_or(key, {})) {
+    const auto corner = corner_by_name(name);
+    if (!corner) {
+      throw ConfigError(cfg.file() + ": " + cfg.path_of(key) +
+                        ": expected corners among r_A r_B r_C r_D l_A l_B l_C l_D, got " + name);
+    }
+    out[corner->first][corner->second] = true;
+  }
+  return out;
+}
+
+std::array<double, kFootCount> per_foot(const ConfigReader& cfg, const std::string& key,
+                                        const std::array<double, kFootCount>& fallback, double min, double max) {
+  if (!cfg.has(key)) return fallback;
+  const std::vector<double> v = cfg.numbers(key, kFootCount, min, max);
+  return {v[0], v[1]};
+}
+
+void read_faults(const ConfigReader& cfg, SensorFaultConfig& faults) {
+  faults.seed = static_cast<std::uint64_t>(cfg.integer_or("seed", 1, 0, 2147483647));
+  faults.bump_dead = read_corners(cfg, "bump_dead");
+  faults.bump_stuck = read_corners(cfg, "bump_stuck");
+  faults.bump_noisy = read_corners(cfg, "bump_noisy");
+  faults.bump_dropping = read_corners(cfg, "bump_dropping");
+  faults.bump_noise_m = cfg.number_or("bump_noise_m", faults.bump_noise_m, 0.0, 0.02);
+  faults.bump_dropout_rate = cfg.number_or("bump_dropout_rate", faults.bump_dropout_rate, 0.0, 1.0);
+  faults.ft_spike_rate = per_foot(cfg, "ft_spike_rate", faults.ft_spike_rate, 0.0, 1.0);
+  faults.ft_spike_n = cfg.number_or("ft_spike_n", faults.ft_spike_n, 0.0, 2000.0);
+  faults.ft_bias_n = per_foot(cfg, "ft_bias_n", faults.ft_bias_n, -500.0, 500.0);
+  if (cfg.has("imu_drift_rad_per_s")) {
+    const auto v = cfg.numbers("imu_drift_rad_per_s", 3, -0.5, 0.5);
+    faults.imu_drift_rad_per_s = {v[0], v[1], v[2]};
+  }
+  cfg.finish();
+}
+
 void read_stance(const ConfigReader& cfg, StancePose& stance) {
   stance.hip_pitch_rad = cfg.number_or("hip_pitch_rad", stance.hip_pitch_rad, -0.53, 0.56);
   stance.knee_rad = cfg.number_or("knee_rad", stance.knee_rad, 0.0, 1.45);
@@ -214,6 +252,7 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   if (root.has("compliance")) read_compliance(root.section("compliance"), c.sim.compliance);
   if (root.has("contact")) read_contact(root.section("contact"), c.sim.contact);
   if (root.has("noise")) read_noise(root.section("noise"), c.sim.noise);
+  if (root.has("faults")) read_faults(root.section("faults"), c.sim.faults);
   if (root.has("initial_pose")) read_stance(root.section("initial_pose"), c.stance);
   c.snapshots = read_snapshots(root);
   root.finish();

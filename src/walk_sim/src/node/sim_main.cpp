@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "dds_tick_sink.hpp"
+#include "fault_parameters.hpp"
 #include "lockstep_gate.hpp"
 #include "walk_kinematics/robot_model.hpp"
 
@@ -51,6 +52,17 @@ int main(int argc, char** argv) {
           sim.set_compliance_scale(value);
           return std::string();
         });
+    // Injected sensor faults: the status message says what is injected (docs/decisions.md).
+    const auto show_faults = [&] {
+      const std::string injected = sim.sensor_faults().describe();
+      node.set_message(injected.empty() ? "" : "injected faults: " + injected);
+    };
+    show_faults();
+    walk_sim::SensorFaultConfig faults = config.sim.faults;
+    walk_sim::node::declare_fault_parameters(node.parameters(), faults, [&](const walk_sim::SensorFaultConfig& f) {
+      sim.set_sensor_faults(f);
+      show_faults();
+    });
 
     runtime::Inbox<msg::JointCommand> commands;
     runtime::Reader<msg::JointCommand> command_reader(
