@@ -19,12 +19,15 @@ walk_add_library(walk_control
   src/correction_mixer.cpp
   src/joint_command_limiter.cpp
   src/sole_tilt.cpp
+  src/bump_corner_monitor.cpp
+  src/force_sensor_monitor.cpp
+  src/imu_drift_monitor.cpp
   DEPS Eigen3::Eigen)
 
 foreach(t
     param_table leaky_integrator bump_geometry force_distribution foot_force_controller
     bump_foot_length_controller ankle_orientation_controller zmp_com_admittance zmp_estimator
-    correction_mixer joint_command_limiter sole_tilt no_allocation)
+    correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors)
   walk_add_gtest(${t}_test test/${t}_test.cpp DEPS walk_control)
 endforeach()
 
