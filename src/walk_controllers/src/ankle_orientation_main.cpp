@@ -10,6 +10,7 @@
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
+#include "walk_controllers/sensor_checks.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -38,12 +39,14 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     input.body_pitch_rate_rad_s = sensor.imu().angular_velocity().y();
     input.com_height_m = reference.com().z();
   }
-  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
+    controller_.reset();
+    bumps_.reset();
+  }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::AnkleOrientationInput input;
-    const auto readings = walk_controllers::bump_readings(sensor);
-    for (std::size_t f = 0; f < 2; ++f) input.bump[f] = geometry_.estimate(readings[f]);
+    input.bump = bumps_.estimate(sensor, geometry_, dt_s);  // the plane through the trusted corners
     input.fz_n = walk_controllers::measured_fz(sensor);
     const auto& params = controller_.params();
     if (params.balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
@@ -61,9 +64,11 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     }
     return walk_controllers::refusal(result.status, "ankle orientation");
   }
+  std::string sensor_faults() const override { return bumps_.faults(); }
 
  private:
   walk_control::BumpGeometry geometry_;
+  walk_controllers::BumpScreening bumps_;
   walk_control::AnkleOrientationController controller_;
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;

@@ -5,6 +5,7 @@
 // not known here and close through the measurement (docs/decisions.md).
 #include "walk_control/bump_foot_length_controller.hpp"
 #include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/sensor_checks.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -20,24 +21,28 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     walk_controllers::declare_params(parameters, controller_);
     geometry_ = walk_controllers::bump_geometry_from(cfg);
   }
-  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
+    controller_.reset();
+    bumps_.reset();
+  }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::BumpFootLengthInput input;
     input.phase = walk_controllers::gait_phase(reference);
-    const auto readings = walk_controllers::bump_readings(sensor);
+    input.bump = bumps_.estimate(sensor, geometry_, dt_s);  // eq. 4 over the trusted corners
     for (std::size_t f = 0; f < 2; ++f) {
       input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - kAnkleHeight_m;
-      input.bump[f] = geometry_.estimate(readings[f]);
     }
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) out.feet()[f].ankle_dz(result.du_m[f]);
     return walk_controllers::refusal(result.status, "bump layer");
   }
+  std::string sensor_faults() const override { return bumps_.faults(); }
 
  private:
   walk_control::BumpGeometry geometry_;
+  walk_controllers::BumpScreening bumps_;
   walk_control::BumpFootLengthController controller_;
 };
 

@@ -3,6 +3,7 @@
 // and raises the right by dz/2.
 #include "walk_control/foot_force_controller.hpp"
 #include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/sensor_checks.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -14,21 +15,28 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
     controller_ =
         walk_control::FootForceController(walk_controllers::params_from_config<walk_control::FootForceParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
+    // The robot's mass for the spike check (sum of Fz against the accelerometer), from `urdf`.
+    forces_ = walk_controllers::ForceScreening(walk_controllers::robot_model_from(cfg).totalMassKg());
   }
-  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
+    controller_.reset();
+    forces_.reset();
+  }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::FootForceInput input;
     input.desired_fz_n = {reference.desired_force_z()[0], reference.desired_force_z()[1]};
-    input.measured_fz_n = walk_controllers::measured_fz(sensor);
+    input.measured_fz_n = forces_.fz_n(sensor, reference, dt_s);  // a spike held at the last accepted value
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) out.feet()[f].ankle_dz(result.ankle_dz_m[f]);
     return walk_controllers::refusal(result.status, "force layer");
   }
+  std::string sensor_faults() const override { return forces_.faults(); }
 
  private:
   walk_control::FootForceController controller_;
+  walk_controllers::ForceScreening forces_;
 };
 
 }  // namespace

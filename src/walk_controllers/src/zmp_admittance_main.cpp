@@ -7,6 +7,7 @@
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
+#include "walk_controllers/sensor_checks.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -22,10 +23,14 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
   }
-  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override { controller_.reset(); }
+  void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
+    controller_.reset();
+    imu_.reset();
+  }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     const auto state = estimator_->estimate(walk_controllers::kinematic_input(sensor, reference));
+    imu_.update(sensor, dt_s);  // the CoM estimate leans with the IMU: report a drifting one
 
     walk_control::PerFoot<walk_control::FootWrench> wrenches{};
     for (std::size_t f = 0; f < 2; ++f) {
@@ -49,12 +54,14 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     out.com_offset().z(0.0);
     return walk_controllers::refusal(result.status, "ZMP-CoM admittance");
   }
+  std::string sensor_faults() const override { return imu_.faults(); }
 
  private:
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
   walk_control::ZmpEstimator zmp_estimator_;
   walk_control::ZmpComAdmittance controller_;
+  walk_controllers::ImuScreening imu_;
 };
 
 }  // namespace

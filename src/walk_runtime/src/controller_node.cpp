@@ -60,6 +60,7 @@ class ControllerLoop {
         problem = adapter_.update(sensor, reference, dt_s, node_.active(), out);
       }
     }
+    if (problem.empty() && has_last_) report_sensor_faults(adapter_.sensor_faults());
     if (!problem.empty()) {
       node_.count_rejected_input();
       node_.set_message("rejected input: " + problem);
@@ -74,8 +75,21 @@ class ControllerLoop {
     node_.record_tick(sensor.stamp().tick());
   }
 
+  // A fault report that differs from the last one is a new fault (counted); its end clears the message.
+  void report_sensor_faults(const std::string& faults) {
+    if (faults == sensor_faults_) return;
+    if (!faults.empty()) {
+      node_.count_fault();
+      node_.set_message("sensor fault: " + faults);
+    } else {
+      node_.set_message("sensor faults cleared (were: " + sensor_faults_ + ")");
+    }
+    sensor_faults_ = faults;
+  }
+
   NodeRuntime& node_;
   ControllerAdapter& adapter_;
+  std::string sensor_faults_;
   Inbox<msg::SensorState> sensors_;
   Inbox<msg::GaitReference> references_;
   Writer<msg::Correction> writer_;

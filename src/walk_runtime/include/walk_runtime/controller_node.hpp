@@ -28,6 +28,9 @@ class ControllerAdapter {
   // One tick. Fills out.feet() and out.com_offset(). Returns "" or why the inputs were refused.
   virtual std::string update(const msg::SensorState& sensor, const msg::GaitReference& reference, double dt_s,
                              bool enabled, msg::Correction& out) = 0;
+  // The sensor faults the layer detected and works around after the last update, "" when none (e.g.
+  // "r_B frozen"). The shell counts each new report as a fault and shows it as the status message.
+  virtual std::string sensor_faults() const { return ""; }
 };
 
 // Runs a controller process until SIGINT/SIGTERM; returns the exit code (2 on bad arguments/config).
