@@ -26,7 +26,7 @@ struct BumpCornerMonitorConfig {
   double frozen_confirm_s = 0.15;
   /// Noisy: mean |second difference| of the reading, over ticks where the other trusted corners change by at
   /// most still_m, above noisy_above_m (cleared below noisy_clear_m) [m]; averaged with time constant jitter_tau_s.
-  double still_m = 0.0004;  ///< about one encoder count
+  double still_m = 0.0004;       ///< about one encoder count
   double noisy_above_m = 0.001;  ///< a healthy walk: at most 0.28 mm (flat and wedge)
   double noisy_clear_m = 0.0005;
   double jitter_tau_s = 0.5;
