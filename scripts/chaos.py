@@ -61,6 +61,18 @@ def all_up(names):
     return False
 
 
+def live_pid(target, known_pids):
+    """The target's pid, asking walkctl again while the known one is gone (a restart in progress: the
+    launcher's table can lag the restart by its 0.2 s status period)."""
+    for _ in range(5):
+        pid = known_pids.get(target)
+        if pid is not None and os.path.exists("/proc/%d" % pid):
+            return pid
+        time.sleep(0.3)
+        known_pids.update(pids())
+    return None
+
+
 def inject(fault, rng, known_pids):
     """Applies one fault now; returns (what was done, seconds the target was hung or disabled).
     known_pids: name -> pid, asked of walkctl only when a name is missing (walkctl list takes a second)."""
@@ -71,20 +83,22 @@ def inject(fault, rng, known_pids):
         time.sleep(rng.uniform(0.2, 2.0))
         walkctl("enable", target)
         return "done", time.monotonic() - started
-    if target not in known_pids:
-        known_pids.update(pids())
-    pid = known_pids.get(target)
+    pid = live_pid(target, known_pids)
     if pid is None:
         return "not running", 0.0
-    if kind == "kill":
-        os.kill(pid, signal.SIGKILL)  # the launcher restarts it (restart: on_failure) under a new pid
-        del known_pids[target]
-        return "done", 0.0
-    os.kill(pid, signal.SIGSTOP)
-    started = time.monotonic()
-    time.sleep(rng.uniform(0.2, 3.0))
-    os.kill(pid, signal.SIGCONT)
-    return "done", time.monotonic() - started
+    try:
+        if kind == "kill":
+            os.kill(pid, signal.SIGKILL)  # the launcher restarts it (restart: on_failure) under a new pid
+            del known_pids[target]
+            return "done", 0.0
+        os.kill(pid, signal.SIGSTOP)
+        started = time.monotonic()
+        time.sleep(rng.uniform(0.2, 3.0))
+        os.kill(pid, signal.SIGCONT)
+        return "done", time.monotonic() - started
+    except ProcessLookupError:  # it ended between the look-up and the signal
+        known_pids.pop(target, None)
+        return "not running", 0.0
 
 
 def rows(csv_dir, topic):
@@ -168,6 +182,7 @@ def walk(index, a, rng, out_dir):
         cmd += ["--set", "sim.scenario=" + scenario]
     faults = plan_faults(rng, a.faults_per_walk, a.sim_time_s)
     log_path = os.path.join(run_dir, "launch.log")
+    shm_before = set(os.listdir("/dev/shm"))  # only what this walk leaves behind counts
     with open(log_path, "w") as log:
         launcher = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
         try:
@@ -197,7 +212,8 @@ def walk(index, a, rng, out_dir):
     result = {"walk": index, "scenario": "flat" if not a.courses else "course %d" % (a.seed * 1000 + index),
               "exit_code": code, "fell": m["fell"], "fell_at_s": m["fell_at_s"],
               "largest_joint_step_rad": largest_joint_step_rad(csv_dir), "limiter_cut_rad": LIMITER_CUT_RAD,
-              "recorder_dropped": dropped, "lost_upstream": lost, "stale_shm_files": len(stale_shm()),
+              "recorder_dropped": dropped, "lost_upstream": lost,
+              "stale_shm_files": len(set(stale_shm()) - shm_before),
               "faults": len(faults)}
     if not a.keep:
         for name in ("walk.mcap",):

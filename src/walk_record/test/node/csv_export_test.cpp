@@ -65,7 +65,7 @@ TEST(FieldWalker, NamesNestedFieldsAndArrayItems) {
 TEST(FieldWalker, ColumnCountsOfTheFixedSizeTypes) {
   // Counted by hand from walk_msgs.idl: a field missing from the walker changes these.
   EXPECT_EQ(flatten_message(bench::sensor_state(1)).cells.size(), 2u + 12 + 12 + 2 * (6 + 4 + 4) + 10);
-  EXPECT_EQ(flatten_message(bench::ground_truth(1)).cells.size(), 2u + 7 + 3 + 3 + 3 + 12 + 2 + 14 + 12);
+  EXPECT_EQ(flatten_message(bench::ground_truth(1)).cells.size(), 2u + 7 + 3 + 3 + 3 + 12 + 2 + 14 + 12 + 12);
   EXPECT_EQ(flatten_message(bench::gait_reference(1)).cells.size(), 2u + 4 + 1 + 12 + 14 + 2);
   EXPECT_EQ(flatten_message(bench::correction(1, 0)).cells.size(), 2u + 1 + 6 + 3);
   EXPECT_EQ(flatten_message(bench::joint_command(1)).cells.size(), 2u + 12);
@@ -74,6 +74,9 @@ TEST(FieldWalker, ColumnCountsOfTheFixedSizeTypes) {
   EXPECT_EQ(flatten_message(bench::walk_command(1)).cells.size(), 3u);
   EXPECT_EQ(flatten_message(bench::node_status(1, 0)).cells.size(), 9u + 2 * 7);
   EXPECT_EQ(flatten_message(bench::launcher_status(1)).cells.size(), 3u * 5);
+  // Two transforms of 2 + 2 names + 3 + 4 numbers; a log line of 2 + 5.
+  EXPECT_EQ(flatten_message(bench::frame_transforms(1)).cells.size(), 2u * 11);
+  EXPECT_EQ(flatten_message(bench::log_line(1)).cells.size(), 7u);
 }
 
 TEST(FieldWalker, EnumsBooleansStrings) {
