@@ -19,5 +19,30 @@ if int(walk["stale_shm_files"]) != 0: problems.append("%s stale /dev/shm files" 
 print("\n".join("FAIL: " + p for p in problems) or "walked on; joint steps within the cut; no drops; /dev/shm clean")
 sys.exit(1 if problems else 0)
 PY
+
+# The commander dies mid-walk (no restart policy: it is required for walking). The simulator (the
+# driver) holds the measured joint positions after hold_after_missed_ticks: the robot must stay up.
+log="$out/commander_kill.log"
+walk_launch config/launch/walk_full.yaml --set sim.timing=realtime --set commander.correction_deadline_s=0.003 \
+  --set sim.max_sim_time_s=14 --set "recorder.output=$out/kill.mcap" --set recorder.overwrite=true >"$log" 2>&1 &
+launcher=$!
+trap 'kill -INT $launcher 2>/dev/null; wait $launcher' EXIT
+walking() { walkctl echo walk/planner/reference --once --field step_index | grep -qE 'step_index: [3-9]'; }
+check "the walk reaches its third step" eventually walking 40
+commander_pid=$(walkctl list | awk '$1 == "commander" && $2 == "running" {print $3}')
+check "the commander's pid is known" test -n "$commander_pid"
+kill -9 "$commander_pid"
+wait $launcher
+trap - EXIT
+check "the driver holds the measured joints" grep -q "no new command: holding the measured joint positions" "$log"
+check "export the recording" walk_export "$out/kill.mcap" "$out/kill_csv"
+python3 - "$out/kill_csv" <<'PY' || fail "after the commander died the robot fell"
+import sys
+sys.path.insert(0, "scripts")
+import walk_metrics
+m = walk_metrics.evaluate(sys.argv[1], "config/robot/surena_v.urdf")
+print("after the commander died: %s" % ("fell at %.2f s" % m["fell_at_s"] if m["fell"] else "stood until the end"))
+sys.exit(1 if m["fell"] else 0)
+PY
 rm -rf "$out"
 echo "chaos test passed"
