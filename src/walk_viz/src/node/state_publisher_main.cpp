@@ -32,7 +32,8 @@ class Throttle {
  public:
   explicit Throttle(double period_s) : period_s_(period_s) {}
   bool due(double time_s) {
-    if (has_last_ && time_s >= last_s_ && time_s < last_s_ + period_s_) return false;
+    constexpr double kStampRounding_s = 1e-6;  // tick stamps are sums of 5 ms steps: 0.02 may read 0.0199999
+    if (has_last_ && time_s >= last_s_ && time_s < last_s_ + period_s_ - kStampRounding_s) return false;
     last_s_ = time_s, has_last_ = true;
     return true;
   }
