@@ -10,7 +10,8 @@
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-A=(--set 'sim.faults.bump_dead=[r_B]' --set 'sim.faults.bump_stuck=[l_C]' --set 'sim.faults.ft_spike_rate=[0.05,0.05]')
+A=(--set 'sim.faults.bump_dead=[r_B]' --set 'sim.faults.bump_stuck=[l_C]' --set 'sim.faults.ft_spike_rate=[0.05,0.05]'
+   --set force_layer.hold_ft_spikes=true)  # held (off by default: docs/decisions.md, "Sensor faults")
 B=(--set 'sim.faults.bump_noisy=[r_A]' --set 'sim.faults.bump_dropping=[l_B]' --set 'sim.faults.ft_bias_n=[0,100]'
    --set 'sim.faults.imu_drift_rad_per_s=[0,0.01,0]')
 WEDGE=(--set sim.scenario=tests/system/sensor_faults_wedge.yaml)
@@ -25,7 +26,7 @@ walk() {
 }
 judge() { local name=$1; shift; echo "-- $name"; python3 tests/system/check_sensor_faults.py "$dir/$name" "$@"; }
 BUMP_A=(--reports bump_layer "r_B frozen" --reports bump_layer "l_C frozen" --reports ankle_orientation "r_B frozen")
-FORCE_A=(--reports force_layer "r_ft spikes held" --reports force_layer "l_ft spikes held")
+FORCE_A=(--reports force_layer "r_ft spikes" --reports force_layer "l_ft spikes")
 BUMP_B=(--reports bump_layer "r_A noisy" --reports bump_layer "l_B dropping out" --reports ankle_orientation "r_A noisy")
 OTHER_B=(--reports force_layer "l_ft bias (not removed)" --reports zmp_admittance "imu drift")
 

@@ -69,7 +69,7 @@ std::string ForceScreening::faults() const {
   std::string out;
   for (std::size_t f = 0; f < 2; ++f) {
     const std::string ft = std::string(kFootName[f]) + "_ft";
-    if (since_spike_s_[f] < kSpikeShownS) out = join_faults(out, ft + " spikes held");
+    if (since_spike_s_[f] < kSpikeShownS) out = join_faults(out, ft + " spikes");
     if (last_.biased[f]) out = join_faults(out, ft + " bias (not removed)");
   }
   return out;

@@ -23,6 +23,9 @@ const char* state_text(NodeState state) {
 }  // namespace
 
 NodeRuntime::NodeRuntime(NodeOptions options) : options_(std::move(options)) {
+  // Under walk_launch stdout is a pipe, which stdio buffers fully: lines would arrive late, out of order
+  // with stderr, or not at all when the process is killed.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   if (options_.check_config) return;  // no DDS: the configuration is checked, then the process exits
   participant_ = std::make_unique<Participant>(options_.name, domain_id_from_env(), ParticipantKind::kNode);
   status_writer_ =

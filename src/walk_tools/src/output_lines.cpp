@@ -28,7 +28,21 @@ void LineSplitter::finish(const OnLine& on_line) {
 
 namespace {
 
-bool contains_word(const std::string& lower, std::string_view word) { return lower.find(word) != std::string::npos; }
+// The word somewhere not as a zero count ("0 dropped", "0 lost" are good news).
+bool contains_word(const std::string& lower, std::string_view word) {
+  for (auto at = lower.find(word); at != std::string::npos; at = lower.find(word, at + 1)) {
+    const bool zero_count = at >= 2 && lower.compare(at - 2, 2, "0 ") == 0 && (at == 2 || lower[at - 3] == ' ');
+    if (!zero_count) return true;
+  }
+  return false;
+}
+
+// "[launch] NAME exited with code N" with N != 0.
+bool failed_exit(const std::string& lower) {
+  constexpr std::string_view kExited = "exited with code ";
+  const auto at = lower.find(kExited);
+  return at != std::string::npos && lower.compare(at + kExited.size(), 1, "0") != 0;
+}
 
 }  // namespace
 
@@ -38,6 +52,7 @@ LogLevel log_level_of(std::string_view line) {
   constexpr std::array<std::string_view, 7> kErrorWords = {"error", "cannot", "refused", "failed",
                                                            "fatal", "abort",  "expected"};
   constexpr std::array<std::string_view, 5> kWarningWords = {"warn", "ignored", "lost", "dropped", "missed"};
+  if (failed_exit(lower)) return LogLevel::kError;
   for (const auto word : kErrorWords)
     if (contains_word(lower, word)) return LogLevel::kError;
   for (const auto word : kWarningWords)

@@ -94,7 +94,20 @@ void ProcessSupervisor::spawn(Managed& process) {
     report("[launch] cannot create output pipes for " + process.spec.name + ": its output goes straight through");
   }
   const pid_t pid = fork();
+  if (pid < 0) {
+    for (int fd : {out[0], out[1], err[0], err[1]})
+      if (fd >= 0) close(fd);
+    report("[launch] cannot start " + process.spec.name + ": fork failed");
+    process.stage = Stage::kStopped;
+    return;
+  }
   if (pid == 0) {
+    // The launcher must never stall or end a control loop: a full pipe loses the line instead of
+    // blocking the child's write (non-blocking), and a launcher that died does not kill it (SIGPIPE
+    // ignored, which exec keeps).
+    for (int fd : {out[1], err[1]})
+      if (fd >= 0) fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
+    signal(SIGPIPE, SIG_IGN);
     if (out[1] >= 0) dup2(out[1], STDOUT_FILENO);
     if (err[1] >= 0) dup2(err[1], STDERR_FILENO);
     setpgid(0, 0);  // its own group: the terminal's Ctrl-C reaches the launcher, which stops it in order
@@ -131,6 +144,7 @@ void ProcessSupervisor::report(const std::string& line) {
 
 void ProcessSupervisor::emit(const std::string& name, const OutputPipe& pipe, const std::string& line) {
   std::fprintf(pipe.copy_to, "%s\n", line.c_str());
+  std::fflush(pipe.copy_to);  // in order with the launcher's other stream, and kept if it is killed
   if (on_output_line_) on_output_line_(name, line);
 }
 

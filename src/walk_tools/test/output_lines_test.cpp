@@ -39,6 +39,10 @@ TEST(LogLevel, FollowsTheWordsOfTheLine) {
   EXPECT_EQ(log_level_of("[launch] sim refused its configuration (exit 2): not restarted"), LogLevel::kError);
   EXPECT_EQ(log_level_of("[launch] sim ignored SIGINT; sending SIGTERM"), LogLevel::kWarning);
   EXPECT_EQ(log_level_of("walk_record: 3 dropped"), LogLevel::kWarning);
+  EXPECT_EQ(log_level_of("walk_record: walk/log   4 recorded      0 dropped      0 lost"), LogLevel::kInfo);
+  EXPECT_EQ(log_level_of("walk_record: 10 dropped"), LogLevel::kWarning);
+  EXPECT_EQ(log_level_of("[launch] sim exited with code 0"), LogLevel::kInfo);
+  EXPECT_EQ(log_level_of("[launch] sim exited with code 139"), LogLevel::kError);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ class BumpScreening {
   walk_control::PerFoot<walk_control::CornerScreen> screens_{};
 };
 
-/// Both ankle F/T sensors' Fz: spikes held, biases reported.
+/// Both ankle F/T sensors' Fz: spikes detected (held when the layer asks), biases reported.
 class ForceScreening {
  public:
   explicit ForceScreening(double robot_mass_kg = 0.0);
@@ -32,7 +32,7 @@ class ForceScreening {
   walk_control::PerFoot<double> fz_n(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,
                                      double dt_s);
   void reset() { monitor_.reset(); }
-  /// "r_ft spikes held, l_ft bias (not removed)": a spike is reported for 1 s after it was held.
+  /// "r_ft spikes, l_ft bias (not removed)": a spike is reported for 1 s after it was seen.
   std::string faults() const;
 
  private:

@@ -60,8 +60,10 @@ Recorder::Recorder(walk::runtime::Participant& participant, RecorderOptions opti
   subscriber_ = participant.raw()->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (subscriber_ == nullptr) throw std::runtime_error("cannot create the recorder's DDS subscriber");
   // The file thread owns the writer from here on; channels are added before it starts.
-  add_channels(participant);
+  // The robot description first: it may still fail, and no reader exists yet to deliver into a half-made
+  // recorder.
   if (!options_.robot_description_path.empty()) add_robot_description(options_.robot_description_path);
+  add_channels(participant);
   file_thread_ = std::thread([this] { write_loop(); });
 }
 

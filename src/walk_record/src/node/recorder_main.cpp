@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -50,7 +51,10 @@ RecorderOptions read_options(const config::ConfigReader& cfg, bool& overwrite) {
   options.writer.chunk_target_bytes = static_cast<std::size_t>(cfg.integer_or("chunk_kib", 1024, 1, 262144)) << 10;
   options.queue_bytes = static_cast<std::size_t>(cfg.integer_or("queue_mib", 64, 1, 4096)) << 20;
   options.robot_description_path = cfg.text_or("robot_description", "config/robot/surena_v.urdf");
-  if (!options.robot_description_path.empty() && !std::filesystem::is_regular_file(options.robot_description_path)) {
+  const auto& urdf = options.robot_description_path;
+  std::error_code error;
+  if (!urdf.empty() && !(std::filesystem::is_regular_file(urdf) && std::filesystem::file_size(urdf, error) > 0 &&
+                         std::ifstream(urdf).good())) {
     cfg.fail("robot_description", "a readable URDF file (or \"\" for none)",
              YAML::Node(options.robot_description_path));
   }

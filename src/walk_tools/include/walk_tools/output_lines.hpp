@@ -26,7 +26,8 @@ class LineSplitter {
 enum class LogLevel : std::uint32_t { kUnknown = 0, kDebug = 1, kInfo = 2, kWarning = 3, kError = 4, kFatal = 5 };
 
 // The stack's processes print plain lines; their words say how bad a line is ("error", "cannot",
-// "refused", "failed", "expected" -> error; "warning", "ignored", "lost", "dropped" -> warning; else info).
+// "refused", "failed", "expected", an exit code other than 0 -> error; "warning", "ignored", "lost",
+// "dropped" -> warning, but not as a zero count such as "0 dropped"; else info).
 LogLevel log_level_of(std::string_view line);
 
 }  // namespace walk::tools
