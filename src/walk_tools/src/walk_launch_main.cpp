@@ -10,6 +10,7 @@
 #include "walk_runtime/command_line.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/shm_hygiene.hpp"
+#include "walk_runtime/wall_clock.hpp"
 #include "walk_tools/config_check.hpp"
 #include "walk_tools/launch_file.hpp"
 #include "walk_tools/output_lines.hpp"
@@ -119,11 +120,8 @@ int check_processes(const tools::LaunchSpec& spec) {
 
 // One output line of a process (or of the launcher: "launch") for walk/log, stamped with the wall clock.
 foxglove::Log to_log(const std::string& process, const std::string& line) {
-  const auto now_ns =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   foxglove::Log log;
-  log.timestamp().sec(static_cast<std::uint32_t>(now_ns / 1000000000));
-  log.timestamp().nsec(static_cast<std::uint32_t>(now_ns % 1000000000));
+  log.timestamp(runtime::foxglove_time(runtime::wall_time_ns()));
   log.level(static_cast<foxglove::LogLevel>(tools::log_level_of(line)));
   log.message(line);
   log.name(process);

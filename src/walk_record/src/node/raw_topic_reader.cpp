@@ -1,12 +1,12 @@
 #include "walk_record/node/raw_topic_reader.hpp"
 
-#include <chrono>
 #include <stdexcept>
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "walk_record/node/topic_selection.hpp"
+#include "walk_runtime/wall_clock.hpp"
 
 namespace walk_record::node {
 namespace dds = eprosima::fastdds::dds;
@@ -20,12 +20,6 @@ constexpr int kMaxInstances = 256;
 
 std::uint64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
   return t.seconds() < 0 ? 0 : static_cast<std::uint64_t>(t.to_ns());
-}
-
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
 }
 
 dds::DataReaderQos recorder_qos(const walk::topics::TopicInfo& topic) {
@@ -89,7 +83,7 @@ void RawTopicReader::on_data_available(dds::DataReader* reader) {
     header.channel_id = channel_id_;
     header.sequence = sequence_;
     const std::uint64_t received_ns = to_ns(info.reception_timestamp);
-    header.log_time_ns = received_ns > 0 ? received_ns : now_ns();
+    header.log_time_ns = received_ns > 0 ? received_ns : walk::runtime::wall_time_ns();
     const std::uint64_t source_ns = to_ns(info.source_timestamp);
     header.publish_time_ns = source_ns > 0 ? source_ns : header.log_time_ns;
     if (queue_.push(header, sample_.bytes.data(), sample_.bytes.size())) {

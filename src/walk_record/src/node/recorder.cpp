@@ -1,7 +1,6 @@
 #include "walk_record/node/recorder.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -11,6 +10,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 
 #include "walk_interfaces/idl_text.hpp"
+#include "walk_runtime/wall_clock.hpp"
 
 namespace walk_record::node {
 namespace dds = eprosima::fastdds::dds;
@@ -33,12 +33,6 @@ constexpr const char* kStringIdl = "module std_msgs { module msg { struct String
 
 void check(const mcap::Status& status) {
   if (!status) throw std::runtime_error(status.message());
-}
-
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
 }
 
 // One string field in XCDR1 little endian: encapsulation header, uint32 length with the NUL, bytes, NUL.
@@ -101,7 +95,7 @@ void Recorder::add_robot_description(const std::string& urdf_path) {
   std::ifstream file(urdf_path, std::ios::binary);
   const std::string urdf((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if (!file || urdf.empty()) throw std::runtime_error("cannot read the robot description '" + urdf_path + "'");
-  const std::uint64_t now = now_ns();
+  const std::uint64_t now = walk::runtime::wall_time_ns();
   mcap::AttachmentRecord attachment;
   attachment.log_time_ns = attachment.create_time_ns = now;
   attachment.name = std::filesystem::path(urdf_path).filename().string();

@@ -7,24 +7,17 @@
 //                         prefixed "estimated/".
 // Each at rate_hz (sensor time), not per tick: a viewer needs no more and the recording stays small.
 // Not part of the control loop: nothing waits for it. Config keys: urdf, rate_hz (default 50).
-#include <chrono>
-
 #include "transform_message.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/node_main.hpp"
 #include "walk_runtime/tick_buffer.hpp"
+#include "walk_runtime/wall_clock.hpp"
 
 using namespace walk;
 
 namespace {
-
-std::uint64_t wall_time_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
-}
 
 // Publishes when the stamp has moved on by one period since the last publication (or went back: a
 // restarted simulator).
@@ -83,7 +76,7 @@ class StatePublisher {
     world_T_pelvis.translation() = Eigen::Vector3d(p.position().x(), p.position().y(), p.position().z());
     if (!q.allFinite() || !world_T_pelvis.matrix().allFinite()) return node_.count_rejected_input();
     truth_tree_.update(world_T_pelvis, q);
-    walk_viz::to_message(truth_tree_.transforms(), wall_time_ns(), message_);
+    walk_viz::to_message(truth_tree_.transforms(), runtime::wall_time_ns(), message_);
     truth_writer_.write(message_);
   }
 
@@ -95,7 +88,7 @@ class StatePublisher {
       return node_.count_rejected_input();
     }
     belief_tree_.update(estimator_.estimate(input).world_T_pelvis, input.q_rad);
-    walk_viz::to_message(belief_tree_.transforms(), wall_time_ns(), message_);
+    walk_viz::to_message(belief_tree_.transforms(), runtime::wall_time_ns(), message_);
     belief_writer_.write(message_);
     node_.record_tick(sensor.stamp().tick());
   }

@@ -1,13 +1,12 @@
 #include "transform_message.hpp"
 
+#include "walk_runtime/wall_clock.hpp"
+
 namespace walk_viz {
 
 void to_message(const std::vector<LinkTransform>& transforms, std::uint64_t wall_time_ns,
                 foxglove::FrameTransforms& out) {
-  constexpr std::uint64_t kNanosecondsPerSecond = 1000000000ULL;
-  foxglove::Time stamp;
-  stamp.sec(static_cast<std::uint32_t>(wall_time_ns / kNanosecondsPerSecond));
-  stamp.nsec(static_cast<std::uint32_t>(wall_time_ns % kNanosecondsPerSecond));
+  const foxglove::Time stamp = walk::runtime::foxglove_time(wall_time_ns);
   out.transforms().resize(transforms.size());
   for (std::size_t i = 0; i < transforms.size(); ++i) {
     const LinkTransform& in = transforms[i];
