@@ -30,9 +30,9 @@ walk_system_test(foxglove_recording foxglove_recording_test.sh 48)
 walk_system_test(sensor_faults sensor_faults_test.sh 49)
 walk_system_test(chaos chaos_test.sh 56)
 set_tests_properties(foxglove_recording PROPERTIES SKIP_RETURN_CODE 77)
-# The libFuzzer targets of tests/fuzz, a few seconds each (scripts/fuzz runs them longer); skips
+# The libFuzzer targets of tests/fuzz, a fixed seeded number of runs each (scripts/fuzz runs them longer); skips
 # without clang's fuzzer runtime.
-add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/fuzz --smoke 10
+add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/fuzz --smoke
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The layout of every C++ file (.clang-format); `scripts/format` fixes what this reports.

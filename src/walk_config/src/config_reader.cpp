@@ -27,7 +27,8 @@ ConfigReader ConfigReader::load(const std::string& path, const std::vector<Overr
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file");
   // A directory opens, then its first read throws std::ios_base::failure (found by fuzzing).
-  if (std::filesystem::is_directory(path)) throw ConfigError(path + ": is a directory, expected a YAML file");
+  std::error_code error;  // the non-throwing form: only a directory is refused here
+  if (std::filesystem::is_directory(path, error)) throw ConfigError(path + ": is a directory, expected a YAML file");
   YAML::Node root;
   try {
     root = YAML::Load(in);

@@ -77,11 +77,21 @@ std::string joined(const std::set<std::string>& names) {
   return out.empty() ? "none" : out;
 }
 
+// The path a file is known by in the include chain. The error_code form: a path the system refuses (a
+// name too long) is the launch file's error, not an exception of another kind (found by fuzzing).
+std::string canonical_name(const fs::path& path) {
+  std::error_code error;
+  const fs::path canonical = fs::weakly_canonical(path, error);
+  if (error) throw config::ConfigError(path.string() + ": cannot resolve the path: " + error.message());
+  return canonical.string();
+}
+
 YAML::Node load_mapping(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw config::ConfigError(path + ": cannot open the file");
   // A directory opens, then its first read throws std::ios_base::failure (found by fuzzing).
-  if (std::filesystem::is_directory(path)) throw config::ConfigError(path + ": is a directory, expected a YAML file");
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw config::ConfigError(path + ": is a directory, expected a YAML file");
   YAML::Node root;
   try {
     root = YAML::Load(in);
@@ -104,7 +114,7 @@ class LaunchLoader {
     if (++files_read_ > kMaxFiles)
       throw config::ConfigError(path + ": more than " + std::to_string(kMaxFiles) +
                                 " launch files read through include: (one file included many times over?)");
-    chain_.push_back(fs::weakly_canonical(path).string());
+    chain_.push_back(canonical_name(path));
     YAML::Node root = load_mapping(path);
     config::apply_overrides(root, launch_level, path);
     declare_args(root, path);
@@ -205,7 +215,12 @@ class LaunchLoader {
   void include(const config::ConfigReader& cfg, std::size_t index, const std::string& file, LaunchSpec& spec) {
     const std::string key = "include[" + std::to_string(index) + "]";
     const fs::path target = fs::path(cfg.file()).parent_path() / file;
-    const std::string canonical = fs::weakly_canonical(target).string();
+    std::string canonical;
+    try {
+      canonical = canonical_name(target);
+    } catch (const config::ConfigError& e) {
+      throw config::ConfigError(cfg.file() + ": " + key + ": " + e.what());
+    }
     for (const auto& open : chain_) {
       if (open != canonical) continue;
       std::string cycle;

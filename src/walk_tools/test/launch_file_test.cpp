@@ -190,6 +190,10 @@ TEST(LaunchFile, AliasLoopsAndIncludeExplosionsAreErrors) {
   expect_in(error_of(includes("part.yaml", 7)), "more than 256 launch files read through include:");
   expect_in(error_of("include: [.]\n"), "main.yaml: include[0]: " + dir);
   expect_in(error_of("include: [.]\n"), ": is a directory, expected a YAML file");
+  // A name the file system refuses (ENAMETOOLONG) threw std::filesystem_error past the loader.
+  expect_in(
+      error_of("include: [" + std::string(300, 'a') + "]\n"),
+      "main.yaml: include[0]: " + dir + "/" + std::string(300, 'a') + ": cannot resolve the path: File name too long");
 }
 
 TEST(LaunchFile, LaunchArgsOnTheCommandLineAreNameEqualsValue) {
