@@ -29,8 +29,8 @@ import walk_metrics  # noqa: E402
 URDF = "config/robot/surena_v.urdf"
 LAYERS = ("force_layer", "bump_layer", "ankle_orientation", "zmp_admittance")
 # Processes a fault may hit: every one the launch file restarts (restart: on_failure). Not the simulator
-# (it is the robot), the planner and commander (their loss is a stop, docs/decisions.md) or the recorder
-# (its file is how the walk is judged).
+# (it is the robot), the planner and commander (their loss is a safe stop or a hold, docs/decisions.md)
+# or the recorder (its file is how the walk is judged).
 TARGETS = LAYERS + ("state_publisher",)
 KINDS = ("kill", "hang", "toggle")
 TICK_S = 0.005

@@ -29,6 +29,7 @@ set_tests_properties(record_bench PROPERTIES SKIP_RETURN_CODE 77)
 walk_system_test(foxglove_recording foxglove_recording_test.sh 48)
 walk_system_test(sensor_faults sensor_faults_test.sh 49)
 walk_system_test(chaos chaos_test.sh 56)
+walk_system_test(planner_loss planner_loss_test.sh 58)
 set_tests_properties(foxglove_recording PROPERTIES SKIP_RETURN_CODE 77)
 # The libFuzzer targets of tests/fuzz, a fixed seeded number of runs each (scripts/fuzz runs them longer); skips
 # without clang's fuzzer runtime.

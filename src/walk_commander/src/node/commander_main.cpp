@@ -3,6 +3,9 @@
 // correction_deadline_s after sensor tick k arrived; a controller that misses it is dropped and its
 // last correction decays to zero (see correction_collector.hpp). Inactive (walkctl disable commander):
 // it holds its last command; on enable it blends again from the measured joints.
+// The plan stops mid-walk (the planner's status is gone, or no reference for a sensor tick within
+// reference_deadline_s): a safe stop (walk_commander/safe_stop.hpp) lowers the foot in the air and
+// holds the robot in double support, latched until the commander is re-enabled.
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -10,6 +13,7 @@
 #include "commander_messages.hpp"
 #include "correction_collector.hpp"
 #include "walk_commander/joint_commander.hpp"
+#include "walk_commander/safe_stop.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/node_main.hpp"
@@ -24,7 +28,9 @@ struct CommanderSettings {
   std::string urdf;
   walk_commander::CommanderConfig core;
   walk_control::MixerConfig mixer;
+  walk_commander::SafeStopConfig safe_stop;
   double correction_deadline_s = 0.5;
+  double reference_deadline_s = 0.5;
   double first_command_deadline_s = 10.0;
 };
 
@@ -37,6 +43,9 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", s.core.pelvis_pitch_rad, -0.3, 0.3);
   s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", s.core.soft_reach_band_m, 0.0, 0.05);
   s.correction_deadline_s = cfg.number_or("correction_deadline_s", s.correction_deadline_s, 0.0005, 5.0);
+  s.reference_deadline_s = cfg.number_or("reference_deadline_s", s.reference_deadline_s, 0.005, 60.0);
+  s.safe_stop.lower_time_s = cfg.number_or("safe_stop_lower_time_s", s.safe_stop.lower_time_s, 0.05, 5.0);
+  s.safe_stop.shift_time_s = cfg.number_or("safe_stop_shift_time_s", s.safe_stop.shift_time_s, 0.05, 10.0);
   s.first_command_deadline_s = cfg.number_or("first_command_deadline_s", s.first_command_deadline_s, 0.001, 600.0);
   s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", s.mixer.decay_time_constant_s, 0.005, 5.0);
   if (cfg.has_section("sum_limits")) {
@@ -57,6 +66,7 @@ class CommanderLoop {
       : node_(node),
         settings_(settings),
         commander_(model, settings.core),
+        safe_stop_(settings.safe_stop),
         collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop),
         applied_writer_(node.dds(), topics::kAppliedCorrection, runtime::QosProfile::kControlLoop),
@@ -75,7 +85,10 @@ class CommanderLoop {
               statuses_.push(gone);
               node_.loop().notify();
             }) {
-    node.on_activate([this] { needs_reset_ = true; });
+    node.on_activate([this] {
+      needs_reset_ = true;
+      safe_stop_.reset();  // re-enabling is the operator's word that the plan may drive again
+    });
   }
 
   void on_wake() {
@@ -98,6 +111,7 @@ class CommanderLoop {
       collector_.expect(status.name().to_string());
     }
     collector_.on_status(status);
+    if (status.role() == msg::NodeRole::ROLE_PLANNER) planner_gone_ = status.state() == msg::NodeState::STATE_FINALIZED;
   }
 
   void on_sensor(const msg::SensorState& sensor) {
@@ -113,6 +127,12 @@ class CommanderLoop {
   void try_tick() {
     const std::uint64_t tick = pending_->stamp().tick();
     const msg::GaitReference* reference = reference_by_tick_.find(tick);
+    if (!safe_stop_.engaged() && reference == nullptr && plan_lost()) begin_safe_stop(tick);
+    if (safe_stop_.engaged()) {
+      compute_safe_stop(*pending_);
+      pending_.reset();
+      return;
+    }
     if (reference == nullptr) return;
     // The first command waits for every expected controller (nothing has been commanded yet; in lockstep
     // this makes tick 0 the same in every run), but not forever: a controller that runs and never
@@ -147,10 +167,50 @@ class CommanderLoop {
       const auto target = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
       const auto out = commander_.compute(target, dt_s);
       if (out.status == walk_commander::CommandStatus::kNotReset) return;
+      last_target_ = target;
       if (out.status != walk_commander::CommandStatus::kOk) report_fault(sensor, out);
       for (std::size_t j = 0; j < 12; ++j) command.position()[j] = out.q_rad[j];
     } else if (!has_last_) {
       return;  // inactive from the start: nothing to hold yet
+    }
+    publish(sensor, command);
+  }
+
+  // Only while walking on a plan: before the first command the driver holds the robot anyway.
+  bool plan_lost() const {
+    if (!has_last_ || !node_.active() || needs_reset_) return false;
+    return planner_gone_ ||
+           Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.reference_deadline_s);
+  }
+
+  void begin_safe_stop(std::uint64_t tick) {
+    safe_stop_.begin(last_target_);
+    const std::string what = "safe stop at tick " + std::to_string(tick) + ": no plan (" +
+                             (planner_gone_ ? "the planner is gone" : "no reference within reference_deadline_s") +
+                             "), " + walk_commander::to_string(safe_stop_.phase()) +
+                             "; re-enable the commander to walk again";
+    node_.count_fault();
+    node_.set_message(what);
+    std::fprintf(stderr, "[%s] %s\n", node_.name().c_str(), what.c_str());
+  }
+
+  // The safe stop's target through the same IK and limits as a planned one, without the layers'
+  // corrections (they follow the plan too; their last sum is in the target it started from).
+  void compute_safe_stop(const msg::SensorState& sensor) {
+    msg::JointCommand command = last_;
+    if (node_.active()) {
+      const double dt_s = sensor.stamp().time_s() - last_.stamp().time_s();
+      const auto phase = safe_stop_.phase();
+      const auto out = commander_.compute(safe_stop_.step(dt_s), dt_s);
+      if (out.status != walk_commander::CommandStatus::kOk) report_fault(sensor, out);
+      if (out.status != walk_commander::CommandStatus::kRejected)
+        for (std::size_t j = 0; j < 12; ++j) command.position()[j] = out.q_rad[j];
+      if (safe_stop_.phase() != phase) {
+        const std::string what = std::string("safe stop: ") + walk_commander::to_string(safe_stop_.phase());
+        node_.set_message(what);
+        std::fprintf(stderr, "[%s] %s (tick %llu)\n", node_.name().c_str(), what.c_str(),
+                     static_cast<unsigned long long>(sensor.stamp().tick()));
+      }
     }
     publish(sensor, command);
   }
@@ -185,6 +245,9 @@ class CommanderLoop {
   runtime::NodeRuntime& node_;
   const CommanderSettings& settings_;
   walk_commander::JointCommander commander_;
+  walk_commander::SafeStop safe_stop_;
+  walk_commander::GaitTarget last_target_;  // the last corrected target placed: where a safe stop starts
+  bool planner_gone_ = false;
   walk_commander::CorrectionCollector collector_;
   runtime::Inbox<msg::SensorState> sensors_;
   runtime::Inbox<msg::GaitReference> references_;

@@ -1,0 +1,47 @@
+#pragma once
+// What the commander does when the plan stops mid-walk (the planner died or hangs): with no plan there
+// is no next step, so the robot is put into a held double-support posture, quasi-statically, starting
+// from the last target the commander placed (corrections included, so nothing steps):
+//   1. lower (lower_time_s): a foot in the air (its ankle more than in_air_above_m above the other) goes
+//      straight down to the other ankle's height, sole level (heading kept); the CoM is held;
+//   2. shift (shift_time_s): the CoM moves in xy to the midpoint of the two ankles, inside the
+//      double-support polygon; its height is kept;
+//   3. held.
+// Each motion is a cosine ramp: it starts and ends at rest. Frames: world, as GaitTarget. No I/O.
+#include "walk_commander/gait_target.hpp"
+
+namespace walk_commander {
+
+struct SafeStopConfig {
+  double lower_time_s = 0.6;
+  double shift_time_s = 2.0;
+  double in_air_above_m = 0.005;
+};
+
+class SafeStop {
+ public:
+  enum class Phase { kOff, kLowering, kShifting, kHeld };
+
+  explicit SafeStop(const SafeStopConfig& config = SafeStopConfig{}) : config_(config) {}
+
+  void begin(const GaitTarget& last);
+  void reset() { phase_ = Phase::kOff; }
+  GaitTarget step(double dt_s);  ///< the target for this tick; advances the ramps by dt_s
+
+  bool engaged() const { return phase_ != Phase::kOff; }
+  Phase phase() const { return phase_; }
+  int lowered_foot() const { return lowered_foot_; }  ///< 0 right, 1 left, -1: both were down
+
+ private:
+  GaitTarget at(double lower_fraction, double shift_fraction) const;
+
+  SafeStopConfig config_;
+  Phase phase_ = Phase::kOff;
+  GaitTarget start_;
+  int lowered_foot_ = -1;
+  double elapsed_s_ = 0.0;
+};
+
+const char* to_string(SafeStop::Phase phase);
+
+}  // namespace walk_commander

@@ -1,0 +1,67 @@
+#include "walk_commander/safe_stop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+namespace walk_commander {
+namespace {
+
+// 0 -> 1 with zero slope at both ends.
+double cosine_ramp(double fraction) {
+  const double f = std::clamp(fraction, 0.0, 1.0);
+  return 0.5 - 0.5 * std::cos(M_PI * f);
+}
+
+}  // namespace
+
+void SafeStop::begin(const GaitTarget& last) {
+  start_ = last;
+  elapsed_s_ = 0.0;
+  const double rise_m = last.ankle[0].position_in_world.z() - last.ankle[1].position_in_world.z();
+  lowered_foot_ = rise_m > config_.in_air_above_m ? 0 : (-rise_m > config_.in_air_above_m ? 1 : -1);
+  phase_ = lowered_foot_ >= 0 ? Phase::kLowering : Phase::kShifting;
+}
+
+GaitTarget SafeStop::step(double dt_s) {
+  if (phase_ == Phase::kOff) return start_;
+  if (std::isfinite(dt_s) && dt_s > 0.0) elapsed_s_ += dt_s;
+  const double lower_s = lowered_foot_ >= 0 ? config_.lower_time_s : 0.0;
+  const double lower = lower_s > 0.0 ? elapsed_s_ / lower_s : 1.0;
+  const double shift = config_.shift_time_s > 0.0 ? (elapsed_s_ - lower_s) / config_.shift_time_s : 1.0;
+  phase_ = lower < 1.0 ? Phase::kLowering : (shift < 1.0 ? Phase::kShifting : Phase::kHeld);
+  return at(lower, shift);
+}
+
+GaitTarget SafeStop::at(double lower_fraction, double shift_fraction) const {
+  GaitTarget target = start_;
+  if (lowered_foot_ >= 0) {
+    const AnkleTarget& from = start_.ankle[static_cast<std::size_t>(lowered_foot_)];
+    const AnkleTarget& stance = start_.ankle[static_cast<std::size_t>(1 - lowered_foot_)];
+    AnkleTarget& foot = target.ankle[static_cast<std::size_t>(lowered_foot_)];
+    const double s = cosine_ramp(lower_fraction);
+    foot.position_in_world.z() =
+        from.position_in_world.z() + s * (stance.position_in_world.z() - from.position_in_world.z());
+    const Eigen::Quaterniond tilted(from.rotation_in_world);
+    const Eigen::Quaterniond level(Eigen::AngleAxisd(from.yaw_rad(), Eigen::Vector3d::UnitZ()));
+    foot.rotation_in_world = tilted.slerp(s, level).toRotationMatrix();
+  }
+  const Eigen::Vector2d midpoint =
+      0.5 * (target.ankle[0].position_in_world.head<2>() + target.ankle[1].position_in_world.head<2>());
+  const double s = cosine_ramp(shift_fraction);
+  target.com_in_world.head<2>() = start_.com_in_world.head<2>() + s * (midpoint - start_.com_in_world.head<2>());
+  return target;
+}
+
+const char* to_string(SafeStop::Phase phase) {
+  switch (phase) {
+    case SafeStop::Phase::kOff: return "off";
+    case SafeStop::Phase::kLowering: return "lowering the foot in the air";
+    case SafeStop::Phase::kShifting: return "moving the CoM between the feet";
+    case SafeStop::Phase::kHeld: return "held in double support";
+  }
+  return "?";
+}
+
+}  // namespace walk_commander

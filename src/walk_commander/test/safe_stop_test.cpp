@@ -1,0 +1,96 @@
+#include "walk_commander/safe_stop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_targets.hpp"
+
+using namespace walk_commander;
+
+namespace {
+
+// Mid-swing: the left foot 3 cm up, 0.1 m ahead, toe down 0.2 rad, heading 0.1 rad; the CoM over the
+// right (stance) foot.
+GaitTarget mid_swing() {
+  GaitTarget t = standing_target();
+  t.ankle[1].position_in_world = {0.1, 0.0975, 0.085};
+  t.ankle[1].rotation_in_world =
+      (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
+  t.com_in_world = {0.0, -0.06, 0.61};
+  return t;
+}
+
+GaitTarget run(SafeStop& stop, double seconds, double dt_s = 0.005) {
+  GaitTarget t;
+  for (double s = 0.0; s < seconds - 1e-9; s += dt_s) t = stop.step(dt_s);
+  return t;
+}
+
+}  // namespace
+
+TEST(SafeStop, StartsExactlyWhereTheLastTargetWas) {
+  SafeStop stop;
+  stop.begin(mid_swing());
+  const GaitTarget first = stop.step(1e-6);
+  EXPECT_LT((first.ankle[1].position_in_world - mid_swing().ankle[1].position_in_world).norm(), 1e-9);
+  EXPECT_LT((first.com_in_world - mid_swing().com_in_world).norm(), 1e-9);
+  EXPECT_EQ(stop.lowered_foot(), 1);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kLowering);
+}
+
+TEST(SafeStop, LowersTheFootInTheAirLevelThenCentresTheComAndHolds) {
+  SafeStopConfig config;
+  SafeStop stop(config);
+  stop.begin(mid_swing());
+  const GaitTarget lowered = run(stop, config.lower_time_s);
+  EXPECT_NEAR(lowered.ankle[1].position_in_world.z(), 0.055, 1e-9);
+  EXPECT_NEAR(lowered.ankle[1].position_in_world.x(), 0.1, 1e-12);  // straight down
+  const Eigen::Vector3d sole_normal = lowered.ankle[1].rotation_in_world * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(sole_normal.z(), 1.0, 1e-9);  // level
+  EXPECT_NEAR(lowered.ankle[1].yaw_rad(), 0.1, 1e-9);
+  EXPECT_LT((lowered.com_in_world - mid_swing().com_in_world).norm(), 1e-9);  // held while lowering
+
+  const GaitTarget held = run(stop, config.shift_time_s + 0.1);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kHeld);
+  EXPECT_NEAR(held.com_in_world.x(), 0.05, 1e-9);
+  EXPECT_NEAR(held.com_in_world.y(), 0.0, 1e-9);
+  EXPECT_NEAR(held.com_in_world.z(), 0.61, 1e-12);
+  EXPECT_LT((held.ankle[0].position_in_world - mid_swing().ankle[0].position_in_world).norm(), 1e-12);
+}
+
+TEST(SafeStop, RampsStartAndEndAtRestWithoutSteps) {
+  SafeStop stop;
+  stop.begin(mid_swing());
+  const double dt = 0.005;
+  double previous_z = mid_swing().ankle[1].position_in_world.z();
+  double largest_step_m = 0.0;
+  double first_step_m = -1.0;
+  for (int k = 0; k < 600; ++k) {
+    const GaitTarget t = stop.step(dt);
+    const double step = std::abs(t.ankle[1].position_in_world.z() - previous_z);
+    if (first_step_m < 0.0) first_step_m = step;
+    largest_step_m = std::max(largest_step_m, step);
+    previous_z = t.ankle[1].position_in_world.z();
+  }
+  // 3 cm over 0.6 s as a cosine: at most pi/2 * 0.03 / 120 ticks per tick; the first tick almost nothing.
+  EXPECT_LT(largest_step_m, M_PI / 2 * 0.03 / 120 + 1e-9);
+  EXPECT_LT(first_step_m, 1e-5);
+}
+
+TEST(SafeStop, BothFeetDownSkipsTheLoweringAndABadTimeStepHolds) {
+  SafeStop stop;
+  GaitTarget standing = standing_target();
+  standing.com_in_world = {0.02, 0.03, 0.61};
+  stop.begin(standing);
+  EXPECT_EQ(stop.lowered_foot(), -1);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kShifting);
+  const GaitTarget a = stop.step(0.5);
+  const GaitTarget b = stop.step(std::nan(""));
+  EXPECT_LT((a.com_in_world - b.com_in_world).norm(), 1e-15);
+  EXPECT_GT(a.com_in_world.x(), 0.0);
+  EXPECT_LT(a.com_in_world.x(), 0.02);
+  stop.reset();
+  EXPECT_FALSE(stop.engaged());
+}
