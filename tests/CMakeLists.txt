@@ -29,6 +29,7 @@ set_tests_properties(record_bench PROPERTIES SKIP_RETURN_CODE 77)
 walk_system_test(foxglove_recording foxglove_recording_test.sh 48)
 walk_system_test(sensor_faults sensor_faults_test.sh 49)
 walk_system_test(chaos chaos_test.sh 56)
+walk_system_test(limits limits_test.sh 57)
 set_tests_properties(foxglove_recording PROPERTIES SKIP_RETURN_CODE 77)
 # The libFuzzer targets of tests/fuzz, a few seconds each (scripts/fuzz runs them longer); skips
 # without clang's fuzzer runtime.

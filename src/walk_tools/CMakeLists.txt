@@ -12,6 +12,8 @@ walk_add_executable(walk_launch src/walk_launch_main.cpp DEPS walk_tools)
 # walkctl echo prints every type with the field walker, which the library does not need.
 walk_add_executable(walkctl src/walkctl_main.cpp DEPS walk_tools walk_fields::walk_fields)
 walk_add_executable(walk_echo_node test/echo_node_main.cpp DEPS walk_tools)
+# A writer with the right types and wrong values or timing (tests/system/limits_test.sh).
+walk_add_executable(walk_rogue_writer test/rogue_writer_main.cpp DEPS walk_tools)
 walk_add_gtest(walk_tools_test test/launch_file_test.cpp test/process_supervisor_test.cpp test/rate_stats_test.cpp
   test/topic_graph_test.cpp test/output_lines_test.cpp
   test/config_check_test.cpp

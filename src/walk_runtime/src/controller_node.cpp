@@ -17,10 +17,16 @@ class ControllerLoop {
       : node_(node),
         adapter_(adapter),
         writer_(node.dds(), topics::kCorrection, QosProfile::kControlLoop),
-        sensor_reader_(node.dds(), topics::kSensorState, QosProfile::kControlLoop,
-                       [this](const msg::SensorState& s) { sensors_.push(s), node_.loop().notify(); }),
-        reference_reader_(node.dds(), topics::kGaitReference, QosProfile::kControlLoop,
-                          [this](const msg::GaitReference& r) { references_.push(r), node_.loop().notify(); }) {
+        // One sensor driver, one planner: a second writer is dropped and counted (docs/topics.md).
+        sensor_reader_(
+            node.dds(), topics::kSensorState, QosProfile::kControlLoop,
+            [this](const msg::SensorState& s) { sensors_.push(s), node_.loop().notify(); }, {}, History::kWithHistory,
+            Writers::kOnePerInstance),
+        reference_reader_(
+            node.dds(), topics::kGaitReference, QosProfile::kControlLoop,
+            [this](const msg::GaitReference& r) { references_.push(r), node_.loop().notify(); }, {},
+            History::kWithHistory, Writers::kOnePerInstance) {
+    node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples() + reference_reader_.dropped_samples(); });
     // No reset on (re)activation: a disabled layer keeps stepping with its error at zero, so its state
     // is the decayed correction; resetting it on enable would step the joint targets by what is left.
   }

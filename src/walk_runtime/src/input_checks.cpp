@@ -8,6 +8,13 @@ namespace {
 constexpr double kMaxJointSpeed_rad_s = 50.0;
 constexpr double kMaxForce_N = 5000.0;
 constexpr double kBumpTravel_m = 0.02;
+// A correction beyond these is garbage, not a large correction: they are the largest sum limits the
+// commander's configuration accepts (walk_commander, sum_limits), and every layer saturates below them.
+constexpr double kMaxAnkleDz_m = 0.2;
+constexpr double kMaxAnkleAngle_rad = 0.6;
+constexpr double kMaxComOffset_m = 0.3;
+
+bool within(double value, double bound) { return std::isfinite(value) && std::fabs(value) <= bound; }
 
 bool finite(const msg::Vector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 bool finite(const msg::Quaternion& q) {
@@ -63,11 +70,15 @@ std::string check_gait_reference(const msg::GaitReference& r) {
 std::string check_correction(const msg::Correction& c) {
   for (std::size_t f = 0; f < 2; ++f) {
     const auto& foot = c.feet()[f];
-    if (!std::isfinite(foot.ankle_dz()) || !std::isfinite(foot.ankle_dpitch()) || !std::isfinite(foot.ankle_droll())) {
+    if (!within(foot.ankle_dz(), kMaxAnkleDz_m) || !within(foot.ankle_dpitch(), kMaxAnkleAngle_rad) ||
+        !within(foot.ankle_droll(), kMaxAnkleAngle_rad)) {
       return "feet[" + std::to_string(f) + "]";
     }
   }
-  if (!finite(c.com_offset())) return "com_offset";
+  const auto& com = c.com_offset();
+  if (!within(com.x(), kMaxComOffset_m) || !within(com.y(), kMaxComOffset_m) || !within(com.z(), kMaxComOffset_m)) {
+    return "com_offset";
+  }
   return "";
 }
 

@@ -76,6 +76,10 @@ config::ConfigReader NodeRuntime::load_config() const {
 
 void NodeRuntime::configured() {
   if (options_.check_config) end_config_check();
+  parameters_.declare(
+      {kDroppedInputsParameter, "", 0.0, 1e18, false, "inputs refused for their writer or tick (read-only)"},
+      [this] { return static_cast<double>(dropped_reported_); },
+      [](double) { return std::string("read-only: counted by the node"); });
   transition(NodeState::STATE_INACTIVE);
   if (options_.start_active) transition(NodeState::STATE_ACTIVE);
 }
@@ -101,6 +105,12 @@ void NodeRuntime::transition(NodeState next) {
   publish_status();
 }
 
+unsigned long NodeRuntime::dropped_inputs() const {
+  unsigned long total = dropped_inputs_;
+  for (const auto& counter : drop_counters_) total += counter();
+  return total;
+}
+
 void NodeRuntime::record_tick(std::uint64_t tick) {
   last_tick_ = tick;
   ++ticks_in_window_;
@@ -108,6 +118,8 @@ void NodeRuntime::record_tick(std::uint64_t tick) {
 
 void NodeRuntime::publish_status() {
   if (!status_writer_) return;  // --check-config: not on the DDS graph
+  // The counters live in the node's readers, which are gone when the destructor sends the last status.
+  if (state_ != NodeState::STATE_FINALIZED) dropped_reported_ = dropped_inputs();
   walk::msg::NodeStatus status;
   status.name(options_.name);
   status.state(state_);

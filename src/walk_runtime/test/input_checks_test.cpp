@@ -47,3 +47,19 @@ TEST(InputChecks, RejectsBadReferenceAndCorrection) {
   c.com_offset().y(std::nan(""));
   EXPECT_EQ(runtime::check_correction(c), "com_offset");
 }
+
+TEST(InputChecks, RejectsACorrectionBeyondAnyPlausibleSize) {
+  msg::Correction c;
+  c.feet()[1].ankle_dz(0.19);
+  c.feet()[0].ankle_dpitch(-0.59);
+  c.com_offset().x(0.29);
+  EXPECT_EQ(runtime::check_correction(c), "") << "large but possible";
+  c.feet()[1].ankle_dz(0.5);
+  EXPECT_EQ(runtime::check_correction(c), "feet[1]");
+  c.feet()[1].ankle_dz(0.0);
+  c.feet()[0].ankle_droll(2.0);
+  EXPECT_EQ(runtime::check_correction(c), "feet[0]");
+  c.feet()[0].ankle_droll(0.0);
+  c.com_offset().z(-1.0);
+  EXPECT_EQ(runtime::check_correction(c), "com_offset");
+}

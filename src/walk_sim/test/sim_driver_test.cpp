@@ -14,7 +14,7 @@ namespace {
 struct RecordingSink : TickSink {
   std::vector<walk::msg::SensorState> sensors;
   std::vector<walk::msg::GroundTruth> truths;
-  int republished = 0, rejected_count = 0, late_count = 0, holds = 0, diverged_count = 0;
+  int republished = 0, rejected_count = 0, dropped_count = 0, late_count = 0, holds = 0, diverged_count = 0;
   void publish(const walk::msg::SensorState& s, const walk::msg::GroundTruth& t) override {
     sensors.push_back(s);
     truths.push_back(t);
@@ -24,6 +24,7 @@ struct RecordingSink : TickSink {
     EXPECT_TRUE(s == sensors.back()) << "a re-publish is the same sample";
   }
   void rejected(const char*) override { ++rejected_count; }
+  void dropped(const char*) override { ++dropped_count; }
   void late() override { ++late_count; }
   void holding_measured() override { ++holds; }
   void diverged(std::uint64_t) override { ++diverged_count; }
@@ -79,8 +80,8 @@ TEST_F(Driver, LockstepPublishesTickZeroThenStepsOnlyOnTheMatchingCommand) {
   driver->update(now, true);
   EXPECT_EQ(sink.republished, 1) << "re-published after republish_period_s";
 
-  driver->on_command(command(3));  // from the future: refused
-  EXPECT_EQ(sink.rejected_count, 1);
+  driver->on_command(command(3));  // from the future: dropped
+  EXPECT_EQ(sink.dropped_count, 1);
   driver->update(now, true);
   EXPECT_EQ(driver->tick(), 0u);
 
@@ -93,7 +94,23 @@ TEST_F(Driver, LockstepPublishesTickZeroThenStepsOnlyOnTheMatchingCommand) {
   driver->on_command(command(0));  // a resend of the answer to tick 0: ignored, not counted
   driver->update(now, true);
   EXPECT_EQ(driver->tick(), 1u);
-  EXPECT_EQ(sink.rejected_count, 1);
+  EXPECT_EQ(sink.dropped_count, 1);
+  EXPECT_EQ(sink.rejected_count, 0);
+}
+
+TEST_F(Driver, OnlyTheFirstCommandOfATickIsApplied) {
+  make(Timing::Lockstep);
+  answer(10);
+  const auto first = command(driver->tick());
+  auto other = first;
+  other.position()[9] = model->jointLimits(9).upper_rad + 0.1;  // would be rejected if it were applied
+  driver->on_command(first);
+  driver->on_command(first);  // a re-send: the same command, not counted
+  driver->on_command(other);
+  driver->update(now, true);
+  EXPECT_EQ(sink.dropped_count, 1);
+  EXPECT_EQ(sink.rejected_count, 0) << "the second command never reached validation, nor a joint";
+  EXPECT_EQ(driver->tick(), 11u) << "one command, one step";
 }
 
 TEST_F(Driver, LockstepWaitsForTheRecorderWithoutRePublishing) {

@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "walk_runtime/node.hpp"
+
 namespace walk::tools {
 
 const char* state_text(msg::NodeState state) {
@@ -51,6 +53,7 @@ std::string parameter_yaml(const msg::NodeStatus& m) {
       << "# --config (its other keys keep their defaults); other nodes' parameters are not all config keys.\n";
   out.precision(12);  // enough for any configured value, without binary noise (0.04, not 0.0400...01)
   for (const auto& p : m.parameters()) {
+    if (p.name() == runtime::kDroppedInputsParameter) out << "# ";  // a counter: loading it back is no setting
     out << p.name().to_string() << ": " << p.value() << "  # ";
     if (p.unit().size()) out << p.unit().to_string() << ", ";
     out << "[" << p.min() << ", " << p.max() << "]" << (p.live() ? "" : ", not live") << "; "

@@ -15,6 +15,7 @@
 #include "walk_runtime/dds_io.hpp"
 #include "walk_runtime/event_loop.hpp"
 #include "walk_runtime/inbox.hpp"
+#include "walk_runtime/node.hpp"
 #include "walk_runtime/topic_profile.hpp"
 #include "walk_tools/message_text.hpp"
 #include "walk_tools/rate_stats.hpp"
@@ -31,14 +32,23 @@ int fail(const std::string& message) {
   return 2;
 }
 
+// The node's dropped_inputs parameter (walk_runtime/node.hpp); "-" for a node without it.
+std::string dropped_text(const msg::NodeStatus& s) {
+  for (const auto& p : s.parameters()) {
+    if (p.name() == runtime::kDroppedInputsParameter) return std::to_string(static_cast<unsigned long long>(p.value()));
+  }
+  return "-";
+}
+
 int list(tools::ToolClient& client) {
   const auto nodes = client.nodes(kSettle_s);
-  std::printf("%-16s %-12s %9s %10s %9s %7s %7s\n", "NODE", "STATE", "RATE_HZ", "LAST_TICK", "REJECTED", "MISSED",
-              "FAULTS");
+  std::printf("%-16s %-12s %9s %10s %9s %7s %7s %8s\n", "NODE", "STATE", "RATE_HZ", "LAST_TICK", "REJECTED", "MISSED",
+              "FAULTS", "DROPPED");
   for (const auto& [name, s] : nodes) {
-    std::printf("%-16s %-12s %9.1f %10llu %9lu %7lu %7lu\n", name.c_str(), tools::state_text(s.state()), s.rate_hz(),
-                static_cast<unsigned long long>(s.last_tick()), static_cast<unsigned long>(s.rejected_inputs()),
-                static_cast<unsigned long>(s.missed_deadlines()), static_cast<unsigned long>(s.faults()));
+    std::printf("%-16s %-12s %9.1f %10llu %9lu %7lu %7lu %8s\n", name.c_str(), tools::state_text(s.state()),
+                s.rate_hz(), static_cast<unsigned long long>(s.last_tick()),
+                static_cast<unsigned long>(s.rejected_inputs()), static_cast<unsigned long>(s.missed_deadlines()),
+                static_cast<unsigned long>(s.faults()), dropped_text(s).c_str());
   }
   if (const auto launcher = client.launcher(0.0)) {
     std::printf("\n%-16s %-9s %8s %9s %10s\n", "PROCESS", "STATUS", "PID", "RESTARTS", "LAST_EXIT");

@@ -60,12 +60,19 @@ class CommanderLoop {
         collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop),
         applied_writer_(node.dds(), topics::kAppliedCorrection, runtime::QosProfile::kControlLoop),
-        sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-                       [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),
-        reference_reader_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
-                          [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }),
-        correction_reader_(node.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop,
-                           [this](const msg::Correction& m) { corrections_.push(m), node_.loop().notify(); }),
+        // One writer per stream (per layer for the corrections): a second one is dropped and counted.
+        sensor_reader_(
+            node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+            [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }, {}, kWithHistory,
+            kOneWriter),
+        reference_reader_(
+            node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
+            [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }, {}, kWithHistory,
+            kOneWriter),
+        correction_reader_(
+            node.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop,
+            [this](const msg::Correction& m) { corrections_.push(m), node_.loop().notify(); }, {}, kWithHistory,
+            kOneWriter),
         status_reader_(
             node.dds(), topics::kNodeStatus, runtime::QosProfile::kState,
             [this](const msg::NodeStatus& m) { statuses_.push(m), node_.loop().notify(); },
@@ -76,12 +83,16 @@ class CommanderLoop {
               node_.loop().notify();
             }) {
     node.on_activate([this] { needs_reset_ = true; });
+    node.add_dropped_inputs([this] {
+      return sensor_reader_.dropped_samples() + reference_reader_.dropped_samples() +
+             correction_reader_.dropped_samples() + sensors_.dropped() + references_.dropped() + corrections_.dropped();
+    });
   }
 
   void on_wake() {
     references_.drain([this](const msg::GaitReference& r) { reference_by_tick_.put(r.stamp().tick(), r); });
-    corrections_.drain([this](const msg::Correction& c) { collector_.on_correction(c); });
-    statuses_.drain([this](const msg::NodeStatus& s) { on_status(s); });
+    statuses_.drain([this](const msg::NodeStatus& s) { on_status(s); });  // first: who is a controller
+    corrections_.drain([this](const msg::Correction& c) { count(collector_.on_correction(c)); });
     sensors_.drain([this](const msg::SensorState& s) { on_sensor(s); });
     if (pending_) try_tick();
   }
@@ -89,6 +100,14 @@ class CommanderLoop {
   std::size_t expected_controllers() const { return collector_.expected_count(); }
 
  private:
+  static constexpr auto kWithHistory = runtime::History::kWithHistory;
+  static constexpr auto kOneWriter = runtime::Writers::kOnePerInstance;
+
+  void count(walk_commander::Receipt receipt) {
+    if (receipt == walk_commander::Receipt::kRejected) node_.count_rejected_input();
+    if (receipt == walk_commander::Receipt::kDropped) node_.count_dropped_input();
+  }
+
   // Before the first command every running controller is expected (the lockstep roll call counts them
   // through the expected_controllers parameter); afterwards a controller joins with its first correction.
   void on_status(const msg::NodeStatus& status) {

@@ -31,25 +31,48 @@ void CorrectionCollector::expect(const std::string& name) {
   }
 }
 
-void CorrectionCollector::on_correction(const walk::msg::Correction& correction) {
-  const std::string name = correction.source().to_string();
-  if (!walk::runtime::check_correction(correction).empty()) {
-    ++rejected_;
-    return;
+bool CorrectionCollector::is_controller(const std::string& name) const {
+  for (const auto& known : controllers_) {
+    if (known == name) return true;
   }
+  return false;
+}
+
+Receipt CorrectionCollector::on_correction(const walk::msg::Correction& correction) {
+  const Receipt receipt = take(correction);
+  rejected_ += receipt == Receipt::kRejected;
+  dropped_ += receipt == Receipt::kDropped;
+  return receipt;
+}
+
+// The first correction of a tick answers it, whatever its values; a refused one answers with nothing,
+// so the tick is not waited for and the source decays as if it had missed it.
+Receipt CorrectionCollector::take(const walk::msg::Correction& correction) {
+  const std::string name = correction.source().to_string();
+  if (!is_controller(name)) return Receipt::kDropped;
   Source* source = find(name);
   if (source == nullptr) source = add(name);
-  if (source == nullptr) {
-    ++rejected_;  // more controllers than the mixer has slots for
-    return;
+  if (source == nullptr) return Receipt::kRejected;  // more controllers than the mixer has slots for
+  const std::uint64_t tick = correction.stamp().tick();
+  if (source->answered && tick <= source->answered_tick) {
+    return source->has_latest && correction == source->latest ? Receipt::kResent : Receipt::kDropped;
   }
+  source->answered = true;
+  source->answered_tick = tick;
+  source->gone = false;
+  if (!walk::runtime::check_correction(correction).empty()) return Receipt::kRejected;
   source->latest = correction;
   source->has_latest = true;
-  source->gone = false;
+  return Receipt::kTaken;
 }
 
 void CorrectionCollector::on_status(const walk::msg::NodeStatus& status) {
   const auto state = status.state();
+  const bool running = state == walk::msg::NodeState::STATE_ACTIVE || state == walk::msg::NodeState::STATE_INACTIVE;
+  const std::string name = status.name().to_string();
+  if (running && status.role() == walk::msg::NodeRole::ROLE_CONTROLLER && !is_controller(name)) {
+    controllers_.push_back(name);
+  }
   if (state == walk::msg::NodeState::STATE_FINALIZED || state == walk::msg::NodeState::STATE_ERROR) {
     on_gone(status.name().to_string());
   }
@@ -63,7 +86,7 @@ bool CorrectionCollector::complete(std::uint64_t tick) const {
   for (std::size_t i = 0; i < count_; ++i) {
     const Source& s = sources_[i];
     if (s.gone || s.dropped) continue;
-    if (!s.has_latest || s.latest.stamp().tick() < tick) return false;
+    if (!s.answered || s.answered_tick < tick) return false;
   }
   return true;
 }

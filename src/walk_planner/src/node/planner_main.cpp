@@ -23,11 +23,15 @@ class PlannerLoop {
         pattern_(gait),
         auto_start_s_(auto_start_s),
         writer_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop),
-        sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-                       [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),
+        // One sensor driver: a second writer's ticks are dropped and counted (docs/topics.md).
+        sensor_reader_(
+            node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+            [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }, {},
+            runtime::History::kWithHistory, runtime::Writers::kOnePerInstance),
         command_reader_(node.dds(), topics::kWalkCommand, runtime::QosProfile::kEvent,
                         [this](const msg::WalkCommand& m) { commands_.push(m), node_.loop().notify(); }) {
     node.on_deactivate([this] { stop_requested_ = true; });
+    node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples(); });
   }
 
   void on_wake() {

@@ -1,10 +1,13 @@
 #pragma once
 // Typed writer and reader over one topic, on the participant's QoS profiles. A Reader hands every
 // valid sample to a callback on the DDS listener thread: callbacks only copy into an Inbox and wake
-// the process's EventLoop, so all node logic runs on one thread.
+// the process's EventLoop, so all node logic runs on one thread. A control-loop reader may hear one
+// writer per instance only (Writers::kOnePerInstance, writer_binding.hpp): samples from any other
+// writer are dropped and counted before they reach the callback.
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -14,8 +17,17 @@
 
 #include "walk_interfaces/topics.hpp"
 #include "walk_runtime/participant.hpp"
+#include "walk_runtime/writer_binding.hpp"
 
 namespace walk::runtime {
+
+enum class Writers { kAny, kOnePerInstance };
+
+inline EndpointKey endpoint_key(const eprosima::fastdds::dds::InstanceHandle_t& handle) {
+  EndpointKey key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = handle.value[i];
+  return key;
+}
 
 template <class T>
 eprosima::fastdds::dds::TypeSupport type_support() {
@@ -69,8 +81,11 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   using OnGone = std::function<void(const T&)>;
 
   Reader(Participant& participant, const std::string& topic, QosProfile profile, OnSample on_sample,
-         OnGone on_gone = {}, History history = History::kWithHistory)
-      : participant_(participant), on_sample_(std::move(on_sample)), on_gone_(std::move(on_gone)) {
+         OnGone on_gone = {}, History history = History::kWithHistory, Writers writers = Writers::kAny)
+      : participant_(participant),
+        on_sample_(std::move(on_sample)),
+        on_gone_(std::move(on_gone)),
+        one_writer_per_instance_(writers == Writers::kOnePerInstance) {
     reader_ = participant.create_reader(participant.topic(topic, type_support<T>()), profile, this, history);
   }
   ~Reader() override {
@@ -83,11 +98,17 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   int matched() const { return matched_.load(); }
   int alive_writers() const { return alive_writers_.load(); }
   unsigned long missed_deadlines() const { return missed_deadlines_.load(); }
+  // Samples refused because another writer is bound to their instance (Writers::kOnePerInstance).
+  unsigned long dropped_samples() const { return dropped_samples_.load(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
+        if (!from_bound_writer(info)) {
+          ++dropped_samples_;
+          continue;
+        }
         on_sample_(sample_);
       } else if (on_gone_ && info.instance_state != eprosima::fastdds::dds::ALIVE_INSTANCE_STATE) {
         T key;
@@ -100,10 +121,12 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
     matched_ = status.current_count;
+    if (status.current_count_change < 0) release(status.last_publication_handle);
   }
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
     alive_writers_ = status.alive_count;
+    if (status.alive_count_change < 0) release(status.last_publication_handle);
   }
   void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
                                     const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
@@ -111,10 +134,24 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
+  bool from_bound_writer(const eprosima::fastdds::dds::SampleInfo& info) {
+    if (!one_writer_per_instance_) return true;
+    std::lock_guard<std::mutex> lock(binding_mutex_);
+    return binding_.accept(endpoint_key(info.instance_handle), endpoint_key(info.publication_handle));
+  }
+  void release(const eprosima::fastdds::dds::InstanceHandle_t& writer) {
+    std::lock_guard<std::mutex> lock(binding_mutex_);
+    binding_.release(endpoint_key(writer));
+  }
+
   Participant& participant_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   OnSample on_sample_;
   OnGone on_gone_;
+  const bool one_writer_per_instance_;
+  std::mutex binding_mutex_;  // the listener's callbacks may come from different DDS threads
+  WriterBinding<> binding_;
+  std::atomic<unsigned long> dropped_samples_{0};
   T sample_;  // reused: no allocation per sample for bounded types
   std::atomic<int> matched_{0};
   std::atomic<int> alive_writers_{0};

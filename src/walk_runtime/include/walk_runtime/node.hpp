@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "walk_config/config_reader.hpp"
 #include "walk_interfaces/topics.hpp"
@@ -28,6 +29,9 @@
 namespace walk::runtime {
 
 using walk::msg::NodeState;
+
+// The read-only parameter every node reports its dropped inputs in (a counter, not a config key).
+inline constexpr const char* kDroppedInputsParameter = "dropped_inputs";
 
 class NodeRuntime {
  public:
@@ -61,6 +65,12 @@ class NodeRuntime {
   // Telemetry shown by `walkctl list` and recorded with every run.
   void record_tick(std::uint64_t tick);
   void count_rejected_input() { ++rejected_inputs_; }
+  // Inputs refused for who sent them or when, not for their values: a second writer, a flood, a tick
+  // that is not the current one. Shown as the read-only parameter dropped_inputs (walkctl list: DROPPED).
+  void count_dropped_input() { ++dropped_inputs_; }
+  // Adds a counter kept elsewhere (a Reader's dropped_samples()) to dropped_inputs.
+  void add_dropped_inputs(std::function<unsigned long()> counter) { drop_counters_.push_back(std::move(counter)); }
+  unsigned long dropped_inputs() const;
   void count_missed_deadline() { ++missed_deadlines_; }
   void count_fault() { ++faults_; }
   void set_message(const std::string& message) { message_ = message; }
@@ -100,6 +110,9 @@ class NodeRuntime {
   unsigned long rejected_inputs_ = 0;
   unsigned long missed_deadlines_ = 0;
   unsigned long faults_ = 0;
+  unsigned long dropped_inputs_ = 0;
+  unsigned long dropped_reported_ = 0;  // dropped_inputs() at the last status
+  std::vector<std::function<unsigned long()>> drop_counters_;
   std::chrono::steady_clock::time_point window_start_;
   std::chrono::steady_clock::time_point next_heartbeat_;
 };

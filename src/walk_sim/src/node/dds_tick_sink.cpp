@@ -35,6 +35,12 @@ void DdsTickSink::rejected(const char* reason) {
   std::fprintf(stderr, "[%s] rejected a command: %s\n", node_.name().c_str(), reason);
 }
 
+// Counted every time, printed the first time and every 1000th: a flood must not flood the log too.
+void DdsTickSink::dropped(const char* reason) {
+  node_.count_dropped_input();
+  if (dropped_++ % 1000 == 0) std::fprintf(stderr, "[%s] dropped a command: %s\n", node_.name().c_str(), reason);
+}
+
 void DdsTickSink::late() { node_.count_missed_deadline(); }
 
 void DdsTickSink::holding_measured() {

@@ -15,6 +15,7 @@ class DdsTickSink : public TickSink {
   void publish(const walk::msg::SensorState& sensor, const walk::msg::GroundTruth& truth) override;
   void republish(const walk::msg::SensorState& sensor) override;
   void rejected(const char* reason) override;
+  void dropped(const char* reason) override;
   void late() override;
   void holding_measured() override;
   void diverged(std::uint64_t tick) override;
@@ -30,6 +31,7 @@ class DdsTickSink : public TickSink {
   const Simulation& sim_;
   std::vector<Snapshot> snapshots_;  // sorted by time
   std::size_t next_snapshot_ = 0;
+  unsigned long dropped_ = 0;
   walk::runtime::Writer<walk::msg::SensorState> sensor_writer_;
   walk::runtime::Writer<walk::msg::GroundTruth> truth_writer_;
 };

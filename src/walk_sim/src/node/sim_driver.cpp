@@ -50,9 +50,10 @@ void SimDriver::start(Clock::time_point now) {
 void SimDriver::on_command(const walk::msg::JointCommand& command) {
   const std::uint64_t k = command.stamp().tick();
   if (k > tick_) {
-    sink_.rejected("command for a tick not published yet");
+    sink_.dropped("command for a tick not published yet");
     return;
   }
+  if (second_for_pending_tick(command)) return;
   if (config_.timing == Timing::Lockstep) {
     if (k != tick_) return;  // an answer to an earlier tick (e.g. to a re-publish): already used
   } else {
@@ -122,6 +123,12 @@ void SimDriver::update_realtime(Clock::time_point now) {
     next_tick_time_ += seconds(config_.tick_period_s());
     ++ticks_done;
   }
+}
+
+bool SimDriver::second_for_pending_tick(const walk::msg::JointCommand& command) {
+  if (!have_pending_ || pending_.stamp().tick() != command.stamp().tick()) return false;
+  if (!(pending_ == command)) sink_.dropped("a second, different command for the tick");
+  return true;
 }
 
 bool SimDriver::valid(const walk::msg::JointCommand& command, const char*& reason) const {

@@ -23,8 +23,11 @@ class TickSink {
   virtual void publish(const walk::msg::SensorState& sensor, const walk::msg::GroundTruth& truth) = 0;
   /// The same sensor tick again (lockstep, while waiting for its command).
   virtual void republish(const walk::msg::SensorState& sensor) = 0;
-  /// A command was refused (NaN/inf, outside the URDF range, or a tick from the future).
+  /// A command was refused for its values (NaN/inf, outside the URDF range); its tick holds the targets.
   virtual void rejected(const char* reason) = 0;
+  /// A command was dropped for its tick: one not published yet, or a second, different one for a tick
+  /// that already has its command (only the first command of a tick is applied).
+  virtual void dropped(const char* reason) = 0;
   /// Realtime: a command arrived too late to be applied, or the loop fell behind the wall clock.
   virtual void late() = 0;
   /// Realtime: no new command for hold_after_missed_ticks ticks; now holding the measured position.
@@ -40,7 +43,9 @@ class SimDriver {
 
   /// Resets the robot to the initial pose at the scenario placement and publishes tick 0.
   void start(Clock::time_point now);
-  /// A command from walk/commander/joint_command (loop thread). Only stored and classified here.
+  /// A command from walk/commander/joint_command (loop thread), from the one writer the reader is bound
+  /// to (a second writer's samples are dropped before, walk_runtime/writer_binding.hpp). Only stored and
+  /// classified here.
   void on_command(const walk::msg::JointCommand& command);
   /// Advances as far as the protocol allows at `now`. Inactive: paused (lockstep keeps re-publishing
   /// the current tick, time does not advance). `may_step` false (lockstep: the recorder is behind):
@@ -64,6 +69,9 @@ class SimDriver {
   /// Applies `pending_` if it passes validation; false when refused (previous targets held).
   bool apply_pending(Clock::time_point now);
   bool valid(const walk::msg::JointCommand& command, const char*& reason) const;
+  /// The tick already has a pending command: an identical copy is a re-send (ignored), another one is
+  /// dropped and counted. True when `command` was handled so.
+  bool second_for_pending_tick(const walk::msg::JointCommand& command);
   void advance_and_publish(Clock::time_point now);
   void publish_current(Clock::time_point now);
 

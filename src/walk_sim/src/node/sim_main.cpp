@@ -65,11 +65,15 @@ int main(int argc, char** argv) {
     });
 
     runtime::Inbox<msg::JointCommand> commands;
+    // One commander: a second writer of joint commands is dropped and counted (docs/topics.md, Receivers).
     runtime::Reader<msg::JointCommand> command_reader(
-        node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop, [&](const msg::JointCommand& c) {
+        node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop,
+        [&](const msg::JointCommand& c) {
           commands.push(c);
           node.loop().notify();
-        });
+        },
+        {}, runtime::History::kWithHistory, runtime::Writers::kOnePerInstance);
+    node.add_dropped_inputs([&] { return command_reader.dropped_samples() + commands.dropped(); });
 
     // Lockstep: the roll call before tick 0 and the recorder's back-pressure (lockstep_gate.hpp).
     const bool lockstep = config.timing == Timing::Lockstep;

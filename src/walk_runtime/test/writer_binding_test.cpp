@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include "walk_runtime/writer_binding.hpp"
+
+using walk::runtime::EndpointKey;
+using walk::runtime::WriterBinding;
+
+namespace {
+EndpointKey key(std::uint8_t n) {
+  EndpointKey k{};
+  k[15] = n;
+  return k;
+}
+}  // namespace
+
+TEST(WriterBinding, TheFirstWriterOfAnInstanceIsTheOnlyOneHeard) {
+  WriterBinding<4> binding;
+  const EndpointKey topic = key(0), commander = key(1), rogue = key(2);
+  EXPECT_TRUE(binding.accept(topic, commander));
+  EXPECT_FALSE(binding.accept(topic, rogue));
+  EXPECT_TRUE(binding.accept(topic, commander));
+  EXPECT_EQ(binding.bound_instances(), 1u);
+}
+
+TEST(WriterBinding, EachInstanceHasItsOwnWriter) {
+  WriterBinding<4> binding;
+  const EndpointKey bump = key(10), force = key(11), bump_writer = key(1), force_writer = key(2);
+  EXPECT_TRUE(binding.accept(bump, bump_writer));
+  EXPECT_TRUE(binding.accept(force, force_writer));
+  EXPECT_FALSE(binding.accept(bump, force_writer));  // posing as another layer
+  EXPECT_FALSE(binding.accept(force, bump_writer));
+}
+
+TEST(WriterBinding, AReleasedWriterIsReplacedByTheNextOneHeard) {
+  WriterBinding<4> binding;
+  const EndpointKey a = key(10), b = key(11), old_writer = key(1), restarted = key(2);
+  binding.accept(a, old_writer);
+  binding.accept(b, old_writer);
+  EXPECT_FALSE(binding.accept(a, restarted));
+  binding.release(old_writer);
+  EXPECT_EQ(binding.bound_instances(), 0u);
+  EXPECT_TRUE(binding.accept(a, restarted));
+  EXPECT_FALSE(binding.accept(a, old_writer));
+}
+
+TEST(WriterBinding, NewInstancesAreRefusedWhenEverySlotIsTaken) {
+  WriterBinding<2> binding;
+  EXPECT_TRUE(binding.accept(key(10), key(1)));
+  EXPECT_TRUE(binding.accept(key(11), key(1)));
+  EXPECT_FALSE(binding.accept(key(12), key(1)));
+  EXPECT_TRUE(binding.accept(key(10), key(1)));  // the bound ones still pass
+}
