@@ -1,6 +1,7 @@
 # The full stack walking in lockstep (recorded) with a rogue process: a controller node that floods the
 # correction topic at 10x with NaN and out-of-range values, poses as the bump layer, and writes joint
-# commands as a second commander (src/walk_tools/test/rogue_writer_main.cpp). The sim runs until the
+# commands as a second commander, then floods the sensor topic at 10x as a second sensor driver
+# (src/walk_tools/test/rogue_writer_main.cpp). The sim runs until the
 # test stops it, so walkctl can read every node's counters after the walk.
 processes:
   - name: recorder
@@ -30,4 +31,4 @@ processes:
     config: config/control/commander.yaml
   - name: rogue
     executable: walk_rogue_writer
-    set: {impersonate: bump_layer, start_tick: 200, stop_tick: 3000, flood: 10}
+    set: {impersonate: bump_layer, start_tick: 200, stop_tick: 3000, flood: 10, sensor_flood_ticks: 400}

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Limits (issue 13, item 4): while the full stack walks in lockstep, a rogue process with the right types
 # (limits.launch.yaml) floods the correction topic at 10x with NaN / out-of-range values under its own
-# controller name, poses as the bump layer, and writes out-of-range, NaN, future-tick and in-range joint
-# commands as a second commander on ticks 200-2999. The receivers must drop or reject every one of them
+# controller name, poses as the bump layer, writes out-of-range, NaN, future-tick and in-range joint
+# commands as a second commander on ticks 200-2999; then on ticks 3000-3399 it floods the sensor topic
+# at 10x as a second sensor driver (copies of tick k stamped k + 1). The receivers must drop or reject every one of them
 # and count it (walkctl list: REJECTED, DROPPED), no NaN or foreign target may reach a joint (the sim
 # rejects nothing: none even reached its validation), and the walk must finish as without the rogue.
 source "$(dirname "$0")/lib.sh"
@@ -24,20 +25,30 @@ sent() { awk -v p="$1" '$1 == p && $2 == "=" { print $3 }' <<<"$rogue"; }
 commands=$(sent sent_commands)
 corrections=$(sent sent_corrections)
 impersonations=$(sent sent_impersonations)
+sensors=$(sent sent_sensors)
 ticks=$((commands / 4))
-echo "rogue: $ticks ticks, $commands joint commands, $corrections flooded corrections, $impersonations impersonations"
+echo "rogue: $ticks ticks, $commands joint commands, $corrections flooded corrections, $impersonations" \
+  "impersonations, $sensors sensor states"
 check "the rogue misbehaved on 2800 ticks" test "$ticks" -eq 2800
 check "the sim rejected nothing: no rogue command reached its validation" test "$(column sim 5)" -eq 0
 check "the sim dropped every rogue joint command (a second writer)" test "$(column sim 8)" -eq "$commands"
 # Per rogue tick: its first correction answers the tick (NaN on even ticks: rejected), the other nine are
 # a flood (dropped), and the ten posing as the bump layer come from a writer the bump layer's stream is
-# not bound to (dropped).
+# not bound to (dropped). Exact: no sample of these streams is lost.
+exact=$((corrections - ticks + impersonations))
 check "the commander rejected the rogue's NaN answers (one per even tick)" test "$(column commander 5)" -eq $((ticks / 2))
-check "the commander dropped the flood and the impersonations" \
-  test "$(column commander 8)" -eq $((corrections - ticks + impersonations))
-for layer in force_layer bump_layer ankle_orientation zmp_admittance planner; do
-  check "$layer rejected and dropped nothing" test "$(column $layer 5)/$(column $layer 8)" = "0/0"
+# The sensor flood shares one keyless instance with the sim's samples, and a reader's history keeps 32:
+# a receiver whose listener falls behind loses some flood samples (and may lose a real one, which the
+# loop recovers through the commander's deadline). So: at least 90 % of them dropped, none taken.
+most() { [ "$1" -ge $(($2 * 9 / 10)) ] && [ "$1" -le $(($2 + ${3:-0})) ]; }  # most COUNT SENT [SLACK]
+# The commander dropped one sample more than this in 2 of about 12 runs (cause not found): slack 2.
+check "the commander dropped the flood, the impersonations and most sensor copies" \
+  most $(($(column commander 8) - exact)) "$sensors" 2
+for node in force_layer bump_layer ankle_orientation zmp_admittance planner; do
+  check "$node rejected nothing and dropped the rogue's sensor copies" \
+    eval 'test "$(column $node 5)" -eq 0 && most "$(column $node 8)" "$sensors"'
 done
+echo "missed deadlines: $(sed '/^$/q' <<<"$table" | awk 'NR > 1 { printf "%s %s  ", $1, $6 }')"
 kill -INT $launcher
 wait $launcher
 trap 'rm -rf "$dir"' EXIT

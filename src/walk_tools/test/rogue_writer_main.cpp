@@ -5,7 +5,11 @@
 //     NaN on even ticks and zero on odd ticks, the rest NaN or 5 m (out of range);
 //   - writes `flood` corrections under the name `impersonate` (another layer's), NaN;
 //   - writes four joint commands as a second commander: a knee beyond its range and a NaN for tick k, one
-//     for tick k + 1, and an in-range crouch for tick k.
+//     for tick k + 1, and an in-range crouch for tick k;
+// and then, on the `sensor_flood_ticks` ticks from stop_tick on, floods walk/sensor/state as a second
+// sensor driver: `flood` copies of sensor k stamped k + 1 (a receiver that took one would compute the
+// next tick early, from stale data). It reads the sensor bound to the first writer (the sim), so it never
+// hears its own copies.
 // What it sent is in its status (read-only parameters) and printed at exit.
 #include <cmath>
 #include <cstdio>
@@ -23,7 +27,7 @@ constexpr double kKneeBeyondRange_rad = 3.5;
 constexpr std::size_t kKnee = 3;
 
 struct Sent {
-  double corrections = 0, impersonations = 0, commands = 0;
+  double corrections = 0, impersonations = 0, commands = 0, sensors = 0;
 };
 
 msg::Correction correction(const msg::SensorState& s, const std::string& source, double dz) {
@@ -44,8 +48,14 @@ msg::JointCommand command(std::uint64_t tick, double value, std::size_t joint) {
 
 class Rogue {
  public:
-  Rogue(runtime::NodeRuntime& node, const std::string& impersonate, std::uint64_t start, std::uint64_t stop, int flood)
-      : node_(node), impersonate_(impersonate), start_(start), stop_(stop), flood_(flood) {}
+  Rogue(runtime::NodeRuntime& node, const std::string& impersonate, std::uint64_t start, std::uint64_t stop, int flood,
+        std::uint64_t sensor_flood_ticks)
+      : node_(node),
+        impersonate_(impersonate),
+        start_(start),
+        stop_(stop),
+        flood_(flood),
+        sensor_flood_end_(stop + sensor_flood_ticks) {}
 
   void on_tick(const msg::SensorState& s) {
     const std::uint64_t k = s.stamp().tick();
@@ -54,6 +64,7 @@ class Rogue {
     } else {
       flood(s);
     }
+    if (k >= stop_ && k < sensor_flood_end_) flood_sensor(s);
     node_.record_tick(k);
   }
   const Sent& sent() const { return sent_; }
@@ -74,13 +85,22 @@ class Rogue {
     sent_.commands += 4;
   }
 
+  void flood_sensor(const msg::SensorState& s) {
+    msg::SensorState early = s;
+    early.stamp().tick(s.stamp().tick() + 1);
+    for (int i = 0; i < flood_; ++i) sensors_.write(early);
+    sent_.sensors += flood_;
+  }
+
   runtime::NodeRuntime& node_;
   std::string impersonate_;
   std::uint64_t start_, stop_;
   int flood_;
+  std::uint64_t sensor_flood_end_;
   Sent sent_;
   runtime::Writer<msg::Correction> corrections_{node_.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop};
   runtime::Writer<msg::JointCommand> commands_{node_.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop};
+  runtime::Writer<msg::SensorState> sensors_{node_.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop};
 };
 
 }  // namespace
@@ -92,8 +112,9 @@ int main(int argc, char** argv) {
     const auto start = static_cast<std::uint64_t>(cfg.number_or("start_tick", 200, 0, 1e9));
     const auto stop = static_cast<std::uint64_t>(cfg.number_or("stop_tick", 1200, 0, 1e9));
     const int flood = static_cast<int>(cfg.number_or("flood", 10, 1, 100));
+    const auto sensor_flood_ticks = static_cast<std::uint64_t>(cfg.number_or("sensor_flood_ticks", 0, 0, 1e9));
     cfg.finish();
-    Rogue rogue(node, impersonate, start, stop, flood);
+    Rogue rogue(node, impersonate, start, stop, flood, sensor_flood_ticks);
     const auto show = [&](const char* name, const double& value) {
       node.parameters().declare(
           {name, "", 0.0, 1e18, false, "samples sent (read-only)"}, [&value] { return value; },
@@ -102,11 +123,14 @@ int main(int argc, char** argv) {
     show("sent_corrections", rogue.sent().corrections);
     show("sent_impersonations", rogue.sent().impersonations);
     show("sent_commands", rogue.sent().commands);
+    show("sent_sensors", rogue.sent().sensors);
     runtime::Inbox<msg::SensorState, 64> sensors;
     std::uint64_t last_tick = 0;
     bool any = false;
-    runtime::Reader<msg::SensorState> reader(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-                                             [&](const msg::SensorState& s) { sensors.push(s), node.loop().notify(); });
+    runtime::Reader<msg::SensorState> reader(
+        node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+        [&](const msg::SensorState& s) { sensors.push(s), node.loop().notify(); }, {}, runtime::History::kWithHistory,
+        runtime::Writers::kOnePerInstance);
     node.configured();
     const int code = node.spin([&] {
       sensors.drain([&](const msg::SensorState& s) {
@@ -117,8 +141,8 @@ int main(int argc, char** argv) {
       });
     });
     const Sent& sent = rogue.sent();
-    std::printf("[%s] sent %.0f flooded corrections, %.0f impersonations, %.0f joint commands\n", node.name().c_str(),
-                sent.corrections, sent.impersonations, sent.commands);
+    std::printf("[%s] sent %.0f flooded corrections, %.0f impersonations, %.0f joint commands, %.0f sensor states\n",
+                node.name().c_str(), sent.corrections, sent.impersonations, sent.commands, sent.sensors);
     return code;
   });
 }
