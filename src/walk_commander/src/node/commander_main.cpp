@@ -70,12 +70,19 @@ class CommanderLoop {
         collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop),
         applied_writer_(node.dds(), topics::kAppliedCorrection, runtime::QosProfile::kControlLoop),
-        sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-                       [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),
-        reference_reader_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
-                          [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }),
-        correction_reader_(node.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop,
-                           [this](const msg::Correction& m) { corrections_.push(m), node_.loop().notify(); }),
+        // One writer per stream (per layer for the corrections): a second one is dropped and counted.
+        sensor_reader_(
+            node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+            [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }, {}, kWithHistory,
+            kOneWriter),
+        reference_reader_(
+            node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
+            [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }, {}, kWithHistory,
+            kOneWriter),
+        correction_reader_(
+            node.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop,
+            [this](const msg::Correction& m) { corrections_.push(m), node_.loop().notify(); }, {}, kWithHistory,
+            kOneWriter),
         status_reader_(
             node.dds(), topics::kNodeStatus, runtime::QosProfile::kState,
             [this](const msg::NodeStatus& m) { statuses_.push(m), node_.loop().notify(); },
@@ -89,12 +96,16 @@ class CommanderLoop {
       needs_reset_ = true;
       safe_stop_.reset();  // re-enabling is the operator's word that the plan may drive again
     });
+    node.add_dropped_inputs([this] {
+      return sensor_reader_.dropped_samples() + reference_reader_.dropped_samples() +
+             correction_reader_.dropped_samples() + sensors_.dropped() + references_.dropped() + corrections_.dropped();
+    });
   }
 
   void on_wake() {
     references_.drain([this](const msg::GaitReference& r) { reference_by_tick_.put(r.stamp().tick(), r); });
-    corrections_.drain([this](const msg::Correction& c) { collector_.on_correction(c); });
-    statuses_.drain([this](const msg::NodeStatus& s) { on_status(s); });
+    statuses_.drain([this](const msg::NodeStatus& s) { on_status(s); });  // first: who is a controller
+    corrections_.drain([this](const msg::Correction& c) { count(collector_.on_correction(c)); });
     sensors_.drain([this](const msg::SensorState& s) { on_sensor(s); });
     if (pending_) try_tick();
   }
@@ -102,6 +113,14 @@ class CommanderLoop {
   std::size_t expected_controllers() const { return collector_.expected_count(); }
 
  private:
+  static constexpr auto kWithHistory = runtime::History::kWithHistory;
+  static constexpr auto kOneWriter = runtime::Writers::kOnePerInstance;
+
+  void count(walk_commander::Receipt receipt) {
+    if (receipt == walk_commander::Receipt::kRejected) node_.count_rejected_input();
+    if (receipt == walk_commander::Receipt::kDropped) node_.count_dropped_input();
+  }
+
   // Before the first command every running controller is expected (the lockstep roll call counts them
   // through the expected_controllers parameter); afterwards a controller joins with its first correction.
   void on_status(const msg::NodeStatus& status) {
@@ -111,7 +130,10 @@ class CommanderLoop {
       collector_.expect(status.name().to_string());
     }
     collector_.on_status(status);
-    if (status.role() == msg::NodeRole::ROLE_PLANNER) planner_gone_ = status.state() == msg::NodeState::STATE_FINALIZED;
+    // A lost writer's status carries only its key (the name), not the role: match the planner by name.
+    if (status.role() == msg::NodeRole::ROLE_PLANNER) planner_name_ = status.name().to_string();
+    if (!planner_name_.empty() && status.name().to_string() == planner_name_)
+      planner_gone_ = status.state() == msg::NodeState::STATE_FINALIZED;
   }
 
   void on_sensor(const msg::SensorState& sensor) {
@@ -247,6 +269,7 @@ class CommanderLoop {
   walk_commander::JointCommander commander_;
   walk_commander::SafeStop safe_stop_;
   walk_commander::GaitTarget last_target_;  // the last corrected target placed: where a safe stop starts
+  std::string planner_name_;
   bool planner_gone_ = false;
   walk_commander::CorrectionCollector collector_;
   runtime::Inbox<msg::SensorState> sensors_;
