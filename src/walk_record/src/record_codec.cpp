@@ -198,6 +198,21 @@ bool decode_channel(ByteReader in, ChannelRecord& channel) {
   return in.ok() && entries.ok();
 }
 
+bool decode_attachment(ByteReader in, AttachmentRecord& attachment) {
+  const std::uint8_t* content = in.take(0);
+  attachment.log_time_ns = in.u64();
+  attachment.create_time_ns = in.u64();
+  attachment.name = in.string();
+  attachment.media_type = in.string();
+  const std::uint64_t size = in.u64();
+  const std::uint8_t* data = size <= in.remaining() ? in.take(static_cast<std::size_t>(size)) : nullptr;
+  const std::size_t covered = in.position();
+  const std::uint32_t crc = in.u32();
+  if (!in.ok() || data == nullptr || content == nullptr) return false;
+  attachment.data.assign(data, data + size);
+  return crc == 0 || crc == crc32(content, covered);  // 0: the writer did not compute one (MCAP spec)
+}
+
 bool decode_message(ByteReader in, MessageView& message) {
   message.channel_id = in.u16();
   message.sequence = in.u32();

@@ -68,6 +68,7 @@ class Recovery {
       }
       case Opcode::kChunk: return keep_chunk(content, offset);
       case Opcode::kMessageIndex: return Status::ok();  // rebuilt from the chunk itself
+      case Opcode::kAttachment: return keep_attachment(content, offset);
       default:
         return skip("record with opcode " + std::to_string(static_cast<int>(opcode)) + " is not carried over", offset);
     }
@@ -86,6 +87,16 @@ class Recovery {
     Status added = output_.add_channel(channel);
     if (!added) return skip(added.message(), offset);
     report_.channels_recovered += known ? 0 : 1;
+    return Status::ok();
+  }
+
+  // The recorder attaches the robot description (URDF): a recovered file must still draw the robot.
+  Status keep_attachment(ByteReader content, std::uint64_t offset) {
+    AttachmentRecord attachment;
+    if (!decode_attachment(content, attachment)) return skip("malformed Attachment (or its crc)", offset);
+    Status added = output_.add_attachment(attachment);
+    if (!added) return skip(added.message(), offset);
+    ++report_.attachments_recovered;
     return Status::ok();
   }
 

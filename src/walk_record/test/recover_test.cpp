@@ -6,8 +6,10 @@
 #include <set>
 
 #include "test_files.hpp"
+#include "walk_record/chunk_decoder.hpp"
 #include "walk_record/mcap_reader.hpp"
 #include "walk_record/mcap_writer.hpp"
+#include "walk_record/record_codec.hpp"
 
 namespace walk_record::mcap {
 namespace {
@@ -156,6 +158,56 @@ TEST(Recover, FileOfAWriterThatNeverClosedKeepsEveryFlushedChunk) {
       test::in_log_time_order(std::vector<TestMessage>(written.begin(), written.begin() + static_cast<long>(flushed)));
   ASSERT_EQ(read.size(), expected.size());
   EXPECT_TRUE(std::equal(read.begin(), read.end(), expected.begin()));
+}
+
+// The recorder attaches the URDF; a recovered crash file must still carry it (Foxglove draws the robot
+// from it). A file cut in its summary keeps it.
+TEST(Recover, CarriesTheAttachmentsOver) {
+  WriterOptions options;
+  options.chunk_target_bytes = 2048;
+  McapWriter writer(options);
+  const std::string path = test::temp_path("with_attachment.mcap");
+  AttachmentRecord urdf{11, 12, "surena_v.urdf", "application/xml", {'<', 'r', 'o', 'b', 'o', 't', '/', '>'}};
+  test::write_recording(writer, path, 20);
+  ASSERT_TRUE(writer.add_attachment(urdf).is_ok());
+  ASSERT_TRUE(writer.close().is_ok());
+  std::vector<std::uint8_t> bytes = test::read_file(path);
+  const std::string cut = test::temp_path("attachment_cut.mcap");
+  test::write_file(cut, bytes.data(), bytes.size() - 40);  // into the summary: no footer
+
+  const std::string out = test::temp_path("attachment_recovered.mcap");
+  const Result<RecoveryReport> report = recover(cut, out);
+  ASSERT_TRUE(report.is_ok()) << report.status().message();
+  EXPECT_EQ(report.value().attachments_recovered, 1u);
+  McapReader reader;
+  ASSERT_TRUE(reader.open(out).is_ok());
+  EXPECT_TRUE(reader.verify().is_ok());
+  const std::vector<std::uint8_t> recovered = test::read_file(out);
+  std::vector<AttachmentRecord> found;
+  const Status walked = for_each_record(recovered.data() + 8, recovered.size() - 16,  // between the magics
+                                        [&](Opcode opcode, ByteReader content, std::size_t) {
+                                          AttachmentRecord a;
+                                          if (opcode == Opcode::kAttachment && decode_attachment(content, a))
+                                            found.push_back(a);
+                                          return Status::ok();
+                                        });
+  ASSERT_TRUE(walked.is_ok()) << walked.message();
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].name, "surena_v.urdf");
+  EXPECT_EQ(found[0].media_type, "application/xml");
+  EXPECT_EQ(found[0].data, urdf.data);
+  EXPECT_EQ(found[0].log_time_ns, 11u);
+}
+
+TEST(Recover, ACorruptAttachmentIsSkippedNotCopied) {
+  ByteWriter out;
+  encode_attachment(out, AttachmentRecord{1, 2, "a.urdf", "application/xml", {1, 2, 3}});
+  std::vector<std::uint8_t> record(out.data(), out.data() + out.size());
+  AttachmentRecord a;
+  EXPECT_TRUE(decode_attachment(ByteReader(record.data() + 9, record.size() - 9), a));
+  record[9 + 8 + 8 + 4 + 1] ^= 0x20;  // a bit of the name: the crc no longer matches
+  EXPECT_FALSE(decode_attachment(ByteReader(record.data() + 9, record.size() - 9), a));
+  EXPECT_FALSE(decode_attachment(ByteReader(record.data() + 9, record.size() - 13), a));  // cut short
 }
 
 TEST(Recover, RefusesWhatIsNotMcap) {

@@ -42,6 +42,8 @@ bool decode_header(ByteReader content, HeaderRecord& header);
 bool decode_schema(ByteReader content, SchemaRecord& schema);
 bool decode_channel(ByteReader content, ChannelRecord& channel);
 bool decode_message(ByteReader content, MessageView& message);
+/// False also when the record's crc (non-zero) does not match its content.
+bool decode_attachment(ByteReader content, AttachmentRecord& attachment);
 bool decode_chunk(ByteReader content, ChunkView& chunk);
 bool decode_message_index(ByteReader content, std::uint16_t& channel_id, std::vector<MessageIndexEntry>& entries);
 bool decode_chunk_index(ByteReader content, ChunkIndexRecord& index);

@@ -15,7 +15,8 @@ struct RecoveryReport {
   std::uint64_t messages_recovered = 0;
   std::uint64_t schemas_recovered = 0;
   std::uint64_t channels_recovered = 0;
-  std::uint64_t records_skipped = 0;  ///< records kept out on purpose (loose messages, attachments)
+  std::uint64_t attachments_recovered = 0;
+  std::uint64_t records_skipped = 0;  ///< records kept out on purpose (loose messages, metadata)
   std::uint64_t bytes_scanned = 0;    ///< end of the last complete record read
   std::uint64_t bytes_discarded = 0;  ///< partial trailing record (file size - bytes_scanned)
   bool reached_data_end = false;      ///< the input was complete up to its DataEnd record
