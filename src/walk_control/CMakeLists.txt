@@ -4,6 +4,7 @@ project(walk_control CXX)
 find_package(walk_cmake REQUIRED)
 walk_package_setup()
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(walk_kinematics REQUIRED)
 
 walk_add_library(walk_control
   src/param_table.cpp
@@ -22,7 +23,7 @@ walk_add_library(walk_control
   src/bump_corner_monitor.cpp
   src/force_sensor_monitor.cpp
   src/imu_drift_monitor.cpp
-  DEPS Eigen3::Eigen)
+  DEPS Eigen3::Eigen walk_kinematics::walk_kinematics)
 
 foreach(t
     param_table leaky_integrator bump_geometry force_distribution foot_force_controller
@@ -33,4 +34,4 @@ endforeach()
 
 walk_add_benchmark(control_bench bench/control_bench.cpp DEPS walk_control)
 
-walk_export_package(DEPENDENCIES Eigen3)
+walk_export_package(DEPENDENCIES Eigen3 walk_kinematics)

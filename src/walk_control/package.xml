@@ -8,6 +8,7 @@
   <buildtool_depend>cmake</buildtool_depend>
   <depend>walk_cmake</depend>
   <depend>eigen</depend>
+  <depend>walk_kinematics</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -44,7 +44,7 @@ TEST(JointCommander, PlacesTheWholeBodyComAndTheAnkles) {
   walk_kinematics::ForwardKinematics fk(model());
   fk.update(out.world_T_pelvis, to_eigen(out.q_rad));
   EXPECT_LT((fk.comInWorld() - target.com_in_world).norm(), 1e-6);
-  const auto right = fk.worldPose(model().footFrame(walk_kinematics::Leg::right));
+  const auto right = fk.worldPose(model().footFrame(walk_kinematics::Foot::kRight));
   EXPECT_LT((right.translation() - target.ankle[0].position_in_world).norm(), 1e-6);
   EXPECT_GT(out.world_T_pelvis.translation().z(), target.com_in_world.z() + 0.05);  // heavy legs: pelvis above CoM
 }
@@ -64,7 +64,7 @@ TEST(JointCommander, ABackwardPelvisLeanMovesTheHipsTowardsExtensionAndKeepsTheT
   walk_kinematics::ForwardKinematics fk(model());
   fk.update(leaned.world_T_pelvis, to_eigen(leaned.q_rad));
   EXPECT_LT((fk.comInWorld() - target.com_in_world).norm(), 1e-6);
-  const auto left = fk.worldPose(model().footFrame(walk_kinematics::Leg::left));
+  const auto left = fk.worldPose(model().footFrame(walk_kinematics::Foot::kLeft));
   EXPECT_LT((left.translation() - target.ankle[1].position_in_world).norm(), 1e-6);
 }
 

@@ -43,7 +43,7 @@ BENCHMARK(BM_FootForce);
 void BM_BumpFootLength(benchmark::State& state) {
   BumpFootLengthController c;
   BumpFootLengthInput in;
-  in.phase = GaitPhase{Support::kRightFoot, true};
+  in.support_state = SupportState{Support::kRightFoot, true};
   in.commanded_sole_height_m = {0.0, 0.01};
   in.bump = {BumpGeometry().estimate(tilted_reading(0)), BumpGeometry().estimate(tilted_reading(1))};
   for (auto _ : state) benchmark::DoNotOptimize(c.update(in, kDt));
@@ -145,7 +145,7 @@ void BM_FullTick(benchmark::State& state) {
     f.measured_fz_n = {300.0, 200.0};
     const auto fo = force.update(f, kDt);
     BumpFootLengthInput b;
-    b.phase = GaitPhase{Support::kRightFoot, true};
+    b.support_state = SupportState{Support::kRightFoot, true};
     b.commanded_sole_height_m = {0.0, 0.01};
     b.bump = bumps;
     const auto bo = bump.update(b, kDt);

@@ -50,8 +50,8 @@ void BumpFootLengthController::reset() {
 }
 
 bool BumpFootLengthController::acts_on(Foot foot, const BumpFootLengthInput& input) const {
-  return input.enabled && input.phase.is_single_support() && input.phase.swing_foot() == foot &&
-         input.phase.swing_descending && input.bump[index(foot)].height_valid;
+  return input.enabled && input.support_state.is_single_support() && input.support_state.swing_foot() == foot &&
+         input.support_state.swing_descending && input.bump[index(foot)].height_valid;
 }
 
 BumpFootLengthOutput BumpFootLengthController::update(const BumpFootLengthInput& input, double dt_s) {

@@ -16,7 +16,7 @@ constexpr std::size_t kL = index(Foot::kLeft);
 /// Right foot in stance, left swinging down, commanded left sole height and measured left distance.
 BumpFootLengthInput left_swing_descending(double commanded_m, double measured_m) {
   BumpFootLengthInput in;
-  in.phase = GaitPhase{Support::kRightFoot, true};
+  in.support_state = SupportState{Support::kRightFoot, true};
   in.commanded_sole_height_m = {0.0, commanded_m};
   in.bump[kR] = BumpGeometry().estimate(test::flat_reading(0.0));
   in.bump[kL] = BumpGeometry().estimate(test::flat_reading(measured_m));
@@ -73,13 +73,13 @@ void expect_inactive_and_decaying(BumpFootLengthInput in, const char* why) {
 
 TEST(BumpFootLengthController, ActsOnlyOnTheDescendingSwingFootInSingleSupportInsideTravel) {
   auto in = left_swing_descending(0.010, 0.004);
-  in.phase.support = Support::kDouble;
+  in.support_state.support = Support::kDouble;
   expect_inactive_and_decaying(in, "double support");
   in = left_swing_descending(0.010, 0.004);
-  in.phase.swing_descending = false;
+  in.support_state.swing_descending = false;
   expect_inactive_and_decaying(in, "swing foot rising");
   in = left_swing_descending(0.010, 0.004);
-  in.phase.support = Support::kLeftFoot;  // the left foot is now the stance foot
+  in.support_state.support = Support::kLeftFoot;  // the left foot is now the stance foot
   expect_inactive_and_decaying(in, "stance foot");
   in = left_swing_descending(0.010, 0.004);
   in.bump[kL] = BumpGeometry().estimate(BumpReading{});  // ground beyond 2 cm

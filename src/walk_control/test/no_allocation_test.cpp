@@ -59,7 +59,7 @@ TEST(NoAllocation, EveryPerTickUpdateIsAllocationFree) {
     f.measured_fz_n = {300.0, 200.0};
     const FootForceOutput fo = force.update(f, 0.005);
     BumpFootLengthInput b;
-    b.phase = GaitPhase{Support::kRightFoot, true};
+    b.support_state = SupportState{Support::kRightFoot, true};
     b.commanded_sole_height_m = {0.0, 0.01};
     b.bump = {geometry.estimate(reading), geometry.estimate(reading)};
     const BumpFootLengthOutput bo = bump.update(b, 0.005);

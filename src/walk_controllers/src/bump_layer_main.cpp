@@ -28,7 +28,7 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::BumpFootLengthInput input;
-    input.phase = walk_controllers::gait_phase(reference);
+    input.support_state = walk_controllers::support_state(reference);
     input.bump = bumps_.estimate(sensor, geometry_, dt_s);  // eq. 4 over the trusted corners
     for (std::size_t f = 0; f < 2; ++f) {
       input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - kAnkleHeight_m;

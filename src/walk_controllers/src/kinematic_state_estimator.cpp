@@ -10,8 +10,8 @@ KinematicEstimate KinematicStateEstimator::estimate(const KinematicInput& input)
   Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
   world_T_pelvis.linear() = input.pelvis_orientation_in_world.normalized().toRotationMatrix();
   fk_.update(world_T_pelvis, input.q_rad);
-  const int right = model_.footFrame(walk_kinematics::Leg::right);
-  const int left = model_.footFrame(walk_kinematics::Leg::left);
+  const int right = model_.footFrame(walk_kinematics::Foot::kRight);
+  const int left = model_.footFrame(walk_kinematics::Foot::kLeft);
   Eigen::Vector3d measured_anchor, planned_anchor;
   switch (input.support) {
     case walk_control::Support::kRightFoot:

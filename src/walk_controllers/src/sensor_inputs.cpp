@@ -22,13 +22,13 @@ walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& 
   return walk_control::BumpGeometry(config);
 }
 
-walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference) {
-  walk_control::GaitPhase phase;
-  phase.support = reference.support() == walk::msg::SUPPORT_RIGHT  ? walk_control::Support::kRightFoot
+walk_control::SupportState support_state(const walk::msg::GaitReference& reference) {
+  walk_control::SupportState state;
+  state.support = reference.support() == walk::msg::SUPPORT_RIGHT  ? walk_control::Support::kRightFoot
                   : reference.support() == walk::msg::SUPPORT_LEFT ? walk_control::Support::kLeftFoot
                                                                    : walk_control::Support::kDouble;
-  phase.swing_descending = reference.swing_descending() != 0;
-  return phase;
+  state.swing_descending = reference.swing_descending() != 0;
+  return state;
 }
 
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor) {
@@ -72,7 +72,7 @@ KinematicInput kinematic_input(const walk::msg::SensorState& sensor) {
 
 KinematicInput kinematic_input(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference) {
   KinematicInput kin = kinematic_input(sensor);
-  kin.support = gait_phase(reference).support;
+  kin.support = support_state(reference).support;
   for (std::size_t f = 0; f < 2; ++f) {
     const auto& p = reference.ankle_pose()[f].position();
     kin.planned_ankle_in_world[f] = Eigen::Vector3d(p.x(), p.y(), p.z());

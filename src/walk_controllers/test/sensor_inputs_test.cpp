@@ -16,13 +16,13 @@ TEST(SensorInputs, WireOrderIsKept) {
   EXPECT_DOUBLE_EQ(measured_fz(s)[0], 300.0);
 }
 
-TEST(SensorInputs, PhaseMapping) {
+TEST(SensorInputs, SupportStateMapping) {
   walk::msg::GaitReference r;
   r.support(walk::msg::SUPPORT_LEFT);
   r.swing_descending(1);
-  const auto phase = gait_phase(r);
-  EXPECT_EQ(phase.support, walk_control::Support::kLeftFoot);
-  EXPECT_TRUE(phase.swing_descending);
+  const auto state = support_state(r);
+  EXPECT_EQ(state.support, walk_control::Support::kLeftFoot);
+  EXPECT_TRUE(state.swing_descending);
   EXPECT_EQ(refusal(walk_control::UpdateStatus::kDisabled, "x"), "");
   EXPECT_EQ(refusal(walk_control::UpdateStatus::kRejectedInput, "x"), "x: bad input");
 }

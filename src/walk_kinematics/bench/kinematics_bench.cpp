@@ -24,11 +24,11 @@ JointVector standingPose() {
 void BM_LegIkBothLegs(benchmark::State& state) {
   const LegIk ik(model());
   const JointVector q = standingPose();
-  const Eigen::Isometry3d right = ankleInPelvis(model().legChain(Leg::right), q.head<6>());
-  const Eigen::Isometry3d left = ankleInPelvis(model().legChain(Leg::left), q.tail<6>());
+  const Eigen::Isometry3d right = ankleInPelvis(model().legChain(Foot::kRight), q.head<6>());
+  const Eigen::Isometry3d left = ankleInPelvis(model().legChain(Foot::kLeft), q.tail<6>());
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ik.solve(Leg::right, right));
-    benchmark::DoNotOptimize(ik.solve(Leg::left, left));
+    benchmark::DoNotOptimize(ik.solve(Foot::kRight, right));
+    benchmark::DoNotOptimize(ik.solve(Foot::kLeft, left));
   }
 }
 BENCHMARK(BM_LegIkBothLegs)->Unit(benchmark::kMicrosecond);

@@ -30,8 +30,8 @@ void measureResidual(const LegChain& chain, const Eigen::Isometry3d& target, Leg
 LegIk::LegIk(const RobotModel& model) : LegIk(model, Options{}) {}
 
 LegIk::LegIk(const RobotModel& model, const Options& options) : options_(options) {
-  for (const Leg leg : {Leg::right, Leg::left}) {
-    LegData& data = legs_[static_cast<std::size_t>(leg)];
+  for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
+    LegData& data = legs_[index(leg)];
     data.chain = model.legChain(leg);
     // Ideal geometry: the hip axes meet at the sum of the yaw, roll and pitch joint offsets.
     data.hip_in_pelvis = data.chain.parent_T_joint[hip_yaw].translation() +
@@ -47,8 +47,8 @@ LegIk::LegIk(const RobotModel& model, const Options& options) : options_(options
   shank_m_ = legs_[0].chain.parent_T_joint[ankle_pitch].translation().norm();
 }
 
-LegIkResult LegIk::solve(Leg leg, const Eigen::Isometry3d& ankle_in_pelvis) const {
-  const LegData& data = legs_[static_cast<std::size_t>(leg)];
+LegIkResult LegIk::solve(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis) const {
+  const LegData& data = legs_[index(leg)];
   LegIkResult result;
   bool reachable = true;
   result.q = analyticSolution(data, ankle_in_pelvis, reachable);

@@ -12,7 +12,7 @@ constexpr std::array<const char*, kLegJointCount> kLegLinkSuffixes = {"hip_yaw_l
                                                                       "shank",        "ankle_pitch_link", "foot"};
 
 std::string legPrefix(int joint_index) {
-  return std::string(prefixOf(joint_index < kLegJointCount ? Leg::right : Leg::left));
+  return std::string(prefixOf(joint_index < kLegJointCount ? Foot::kRight : Foot::kLeft));
 }
 }  // namespace
 

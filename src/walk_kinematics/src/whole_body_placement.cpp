@@ -25,8 +25,8 @@ void WholeBodyPlacement::measureNominalStance(const RobotModel& model) {
   fk_.update(Eigen::Isometry3d::Identity(), JointVector::Zero());
   const double raise_m = (1.0 - kNominalLegExtension) * (leg_ik_.thighLengthM() + leg_ik_.shankLengthM());
   PlacementInput stance;
-  stance.right_ankle_in_world = fk_.worldPose(model.footFrame(Leg::right));
-  stance.left_ankle_in_world = fk_.worldPose(model.footFrame(Leg::left));
+  stance.right_ankle_in_world = fk_.worldPose(model.footFrame(Foot::kRight));
+  stance.left_ankle_in_world = fk_.worldPose(model.footFrame(Foot::kLeft));
   stance.right_ankle_in_world.translation().z() += raise_m;
   stance.left_ankle_in_world.translation().z() += raise_m;
 
@@ -46,15 +46,16 @@ Eigen::Vector3d WholeBodyPlacement::evaluate(const PlacementInput& input, const 
   output.world_T_pelvis.linear() = input.pelvis_rotation_in_world;
   output.world_T_pelvis.translation() = pelvis_in_world;
   const Eigen::Isometry3d pelvis_T_world = output.world_T_pelvis.inverse(Eigen::Isometry);
-  output.right_leg = solveLeg(Leg::right, pelvis_T_world * input.right_ankle_in_world, output.reach_shortened_m[0]);
-  output.left_leg = solveLeg(Leg::left, pelvis_T_world * input.left_ankle_in_world, output.reach_shortened_m[1]);
-  output.q.segment<kLegJointCount>(firstJointOf(Leg::right)) = output.right_leg.q;
-  output.q.segment<kLegJointCount>(firstJointOf(Leg::left)) = output.left_leg.q;
+  output.right_leg = solveLeg(Foot::kRight, pelvis_T_world * input.right_ankle_in_world, output.reach_shortened_m[0]);
+  output.left_leg = solveLeg(Foot::kLeft, pelvis_T_world * input.left_ankle_in_world, output.reach_shortened_m[1]);
+  output.q.segment<kLegJointCount>(firstJointOf(Foot::kRight)) = output.right_leg.q;
+  output.q.segment<kLegJointCount>(firstJointOf(Foot::kLeft)) = output.left_leg.q;
   fk_.update(output.world_T_pelvis, output.q);
   return fk_.comInWorld();
 }
 
-LegIkResult WholeBodyPlacement::solveLeg(Leg leg, const Eigen::Isometry3d& ankle_in_pelvis, double& shortened_m) const {
+LegIkResult WholeBodyPlacement::solveLeg(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis,
+                                         double& shortened_m) const {
   const double full_reach_m = leg_ik_.thighLengthM() + leg_ik_.shankLengthM();
   return leg_ik_.solve(leg, softenReach(ankle_in_pelvis, leg_ik_.hipInPelvis(leg), full_reach_m,
                                         options_.soft_reach_band_m, shortened_m));

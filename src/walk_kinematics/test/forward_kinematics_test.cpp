@@ -57,7 +57,7 @@ TEST_F(ForwardKinematicsTest, PositiveHipRollSwingsTheLegTowardPlusY) {
 }
 
 TEST_F(ForwardKinematicsTest, HipYawTurnsTheFootAboutTheLegAxis) {
-  q_(firstJointOf(Leg::left) + hip_yaw) = 0.2;
+  q_(firstJointOf(Foot::kLeft) + hip_yaw) = 0.2;
   fk_.update(Eigen::Isometry3d::Identity(), q_);
   EXPECT_TRUE(positionOf("l_foot").isApprox(Eigen::Vector3d(0, 0.0975, -0.71), kTolM));
   const double c = std::cos(0.2), s = std::sin(0.2);
@@ -92,10 +92,10 @@ TEST_F(ForwardKinematicsTest, ZeroPoseComMatchesHandSum) {
 TEST_F(ForwardKinematicsTest, LegChainAgreesWithWholeBodyFk) {
   std::mt19937 rng(7);
   for (int sample = 0; sample < 50; ++sample) {
-    q_.head<6>() = test::randomLegJoints(surenaModel(), Leg::right, rng, 0.0);
-    q_.tail<6>() = test::randomLegJoints(surenaModel(), Leg::left, rng, 0.0);
+    q_.head<6>() = test::randomLegJoints(surenaModel(), Foot::kRight, rng, 0.0);
+    q_.tail<6>() = test::randomLegJoints(surenaModel(), Foot::kLeft, rng, 0.0);
     fk_.update(Eigen::Isometry3d::Identity(), q_);
-    for (const Leg leg : {Leg::right, Leg::left}) {
+    for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
       const Eigen::Isometry3d chain = ankleInPelvis(surenaModel().legChain(leg), q_.segment<6>(firstJointOf(leg)));
       EXPECT_TRUE(chain.isApprox(fk_.worldPose(surenaModel().footFrame(leg)), 1e-12));
     }
@@ -106,7 +106,7 @@ TEST(LegJacobian, MatchesCentralFiniteDifferences) {
   constexpr double kStep = 1e-6;
   constexpr double kTol = 1e-7;  // central differences: O(h^2) truncation plus round-off ~1e-10
   std::mt19937 rng(11);
-  for (const Leg leg : {Leg::right, Leg::left}) {
+  for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
     const LegChain& chain = surenaModel().legChain(leg);
     for (int sample = 0; sample < 100; ++sample) {
       const LegJointVector q = test::randomLegJoints(surenaModel(), leg, rng, 0.0);

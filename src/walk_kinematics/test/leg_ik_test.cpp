@@ -18,13 +18,15 @@ double rotationDistance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 
 class LegIkTest : public ::testing::Test {
  protected:
-  Eigen::Isometry3d fk(Leg leg, const LegJointVector& q) const { return ankleInPelvis(surenaModel().legChain(leg), q); }
+  Eigen::Isometry3d fk(Foot leg, const LegJointVector& q) const {
+    return ankleInPelvis(surenaModel().legChain(leg), q);
+  }
   LegIk ik_{surenaModel()};
 };
 
 TEST_F(LegIkTest, RoundTripsThousandRandomConfigurationsPerLeg) {
   std::mt19937 rng(2024);
-  for (const Leg leg : {Leg::right, Leg::left}) {
+  for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
     double worst_m = 0.0, worst_rad = 0.0, worst_q = 0.0;
     for (int sample = 0; sample < 1000; ++sample) {
       const LegJointVector q_true = test::randomLegJoints(surenaModel(), leg, rng, 1e-4);
@@ -46,7 +48,7 @@ TEST_F(LegIkTest, RoundTripsThousandRandomConfigurationsPerLeg) {
 TEST_F(LegIkTest, ChoosesTheKneePositiveBranch) {
   LegJointVector q;
   q << 0.0, 0.0, -0.4, 0.8, -0.4, 0.0;
-  const LegIkResult result = ik_.solve(Leg::left, fk(Leg::left, q));
+  const LegIkResult result = ik_.solve(Foot::kLeft, fk(Foot::kLeft, q));
   ASSERT_EQ(result.status, LegIkStatus::ok);
   EXPECT_NEAR(result.q(knee), 0.8, 1e-9);
   EXPECT_NEAR(result.q(hip_pitch), -0.4, 1e-9);
@@ -55,7 +57,7 @@ TEST_F(LegIkTest, ChoosesTheKneePositiveBranch) {
 TEST_F(LegIkTest, TooFarIsUnreachable) {
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   target.translation() << 0.0, -0.0975, -0.75;  // 0.04 m beyond the 0.71 m straight leg
-  const LegIkResult result = ik_.solve(Leg::right, target);
+  const LegIkResult result = ik_.solve(Foot::kRight, target);
   EXPECT_EQ(result.status, LegIkStatus::unreachable);
   EXPECT_EQ(result.joint, -1);
   EXPECT_NEAR(result.q(knee), 0.0, 1e-12);  // best effort: straight leg pointing at the target
@@ -65,17 +67,17 @@ TEST_F(LegIkTest, TooFarIsUnreachable) {
 TEST_F(LegIkTest, TooCloseIsUnreachable) {
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   target.translation() << 0.0, 0.0975, -0.005;  // closer than |thigh - shank| = 0.01 m
-  EXPECT_EQ(ik_.solve(Leg::left, target).status, LegIkStatus::unreachable);
+  EXPECT_EQ(ik_.solve(Foot::kLeft, target).status, LegIkStatus::unreachable);
 }
 
 TEST_F(LegIkTest, StraightLegAtFullReachIsOk) {
-  const LegIkResult result = ik_.solve(Leg::right, fk(Leg::right, LegJointVector::Zero()));
+  const LegIkResult result = ik_.solve(Foot::kRight, fk(Foot::kRight, LegJointVector::Zero()));
   EXPECT_EQ(result.status, LegIkStatus::ok);
   EXPECT_LT(result.q.cwiseAbs().maxCoeff(), 1e-6);
 }
 
 struct LimitCase {
-  Leg leg;
+  Foot leg;
   LegJoint joint;
   double angle_rad;
 };
@@ -95,28 +97,28 @@ TEST_P(LegIkLimitTest, ViolationIsReportedAndNotClamped) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OutOfRange, LegIkLimitTest,
-                         ::testing::Values(LimitCase{Leg::right, hip_yaw, 0.30},      // right yaw upper 9.6 deg
-                                           LimitCase{Leg::left, hip_yaw, -0.30},      // left mirrored: lower -9.6 deg
-                                           LimitCase{Leg::right, hip_roll, 0.30},     // right roll upper 11.7 deg
-                                           LimitCase{Leg::left, hip_roll, -0.30},     // left roll lower -11.7 deg
-                                           LimitCase{Leg::right, hip_pitch, -0.70},   // lower -30.5 deg
-                                           LimitCase{Leg::left, knee, 1.60},          // upper 83.5 deg
-                                           LimitCase{Leg::right, ankle_pitch, 0.80},  // upper 40 deg
-                                           LimitCase{Leg::left, ankle_roll,
+                         ::testing::Values(LimitCase{Foot::kRight, hip_yaw, 0.30},      // right yaw upper 9.6 deg
+                                           LimitCase{Foot::kLeft, hip_yaw, -0.30},      // left mirrored: lower -9.6 deg
+                                           LimitCase{Foot::kRight, hip_roll, 0.30},     // right roll upper 11.7 deg
+                                           LimitCase{Foot::kLeft, hip_roll, -0.30},     // left roll lower -11.7 deg
+                                           LimitCase{Foot::kRight, hip_pitch, -0.70},   // lower -30.5 deg
+                                           LimitCase{Foot::kLeft, knee, 1.60},          // upper 83.5 deg
+                                           LimitCase{Foot::kRight, ankle_pitch, 0.80},  // upper 40 deg
+                                           LimitCase{Foot::kLeft, ankle_roll,
                                                      0.40}));  // left ankle roll upper 19 deg (mirrored)
 
 TEST_F(LegIkTest, MirroredRangesAcceptTheLeftCounterpart) {
   LegJointVector q;
   q << 0.25, 0.5, -0.3, 0.6, -0.3, 0.35;  // beyond the right leg's yaw, roll and ankle-roll upper limits
-  EXPECT_EQ(ik_.solve(Leg::left, fk(Leg::left, q)).status, LegIkStatus::ok);
-  EXPECT_EQ(ik_.solve(Leg::right, fk(Leg::right, q)).status, LegIkStatus::joint_limit);
+  EXPECT_EQ(ik_.solve(Foot::kLeft, fk(Foot::kLeft, q)).status, LegIkStatus::ok);
+  EXPECT_EQ(ik_.solve(Foot::kRight, fk(Foot::kRight, q)).status, LegIkStatus::joint_limit);
 }
 
 TEST_F(LegIkTest, JointExactlyAtItsLimitIsOk) {
   const JointLimits& yaw = surenaModel().jointLimits(hip_yaw);
   LegJointVector q;
   q << yaw.upper_rad, 0.0, -0.3, 0.6, -0.3, 0.0;
-  const LegIkResult result = ik_.solve(Leg::right, fk(Leg::right, q));
+  const LegIkResult result = ik_.solve(Foot::kRight, fk(Foot::kRight, q));
   EXPECT_EQ(result.status, LegIkStatus::ok);
   EXPECT_NEAR(result.q(hip_yaw), yaw.upper_rad, 1e-9);
 }

@@ -56,7 +56,7 @@ TEST(RobotModel, JointsAreInConventionOrderOnTheExpectedLinks) {
     EXPECT_EQ(child.name, prefix + children[j % kLegJointCount]);
     EXPECT_TRUE(child.axis_in_joint.isApprox(axes[j % kLegJointCount], 1e-12)) << child.name;
   }
-  EXPECT_EQ(model.frame(model.footFrame(Leg::left)).name, "l_foot");
+  EXPECT_EQ(model.frame(model.footFrame(Foot::kLeft)).name, "l_foot");
 }
 
 TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
@@ -95,7 +95,7 @@ TEST(RobotModel, FixedFramesSitWhereTheConventionsSay) {
       {"sole", {0.0, 0.0, -0.055}},         {"ft", {0.0, 0.0, 0.0}},
       {"bump_A", {0.165, 0.075, -0.055}},   {"bump_B", {0.165, -0.075, -0.055}},
       {"bump_C", {-0.085, -0.075, -0.055}}, {"bump_D", {-0.085, 0.075, -0.055}}};
-  for (const Leg leg : {Leg::right, Leg::left}) {
+  for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
     for (const auto& [name, position] : in_foot) {
       const Frame& frame = model.frame(model.requireFrame(std::string(prefixOf(leg)) + name));
       EXPECT_EQ(frame.parent, model.footFrame(leg)) << frame.name;

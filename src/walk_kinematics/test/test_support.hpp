@@ -15,7 +15,7 @@ inline const RobotModel& surenaModel() {
 }
 
 /// Uniform sample of a leg's joints, `margin_rad` inside every limit.
-inline LegJointVector randomLegJoints(const RobotModel& model, Leg leg, std::mt19937& rng, double margin_rad) {
+inline LegJointVector randomLegJoints(const RobotModel& model, Foot leg, std::mt19937& rng, double margin_rad) {
   LegJointVector q;
   for (int k = 0; k < kLegJointCount; ++k) {
     const JointLimits& limits = model.jointLimits(firstJointOf(leg) + k);

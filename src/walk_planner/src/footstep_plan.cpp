@@ -3,7 +3,7 @@
 namespace walk_planner {
 
 namespace {
-double lateral_sign(Foot foot) { return foot == Foot::left ? 1.0 : -1.0; }
+double lateral_sign(Foot foot) { return foot == Foot::kLeft ? 1.0 : -1.0; }
 }  // namespace
 
 FootstepPlan::FootstepPlan(const GaitConfig& config)
@@ -29,7 +29,7 @@ Eigen::Vector2d FootstepPlan::foot_before_step_xy(std::size_t index, Foot foot) 
 
 Eigen::Vector2d FootstepPlan::final_midpoint_xy() const {
   const std::size_t end = steps_.size();
-  return 0.5 * (foot_before_step_xy(end, Foot::left) + foot_before_step_xy(end, Foot::right));
+  return 0.5 * (foot_before_step_xy(end, Foot::kLeft) + foot_before_step_xy(end, Foot::kRight));
 }
 
 void FootstepPlan::regenerate_from(std::size_t first_step, double step_length_m, bool stop) {
@@ -42,8 +42,8 @@ void FootstepPlan::regenerate_from(std::size_t first_step, double step_length_m,
   Eigen::Vector2d right_xy(0.0, -0.5 * step_width_m_);
   Foot swing = first_swing_;
   if (!first_build) {
-    left_xy = foot_before_step_xy(first_step, Foot::left);
-    right_xy = foot_before_step_xy(first_step, Foot::right);
+    left_xy = foot_before_step_xy(first_step, Foot::kLeft);
+    right_xy = foot_before_step_xy(first_step, Foot::kRight);
     swing = steps_[first_step].swing_foot;
   }
   const std::size_t total = stop ? first_step + 1 : planned_steps_;
@@ -53,8 +53,8 @@ void FootstepPlan::regenerate_from(std::size_t first_step, double step_length_m,
     const double length_m = index == 0 ? first_step_fraction_ * step_length_m : step_length_m;
     const Footstep step = next_step(left_xy, right_xy, swing, length_m, index + 1 == total);
     steps_.push_back(step);
-    (swing == Foot::left ? left_xy : right_xy) = step.swing_to_xy;
-    swing = other_foot(swing);
+    (swing == Foot::kLeft ? left_xy : right_xy) = step.swing_to_xy;
+    swing = other(swing);
   }
 }
 
@@ -62,8 +62,8 @@ Footstep FootstepPlan::next_step(const Eigen::Vector2d& left_xy, const Eigen::Ve
                                  double step_length_m, bool is_final) const {
   Footstep step;
   step.swing_foot = swing;
-  step.swing_from_xy = swing == Foot::left ? left_xy : right_xy;
-  step.stance_xy = swing == Foot::left ? right_xy : left_xy;
+  step.swing_from_xy = swing == Foot::kLeft ? left_xy : right_xy;
+  step.stance_xy = swing == Foot::kLeft ? right_xy : left_xy;
   step.is_final = is_final;
   const double forward_m = is_final ? 0.0 : step_length_m;
   step.swing_to_xy = step.stance_xy + Eigen::Vector2d(forward_m, lateral_sign(swing) * step_width_m_);

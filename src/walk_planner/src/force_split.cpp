@@ -5,11 +5,11 @@
 namespace walk_planner {
 
 VerticalForces ForceSplit::split(const Eigen::Vector2d& zmp_xy, const Eigen::Vector2d& left_ankle_xy,
-                                 const Eigen::Vector2d& right_ankle_xy, SupportFoot support) const {
+                                 const Eigen::Vector2d& right_ankle_xy, Support support) const {
   double share = 0.5;
-  if (support == SupportFoot::left) {
+  if (support == Support::kLeftFoot) {
     share = 1.0;
-  } else if (support == SupportFoot::right) {
+  } else if (support == Support::kRightFoot) {
     share = 0.0;
   } else {
     const Eigen::Vector2d right_to_left = left_ankle_xy - right_ankle_xy;

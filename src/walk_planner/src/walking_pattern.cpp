@@ -62,22 +62,22 @@ void WalkingPattern::fill_phase(const DcmSegment& segment, double t_s, GaitSampl
   switch (segment.tag.kind) {
     case SegmentKind::standing: {
       const bool before_walk = segment.tag.step_index == 0;
-      out.support = SupportFoot::both;
+      out.support = Support::kDouble;
       out.walking_finished = started_ && !before_walk;
-      out.phase = before_walk && t_s < height_.duration_s() ? GaitPhase::lowering : GaitPhase::standing;
+      out.phase = before_walk && t_s < height_.duration_s() ? PatternPhase::lowering : PatternPhase::standing;
       out.phase_progress =
-          out.phase == GaitPhase::lowering ? t_s / height_.duration_s() : (out.walking_finished ? 1.0 : 0.0);
+          out.phase == PatternPhase::lowering ? t_s / height_.duration_s() : (out.walking_finished ? 1.0 : 0.0);
       return;
     }
     case SegmentKind::double_support:
-      out.phase = GaitPhase::double_support;
-      out.support = SupportFoot::both;
+      out.phase = PatternPhase::double_support;
+      out.support = Support::kDouble;
       break;
     case SegmentKind::single_support:
-      out.phase = GaitPhase::single_support;
-      out.support = footsteps_.step(static_cast<std::size_t>(segment.tag.step_index)).swing_foot == Foot::left
-                        ? SupportFoot::right
-                        : SupportFoot::left;
+      out.phase = PatternPhase::single_support;
+      out.support = footsteps_.step(static_cast<std::size_t>(segment.tag.step_index)).swing_foot == Foot::kLeft
+                        ? Support::kRightFoot
+                        : Support::kLeftFoot;
       break;
   }
   out.phase_progress = std::clamp((t_s - segment.begin_s) / duration_s, 0.0, 1.0);
@@ -95,18 +95,18 @@ void WalkingPattern::fill_feet(const DcmSegment& segment, double t_s, GaitSample
     const Footstep& step = footsteps_.step(step_index);
     const SwingFoot swing(step.swing_from_xy, step.swing_to_xy, config_.swing_height_m,
                           segment.end_s - segment.begin_s);
-    FootMotion& swing_motion = step.swing_foot == Foot::left ? left : right;
-    FootMotion& stance_motion = step.swing_foot == Foot::left ? right : left;
+    FootMotion& swing_motion = step.swing_foot == Foot::kLeft ? left : right;
+    FootMotion& stance_motion = step.swing_foot == Foot::kLeft ? right : left;
     swing_motion = swing.at(t_s - segment.begin_s);
     stance_motion.position << step.stance_xy, 0.0;
-    (step.swing_foot == Foot::left ? left_pitch : right_pitch) = heel.swing_pitch_rad(progress);
+    (step.swing_foot == Foot::kLeft ? left_pitch : right_pitch) = heel.swing_pitch_rad(progress);
   } else {
-    left.position << footsteps_.foot_before_step_xy(step_index, Foot::left), 0.0;
-    right.position << footsteps_.foot_before_step_xy(step_index, Foot::right), 0.0;
+    left.position << footsteps_.foot_before_step_xy(step_index, Foot::kLeft), 0.0;
+    right.position << footsteps_.foot_before_step_xy(step_index, Foot::kRight), 0.0;
     // Between two steps: the foot that has just landed rolls flat about its heel.
     if (segment.tag.kind == SegmentKind::double_support && step_index > 0) {
       const Foot landed = footsteps_.step(step_index - 1).swing_foot;
-      (landed == Foot::left ? left_pitch : right_pitch) = heel.landing_pitch_rad(progress);
+      (landed == Foot::kLeft ? left_pitch : right_pitch) = heel.landing_pitch_rad(progress);
     }
   }
   const Eigen::Vector3d sole_to_ankle(0.0, 0.0, config_.ankle_height_m);
@@ -167,7 +167,7 @@ CommandStatus WalkingPattern::set_step_length(double now_s, double step_length_m
 }
 
 Eigen::Vector2d WalkingPattern::initial_midpoint_xy() const {
-  return 0.5 * (footsteps_.foot_before_step_xy(0, Foot::left) + footsteps_.foot_before_step_xy(0, Foot::right));
+  return 0.5 * (footsteps_.foot_before_step_xy(0, Foot::kLeft) + footsteps_.foot_before_step_xy(0, Foot::kRight));
 }
 
 WalkingPattern::ReplanPoint WalkingPattern::replan_point(double now_s) const {

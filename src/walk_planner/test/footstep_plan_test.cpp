@@ -13,8 +13,8 @@ TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
   ASSERT_EQ(plan.size(), 10u);
   for (std::size_t k = 0; k < plan.size(); ++k) {
     const Footstep& step = plan.step(k);
-    EXPECT_EQ(step.swing_foot, k % 2 == 0 ? Foot::left : Foot::right) << "step " << k;
-    const double lateral_m = step.swing_foot == Foot::left ? config.step_width_m : -config.step_width_m;
+    EXPECT_EQ(step.swing_foot, k % 2 == 0 ? Foot::kLeft : Foot::kRight) << "step " << k;
+    const double lateral_m = step.swing_foot == Foot::kLeft ? config.step_width_m : -config.step_width_m;
     EXPECT_NEAR(step.swing_to_xy.y() - step.stance_xy.y(), lateral_m, kTol_m) << "step " << k;
     const double forward_m = k + 1 == plan.size() ? 0.0 : config.step_length_m;
     EXPECT_NEAR(step.swing_to_xy.x() - step.stance_xy.x(), forward_m, kTol_m) << "step " << k;
@@ -24,8 +24,8 @@ TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
   EXPECT_NEAR(plan.step(0).swing_from_xy.x(), 0.0, kTol_m);
   EXPECT_NEAR(plan.step(0).swing_from_xy.y(), 0.5 * config.step_width_m, kTol_m);
   EXPECT_NEAR(plan.step(0).stance_xy.y(), -0.5 * config.step_width_m, kTol_m);
-  const Eigen::Vector2d left = plan.foot_before_step_xy(plan.size(), Foot::left);
-  const Eigen::Vector2d right = plan.foot_before_step_xy(plan.size(), Foot::right);
+  const Eigen::Vector2d left = plan.foot_before_step_xy(plan.size(), Foot::kLeft);
+  const Eigen::Vector2d right = plan.foot_before_step_xy(plan.size(), Foot::kRight);
   EXPECT_NEAR(left.x(), 9 * config.step_length_m, kTol_m);
   EXPECT_NEAR(right.x(), 9 * config.step_length_m, kTol_m);
   EXPECT_NEAR(left.y() - right.y(), config.step_width_m, kTol_m);
@@ -60,9 +60,9 @@ TEST(FootstepPlan, EachStepStartsWhereThePreviousLeftTheFeet) {
 
 TEST(FootstepPlan, RightFirstSwingMirrorsTheStart) {
   GaitConfig config;
-  config.first_swing = Foot::right;
+  config.first_swing = Foot::kRight;
   const FootstepPlan plan(config);
-  EXPECT_EQ(plan.step(0).swing_foot, Foot::right);
+  EXPECT_EQ(plan.step(0).swing_foot, Foot::kRight);
   EXPECT_NEAR(plan.step(0).stance_xy.y(), 0.5 * config.step_width_m, kTol_m);
 }
 

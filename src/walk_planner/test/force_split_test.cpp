@@ -15,7 +15,7 @@ TEST(ForceSplit, SharesFollowTheZmpAlongTheAnkleLineAndSumToWeight) {
   const ForceSplit split(kMass_kg, kG);
   for (const double alpha : {0.0, 0.2, 0.5, 0.77, 1.0}) {
     const Eigen::Vector2d zmp = kRight + alpha * (kLeft - kRight);
-    const VerticalForces f = split.split(zmp, kLeft, kRight, SupportFoot::both);
+    const VerticalForces f = split.split(zmp, kLeft, kRight, Support::kDouble);
     EXPECT_NEAR(f.left_share, alpha, 1e-12);
     EXPECT_NEAR(f.left_n, alpha * kMass_kg * kG, kTol_n);
     EXPECT_NEAR(f.left_n + f.right_n, kMass_kg * kG, kTol_n);
@@ -27,15 +27,15 @@ TEST(ForceSplit, OffLineZmpUsesItsProjection) {
   const Eigen::Vector2d line = kLeft - kRight;
   const Eigen::Vector2d normal(-line.y(), line.x());
   const Eigen::Vector2d zmp = kRight + 0.3 * line + 0.2 * normal;
-  EXPECT_NEAR(split.split(zmp, kLeft, kRight, SupportFoot::both).left_share, 0.3, 1e-12);
+  EXPECT_NEAR(split.split(zmp, kLeft, kRight, Support::kDouble).left_share, 0.3, 1e-12);
 }
 
 TEST(ForceSplit, ClampsOutsideTheAnkles) {
   const ForceSplit split(kMass_kg, kG);
-  const VerticalForces beyond_left = split.split(kLeft + (kLeft - kRight), kLeft, kRight, SupportFoot::both);
+  const VerticalForces beyond_left = split.split(kLeft + (kLeft - kRight), kLeft, kRight, Support::kDouble);
   EXPECT_DOUBLE_EQ(beyond_left.left_share, 1.0);
   EXPECT_NEAR(beyond_left.right_n, 0.0, kTol_n);
-  const VerticalForces beyond_right = split.split(kRight - (kLeft - kRight), kLeft, kRight, SupportFoot::both);
+  const VerticalForces beyond_right = split.split(kRight - (kLeft - kRight), kLeft, kRight, Support::kDouble);
   EXPECT_DOUBLE_EQ(beyond_right.left_share, 0.0);
   EXPECT_NEAR(beyond_right.right_n, kMass_kg * kG, kTol_n);
 }
@@ -43,10 +43,10 @@ TEST(ForceSplit, ClampsOutsideTheAnkles) {
 TEST(ForceSplit, StanceFootTakesAllInSingleSupport) {
   const ForceSplit split(kMass_kg, kG);
   const Eigen::Vector2d middle = 0.5 * (kLeft + kRight);
-  EXPECT_NEAR(split.split(middle, kLeft, kRight, SupportFoot::left).left_n, kMass_kg * kG, kTol_n);
-  EXPECT_NEAR(split.split(middle, kLeft, kRight, SupportFoot::left).right_n, 0.0, kTol_n);
-  EXPECT_NEAR(split.split(middle, kLeft, kRight, SupportFoot::right).right_n, kMass_kg * kG, kTol_n);
-  EXPECT_NEAR(split.split(middle, kLeft, kRight, SupportFoot::right).left_n, 0.0, kTol_n);
+  EXPECT_NEAR(split.split(middle, kLeft, kRight, Support::kLeftFoot).left_n, kMass_kg * kG, kTol_n);
+  EXPECT_NEAR(split.split(middle, kLeft, kRight, Support::kLeftFoot).right_n, 0.0, kTol_n);
+  EXPECT_NEAR(split.split(middle, kLeft, kRight, Support::kRightFoot).right_n, kMass_kg * kG, kTol_n);
+  EXPECT_NEAR(split.split(middle, kLeft, kRight, Support::kRightFoot).left_n, 0.0, kTol_n);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ TEST(GaitConfig, DefaultsAreValidAndMatchTheAuthorsGait) {
   EXPECT_DOUBLE_EQ(config.step_time_s, 0.9);
   EXPECT_DOUBLE_EQ(config.double_support_s, 0.1);
   EXPECT_EQ(config.num_steps, 10);
-  EXPECT_EQ(config.first_swing, Foot::left);
+  EXPECT_EQ(config.first_swing, Foot::kLeft);
   EXPECT_DOUBLE_EQ(config.com_height_m, 0.68);
   EXPECT_DOUBLE_EQ(config.initial_com_height_m, 0.71);
   EXPECT_DOUBLE_EQ(config.total_mass_kg, 43.8);

@@ -17,7 +17,7 @@ TEST(PlannerMessages, GaitConfigFromYamlWithValidation) {
   const auto c = gait_config_from(gait_yaml("{step_length_m: 0.2, num_steps: 4, first_swing: right}"));
   EXPECT_DOUBLE_EQ(c.step_length_m, 0.2);
   EXPECT_EQ(c.num_steps, 4);
-  EXPECT_EQ(c.first_swing, Foot::right);
+  EXPECT_EQ(c.first_swing, Foot::kRight);
   EXPECT_THROW(gait_config_from(gait_yaml("{step_time_s: 0.5, double_support_s: 0.6}")), walk::config::ConfigError);
   EXPECT_THROW(gait_config_from(gait_yaml("{step_lenght_m: 0.2}")), walk::config::ConfigError);
 }
@@ -33,7 +33,7 @@ TEST(PlannerMessages, ReferenceCarriesFeetPhaseAndForcesInWireOrder) {
   for (double t = 0.0; t < 6.0; t += 0.005) {
     const auto s = pattern.sample(t);
     to_message(s, 7, t, m);
-    if (s.phase == GaitPhase::single_support && s.left_ankle.velocity.z() < 0.0) {
+    if (s.phase == PatternPhase::single_support && s.left_ankle.velocity.z() < 0.0) {
       EXPECT_EQ(m.phase(), walk::msg::PHASE_SINGLE_SUPPORT);
       EXPECT_EQ(m.support(), walk::msg::SUPPORT_RIGHT);
       EXPECT_EQ(m.swing_descending(), 1u);

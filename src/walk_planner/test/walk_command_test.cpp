@@ -93,7 +93,7 @@ TEST(WalkCommand, StepLengthChangeInDoubleSupportSparesTheStepBeingEntered) {
   const WalkingPattern before = walking();
   WalkingPattern after = before;
   const double now_s = before.timeline().single_support_end_s(2) + 0.05;  // transfer into step 3
-  ASSERT_EQ(after.sample(now_s).phase, GaitPhase::double_support);
+  ASSERT_EQ(after.sample(now_s).phase, PatternPhase::double_support);
   ASSERT_EQ(after.set_step_length(now_s, 0.3), CommandStatus::accepted);
   expect_identical_on(before, after, 0.0, before.timeline().single_support_end_s(3));
   EXPECT_EQ(after.footsteps().step(3).swing_to_xy, before.footsteps().step(3).swing_to_xy);
@@ -164,10 +164,10 @@ TEST(WalkCommand, StopBeforeTheWalkBeginsCancelsIt) {
   ASSERT_EQ(pattern.stop(1.0), CommandStatus::accepted);
   EXPECT_FALSE(pattern.has_started());
   EXPECT_EQ(pattern.sample(1.0).com_position, before.com_position);
-  EXPECT_EQ(pattern.sample(4.0).phase, GaitPhase::standing);
+  EXPECT_EQ(pattern.sample(4.0).phase, PatternPhase::standing);
   EXPECT_FALSE(pattern.sample(4.0).walking_finished);
   EXPECT_EQ(pattern.start(5.0), CommandStatus::accepted);
-  EXPECT_EQ(pattern.sample(5.1).phase, GaitPhase::double_support);
+  EXPECT_EQ(pattern.sample(5.1).phase, PatternPhase::double_support);
 }
 
 TEST(WalkCommand, RepeatedCommandsEveryStepStayContinuous) {

@@ -44,11 +44,11 @@ TEST_P(SampledWalk, ZmpStaysInTheStanceSoleAndStepsAreSmall) {
     const GaitSample s = pattern.sample(t);
     const Eigen::Vector2d left = s.left_ankle.position.head<2>();
     const Eigen::Vector2d right = s.right_ankle.position.head<2>();
-    if (s.phase == GaitPhase::single_support) {
+    if (s.phase == PatternPhase::single_support) {
       ++single_support_samples;
-      const Eigen::Vector2d stance = s.support == SupportFoot::left ? left : right;
+      const Eigen::Vector2d stance = s.support == Support::kLeftFoot ? left : right;
       ASSERT_TRUE(inside_sole(s.zmp_xy, stance)) << "t = " << t << " zmp " << s.zmp_xy.transpose();
-      const AnklePose& stance_ankle = s.support == SupportFoot::left ? s.left_ankle : s.right_ankle;
+      const AnklePose& stance_ankle = s.support == Support::kLeftFoot ? s.left_ankle : s.right_ankle;
       ASSERT_NEAR(stance_ankle.position.z(), pattern.config().ankle_height_m, 1e-12);
       ASSERT_LT(stance_ankle.velocity.norm(), 1e-12);
     } else {
@@ -69,21 +69,21 @@ INSTANTIATE_TEST_SUITE_P(At200HzAnd1kHz, SampledWalk, ::testing::Values(0.005, 0
 TEST(WalkingPattern, PhasesFollowTheFootstepsInOrder) {
   const WalkingPattern pattern = walking();
   const StepTimeline& timeline = pattern.timeline();
-  EXPECT_EQ(pattern.sample(0.5).phase, GaitPhase::lowering);
-  EXPECT_EQ(pattern.sample(timeline.walk_start_s() + 0.01).phase, GaitPhase::double_support);
+  EXPECT_EQ(pattern.sample(0.5).phase, PatternPhase::lowering);
+  EXPECT_EQ(pattern.sample(timeline.walk_start_s() + 0.01).phase, PatternPhase::double_support);
   for (std::size_t k = 0; k < pattern.footsteps().size(); ++k) {
     const double mid_s = 0.5 * (timeline.single_support_begin_s(k) + timeline.single_support_end_s(k));
     const GaitSample s = pattern.sample(mid_s);
-    EXPECT_EQ(s.phase, GaitPhase::single_support) << k;
+    EXPECT_EQ(s.phase, PatternPhase::single_support) << k;
     EXPECT_EQ(s.step_index, static_cast<int>(k));
     EXPECT_NEAR(s.phase_progress, 0.5, 1e-9);
-    const SupportFoot expected = k % 2 == 0 ? SupportFoot::right : SupportFoot::left;  // left swings first
+    const Support expected = k % 2 == 0 ? Support::kRightFoot : Support::kLeftFoot;  // left swings first
     EXPECT_EQ(s.support, expected) << k;
-    const AnklePose& swing = expected == SupportFoot::right ? s.left_ankle : s.right_ankle;
+    const AnklePose& swing = expected == Support::kRightFoot ? s.left_ankle : s.right_ankle;
     EXPECT_NEAR(swing.position.z(), pattern.config().ankle_height_m + pattern.config().swing_height_m, 1e-12);
     const GaitSample transfer = pattern.sample(timeline.single_support_end_s(k) + 0.05);
-    EXPECT_EQ(transfer.phase, GaitPhase::double_support) << k;
-    EXPECT_EQ(transfer.support, SupportFoot::both);
+    EXPECT_EQ(transfer.phase, PatternPhase::double_support) << k;
+    EXPECT_EQ(transfer.support, Support::kDouble);
   }
 }
 
@@ -91,7 +91,7 @@ TEST(WalkingPattern, SwingFootLeavesAndLandsWithZeroVelocity) {
   const WalkingPattern pattern = walking();
   const StepTimeline& timeline = pattern.timeline();
   for (std::size_t k = 0; k < pattern.footsteps().size(); ++k) {
-    const bool left_swings = pattern.footsteps().step(k).swing_foot == Foot::left;
+    const bool left_swings = pattern.footsteps().step(k).swing_foot == Foot::kLeft;
     for (const double t : {timeline.single_support_begin_s(k), timeline.single_support_end_s(k)}) {
       for (const double side : {-1e-6, 1e-6}) {
         const GaitSample s = pattern.sample(t + side);
@@ -116,7 +116,7 @@ TEST(WalkingPattern, LowersTheComSmoothlyBeforeWalking) {
   EXPECT_NEAR(pattern.sample(c.com_lowering_s).com_velocity.z(), 0.0, 1e-12);
   EXPECT_LT(pattern.sample(0.5 * c.com_lowering_s).com_velocity.z(), 0.0);
   const GaitSample standing = pattern.sample(30.0);
-  EXPECT_EQ(standing.phase, GaitPhase::standing);
+  EXPECT_EQ(standing.phase, PatternPhase::standing);
   EXPECT_FALSE(standing.walking_finished);
   EXPECT_LT(standing.com_position.head<2>().norm(), 1e-12);  // between the feet at x = 0, y = 0
   EXPECT_NEAR(standing.desired_forces.left_n, standing.desired_forces.right_n, 1e-9);
@@ -126,8 +126,8 @@ TEST(WalkingPattern, WalkBeginsWhenStartedAfterTheLowering) {
   WalkingPattern pattern{GaitConfig{}};
   EXPECT_EQ(pattern.start(3.0), CommandStatus::accepted);
   EXPECT_DOUBLE_EQ(pattern.timeline().walk_start_s(), 3.0);
-  EXPECT_EQ(pattern.sample(2.99).phase, GaitPhase::standing);
-  EXPECT_EQ(pattern.sample(3.01).phase, GaitPhase::double_support);
+  EXPECT_EQ(pattern.sample(2.99).phase, PatternPhase::standing);
+  EXPECT_EQ(pattern.sample(3.01).phase, PatternPhase::double_support);
   WalkingPattern early{GaitConfig{}};
   early.start(0.5);  // during the lowering: walking waits for its end
   EXPECT_DOUBLE_EQ(early.timeline().walk_start_s(), early.config().com_lowering_s);
@@ -139,7 +139,7 @@ TEST(WalkingPattern, EndsAtRestBetweenTheFeet) {
   for (const double after_s : {0.0, 0.5, 5.0}) {
     const GaitSample s = pattern.sample(pattern.dcm_planner().motion_end_s() + after_s);
     EXPECT_TRUE(s.walking_finished);
-    EXPECT_EQ(s.phase, GaitPhase::standing);
+    EXPECT_EQ(s.phase, PatternPhase::standing);
     EXPECT_LT((s.com_position.head<2>() - middle).norm(), 1e-6);
     EXPECT_LT(s.com_velocity.norm(), 1e-6);
     EXPECT_LT((s.dcm_xy - middle).norm(), 1e-6);
@@ -155,12 +155,12 @@ TEST(WalkingPattern, OtherGaitsStayContinuous) {
   config.step_length_m = 0.1;
   config.step_time_s = 1.2;
   config.double_support_s = 0.3;
-  config.first_swing = Foot::right;
+  config.first_swing = Foot::kRight;
   config.num_steps = 3;
   const WalkingPattern pattern = walking(config);
   EXPECT_LT(max_jump_at_boundaries(pattern, test::zmp_of), kPositionJumpTol_m);
   EXPECT_LT(max_jump_at_boundaries(pattern, test::com_of), kPositionJumpTol_m);
-  EXPECT_EQ(pattern.sample(pattern.timeline().single_support_begin_s(0) + 0.1).support, SupportFoot::left);
+  EXPECT_EQ(pattern.sample(pattern.timeline().single_support_begin_s(0) + 0.1).support, Support::kLeftFoot);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 namespace walk_sim::node {
 namespace {
 
-using walk_kinematics::Leg;
+using walk_kinematics::Foot;
 
 class InitialPose : public ::testing::Test {
  protected:
@@ -36,11 +36,11 @@ TEST_F(InitialPose, KinematicsStandsAtThePlannedCoMHeightWithFeetFlat) {
   for (const auto& sole : {right_sole, left_sole}) {
     EXPECT_LT(Eigen::AngleAxisd(sole.rotation()).angle(), 1e-9) << "sole parallel to the pelvis (flat)";
   }
-  const double left_y = fk.worldPose(model.footFrame(Leg::left)).translation().y();
-  const double right_y = fk.worldPose(model.footFrame(Leg::right)).translation().y();
+  const double left_y = fk.worldPose(model.footFrame(Foot::kLeft)).translation().y();
+  const double right_y = fk.worldPose(model.footFrame(Foot::kRight)).translation().y();
   EXPECT_NEAR(left_y - right_y, 0.195, 1e-9);
   // CoM over the support: between the heels (-0.09) and the toes (+0.16) of the ankles.
-  const double com_ahead_of_ankle = fk.comInWorld().x() - fk.worldPose(model.footFrame(Leg::left)).translation().x();
+  const double com_ahead_of_ankle = fk.comInWorld().x() - fk.worldPose(model.footFrame(Foot::kLeft)).translation().x();
   EXPECT_GT(com_ahead_of_ankle, 0.0);
   EXPECT_LT(com_ahead_of_ankle, 0.05);
   const JointRanges ranges = joint_ranges(model);
@@ -61,8 +61,8 @@ TEST_F(InitialPose, WiderStanceRollsTheLegsAndKeepsSolesFlat) {
   walk_kinematics::JointVector qv;
   for (std::size_t j = 0; j < kJointCount; ++j) qv[j] = q[j];
   fk.update(Eigen::Isometry3d::Identity(), qv);
-  EXPECT_NEAR(fk.worldPose(model.footFrame(Leg::left)).translation().y(), 0.125, 1e-9);
-  EXPECT_NEAR(fk.worldPose(model.footFrame(Leg::right)).translation().y(), -0.125, 1e-9);
+  EXPECT_NEAR(fk.worldPose(model.footFrame(Foot::kLeft)).translation().y(), 0.125, 1e-9);
+  EXPECT_NEAR(fk.worldPose(model.footFrame(Foot::kRight)).translation().y(), -0.125, 1e-9);
   EXPECT_GT(std::abs(q[1]), 0.01);
   EXPECT_LT(Eigen::AngleAxisd(fk.worldPose(model.requireFrame("l_sole")).rotation()).angle(), 1e-9);
 }

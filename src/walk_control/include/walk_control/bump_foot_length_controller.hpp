@@ -27,8 +27,8 @@ struct BumpFootLengthParams {
 };
 
 struct BumpFootLengthInput {
-  GaitPhase phase;
-  /// Commanded sole height above the planned ground (planned ankle height minus 0.055 m, including the
+  SupportState support_state;
+  /// Commanded sole height above the planned ground (planned ankle height minus the sole depth, including the
   /// other layers' corrections but not this layer's du) [m].
   PerFoot<double> commanded_sole_height_m{};
   PerFoot<BumpEstimate> bump{};

@@ -1,27 +1,21 @@
 #pragma once
-// Foot indexing and the gait-phase facts the feedback layers need (docs/conventions.md: 0 = right, 1 = left).
+// The stack's foot / support vocabulary (walk_kinematics/foot.hpp: 0 = right, 1 = left) and the support
+// facts the feedback layers need.
 
-#include <array>
-#include <cstddef>
+#include "walk_kinematics/foot.hpp"
 
 namespace walk_control {
 
-enum class Foot : std::size_t { kRight = 0, kLeft = 1 };
+using walk_kinematics::Foot;
+using walk_kinematics::index;
+using walk_kinematics::kFootCount;
+using walk_kinematics::other;
+using walk_kinematics::PerFoot;
+using walk_kinematics::Support;
 
-inline constexpr std::size_t kFootCount = 2;
-
-/// Per-foot values, indexed by Foot (right first, as the joints).
-template <typename T>
-using PerFoot = std::array<T, kFootCount>;
-
-constexpr std::size_t index(Foot foot) { return static_cast<std::size_t>(foot); }
-constexpr Foot other(Foot foot) { return foot == Foot::kRight ? Foot::kLeft : Foot::kRight; }
-
-/// Which foot carries the robot. In single support the other foot is the swing foot.
-enum class Support { kDouble, kRightFoot, kLeftFoot };
-
-/// Phase information from the planner, as the bump layer uses it.
-struct GaitPhase {
+/// The planner's support state, as the bump layer uses it (which foot stands, whether the swing foot
+/// is on its way down).
+struct SupportState {
   Support support = Support::kDouble;
   /// True while the swing foot moves down toward its touchdown (second half of the swing).
   bool swing_descending = false;

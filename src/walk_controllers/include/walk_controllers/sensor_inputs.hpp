@@ -15,7 +15,7 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
 // only above this compression: keep it above the sensor noise and quantisation, or noise alone makes
 // the layers act on a foot in the air) and `min_corners_for_plane`.
 walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg);
-walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference);
+walk_control::SupportState support_state(const walk::msg::GaitReference& reference);
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor);
 // Each foot's F/T centre of pressure on its sole, ankle axes [m], valid where the foot carries at least
 // min_fz_n; the sole lies sole_depth_m below the ankle.

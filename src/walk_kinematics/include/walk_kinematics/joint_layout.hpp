@@ -1,6 +1,8 @@
 #pragma once
 // Joint order and names of the Surena V lower limb (docs/conventions.md, "Joints").
 
+#include "walk_kinematics/foot.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -10,9 +12,6 @@ namespace walk_kinematics {
 
 inline constexpr int kLegJointCount = 6;
 inline constexpr int kJointCount = 12;
-
-/// Foot / leg index, same order as the joints: 0 = right, 1 = left.
-enum class Leg : int { right = 0, left = 1 };
 
 /// Per-leg joint order: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll.
 enum LegJoint : int { hip_yaw = 0, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll };
@@ -25,9 +24,9 @@ inline constexpr std::array<std::string_view, kJointCount> kJointNames = {
     "l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ankle_pitch", "l_ankle_roll"};
 
 /// Index of a leg's first joint in the 12-vector (0 for right, 6 for left).
-constexpr int firstJointOf(Leg leg) { return static_cast<int>(leg) * kLegJointCount; }
+constexpr int firstJointOf(Foot leg) { return static_cast<int>(index(leg)) * kLegJointCount; }
 
 /// Link / frame name prefix of a leg: "r_" or "l_".
-constexpr std::string_view prefixOf(Leg leg) { return leg == Leg::right ? "r_" : "l_"; }
+constexpr std::string_view prefixOf(Foot leg) { return leg == Foot::kRight ? "r_" : "l_"; }
 
 }  // namespace walk_kinematics

@@ -44,11 +44,11 @@ class LegIk {
   explicit LegIk(const RobotModel& model);
   LegIk(const RobotModel& model, const Options& options);
 
-  LegIkResult solve(Leg leg, const Eigen::Isometry3d& ankle_in_pelvis) const;
+  LegIkResult solve(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis) const;
 
   double thighLengthM() const { return thigh_m_; }
   /// The point the hip axes meet (the hip-ankle distance is measured from it), pelvis frame.
-  const Eigen::Vector3d& hipInPelvis(Leg leg) const { return legs_[static_cast<std::size_t>(leg)].hip_in_pelvis; }
+  const Eigen::Vector3d& hipInPelvis(Foot leg) const { return legs_[index(leg)].hip_in_pelvis; }
   double shankLengthM() const { return shank_m_; }
 
  private:

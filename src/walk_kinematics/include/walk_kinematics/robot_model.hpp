@@ -50,9 +50,9 @@ class RobotModel {
   const JointLimits& jointLimits(int joint_index) const { return limits_.at(static_cast<std::size_t>(joint_index)); }
   /// Frame index of the child link of each actuated joint (the link the joint moves).
   int jointChildFrame(int joint_index) const { return joint_child_frame_.at(static_cast<std::size_t>(joint_index)); }
-  const LegChain& legChain(Leg leg) const { return leg_chains_[static_cast<std::size_t>(leg)]; }
+  const LegChain& legChain(Foot leg) const { return leg_chains_[index(leg)]; }
   /// Frame index of the foot link (ankle frame) of a leg.
-  int footFrame(Leg leg) const { return foot_frame_[static_cast<std::size_t>(leg)]; }
+  int footFrame(Foot leg) const { return foot_frame_[index(leg)]; }
   double totalMassKg() const { return total_mass_kg_; }
   const std::string& sourcePath() const { return source_path_; }
 

@@ -59,7 +59,7 @@ class WholeBodyPlacement {
   Eigen::Vector3d evaluate(const PlacementInput& input, const Eigen::Vector3d& pelvis_in_world,
                            PlacementOutput& output);
   void measureNominalStance(const RobotModel& model);
-  LegIkResult solveLeg(Leg leg, const Eigen::Isometry3d& ankle_in_pelvis, double& shortened_m) const;
+  LegIkResult solveLeg(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis, double& shortened_m) const;
 
   Options options_;
   LegIk leg_ik_;

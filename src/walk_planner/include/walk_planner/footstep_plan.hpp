@@ -12,7 +12,7 @@ namespace walk_planner {
 /// One swing of the plan. Positions are horizontal (x, y) in world of the sole/ankle origin; every
 /// foothold is on the nominal ground z = 0 with yaw 0 (walking along +x).
 struct Footstep {
-  Foot swing_foot = Foot::left;
+  Foot swing_foot = Foot::kLeft;
   Eigen::Vector2d swing_from_xy = Eigen::Vector2d::Zero();  ///< swing foot before lift-off
   Eigen::Vector2d swing_to_xy = Eigen::Vector2d::Zero();    ///< swing foot at touchdown
   Eigen::Vector2d stance_xy = Eigen::Vector2d::Zero();      ///< the stance foot, fixed during the step

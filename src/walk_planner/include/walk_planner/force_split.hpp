@@ -2,9 +2,11 @@
 
 #include <Eigen/Core>
 
+#include "walk_kinematics/foot.hpp"
+
 namespace walk_planner {
 
-enum class SupportFoot { both, left, right };
+using walk_kinematics::Support;
 
 /// Desired vertical foot forces [N] and the share of the left foot.
 struct VerticalForces {
@@ -22,7 +24,7 @@ class ForceSplit {
   ForceSplit(double total_mass_kg, double gravity_mps2) : weight_n_(total_mass_kg * gravity_mps2) {}
 
   VerticalForces split(const Eigen::Vector2d& zmp_xy, const Eigen::Vector2d& left_ankle_xy,
-                       const Eigen::Vector2d& right_ankle_xy, SupportFoot support) const;
+                       const Eigen::Vector2d& right_ankle_xy, Support support) const;
 
   double weight_n() const { return weight_n_; }
 

@@ -1,13 +1,14 @@
 #pragma once
 
+#include "walk_kinematics/foot.hpp"
+
 #include <optional>
 #include <string>
 
 namespace walk_planner {
 
-enum class Foot { left, right };
-
-inline Foot other_foot(Foot foot) { return foot == Foot::left ? Foot::right : Foot::left; }
+using walk_kinematics::Foot;
+using walk_kinematics::other;
 
 /// Every parameter of the walking pattern. Plain data; check it with validate() before use.
 /// Units are SI unless the name says otherwise. Defaults are the authors' gait (design brief, sec. 2).
@@ -21,7 +22,7 @@ struct GaitConfig {
   double step_time_s = 0.9;            ///< one step = single support + double support [s]
   double double_support_s = 0.1;       ///< double support between two steps [s], 0 < ds < step_time_s
   int num_steps = 10;                  ///< swings, including the final side-by-side step, 1..kMaxSteps
-  Foot first_swing = Foot::left;       ///< foot that swings first
+  Foot first_swing = Foot::kLeft;      ///< foot that swings first
   double com_height_m = 0.68;          ///< constant CoM height while walking (sets omega) [m]
   double initial_com_height_m = 0.71;  ///< CoM height at t = 0, lowered before walking [m]
   double com_lowering_s = 2.0;         ///< duration of the CoM lowering, from t = 0 [s]

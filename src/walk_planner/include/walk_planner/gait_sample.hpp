@@ -6,11 +6,11 @@
 
 namespace walk_planner {
 
-enum class GaitPhase {
+enum class PatternPhase {
   lowering,        ///< CoM lowering from the initial height, before walking (both feet)
   standing,        ///< still on both feet (before start, or after the walk)
   double_support,  ///< weight transfer: initial, between steps, or the final stop
-  single_support,  ///< one foot swings (SupportFoot says which one stands)
+  single_support,  ///< one foot swings (Support says which one stands)
 };
 
 /// Ankle pose in world: ankle = sole origin + ankle_height_m along z. Angles [rad], z-y-x order.
@@ -25,8 +25,8 @@ struct AnklePose {
 /// Everything the controllers need from the pattern at one instant (world frame, SI).
 struct GaitSample {
   double time_s = 0.0;
-  GaitPhase phase = GaitPhase::lowering;
-  SupportFoot support = SupportFoot::both;
+  PatternPhase phase = PatternPhase::lowering;
+  Support support = Support::kDouble;
   /// Single support: the swinging step. Double support / standing before a step: that step.
   /// After the last step: the number of steps.
   int step_index = 0;

@@ -25,10 +25,10 @@ void set(walk::msg::Pose& out, const AnklePose& ankle) {
 std::uint32_t phase_of(const GaitSample& s) {
   if (s.walking_finished) return walk::msg::PHASE_FINISHED;
   switch (s.phase) {
-    case GaitPhase::lowering: return walk::msg::PHASE_LOWERING;
-    case GaitPhase::standing: return walk::msg::PHASE_STANDING;
-    case GaitPhase::double_support: return walk::msg::PHASE_DOUBLE_SUPPORT;
-    case GaitPhase::single_support: return walk::msg::PHASE_SINGLE_SUPPORT;
+    case PatternPhase::lowering: return walk::msg::PHASE_LOWERING;
+    case PatternPhase::standing: return walk::msg::PHASE_STANDING;
+    case PatternPhase::double_support: return walk::msg::PHASE_DOUBLE_SUPPORT;
+    case PatternPhase::single_support: return walk::msg::PHASE_SINGLE_SUPPORT;
   }
   return walk::msg::PHASE_STANDING;
 }
@@ -43,7 +43,7 @@ GaitConfig gait_config_from(const walk::config::ConfigReader& gait) {
   c.step_time_s = gait.number_or("step_time_s", c.step_time_s, 0.2, 5.0);
   c.double_support_s = gait.number_or("double_support_s", c.double_support_s, 0.01, 4.0);
   c.num_steps = gait.integer_or("num_steps", c.num_steps, 1, kMaxSteps);
-  c.first_swing = gait.choice_or("first_swing", "left", {"left", "right"}) == "left" ? Foot::left : Foot::right;
+  c.first_swing = gait.choice_or("first_swing", "left", {"left", "right"}) == "left" ? Foot::kLeft : Foot::kRight;
   c.com_height_m = gait.number_or("com_height_m", c.com_height_m, 0.3, 1.2);
   c.initial_com_height_m = gait.number_or("initial_com_height_m", c.initial_com_height_m, 0.3, 1.2);
   c.com_lowering_s = gait.number_or("com_lowering_s", c.com_lowering_s, 0.0, 20.0);
@@ -64,13 +64,13 @@ void to_message(const GaitSample& s, std::uint64_t tick, double time_s, walk::ms
   out.stamp().tick(tick);
   out.stamp().time_s(time_s);
   out.phase(phase_of(s));
-  out.support(s.support == SupportFoot::both    ? walk::msg::SUPPORT_BOTH
-              : s.support == SupportFoot::right ? walk::msg::SUPPORT_RIGHT
-                                                : walk::msg::SUPPORT_LEFT);
+  out.support(s.support == Support::kDouble      ? walk::msg::SUPPORT_BOTH
+              : s.support == Support::kRightFoot ? walk::msg::SUPPORT_RIGHT
+                                                 : walk::msg::SUPPORT_LEFT);
   out.step_index(static_cast<std::uint32_t>(s.step_index));
   out.phase_progress(s.phase_progress);
-  const AnklePose& swing = s.support == SupportFoot::left ? s.right_ankle : s.left_ankle;
-  out.swing_descending(s.phase == GaitPhase::single_support && swing.velocity.z() < 0.0 ? 1u : 0u);
+  const AnklePose& swing = s.support == Support::kLeftFoot ? s.right_ankle : s.left_ankle;
+  out.swing_descending(s.phase == PatternPhase::single_support && swing.velocity.z() < 0.0 ? 1u : 0u);
   set(out.com(), s.com_position);
   set(out.com_velocity(), s.com_velocity);
   set(out.dcm(), Eigen::Vector3d(s.dcm_xy.x(), s.dcm_xy.y(), s.com_position.z()));

@@ -7,7 +7,7 @@
 
 namespace walk_sim::node {
 
-using walk_kinematics::Leg;
+using walk_kinematics::Foot;
 
 JointRanges joint_ranges(const walk_kinematics::RobotModel& model) {
   JointRanges ranges;
@@ -25,9 +25,9 @@ JointArray standing_pose(const StancePose& stance, const walk_kinematics::RobotM
   sagittal[walk_kinematics::ankle_pitch] = stance.ankle_pitch_rad;
   const walk_kinematics::LegIk ik(model);
   JointArray q{};
-  for (const Leg leg : {Leg::right, Leg::left}) {
+  for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
     Eigen::Isometry3d ankle_in_pelvis = walk_kinematics::ankleInPelvis(model.legChain(leg), sagittal);
-    const double side = leg == Leg::left ? 1.0 : -1.0;
+    const double side = leg == Foot::kLeft ? 1.0 : -1.0;
     ankle_in_pelvis.translation().y() = side * stance.feet_y_separation_m / 2.0;
     const auto result = ik.solve(leg, ankle_in_pelvis);
     if (result.status != walk_kinematics::LegIkStatus::ok) {
