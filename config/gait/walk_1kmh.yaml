@@ -3,6 +3,8 @@
 # ankle heights (their code used the planned CoM as the pelvis target; 0.71 m is the straight leg); on
 # this lower-limb-only model the whole-body CoM sits about 0.12 m below the pelvis, so the same bent-knee
 # stance is a CoM about 0.61 m above the ground (docs/decisions.md).
+# The robot's mass, ankle height and heel are not gait settings: the planner reads them from `urdf`
+# (default config/robot/surena_v.urdf).
 auto_start_s: 2.5          # start walking by itself after the CoM lowering; -1: wait for `walkctl walk start`
 gait:
   step_length_m: 0.25
@@ -18,10 +20,8 @@ gait:
   swing_height_m: 0.03
   initial_transfer_s: 0.6
   final_transfer_s: 1.0
-  total_mass_kg: 43.75
   # Heel strike (src/walk_planner/include/walk_planner/heel_strike.hpp), off: toe up this much at
   # touchdown, rolling flat about the heel in double support. 0.05 (3 deg) halves the touchdown peaks
   # with the bump layer off (0.66 vs 1.22 x weight), but the bump layer then removes nothing (0.67)
   # and the feet end 4 cm short; 0.087: 0.39 mean but 1.84 max (docs/decisions.md).
   touchdown_toe_up_rad: 0.0
-  heel_back_m: 0.085         # ankle to the sole's rear edge (the pivot)

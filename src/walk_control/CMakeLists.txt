@@ -33,5 +33,9 @@ foreach(t
 endforeach()
 
 walk_add_benchmark(control_bench bench/control_bench.cpp DEPS walk_control)
+if(TARGET control_bench)
+  target_include_directories(control_bench PRIVATE test)
+  target_compile_definitions(control_bench PRIVATE WALK_SOURCE_ROOT="${WALK_SOURCE_ROOT}")
+endif()
 
 walk_export_package(DEPENDENCIES Eigen3 walk_kinematics)

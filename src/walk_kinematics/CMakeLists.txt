@@ -10,6 +10,7 @@ find_package(urdfdom REQUIRED)
 walk_add_library(walk_kinematics
   src/robot_model.cpp
   src/robot_model_validation.cpp
+  src/robot_description.cpp
   src/leg_chain.cpp
   src/forward_kinematics.cpp
   src/leg_ik.cpp

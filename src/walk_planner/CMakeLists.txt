@@ -32,6 +32,9 @@ walk_add_gtest(walk_planner_test
   DEPS walk_planner)
 
 walk_add_benchmark(planner_bench bench/planner_bench.cpp DEPS walk_planner)
+if(TARGET planner_bench)
+  target_compile_definitions(planner_bench PRIVATE WALK_SOURCE_ROOT="${WALK_SOURCE_ROOT}")
+endif()
 
 # The process around the core (messages in and out, nothing else).
 find_package(walk_runtime REQUIRED)

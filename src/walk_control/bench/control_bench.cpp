@@ -12,6 +12,8 @@
 #include "walk_control/zmp_com_admittance.hpp"
 #include "walk_control/zmp_estimator.hpp"
 
+#include "test_helpers.hpp"  // the cores configured from the project URDF
+
 namespace walk_control {
 namespace {
 
@@ -25,7 +27,7 @@ BumpReading tilted_reading(int k) {
 }
 
 void BM_BumpGeometry(benchmark::State& state) {
-  BumpGeometry geometry;
+  const BumpGeometry geometry = test::geometry();
   int k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(geometry.estimate(tilted_reading(++k)));
 }
@@ -45,7 +47,7 @@ void BM_BumpFootLength(benchmark::State& state) {
   BumpFootLengthInput in;
   in.support_state = SupportState{Support::kRightFoot, true};
   in.commanded_sole_height_m = {0.0, 0.01};
-  in.bump = {BumpGeometry().estimate(tilted_reading(0)), BumpGeometry().estimate(tilted_reading(1))};
+  in.bump = {test::geometry().estimate(tilted_reading(0)), test::geometry().estimate(tilted_reading(1))};
   for (auto _ : state) benchmark::DoNotOptimize(c.update(in, kDt));
 }
 BENCHMARK(BM_BumpFootLength);
@@ -53,7 +55,7 @@ BENCHMARK(BM_BumpFootLength);
 void BM_AnkleOrientation(benchmark::State& state) {
   AnkleOrientationController c;
   AnkleOrientationInput in;
-  in.bump = {BumpGeometry().estimate(tilted_reading(0)), BumpGeometry().estimate(tilted_reading(1))};
+  in.bump = {test::geometry().estimate(tilted_reading(0)), test::geometry().estimate(tilted_reading(1))};
   for (auto _ : state) benchmark::DoNotOptimize(c.update(in, kDt));
 }
 BENCHMARK(BM_AnkleOrientation);
@@ -69,7 +71,7 @@ PerFoot<FootWrench> standing_feet() {
 }
 
 void BM_ZmpEstimator(benchmark::State& state) {
-  ZmpEstimator zmp;
+  const ZmpEstimator zmp(test::zmp_config());
   const auto feet = standing_feet();
   for (auto _ : state) benchmark::DoNotOptimize(zmp.estimate(feet));
 }
@@ -121,11 +123,11 @@ BENCHMARK(BM_JointCommandLimiter);
 
 /// Everything one tick does in the controllers and the commander's mixing stage (not the IK).
 void BM_FullTick(benchmark::State& state) {
-  BumpGeometry geometry;
+  const BumpGeometry geometry = test::geometry();
   FootForceController force;
   BumpFootLengthController bump;
   AnkleOrientationController ankle;
-  ZmpEstimator zmp;
+  const ZmpEstimator zmp(test::zmp_config());
   ZmpComAdmittance admittance;
   CorrectionMixer mixer;
   for (const char* n : {"force", "bump", "ankle", "zmp"}) mixer.add_source(n);

@@ -9,9 +9,23 @@
 namespace walk_control {
 
 using bump_layout::kCornerCount;
-using bump_layout::kCornerInAnkle;
+
+namespace {
+
+/// A front-left, B front-right, C rear-right, D rear-left, edges along the ankle axes.
+bool is_corner_rectangle(const bump_layout::PerCorner<bump_layout::CornerXY>& c) {
+  return c[0].x_m == c[1].x_m && c[2].x_m == c[3].x_m && c[0].y_m == c[3].y_m && c[1].y_m == c[2].y_m &&
+         c[0].x_m > c[2].x_m && c[0].y_m > c[1].y_m;
+}
+
+}  // namespace
 
 BumpGeometry::BumpGeometry(Config config) : config_(config) {
+  if (!is_corner_rectangle(config.corner_in_ankle)) {
+    throw std::invalid_argument(
+        "bump geometry: corner_in_ankle must be the rectangle A front-left, B front-right, C rear-right, "
+        "D rear-left (set it from the robot description)");
+  }
   if (!(std::isfinite(config.travel_m) && config.travel_m > 0.0 && config.travel_m < 0.1)) {
     throw std::invalid_argument("bump geometry: travel_m must be in (0, 0.1) m, got " +
                                 std::to_string(config.travel_m));
@@ -63,7 +77,7 @@ void BumpGeometry::fit_plane(BumpEstimate& estimate) const {
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < kCornerCount; ++i) {
     if (!estimate.corner_in_travel[i]) continue;
-    const Eigen::Vector3d row(1.0, kCornerInAnkle[i].x_m, kCornerInAnkle[i].y_m);
+    const Eigen::Vector3d row(1.0, config_.corner_in_ankle[i].x_m, config_.corner_in_ankle[i].y_m);
     normal += row * row.transpose();
     rhs += row * estimate.corner_distance_m[i];
   }

@@ -7,8 +7,8 @@
 namespace walk_control {
 
 ZmpEstimator::ZmpEstimator(Config config) : config_(config) {
-  if (!(std::isfinite(config.sole_depth_m) && config.sole_depth_m >= 0.0 && config.sole_depth_m < 0.2)) {
-    throw std::invalid_argument("ZMP estimator: sole_depth_m must be in [0, 0.2) m, got " +
+  if (!(std::isfinite(config.sole_depth_m) && config.sole_depth_m > 0.0 && config.sole_depth_m < 0.2)) {
+    throw std::invalid_argument("ZMP estimator: sole_depth_m must be in (0, 0.2) m (robot description), got " +
                                 std::to_string(config.sole_depth_m));
   }
   if (!(std::isfinite(config.min_foot_fz_n) && config.min_foot_fz_n > 0.0)) {

@@ -18,8 +18,8 @@ double distance(const BumpEstimate& e, Corner c) { return e.corner_distance_m[st
 
 AnkleOrientationInput right_foot_on(const BumpReading& reading) {
   AnkleOrientationInput in;
-  in.bump[kR] = BumpGeometry().estimate(reading);
-  in.bump[kL] = BumpGeometry().estimate(BumpReading{});  // left foot in the air, far from ground
+  in.bump[kR] = test::geometry().estimate(reading);
+  in.bump[kL] = test::geometry().estimate(BumpReading{});  // left foot in the air, far from ground
   return in;
 }
 
@@ -30,12 +30,12 @@ TEST(AnkleOrientationController, GainsAreThePaperCountGainThroughTheCornerGeomet
   EXPECT_DOUBLE_EQ(p.kr_per_s, 6.0);
   // The counts-per-radian factors are what the paper's pair differences give for a small angle.
   const double alpha = 0.01;
-  const BumpEstimate pitched = BumpGeometry().estimate(test::reading_for_angles(0.01, alpha, 0.0));
+  const BumpEstimate pitched = test::geometry().estimate(test::reading_for_angles(0.01, alpha, 0.0));
   const double pitch_counts =
       bump_layout::kCountsPerMetre * ((distance(pitched, Corner::kA) + distance(pitched, Corner::kB)) -
                                       (distance(pitched, Corner::kC) + distance(pitched, Corner::kD)));
   EXPECT_NEAR(pitch_counts / alpha, AnkleOrientationParams::kPitchCountsPerRad, 1e-3 * 1400.0);
-  const BumpEstimate rolled = BumpGeometry().estimate(test::reading_for_angles(0.01, 0.0, alpha));
+  const BumpEstimate rolled = test::geometry().estimate(test::reading_for_angles(0.01, 0.0, alpha));
   const double roll_counts =
       bump_layout::kCountsPerMetre * ((distance(rolled, Corner::kB) + distance(rolled, Corner::kC)) -
                                       (distance(rolled, Corner::kA) + distance(rolled, Corner::kD)));
@@ -166,7 +166,7 @@ TEST(AnkleOrientationController, BalanceLawIgnoresTheCornersInStanceAndIsOffByDe
   // would turn the toe down. The balance law, body upright and CoP at the ankle, leaves it alone.
   AnkleOrientationController c(with_balance_law());
   auto in = loaded_right_foot({0.0, 0.0});
-  in.bump[kR] = BumpGeometry().estimate(test::reading_for_angles(0.0, 0.06, 0.0));
+  in.bump[kR] = test::geometry().estimate(test::reading_for_angles(0.0, 0.06, 0.0));
   for (int k = 0; k < 100; ++k) c.update(in, kDt);
   EXPECT_DOUBLE_EQ(c.update(in, kDt).d_pitch_rad[kR], 0.0);
   // Unloaded (swing), the same foot follows the paper's law again.

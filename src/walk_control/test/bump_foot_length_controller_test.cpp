@@ -18,8 +18,8 @@ BumpFootLengthInput left_swing_descending(double commanded_m, double measured_m)
   BumpFootLengthInput in;
   in.support_state = SupportState{Support::kRightFoot, true};
   in.commanded_sole_height_m = {0.0, commanded_m};
-  in.bump[kR] = BumpGeometry().estimate(test::flat_reading(0.0));
-  in.bump[kL] = BumpGeometry().estimate(test::flat_reading(measured_m));
+  in.bump[kR] = test::geometry().estimate(test::flat_reading(0.0));
+  in.bump[kL] = test::geometry().estimate(test::flat_reading(measured_m));
   return in;
 }
 
@@ -82,7 +82,7 @@ TEST(BumpFootLengthController, ActsOnlyOnTheDescendingSwingFootInSingleSupportIn
   in.support_state.support = Support::kLeftFoot;  // the left foot is now the stance foot
   expect_inactive_and_decaying(in, "stance foot");
   in = left_swing_descending(0.010, 0.004);
-  in.bump[kL] = BumpGeometry().estimate(BumpReading{});  // ground beyond 2 cm
+  in.bump[kL] = test::geometry().estimate(BumpReading{});  // ground beyond 2 cm
   expect_inactive_and_decaying(in, "outside travel");
   in = left_swing_descending(0.010, 0.004);
   in.enabled = false;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "test_helpers.hpp"
 
@@ -17,7 +18,7 @@ constexpr std::size_t kA = static_cast<std::size_t>(Corner::kA);
 constexpr std::size_t kC = static_cast<std::size_t>(Corner::kC);
 
 TEST(BumpGeometry, FlatGroundInsideTravelGivesHeightAndZeroAngles) {
-  const BumpEstimate e = BumpGeometry().estimate(test::flat_reading(0.012));
+  const BumpEstimate e = test::geometry().estimate(test::flat_reading(0.012));
   EXPECT_EQ(e.corners_in_travel, 4);
   ASSERT_TRUE(e.height_valid);
   EXPECT_NEAR(e.mean_height_m, 0.012, kTol);
@@ -28,7 +29,7 @@ TEST(BumpGeometry, FlatGroundInsideTravelGivesHeightAndZeroAngles) {
 }
 
 TEST(BumpGeometry, FreeSensorsGiveNothingValid) {
-  const BumpEstimate e = BumpGeometry().estimate(BumpReading{});  // all compressions 0: >= 2 cm above
+  const BumpEstimate e = test::geometry().estimate(BumpReading{});  // all compressions 0: >= 2 cm above
   EXPECT_EQ(e.corners_in_travel, 0);
   EXPECT_FALSE(e.height_valid);
   EXPECT_FALSE(e.plane_valid);
@@ -38,14 +39,14 @@ TEST(BumpGeometry, FreeSensorsGiveNothingValid) {
 TEST(BumpGeometry, CompressionBeyondTravelMeansZeroDistance) {
   BumpReading r = test::flat_reading(0.0);
   r.compression_m[kA] = 0.021;  // over-travel noise
-  const BumpEstimate e = BumpGeometry().estimate(r);
+  const BumpEstimate e = test::geometry().estimate(r);
   EXPECT_DOUBLE_EQ(e.corner_distance_m[kA], 0.0);
   EXPECT_NEAR(e.mean_height_m, 0.0, kTol);
 }
 
 TEST(BumpGeometry, GroundRisingTowardToeGivesNegativePitch) {
   const double slope_rad = 0.05;  // ground rises toward +x: corners at the toe are closer
-  const BumpEstimate e = BumpGeometry().estimate(test::reading_for_plane(0.01, -std::tan(slope_rad), 0.0));
+  const BumpEstimate e = test::geometry().estimate(test::reading_for_plane(0.01, -std::tan(slope_rad), 0.0));
   ASSERT_TRUE(e.plane_valid);
   EXPECT_NEAR(e.pitch_rad, -slope_rad, kTol);
   EXPECT_NEAR(e.roll_rad, 0.0, kTol);
@@ -53,7 +54,7 @@ TEST(BumpGeometry, GroundRisingTowardToeGivesNegativePitch) {
 
 TEST(BumpGeometry, GroundRisingToTheLeftGivesPositiveRoll) {
   const double slope_rad = 0.08;
-  const BumpEstimate e = BumpGeometry().estimate(test::reading_for_plane(0.01, 0.0, -std::tan(slope_rad)));
+  const BumpEstimate e = test::geometry().estimate(test::reading_for_plane(0.01, 0.0, -std::tan(slope_rad)));
   ASSERT_TRUE(e.plane_valid);
   EXPECT_NEAR(e.roll_rad, slope_rad, kTol);
   EXPECT_NEAR(e.pitch_rad, 0.0, kTol);
@@ -61,7 +62,7 @@ TEST(BumpGeometry, GroundRisingToTheLeftGivesPositiveRoll) {
 
 TEST(BumpGeometry, CombinedPitchAndRollRecoveredExactlyInJointOrder) {
   const double pitch = 0.04, roll = -0.04;
-  const BumpEstimate e = BumpGeometry().estimate(test::reading_for_angles(0.008, pitch, roll));
+  const BumpEstimate e = test::geometry().estimate(test::reading_for_angles(0.008, pitch, roll));
   ASSERT_EQ(e.corners_in_travel, 4);
   EXPECT_NEAR(e.pitch_rad, pitch, kTol);
   EXPECT_NEAR(e.roll_rad, roll, kTol);
@@ -71,7 +72,7 @@ TEST(BumpGeometry, ThreeCornersStillFitThePlaneExactly) {
   BumpReading r = test::reading_for_angles(0.012, -0.03, 0.05);  // all corners inside travel
   r.valid[kC] = false;                                           // a faulty sensor is excluded, not read as a distance
   r.compression_m[kC] = 0.5;
-  const BumpEstimate e = BumpGeometry().estimate(r);
+  const BumpEstimate e = test::geometry().estimate(r);
   EXPECT_EQ(e.corners_in_travel, 3);
   EXPECT_FALSE(e.corner_in_travel[kC]);
   ASSERT_TRUE(e.plane_valid);
@@ -83,7 +84,7 @@ TEST(BumpGeometry, TwoCornersGiveHeightButNoPlane) {
   // Obstacle under the toe only: the two front plungers are in, the rear ones free.
   BumpReading r;
   r.compression_m = {0.015, 0.013, 0.0, 0.0};
-  const BumpEstimate e = BumpGeometry().estimate(r);
+  const BumpEstimate e = test::geometry().estimate(r);
   EXPECT_EQ(e.corners_in_travel, 2);
   ASSERT_TRUE(e.height_valid);
   EXPECT_NEAR(e.mean_height_m, (0.005 + 0.007) / 2.0, kTol);
@@ -94,13 +95,13 @@ TEST(BumpGeometry, TwoCornersGiveHeightButNoPlane) {
 TEST(BumpGeometry, NonFiniteReadingIsExcluded) {
   BumpReading r = test::flat_reading(0.01);
   r.compression_m[kA] = std::numeric_limits<double>::quiet_NaN();
-  const BumpEstimate e = BumpGeometry().estimate(r);
+  const BumpEstimate e = test::geometry().estimate(r);
   EXPECT_EQ(e.corners_in_travel, 3);
   EXPECT_NEAR(e.mean_height_m, 0.01, kTol);
 }
 
 TEST(BumpGeometry, ThresholdAndMinimumCornersAreHonoured) {
-  BumpGeometry::Config config;
+  BumpGeometry::Config config = test::geometry_config();
   config.in_travel_threshold_m = 0.001;
   config.min_corners_for_height = 2;
   config.min_corners_for_plane = 4;
@@ -114,17 +115,21 @@ TEST(BumpGeometry, ThresholdAndMinimumCornersAreHonoured) {
 }
 
 TEST(BumpGeometry, RejectsBadConfiguration) {
-  BumpGeometry::Config c;
+  BumpGeometry::Config c = test::geometry_config();
   c.min_corners_for_plane = 2;
   EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  c = {};
+  c = test::geometry_config();
   c.travel_m = -0.02;
   EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  c = {};
+  c = test::geometry_config();
   c.in_travel_threshold_m = 0.03;
   EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  c = {};
+  c = test::geometry_config();
   c.min_corners_for_height = 0;
+  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
+  EXPECT_THROW(BumpGeometry{BumpGeometry::Config{}}, std::invalid_argument);  // no corners: the URDF's are needed
+  c = test::geometry_config();
+  std::swap(c.corner_in_ankle[0], c.corner_in_ankle[1]);  // A and B exchanged
   EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
 }
 

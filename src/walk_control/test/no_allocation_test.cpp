@@ -36,8 +36,8 @@ TEST(NoAllocation, EveryPerTickUpdateIsAllocationFree) {
   BumpFootLengthController bump;
   AnkleOrientationController ankle;
   ZmpComAdmittance admittance;
-  ZmpEstimator zmp;
-  BumpGeometry geometry;
+  const ZmpEstimator zmp(test::zmp_config());
+  const BumpGeometry geometry = test::geometry();
   CorrectionMixer mixer;
   const SourceId force_id = mixer.add_source("force");
   mixer.add_source("bump");

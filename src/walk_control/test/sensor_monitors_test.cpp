@@ -115,7 +115,7 @@ TEST(BumpCornerMonitor, TwoBadCornersLeaveNoEstimate) {
   }
   EXPECT_EQ(s.trusted, 2);
   EXPECT_FALSE(s.usable);
-  const BumpEstimate e = screened_estimate(BumpGeometry{}, s);
+  const BumpEstimate e = screened_estimate(test::geometry(), s);
   EXPECT_FALSE(e.height_valid);
   EXPECT_FALSE(e.plane_valid);
 }
@@ -131,7 +131,7 @@ TEST(BumpCornerMonitor, ThreeCornerPlaneIgnoresTheBadCorner) {
   s.reading = test::reading_for_angles(0.008, 0.05, -0.03);
   s.reading.compression_m[1] = 0.02;  // the stuck corner's value, which the fit must not use
   s.reading.valid[1] = false;
-  const BumpEstimate e = screened_estimate(BumpGeometry{}, s);
+  const BumpEstimate e = screened_estimate(test::geometry(), s);
   ASSERT_TRUE(e.plane_valid);
   EXPECT_NEAR(e.pitch_rad, 0.05, 1e-9);
   EXPECT_NEAR(e.roll_rad, -0.03, 1e-9);

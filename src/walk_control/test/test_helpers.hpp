@@ -1,17 +1,36 @@
 #pragma once
-// Builders shared by the tests: bump readings for a known ground plane under the sole.
+// Builders shared by the tests: the cores configured from the project URDF's robot description, as the
+// layer processes do, and bump readings for a known ground plane under the sole.
 
 #include <cmath>
 
 #include "walk_control/bump_geometry.hpp"
+#include "walk_control/zmp_estimator.hpp"
+#include "walk_kinematics/project_robot.hpp"
 
 namespace walk_control::test {
+
+inline const walk_kinematics::RobotDescription& surena() { return walk_kinematics::projectRobot(); }
+
+inline BumpGeometryConfig geometry_config() {
+  BumpGeometryConfig config;
+  config.corner_in_ankle = surena().bump_corner_in_ankle;
+  return config;
+}
+
+inline BumpGeometry geometry() { return BumpGeometry(geometry_config()); }
+
+inline ZmpEstimatorConfig zmp_config() {
+  ZmpEstimatorConfig config;
+  config.sole_depth_m = surena().sole_depth_m;
+  return config;
+}
 
 /// Readings for a planar ground whose distance below the sole is h(x, y) = h0 + gx*x + gy*y at each corner.
 inline BumpReading reading_for_plane(double h0_m, double gx, double gy) {
   BumpReading reading;
   for (std::size_t i = 0; i < bump_layout::kCornerCount; ++i) {
-    const auto& c = bump_layout::kCornerInAnkle[i];
+    const auto& c = surena().bump_corner_in_ankle[i];
     const double distance = h0_m + gx * c.x_m + gy * c.y_m;
     reading.compression_m[i] = std::max(0.0, bump_layout::kTravel_m - distance);
   }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <limits>
 #include <stdexcept>
 
@@ -36,7 +38,7 @@ TEST(ZmpEstimator, SingleFlatFootHandComputed) {
   feet[kR].ankle_in_world = at(0.10, -0.10, 0.055);
   feet[kR].force_in_ankle_n = Eigen::Vector3d(20.0, 0.0, 500.0);
   feet[kR].moment_in_ankle_nm = Eigen::Vector3d(5.0, -11.1, 0.0);
-  const ZmpEstimate z = ZmpEstimator().estimate(feet);
+  const ZmpEstimate z = ZmpEstimator(test::zmp_config()).estimate(feet);
   ASSERT_TRUE(z.valid);
   EXPECT_TRUE(z.cop_valid[kR]);
   EXPECT_FALSE(z.cop_valid[kL]);
@@ -50,7 +52,7 @@ TEST(ZmpEstimator, TwoFeetAreForceWeighted) {
   PerFoot<FootWrench> feet;
   feet[kR] = wrench_from_point_force(at(0.0, -0.1, 0.055), {0.01, -0.1, 0.0}, {0.0, 0.0, 300.0});
   feet[kL] = wrench_from_point_force(at(0.25, 0.1, 0.055), {0.27, 0.12, 0.0}, {0.0, 0.0, 100.0});
-  const ZmpEstimate z = ZmpEstimator().estimate(feet);
+  const ZmpEstimate z = ZmpEstimator(test::zmp_config()).estimate(feet);
   ASSERT_TRUE(z.valid);
   EXPECT_NEAR(z.cop_in_world[kR].x(), 0.01, kTol);
   EXPECT_NEAR(z.cop_in_world[kL].y(), 0.12, kTol);
@@ -67,7 +69,7 @@ TEST(ZmpEstimator, TiltedFootOnAnObstacleFindsThePointOfApplication) {
   const Eigen::Vector3d sole_point = pose * Eigen::Vector3d(0.05, -0.02, -0.055);
   PerFoot<FootWrench> feet;
   feet[kL] = wrench_from_point_force(pose, sole_point, {5.0, -3.0, 400.0});
-  const ZmpEstimate z = ZmpEstimator().estimate(feet);
+  const ZmpEstimate z = ZmpEstimator(test::zmp_config()).estimate(feet);
   ASSERT_TRUE(z.cop_valid[kL]);
   EXPECT_NEAR((z.cop_in_world[kL] - sole_point).norm(), 0.0, 1e-12);
   EXPECT_NEAR(z.fz_in_world_n[kL], 400.0, 1e-9);
@@ -77,7 +79,7 @@ TEST(ZmpEstimator, ValidOnlyAboveTheMinimumForce) {
   PerFoot<FootWrench> feet;
   feet[kR] = wrench_from_point_force(at(0.0, -0.1, 0.055), {0.0, -0.1, 0.0}, {0.0, 0.0, 20.0});
   feet[kL] = wrench_from_point_force(at(0.0, 0.1, 0.055), {0.0, 0.1, 0.0}, {0.0, 0.0, 3.0});  // below 5 N
-  const ZmpEstimate z = ZmpEstimator().estimate(feet);
+  const ZmpEstimate z = ZmpEstimator(test::zmp_config()).estimate(feet);
   EXPECT_TRUE(z.cop_valid[kR]);
   EXPECT_FALSE(z.cop_valid[kL]);
   EXPECT_NEAR(z.total_fz_n, 20.0, kTol);
@@ -89,7 +91,7 @@ TEST(ZmpEstimator, NonFiniteWrenchIsExcluded) {
   feet[kR] = wrench_from_point_force(at(0.0, -0.1, 0.055), {0.0, -0.1, 0.0}, {0.0, 0.0, 300.0});
   feet[kL] = wrench_from_point_force(at(0.0, 0.1, 0.055), {0.0, 0.1, 0.0}, {0.0, 0.0, 300.0});
   feet[kL].moment_in_ankle_nm.x() = std::numeric_limits<double>::quiet_NaN();
-  const ZmpEstimate z = ZmpEstimator().estimate(feet);
+  const ZmpEstimate z = ZmpEstimator(test::zmp_config()).estimate(feet);
   ASSERT_TRUE(z.valid);
   EXPECT_FALSE(z.cop_valid[kL]);
   EXPECT_NEAR(z.zmp_in_world.y(), -0.1, kTol);
@@ -97,6 +99,7 @@ TEST(ZmpEstimator, NonFiniteWrenchIsExcluded) {
 
 TEST(ZmpEstimator, RejectsBadConfiguration) {
   EXPECT_THROW(ZmpEstimator({-0.01, 5.0, 30.0}), std::invalid_argument);
+  EXPECT_THROW(ZmpEstimator(ZmpEstimatorConfig{}), std::invalid_argument);  // no sole depth: the URDF's is needed
   EXPECT_THROW(ZmpEstimator({0.055, 0.0, 30.0}), std::invalid_argument);
   EXPECT_THROW(ZmpEstimator({0.055, 50.0, 30.0}), std::invalid_argument);
 }

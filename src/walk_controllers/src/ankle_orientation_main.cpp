@@ -5,6 +5,7 @@
 // forward kinematics of the encoders; with the balance law (balance_gain > 0 as well) it drives its F/T
 // centre of pressure to where it rights the body (IMU tilt and rate).
 #include <memory>
+#include <optional>
 
 #include "walk_control/ankle_orientation_controller.hpp"
 #include "walk_control/zmp_estimator.hpp"
@@ -22,16 +23,17 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     controller_ = walk_control::AnkleOrientationController(
         walk_controllers::params_from_config<walk_control::AnkleOrientationParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
-    geometry_ = walk_controllers::bump_geometry_from(cfg);
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
+    const auto robot = walk_kinematics::describeRobot(*model_);
+    sole_depth_m_ = robot.sole_depth_m;
+    geometry_.emplace(walk_controllers::bump_geometry_from(cfg, robot));
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
   }
   // The balance law's inputs: F/T centres of pressure, the body's tilt and rates (IMU), the CoM height.
-  static void add_balance_inputs(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,
-                                 walk_control::AnkleOrientationInput& input) {
+  void add_balance_inputs(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,
+                          walk_control::AnkleOrientationInput& input) const {
     constexpr double kMinCopFz_n = 20.0;  // below this the CoP is mostly noise
-    const auto cop =
-        walk_controllers::measured_cop(sensor, walk_control::ZmpEstimatorConfig{}.sole_depth_m, kMinCopFz_n);
+    const auto cop = walk_controllers::measured_cop(sensor, sole_depth_m_, kMinCopFz_n);
     input.cop_in_ankle_m = cop.in_ankle_m;
     input.cop_valid = cop.valid;
     input.body_tilt = walk_control::tilt_of(walk_controllers::imu_orientation(sensor).toRotationMatrix());
@@ -46,7 +48,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::AnkleOrientationInput input;
-    input.bump = bumps_.estimate(sensor, geometry_, dt_s);  // the plane through the trusted corners
+    input.bump = bumps_.estimate(sensor, *geometry_, dt_s);  // the plane through the trusted corners
     input.fz_n = walk_controllers::measured_fz(sensor);
     const auto& params = controller_.params();
     if (params.balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
@@ -67,7 +69,8 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
   std::string sensor_faults() const override { return bumps_.faults(); }
 
  private:
-  walk_control::BumpGeometry geometry_;
+  std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
+  double sole_depth_m_ = 0.0;
   walk_controllers::BumpScreening bumps_;
   walk_control::AnkleOrientationController controller_;
   std::unique_ptr<walk_kinematics::RobotModel> model_;

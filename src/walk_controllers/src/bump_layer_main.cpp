@@ -3,6 +3,8 @@
 // i.e. an unseen obstacle is closer than planned). Single support, descending swing foot, inside the
 // 2 cm travel only. The commanded sole height is the planned one: the other layers' small ankle_dz are
 // not known here and close through the measurement (docs/decisions.md).
+#include <optional>
+
 #include "walk_control/bump_foot_length_controller.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/sensor_checks.hpp"
@@ -11,15 +13,15 @@
 
 namespace {
 
-constexpr double kAnkleHeight_m = 0.055;
-
 class BumpLayer : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
     controller_ = walk_control::BumpFootLengthController(
         walk_controllers::params_from_config<walk_control::BumpFootLengthParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
-    geometry_ = walk_controllers::bump_geometry_from(cfg);
+    const auto robot = walk_kinematics::describeRobot(walk_controllers::robot_model_from(cfg));
+    sole_depth_m_ = robot.sole_depth_m;
+    geometry_.emplace(walk_controllers::bump_geometry_from(cfg, robot));
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
@@ -29,9 +31,9 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::BumpFootLengthInput input;
     input.support_state = walk_controllers::support_state(reference);
-    input.bump = bumps_.estimate(sensor, geometry_, dt_s);  // eq. 4 over the trusted corners
+    input.bump = bumps_.estimate(sensor, *geometry_, dt_s);  // eq. 4 over the trusted corners
     for (std::size_t f = 0; f < 2; ++f) {
-      input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - kAnkleHeight_m;
+      input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - sole_depth_m_;
     }
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
@@ -41,7 +43,8 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
   std::string sensor_faults() const override { return bumps_.faults(); }
 
  private:
-  walk_control::BumpGeometry geometry_;
+  std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
+  double sole_depth_m_ = 0.0;
   walk_controllers::BumpScreening bumps_;
   walk_control::BumpFootLengthController controller_;
 };

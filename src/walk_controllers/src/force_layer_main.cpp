@@ -15,8 +15,10 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
     controller_ =
         walk_control::FootForceController(walk_controllers::params_from_config<walk_control::FootForceParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
-    // The robot's mass for the spike check (sum of Fz against the accelerometer), from `urdf`.
-    forces_ = walk_controllers::ForceScreening(walk_controllers::robot_model_from(cfg).totalMassKg());
+    // The robot's mass for the spike check (sum of Fz against the accelerometer), from `urdf`: the
+    // description's, the mass the planner splits between the feet.
+    const auto robot = walk_kinematics::describeRobot(walk_controllers::robot_model_from(cfg));
+    forces_ = walk_controllers::ForceScreening(robot.total_mass_kg);
     // Off by default: the check also fires while a healthy robot stumbles on an obstacle (the pelvis
     // accelerometer is not the CoM's acceleration), and holding good readings then changes the paper's
     // law. Spikes are detected and reported either way (docs/decisions.md, "Sensor faults").

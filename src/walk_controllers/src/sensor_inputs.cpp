@@ -15,8 +15,10 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
   return out;
 }
 
-walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg) {
+walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg,
+                                              const walk_kinematics::RobotDescription& robot) {
   walk_control::BumpGeometryConfig config;
+  config.corner_in_ankle = robot.bump_corner_in_ankle;
   config.in_travel_threshold_m = cfg.number_or("in_travel_threshold_m", 0.001, 0.0, 0.01);
   config.min_corners_for_plane = cfg.integer_or("min_corners_for_plane", 3, 3, 4);
   return walk_control::BumpGeometry(config);

@@ -2,6 +2,7 @@
 // both ankle F/T sensors, the measured CoM from the kinematic state estimator (encoders + IMU, anchored
 // at the planned support foot); the output is a CoM offset, the integral of u = -kp e_zmp + kc e_com.
 #include <memory>
+#include <optional>
 
 #include "walk_control/zmp_com_admittance.hpp"
 #include "walk_control/zmp_estimator.hpp"
@@ -20,6 +21,9 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
+    walk_control::ZmpEstimatorConfig zmp;
+    zmp.sole_depth_m = walk_kinematics::describeRobot(*model_).sole_depth_m;
+    zmp_estimator_.emplace(zmp);
     controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
   }
@@ -38,7 +42,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
       wrenches[f].moment_in_ankle_nm = vec(sensor.feet()[f].ankle_wrench().torque());
       wrenches[f].ankle_in_world = state.ankle_in_world[f];
     }
-    const auto zmp = zmp_estimator_.estimate(wrenches);
+    const auto zmp = zmp_estimator_->estimate(wrenches);
 
     walk_control::ZmpComInput input;
     input.desired_zmp_xy = vec(reference.zmp()).head<2>();
@@ -59,7 +63,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
  private:
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
-  walk_control::ZmpEstimator zmp_estimator_;
+  std::optional<walk_control::ZmpEstimator> zmp_estimator_;  // the robot's sole depth, set at configure
   walk_control::ZmpComAdmittance controller_;
   walk_controllers::ImuScreening imu_;
 };

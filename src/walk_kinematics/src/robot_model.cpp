@@ -44,6 +44,21 @@ void readInertial(const urdf::Link& link, Frame& frame) {
   frame.inertia_at_com_in_frame = link_T_com.linear() * inertia_in_com_axes * link_T_com.linear().transpose();
 }
 
+/// Axis-aligned collision boxes only (a rotated box would not be a sole outline); others are skipped.
+void readCollisionBoxes(const urdf::Link& link, Frame& frame) {
+  for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+    if (!collision || !collision->geometry || collision->geometry->type != urdf::Geometry::BOX) {
+      continue;
+    }
+    const Eigen::Isometry3d link_T_box = toIsometry(collision->origin);
+    if (!link_T_box.linear().isIdentity(1e-12)) {
+      continue;
+    }
+    const urdf::Box& box = static_cast<const urdf::Box&>(*collision->geometry);
+    frame.collision_boxes.emplace_back(link_T_box.translation(), Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z));
+  }
+}
+
 }  // namespace
 
 /// Turns a parsed urdf::ModelInterface into a validated RobotModel.
@@ -90,6 +105,7 @@ class RobotModelBuilder {
     frame.name = link.name;
     frame.parent = parent;
     readInertial(link, frame);
+    readCollisionBoxes(link, frame);
     if (parent < 0) {
       return frame;
     }

@@ -1,4 +1,5 @@
 #include "test_support.hpp"
+#include "walk_kinematics/robot_description.hpp"
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
@@ -159,6 +160,35 @@ TEST(RobotModel, UnknownFrameLookupThrowsWithItsName) {
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("r_toe"), std::string::npos) << error.what();
   }
+}
+
+// The cores' robot numbers come from here; before the description they were literals in each core
+// (0.055 m sole depth, the corners of docs/conventions.md, 0.085 m heel, 43.75 kg), and a lockstep walk
+// stays bit-identical only if the URDF gives exactly those doubles.
+TEST(RobotDescription, GivesTheConventionsNumbersBitForBit) {
+  const RobotDescription d = describeRobot(surenaModel());
+  EXPECT_EQ(d.sole_depth_m, 0.055);
+  const SolePoint expected[kBumpCornerCount] = {{0.165, 0.075}, {0.165, -0.075}, {-0.085, -0.075}, {-0.085, 0.075}};
+  for (std::size_t c = 0; c < kBumpCornerCount; ++c) {
+    EXPECT_EQ(d.bump_corner_in_ankle[c].x_m, expected[c].x_m) << c;
+    EXPECT_EQ(d.bump_corner_in_ankle[c].y_m, expected[c].y_m) << c;
+  }
+  EXPECT_EQ(d.heel_back_m, 0.085);
+  EXPECT_NEAR(d.sole_front_m, 0.16, 1e-15);  // the brief's sole: 0.16 m front, 0.09 m behind, 0.17 m wide
+  EXPECT_NEAR(d.sole_back_m, 0.09, 1e-15);
+  EXPECT_EQ(d.sole_width_m, 0.17);
+  EXPECT_EQ(d.total_mass_kg, 43.75);
+  EXPECT_NEAR(surenaModel().totalMassKg(), d.total_mass_kg, 1e-12);
+  EXPECT_EQ(d.link_masses.size(), 13u);
+  EXPECT_EQ(d.joint_names[0], "r_hip_yaw");
+  EXPECT_EQ(d.joint_names[11], "l_ankle_roll");
+}
+
+TEST(RobotDescription, FeetWithDifferentSolesAreRefused) {
+  const std::string path =
+      writeModifiedUrdf("left_sole.urdf", "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.055\"",
+                        "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.06\"");
+  EXPECT_THROW(loadRobotDescription(path), std::runtime_error);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Cost of the planner's per-tick sample() and of a replan (walk command).
 #include <benchmark/benchmark.h>
 
+#include "walk_kinematics/project_robot.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 namespace {
@@ -8,9 +9,12 @@ namespace {
 using walk_planner::GaitConfig;
 using walk_planner::WalkingPattern;
 
+/// The default gait on the project's robot.
+GaitConfig surena_gait() { return walk_planner::with_robot(GaitConfig{}, walk_kinematics::projectRobot()); }
+
 /// sample() swept over the whole walk at 1 kHz, one sample per benchmark iteration.
 void BM_SampleAt1kHz(benchmark::State& state) {
-  GaitConfig config;
+  GaitConfig config = surena_gait();
   WalkingPattern pattern(config);
   pattern.start(0.0);
   const double end_s = pattern.dcm_planner().motion_end_s() + 1.0;
@@ -27,7 +31,7 @@ BENCHMARK(BM_SampleAt1kHz);
 
 /// set_step_length in the middle of the walk: footstep regeneration + DCM replan of the remaining steps.
 void BM_ReplanStepLength(benchmark::State& state) {
-  GaitConfig config;
+  GaitConfig config = surena_gait();
   config.num_steps = static_cast<int>(state.range(0));
   WalkingPattern pattern(config);
   pattern.start(0.0);
@@ -42,7 +46,7 @@ BENCHMARK(BM_ReplanStepLength)->Arg(10)->Arg(100);
 
 /// start(): the full plan of a fresh walk.
 void BM_PlanWholeWalk(benchmark::State& state) {
-  GaitConfig config;
+  GaitConfig config = surena_gait();
   config.num_steps = static_cast<int>(state.range(0));
   for (auto _ : state) {
     state.PauseTiming();

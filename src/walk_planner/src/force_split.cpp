@@ -14,7 +14,7 @@ VerticalForces ForceSplit::split(const Eigen::Vector2d& zmp_xy, const Eigen::Vec
   } else {
     const Eigen::Vector2d right_to_left = left_ankle_xy - right_ankle_xy;
     const double length_sq = right_to_left.squaredNorm();
-    // Coincident ankles cannot happen with a valid plan (width >= 0.17 m); keep an even split then.
+    // Coincident ankles cannot happen with a valid plan (width >= the sole width); keep an even split then.
     if (length_sq > 1e-12) {
       share = std::clamp((zmp_xy - right_ankle_xy).dot(right_to_left) / length_sq, 0.0, 1.0);
     }

@@ -24,6 +24,14 @@ struct Rule {
 
 }  // namespace
 
+GaitConfig with_robot(GaitConfig config, const walk_kinematics::RobotDescription& robot) {
+  config.total_mass_kg = robot.total_mass_kg;
+  config.ankle_height_m = robot.sole_depth_m;
+  config.heel_back_m = robot.heel_back_m;
+  config.sole_width_m = robot.sole_width_m;
+  return config;
+}
+
 std::optional<ConfigError> validate(const GaitConfig& c) {
   const double single_support_s = c.step_time_s - c.double_support_s;
   const Rule rules[] = {
@@ -31,8 +39,8 @@ std::optional<ConfigError> validate(const GaitConfig& c) {
        "in [0, 0.40] m"},
       {"first_step_fraction", c.first_step_fraction, c.first_step_fraction > 0.0 && c.first_step_fraction <= 1.0,
        "in (0, 1]"},
-      {"step_width_m", c.step_width_m, c.step_width_m >= kMinStepWidth_m && c.step_width_m <= kMaxStepWidth_m,
-       "in [0.17, 0.40] m (0.17 = sole width)"},
+      {"step_width_m", c.step_width_m, c.step_width_m >= c.sole_width_m && c.step_width_m <= kMaxStepWidth_m,
+       "in [sole_width_m, 0.40] m"},
       {"step_time_s", c.step_time_s, c.step_time_s > 0.0, "> 0 s"},
       {"double_support_s", c.double_support_s, c.double_support_s > 0.0, "> 0 s"},
       {"double_support_s", c.double_support_s, single_support_s > 0.0, "< step_time_s"},
@@ -45,11 +53,12 @@ std::optional<ConfigError> validate(const GaitConfig& c) {
        "in [0, 0.20] m"},
       {"initial_transfer_s", c.initial_transfer_s, c.initial_transfer_s > 0.0, "> 0 s"},
       {"final_transfer_s", c.final_transfer_s, c.final_transfer_s > 0.0, "> 0 s"},
-      {"total_mass_kg", c.total_mass_kg, c.total_mass_kg > 0.0, "> 0 kg"},
-      {"ankle_height_m", c.ankle_height_m, c.ankle_height_m >= 0.0, ">= 0 m"},
+      {"total_mass_kg", c.total_mass_kg, c.total_mass_kg > 0.0, "> 0 kg (with_robot)"},
+      {"sole_width_m", c.sole_width_m, c.sole_width_m > 0.0, "> 0 m (with_robot)"},
+      {"ankle_height_m", c.ankle_height_m, c.ankle_height_m > 0.0, "> 0 m (with_robot)"},
       {"touchdown_toe_up_rad", c.touchdown_toe_up_rad, c.touchdown_toe_up_rad >= 0.0 && c.touchdown_toe_up_rad <= 0.2,
        "in [0, 0.2] rad"},
-      {"heel_back_m", c.heel_back_m, c.heel_back_m >= 0.0 && c.heel_back_m <= 0.3, "in [0, 0.3] m"},
+      {"heel_back_m", c.heel_back_m, c.heel_back_m > 0.0 && c.heel_back_m <= 0.3, "in (0, 0.3] m (with_robot)"},
       {"gravity_mps2", c.gravity_mps2, c.gravity_mps2 > 0.0, "> 0 m/s^2"},
   };
   for (const Rule& rule : rules) {

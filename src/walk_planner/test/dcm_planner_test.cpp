@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "surena_gait.hpp"
 #include "walk_planner/dcm_planner.hpp"
 #include "walk_planner/dcm_transition.hpp"
 #include "walk_planner/walking_pattern.hpp"
@@ -12,7 +13,7 @@ namespace {
 constexpr double kRecursionTol_m = 1e-6;
 
 WalkingPattern started_pattern() {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   pattern.start(0.0);
   return pattern;
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "surena_gait.hpp"
 #include "walk_planner/footstep_plan.hpp"
 
 namespace walk_planner {
@@ -8,7 +9,7 @@ namespace {
 constexpr double kTol_m = 1e-12;
 
 TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
-  const GaitConfig config;
+  const GaitConfig config = test::surena_gait();
   const FootstepPlan plan(config);
   ASSERT_EQ(plan.size(), 10u);
   for (std::size_t k = 0; k < plan.size(); ++k) {
@@ -33,7 +34,7 @@ TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
 }
 
 TEST(FootstepPlan, AHalfFirstStepShiftsEveryLaterFootstepByHalfAStep) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   config.first_step_fraction = 0.5;
   const FootstepPlan plan(config);
   ASSERT_EQ(plan.size(), 10u);
@@ -49,7 +50,7 @@ TEST(FootstepPlan, AHalfFirstStepShiftsEveryLaterFootstepByHalfAStep) {
 }
 
 TEST(FootstepPlan, EachStepStartsWhereThePreviousLeftTheFeet) {
-  const FootstepPlan plan(GaitConfig{});
+  const FootstepPlan plan(test::surena_gait());
   for (std::size_t k = 1; k < plan.size(); ++k) {
     const Footstep& previous = plan.step(k - 1);
     const Footstep& step = plan.step(k);
@@ -59,7 +60,7 @@ TEST(FootstepPlan, EachStepStartsWhereThePreviousLeftTheFeet) {
 }
 
 TEST(FootstepPlan, RightFirstSwingMirrorsTheStart) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   config.first_swing = Foot::kRight;
   const FootstepPlan plan(config);
   EXPECT_EQ(plan.step(0).swing_foot, Foot::kRight);
@@ -67,7 +68,7 @@ TEST(FootstepPlan, RightFirstSwingMirrorsTheStart) {
 }
 
 TEST(FootstepPlan, RegenerateChangesOnlyLaterSteps) {
-  const GaitConfig config;
+  const GaitConfig config = test::surena_gait();
   FootstepPlan plan(config);
   const FootstepPlan original(config);
   plan.regenerate_from(4, 0.1, false);
@@ -80,7 +81,7 @@ TEST(FootstepPlan, RegenerateChangesOnlyLaterSteps) {
 }
 
 TEST(FootstepPlan, StopMakesTheGivenStepTheFinalOne) {
-  FootstepPlan plan(GaitConfig{});
+  FootstepPlan plan(test::surena_gait());
   plan.regenerate_from(3, 0.25, true);
   ASSERT_EQ(plan.size(), 4u);
   EXPECT_TRUE(plan.step(3).is_final);

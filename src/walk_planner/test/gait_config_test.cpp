@@ -5,14 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include "surena_gait.hpp"
 #include "walk_planner/gait_config.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 namespace walk_planner {
 namespace {
 
-TEST(GaitConfig, DefaultsAreValidAndMatchTheAuthorsGait) {
-  const GaitConfig config;
+TEST(GaitConfig, WithoutTheRobotsNumbersItIsRefused) { EXPECT_EQ(validate(GaitConfig{})->field, "total_mass_kg"); }
+
+TEST(GaitConfig, DefaultsWithTheRobotAreValidAndMatchTheAuthorsGait) {
+  const GaitConfig config = test::surena_gait();
   EXPECT_FALSE(validate(config).has_value());
   EXPECT_DOUBLE_EQ(config.step_length_m, 0.25);
   EXPECT_DOUBLE_EQ(config.step_width_m, 0.195);
@@ -22,7 +25,9 @@ TEST(GaitConfig, DefaultsAreValidAndMatchTheAuthorsGait) {
   EXPECT_EQ(config.first_swing, Foot::kLeft);
   EXPECT_DOUBLE_EQ(config.com_height_m, 0.68);
   EXPECT_DOUBLE_EQ(config.initial_com_height_m, 0.71);
-  EXPECT_DOUBLE_EQ(config.total_mass_kg, 43.8);
+  EXPECT_EQ(config.total_mass_kg, test::surena().total_mass_kg);
+  EXPECT_EQ(config.ankle_height_m, test::surena().sole_depth_m);
+  EXPECT_EQ(config.heel_back_m, test::surena().heel_back_m);
 }
 
 struct BadField {
@@ -34,7 +39,7 @@ struct BadField {
 class GaitConfigRejects : public ::testing::TestWithParam<BadField> {};
 
 TEST_P(GaitConfigRejects, NamesTheFieldAndTheExpectation) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   GetParam().spoil(config);
   const auto error = validate(config);
   ASSERT_TRUE(error.has_value());
@@ -54,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadField{"step_length_m", [](GaitConfig& c) { c.step_length_m = -0.1; }, "[0, 0.40]"},
                       BadField{"first_step_fraction", [](GaitConfig& c) { c.first_step_fraction = 0.0; }, "(0, 1]"},
                       BadField{"first_step_fraction", [](GaitConfig& c) { c.first_step_fraction = 1.5; }, "(0, 1]"},
-                      BadField{"step_width_m", [](GaitConfig& c) { c.step_width_m = 0.1; }, "sole width"},
+                      BadField{"step_width_m", [](GaitConfig& c) { c.step_width_m = 0.1; }, "sole_width_m"},
                       BadField{"num_steps", [](GaitConfig& c) { c.num_steps = 0; }, "[1, 1000]"},
                       BadField{"com_height_m", [](GaitConfig& c) { c.com_height_m = 0.0; }, "> 0"},
                       BadField{"initial_com_height_m", [](GaitConfig& c) { c.initial_com_height_m = -1.0; }, "> 0"},
@@ -72,7 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(GaitConfig, MessageCarriesTheValue) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   config.double_support_s = 1.5;
   const auto error = validate(config);
   ASSERT_TRUE(error.has_value());
@@ -80,7 +85,7 @@ TEST(GaitConfig, MessageCarriesTheValue) {
 }
 
 TEST(GaitConfig, WalkingPatternThrowsWithTheMessage) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   config.step_time_s = -1.0;
   try {
     WalkingPattern pattern(config);

@@ -1,4 +1,5 @@
 #include "walk_planner/heel_strike.hpp"
+#include "surena_gait.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,17 +25,16 @@ TEST(HeelStrike, TheToeRisesLateInTheSwingAndTheFootRollsFlatInDoubleSupport) {
 }
 
 TEST(HeelStrike, TheAnkleRisesSoThatTheHeelStaysWhereAFlatFootsHeelIs) {
-  HeelStrike h;
-  h.toe_up_rad = 0.087;
+  const double b = test::surena().heel_back_m, a = test::surena().sole_depth_m;
+  HeelStrike h{0.087, b, a};
   const double p = -0.087;
   const Eigen::Vector3d offset = h.ankle_offset_m(p, 0.0);
   // About heel_back * sin(5 deg) = 7.4 mm up, and the ankle a few mm forward.
-  EXPECT_NEAR(offset.z(), 0.085 * std::sin(0.087) - 0.055 * (1.0 - std::cos(0.087)), 1e-12);
+  EXPECT_NEAR(offset.z(), b * std::sin(0.087) - a * (1.0 - std::cos(0.087)), 1e-12);
   EXPECT_GT(offset.z(), 0.007);
   // The heel point, from the moved and pitched ankle, is where the flat foot's heel was.
-  const Eigen::Vector3d heel_flat(-0.085, 0.0, -0.055);
-  const Eigen::Vector3d heel_pitched(-0.085 * std::cos(p) - 0.055 * std::sin(p), 0.0,
-                                     0.085 * std::sin(p) - 0.055 * std::cos(p));
+  const Eigen::Vector3d heel_flat(-b, 0.0, -a);
+  const Eigen::Vector3d heel_pitched(-b * std::cos(p) - a * std::sin(p), 0.0, b * std::sin(p) - a * std::cos(p));
   EXPECT_NEAR((offset + heel_pitched - heel_flat).norm(), 0.0, 1e-12);
   // Yawed, the forward part turns with the foot.
   const Eigen::Vector3d yawed = h.ankle_offset_m(p, M_PI / 2.0);

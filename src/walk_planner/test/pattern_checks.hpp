@@ -8,19 +8,16 @@
 
 #include <Eigen/Core>
 
+#include "surena_gait.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 namespace walk_planner::test {
 
-/// Sole outline around the ankle (design brief, sec. 2): 0.16 m front, 0.09 m behind, +-0.085 m.
-constexpr double kSoleFront_m = 0.16;
-constexpr double kSoleBack_m = 0.09;
-constexpr double kSoleHalfWidth_m = 0.085;
-
+/// Sole outline around the ankle (the URDF's sole box).
 inline bool inside_sole(const Eigen::Vector2d& point_xy, const Eigen::Vector2d& ankle_xy, double margin_m = 1e-9) {
   const Eigen::Vector2d d = point_xy - ankle_xy;
-  return d.x() <= kSoleFront_m + margin_m && d.x() >= -kSoleBack_m - margin_m &&
-         std::abs(d.y()) <= kSoleHalfWidth_m + margin_m;
+  return d.x() <= surena().sole_front_m + margin_m && d.x() >= -surena().sole_back_m - margin_m &&
+         std::abs(d.y()) <= 0.5 * surena().sole_width_m + margin_m;
 }
 
 /// Inside the support polygon of double support: the convex hull of both soles' corners (yaw 0).
@@ -28,8 +25,8 @@ inline bool inside_support_polygon(const Eigen::Vector2d& point_xy, const Eigen:
                                    const Eigen::Vector2d& right_xy, double margin_m = 1e-9) {
   std::vector<Eigen::Vector2d> corners;
   for (const Eigen::Vector2d& ankle : {left_xy, right_xy}) {
-    for (const double dx : {kSoleFront_m, -kSoleBack_m}) {
-      for (const double dy : {kSoleHalfWidth_m, -kSoleHalfWidth_m}) {
+    for (const double dx : {surena().sole_front_m, -surena().sole_back_m}) {
+      for (const double dy : {0.5 * surena().sole_width_m, -0.5 * surena().sole_width_m}) {
         corners.push_back(ankle + Eigen::Vector2d(dx, dy));
       }
     }

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "planner_messages.hpp"
+#include "surena_gait.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 using namespace walk_planner;
@@ -14,16 +15,21 @@ walk::config::ConfigReader gait_yaml(const std::string& text) {
 }  // namespace
 
 TEST(PlannerMessages, GaitConfigFromYamlWithValidation) {
-  const auto c = gait_config_from(gait_yaml("{step_length_m: 0.2, num_steps: 4, first_swing: right}"));
+  const auto& robot = test::surena();
+  const auto c = gait_config_from(gait_yaml("{step_length_m: 0.2, num_steps: 4, first_swing: right}"), robot);
   EXPECT_DOUBLE_EQ(c.step_length_m, 0.2);
   EXPECT_EQ(c.num_steps, 4);
   EXPECT_EQ(c.first_swing, Foot::kRight);
-  EXPECT_THROW(gait_config_from(gait_yaml("{step_time_s: 0.5, double_support_s: 0.6}")), walk::config::ConfigError);
-  EXPECT_THROW(gait_config_from(gait_yaml("{step_lenght_m: 0.2}")), walk::config::ConfigError);
+  EXPECT_EQ(c.total_mass_kg, robot.total_mass_kg);
+  EXPECT_THROW(gait_config_from(gait_yaml("{step_time_s: 0.5, double_support_s: 0.6}"), robot),
+               walk::config::ConfigError);
+  EXPECT_THROW(gait_config_from(gait_yaml("{step_lenght_m: 0.2}"), robot), walk::config::ConfigError);
+  // The robot's numbers are the URDF's only: a gait cannot restate them.
+  EXPECT_THROW(gait_config_from(gait_yaml("{total_mass_kg: 43.75}"), robot), walk::config::ConfigError);
 }
 
 TEST(PlannerMessages, ReferenceCarriesFeetPhaseAndForcesInWireOrder) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   config.com_height_m = 0.60;
   config.initial_com_height_m = 0.62;
   WalkingPattern pattern(config);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "surena_gait.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 namespace {
@@ -40,7 +41,7 @@ long allocations_during(Body&& body) {
 }
 
 TEST(SampleAllocation, SampleAndCommandsDoNotAllocate) {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   double checksum = 0.0;
   EXPECT_EQ(allocations_during([&] {
               pattern.start(0.0);
@@ -59,7 +60,7 @@ TEST(SampleAllocation, SampleIsFarBelowTheTickBudget) {
 #if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "timing is only meaningful in an optimised, uninstrumented build";
 #endif
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   pattern.start(0.0);
   const int samples = 20000;
   double checksum = 0.0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "pattern_checks.hpp"
+#include "surena_gait.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 namespace walk_planner {
@@ -13,7 +14,7 @@ constexpr double kJumpTol_m = 1e-4;
 constexpr double kRecursionTol_m = 1e-6;
 
 WalkingPattern walking() {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   EXPECT_EQ(pattern.start(0.0), CommandStatus::accepted);
   return pattern;
 }
@@ -144,7 +145,7 @@ TEST(WalkCommand, CommandsWithNothingLeftToChangeAreRefused) {
 }
 
 TEST(WalkCommand, StatusesOfStartStopAndLength) {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   EXPECT_EQ(pattern.stop(1.0), CommandStatus::not_walking);
   EXPECT_EQ(pattern.set_step_length(1.0, std::numeric_limits<double>::quiet_NaN()), CommandStatus::invalid_step_length);
   EXPECT_EQ(pattern.set_step_length(1.0, 0.5), CommandStatus::invalid_step_length);
@@ -158,7 +159,7 @@ TEST(WalkCommand, StatusesOfStartStopAndLength) {
 }
 
 TEST(WalkCommand, StopBeforeTheWalkBeginsCancelsIt) {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   ASSERT_EQ(pattern.start(0.5), CommandStatus::accepted);  // walk waits for the lowering (2 s)
   const GaitSample before = pattern.sample(1.0);
   ASSERT_EQ(pattern.stop(1.0), CommandStatus::accepted);

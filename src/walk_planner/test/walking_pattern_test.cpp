@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "pattern_checks.hpp"
+#include "surena_gait.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 namespace walk_planner {
@@ -17,7 +18,7 @@ using test::max_jump_at_boundaries;
 constexpr double kPositionJumpTol_m = 1e-4;
 constexpr double kVelocityJumpTol_mps = 1e-3;
 
-WalkingPattern walking(const GaitConfig& config = GaitConfig{}) {
+WalkingPattern walking(const GaitConfig& config = test::surena_gait()) {
   WalkingPattern pattern(config);
   EXPECT_EQ(pattern.start(0.0), CommandStatus::accepted);
   return pattern;
@@ -108,7 +109,7 @@ TEST(WalkingPattern, SwingFootLeavesAndLandsWithZeroVelocity) {
 }
 
 TEST(WalkingPattern, LowersTheComSmoothlyBeforeWalking) {
-  WalkingPattern pattern{GaitConfig{}};  // not started: stands
+  WalkingPattern pattern{test::surena_gait()};  // not started: stands
   const GaitConfig& c = pattern.config();
   EXPECT_NEAR(pattern.sample(0.0).com_position.z(), c.initial_com_height_m, 1e-12);
   EXPECT_NEAR(pattern.sample(c.com_lowering_s).com_position.z(), c.com_height_m, 1e-12);
@@ -123,12 +124,12 @@ TEST(WalkingPattern, LowersTheComSmoothlyBeforeWalking) {
 }
 
 TEST(WalkingPattern, WalkBeginsWhenStartedAfterTheLowering) {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   EXPECT_EQ(pattern.start(3.0), CommandStatus::accepted);
   EXPECT_DOUBLE_EQ(pattern.timeline().walk_start_s(), 3.0);
   EXPECT_EQ(pattern.sample(2.99).phase, PatternPhase::standing);
   EXPECT_EQ(pattern.sample(3.01).phase, PatternPhase::double_support);
-  WalkingPattern early{GaitConfig{}};
+  WalkingPattern early{test::surena_gait()};
   early.start(0.5);  // during the lowering: walking waits for its end
   EXPECT_DOUBLE_EQ(early.timeline().walk_start_s(), early.config().com_lowering_s);
 }
@@ -151,7 +152,7 @@ TEST(WalkingPattern, EndsAtRestBetweenTheFeet) {
 }
 
 TEST(WalkingPattern, OtherGaitsStayContinuous) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   config.step_length_m = 0.1;
   config.step_time_s = 1.2;
   config.double_support_s = 0.3;

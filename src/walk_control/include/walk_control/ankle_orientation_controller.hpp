@@ -20,8 +20,10 @@ namespace walk_control {
 struct AnkleOrientationParams {
   static constexpr double kPaperKpPerCount = 0.0158;
   static constexpr double kPaperKr = 6.0;
-  static constexpr double kPitchCountsPerRad = 2.0 * bump_layout::kLengthX_m * bump_layout::kCountsPerMetre;
-  static constexpr double kRollCountsPerRad = 2.0 * bump_layout::kWidthY_m * bump_layout::kCountsPerMetre;
+  /// The conversions above, for the paper's (and the URDF's) corner spacing; the unit test checks them
+  /// against the corners of the robot description.
+  static constexpr double kPitchCountsPerRad = 1400.0;
+  static constexpr double kRollCountsPerRad = 840.0;
 
   double kp_pitch_per_s = kPaperKpPerCount * kPitchCountsPerRad;  // 22.12
   double kp_roll_per_s = kPaperKpPerCount * kRollCountsPerRad;    // 13.272

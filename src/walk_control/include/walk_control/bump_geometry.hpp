@@ -34,6 +34,8 @@ struct BumpEstimate {
 
 /// Tuning of BumpGeometry.
 struct BumpGeometryConfig {
+  /// Corners in the ankle frame: RobotDescription::bump_corner_in_ankle (no default: the URDF's).
+  bump_layout::PerCorner<bump_layout::CornerXY> corner_in_ankle{};
   double travel_m = bump_layout::kTravel_m;
   /// A corner counts as in travel when its compression exceeds this [m] (0: strictly > 0, as the brief).
   double in_travel_threshold_m = 0.0;
@@ -51,8 +53,8 @@ class BumpGeometry {
  public:
   using Config = BumpGeometryConfig;
 
-  /// Throws std::invalid_argument naming the bad field.
-  explicit BumpGeometry(Config config = Config{});
+  /// Throws std::invalid_argument naming the bad field (corners that are not the rectangle A-D included).
+  explicit BumpGeometry(Config config);
 
   BumpEstimate estimate(const BumpReading& reading) const;
 

@@ -33,13 +33,13 @@ struct ZmpEstimate {
 
 /// Tuning of ZmpEstimator.
 struct ZmpEstimatorConfig {
-  double sole_depth_m = 0.055;  ///< ankle origin to sole surface
+  double sole_depth_m = 0.0;  ///< ankle origin to sole surface: RobotDescription::sole_depth_m (no default)
   double min_foot_fz_n = 5.0;
   double min_total_fz_n = 30.0;
 };
 
 /// Measured ZMP from the two ankle wrenches (Kajita et al., "Introduction to Humanoid Robotics", §3.3).
-/// Per foot, the CoP on the sole plane z = -d (d = 0.055 m) of the ankle frame, where the horizontal
+/// Per foot, the CoP on the sole plane z = -d (d = sole_depth_m) of the ankle frame, where the horizontal
 /// moment vanishes:  px = (-my - d*fx)/fz,  py = (mx - d*fy)/fz;  mapped to world with the ankle pose.
 /// The ZMP is the CoPs weighted by each foot's world vertical force:
 ///   p = (p_R*fz_R + p_L*fz_L) / (fz_R + fz_L)
@@ -49,7 +49,7 @@ class ZmpEstimator {
   using Config = ZmpEstimatorConfig;
 
   /// Throws std::invalid_argument naming the bad field.
-  explicit ZmpEstimator(Config config = Config{});
+  explicit ZmpEstimator(Config config);
 
   ZmpEstimate estimate(const PerFoot<FootWrench>& feet) const;
 

@@ -7,14 +7,16 @@
 #include "walk_control/foot.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_interfaces/topics.hpp"
+#include "walk_kinematics/robot_description.hpp"
 
 namespace walk_controllers {
 
 walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::SensorState& sensor);
 // The bump estimator of a layer's config: `in_travel_threshold_m` (a corner counts as near the ground
 // only above this compression: keep it above the sensor noise and quantisation, or noise alone makes
-// the layers act on a foot in the air) and `min_corners_for_plane`.
-walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg);
+// the layers act on a foot in the air) and `min_corners_for_plane`; the corners are the robot's.
+walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg,
+                                              const walk_kinematics::RobotDescription& robot);
 walk_control::SupportState support_state(const walk::msg::GaitReference& reference);
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor);
 // Each foot's F/T centre of pressure on its sole, ankle axes [m], valid where the foot carries at least

@@ -9,6 +9,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace walk_kinematics {
@@ -30,6 +31,8 @@ struct Frame {
   double mass_kg = 0.0;
   Eigen::Vector3d com_in_frame = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia_at_com_in_frame = Eigen::Matrix3d::Zero();  ///< [kg m^2]
+  /// The link's collision boxes (the soles), axis-aligned in the frame: centre and full size [m].
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> collision_boxes;
 };
 
 /// Loads and validates the URDF: the 12 joints of docs/conventions.md with their names, order, revolute

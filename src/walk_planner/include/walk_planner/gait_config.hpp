@@ -1,6 +1,7 @@
 #pragma once
 
 #include "walk_kinematics/foot.hpp"
+#include "walk_kinematics/robot_description.hpp"
 
 #include <optional>
 #include <string>
@@ -11,14 +12,15 @@ using walk_kinematics::Foot;
 using walk_kinematics::other;
 
 /// Every parameter of the walking pattern. Plain data; check it with validate() before use.
-/// Units are SI unless the name says otherwise. Defaults are the authors' gait (design brief, sec. 2).
+/// Units are SI unless the name says otherwise. Defaults are the authors' gait (design brief, sec. 2);
+/// the robot's numbers (mass, ankle height, heel, sole width) have none: with_robot() sets them from the URDF.
 struct GaitConfig {
   double step_length_m = 0.25;  ///< forward distance stance ankle -> swing touchdown [m], 0..0.40
   /// The first step from standstill is this fraction of step_length_m, (0, 1]. 1 is the paper's
   /// gait; with it the first swing leg lands 0.22 m ahead of the pelvis, at full stretch. 0.5 (the
   /// usual half first step) was measured to make this simulation fall (docs/decisions.md).
   double first_step_fraction = 1.0;
-  double step_width_m = 0.195;         ///< lateral distance between the two ankles [m], 0.17..0.40
+  double step_width_m = 0.195;         ///< lateral distance between the two ankles [m], sole_width_m..0.40
   double step_time_s = 0.9;            ///< one step = single support + double support [s]
   double double_support_s = 0.1;       ///< double support between two steps [s], 0 < ds < step_time_s
   int num_steps = 10;                  ///< swings, including the final side-by-side step, 1..kMaxSteps
@@ -29,16 +31,16 @@ struct GaitConfig {
   double swing_height_m = 0.03;        ///< swing-foot apex above the ground at mid-swing [m], 0..0.20
   double initial_transfer_s = 0.6;     ///< double support moving the DCM onto the first stance foot [s]
   double final_transfer_s = 1.0;       ///< double support bringing DCM and CoM to rest between the feet [s]
-  double total_mass_kg = 43.8;         ///< robot mass carried by the feet [kg]
-  double ankle_height_m = 0.055;       ///< ankle joint above the sole [m]
+  double total_mass_kg = 0.0;          ///< robot mass carried by the feet [kg] (robot description)
+  double ankle_height_m = 0.0;         ///< ankle joint above the sole [m] (robot description: sole depth)
   double touchdown_toe_up_rad = 0.0;   ///< heel strike (heel_strike.hpp): toe up at touchdown, [0, 0.2]; 0 = flat
-  double heel_back_m = 0.085;          ///< ankle to the sole's rear edge [m] (the heel strike's pivot)
+  double heel_back_m = 0.0;            ///< ankle to the sole's heel [m], the heel strike's pivot (robot description)
+  double sole_width_m = 0.0;           ///< feet closer than this would collide [m] (robot description)
   double gravity_mps2 = 9.81;          ///< gravitational acceleration [m/s^2]
 };
 
 /// Hard limits that validate() enforces (also used by the live step-length command).
 constexpr double kMaxStepLength_m = 0.40;
-constexpr double kMinStepWidth_m = 0.17;  ///< sole width: feet closer than this would collide
 constexpr double kMaxStepWidth_m = 0.40;
 constexpr double kMaxSwingHeight_m = 0.20;
 constexpr int kMaxSteps = 1000;
@@ -50,6 +52,9 @@ struct ConfigError {
   double value = 0.0;
   std::string message() const;  ///< e.g. "GaitConfig.step_time_s = -1: expected > 0"
 };
+
+/// `config` with the robot's numbers of the description: total mass, sole depth, heel, sole width.
+GaitConfig with_robot(GaitConfig config, const walk_kinematics::RobotDescription& robot);
 
 /// First violated constraint, or nullopt when the config is usable.
 std::optional<ConfigError> validate(const GaitConfig& config);

@@ -12,10 +12,10 @@
 namespace walk_planner {
 
 struct HeelStrike {
-  double toe_up_rad = 0.0;        ///< toe-up angle at touchdown, [0, 0.2]
-  double heel_back_m = 0.085;     ///< ankle to the sole's rear edge, along the sole
-  double ankle_height_m = 0.055;  ///< ankle above the sole
-  double start_fraction = 0.5;    ///< of the swing: the toe starts to rise here
+  double toe_up_rad = 0.0;      ///< toe-up angle at touchdown, [0, 0.2]
+  double heel_back_m = 0.0;     ///< ankle to the heel, along the sole (GaitConfig: robot description)
+  double ankle_height_m = 0.0;  ///< ankle above the sole (GaitConfig: robot description)
+  double start_fraction = 0.5;  ///< of the swing: the toe starts to rise here
 
   /// Ankle pitch during the swing, u = time since lift-off / swing duration in [0, 1].
   double swing_pitch_rad(double u) const;

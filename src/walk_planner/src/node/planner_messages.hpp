@@ -7,8 +7,9 @@
 
 namespace walk_planner {
 
-// Reads the gait: section of a planner config (every key optional, defaults from GaitConfig).
-GaitConfig gait_config_from(const walk::config::ConfigReader& gait);
+// Reads the gait: section of a planner config (every key optional, defaults from GaitConfig); the
+// robot's numbers come from its description, not from the gait.
+GaitConfig gait_config_from(const walk::config::ConfigReader& gait, const walk_kinematics::RobotDescription& robot);
 void to_message(const GaitSample& sample, std::uint64_t tick, double time_s, walk::msg::GaitReference& out);
 
 }  // namespace walk_planner

@@ -3,16 +3,23 @@
 #include <array>
 #include <cstddef>
 
+#include "walk_kinematics/foot.hpp"
+#include "walk_kinematics/joint_layout.hpp"
+#include "walk_kinematics/robot_description.hpp"
+
 namespace walk_sim {
 
-inline constexpr std::size_t kJointCount = 12;
-inline constexpr std::size_t kFootCount = 2;    // 0 = right, 1 = left
-inline constexpr std::size_t kCornerCount = 4;  // A front-left, B front-right, C rear-right, D rear-left
+inline constexpr std::size_t kJointCount = walk_kinematics::kJointCount;
+inline constexpr std::size_t kFootCount = walk_kinematics::kFootCount;          // 0 = right, 1 = left
+inline constexpr std::size_t kCornerCount = walk_kinematics::kBumpCornerCount;  // A front-left .. D rear-left
 
-/// Joint names in wire order: right leg 0-5, left leg 6-11.
-inline constexpr std::array<const char*, kJointCount> kJointNames = {
-    "r_hip_yaw", "r_hip_roll", "r_hip_pitch", "r_knee", "r_ankle_pitch", "r_ankle_roll",
-    "l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ankle_pitch", "l_ankle_roll"};
+/// Joint names in wire order, right leg 0-5, left leg 6-11: walk_kinematics::kJointNames (the one list)
+/// as C strings for MuJoCo's lookups (its entries are literals, so data() ends in a null).
+inline constexpr std::array<const char*, kJointCount> kJointNames = [] {
+  std::array<const char*, kJointCount> names{};
+  for (std::size_t j = 0; j < kJointCount; ++j) names[j] = walk_kinematics::kJointNames[j].data();
+  return names;
+}();
 
 inline constexpr const char* kBaseLink = "pelvis";
 inline constexpr const char* kImuFrame = "imu";

@@ -1,0 +1,14 @@
+#pragma once
+// For unit tests and benchmarks: the project URDF's description, as the processes load it. Needs the
+// WALK_SOURCE_ROOT definition that walk_add_gtest gives every test.
+
+#include "walk_kinematics/robot_description.hpp"
+
+namespace walk_kinematics {
+
+inline const RobotDescription& projectRobot() {
+  static const RobotDescription robot = loadRobotDescription(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
+  return robot;
+}
+
+}  // namespace walk_kinematics
