@@ -15,20 +15,22 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
   return out;
 }
 
-walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg) {
+walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg,
+                                              const walk_kinematics::RobotDescription& robot) {
   walk_control::BumpGeometryConfig config;
+  config.corner_in_ankle = robot.bump_corner_in_ankle;
   config.in_travel_threshold_m = cfg.number_or("in_travel_threshold_m", 0.001, 0.0, 0.01);
   config.min_corners_for_plane = cfg.integer_or("min_corners_for_plane", 3, 3, 4);
   return walk_control::BumpGeometry(config);
 }
 
-walk_control::GaitPhase gait_phase(const walk::msg::GaitReference& reference) {
-  walk_control::GaitPhase phase;
-  phase.support = reference.support() == walk::msg::SUPPORT_RIGHT  ? walk_control::Support::kRightFoot
+walk_control::SupportState support_state(const walk::msg::GaitReference& reference) {
+  walk_control::SupportState state;
+  state.support = reference.support() == walk::msg::SUPPORT_RIGHT  ? walk_control::Support::kRightFoot
                   : reference.support() == walk::msg::SUPPORT_LEFT ? walk_control::Support::kLeftFoot
                                                                    : walk_control::Support::kDouble;
-  phase.swing_descending = reference.swing_descending() != 0;
-  return phase;
+  state.swing_descending = reference.swing_descending() != 0;
+  return state;
 }
 
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor) {
@@ -72,7 +74,7 @@ KinematicInput kinematic_input(const walk::msg::SensorState& sensor) {
 
 KinematicInput kinematic_input(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference) {
   KinematicInput kin = kinematic_input(sensor);
-  kin.support = gait_phase(reference).support;
+  kin.support = support_state(reference).support;
   for (std::size_t f = 0; f < 2; ++f) {
     const auto& p = reference.ankle_pose()[f].position();
     kin.planned_ankle_in_world[f] = Eigen::Vector3d(p.x(), p.y(), p.z());

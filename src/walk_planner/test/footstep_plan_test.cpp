@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "surena_gait.hpp"
 #include "walk_planner/footstep_plan.hpp"
 
 namespace walk_planner {
@@ -8,13 +9,13 @@ namespace {
 constexpr double kTol_m = 1e-12;
 
 TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
-  const GaitConfig config;
+  const GaitConfig config = test::surena_gait();
   const FootstepPlan plan(config);
   ASSERT_EQ(plan.size(), 10u);
   for (std::size_t k = 0; k < plan.size(); ++k) {
     const Footstep& step = plan.step(k);
-    EXPECT_EQ(step.swing_foot, k % 2 == 0 ? Foot::left : Foot::right) << "step " << k;
-    const double lateral_m = step.swing_foot == Foot::left ? config.step_width_m : -config.step_width_m;
+    EXPECT_EQ(step.swing_foot, k % 2 == 0 ? Foot::kLeft : Foot::kRight) << "step " << k;
+    const double lateral_m = step.swing_foot == Foot::kLeft ? config.step_width_m : -config.step_width_m;
     EXPECT_NEAR(step.swing_to_xy.y() - step.stance_xy.y(), lateral_m, kTol_m) << "step " << k;
     const double forward_m = k + 1 == plan.size() ? 0.0 : config.step_length_m;
     EXPECT_NEAR(step.swing_to_xy.x() - step.stance_xy.x(), forward_m, kTol_m) << "step " << k;
@@ -24,8 +25,8 @@ TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
   EXPECT_NEAR(plan.step(0).swing_from_xy.x(), 0.0, kTol_m);
   EXPECT_NEAR(plan.step(0).swing_from_xy.y(), 0.5 * config.step_width_m, kTol_m);
   EXPECT_NEAR(plan.step(0).stance_xy.y(), -0.5 * config.step_width_m, kTol_m);
-  const Eigen::Vector2d left = plan.foot_before_step_xy(plan.size(), Foot::left);
-  const Eigen::Vector2d right = plan.foot_before_step_xy(plan.size(), Foot::right);
+  const Eigen::Vector2d left = plan.foot_before_step_xy(plan.size(), Foot::kLeft);
+  const Eigen::Vector2d right = plan.foot_before_step_xy(plan.size(), Foot::kRight);
   EXPECT_NEAR(left.x(), 9 * config.step_length_m, kTol_m);
   EXPECT_NEAR(right.x(), 9 * config.step_length_m, kTol_m);
   EXPECT_NEAR(left.y() - right.y(), config.step_width_m, kTol_m);
@@ -33,7 +34,7 @@ TEST(FootstepPlan, DefaultWalkAlternatesFromTheLeftAndEndsSideBySide) {
 }
 
 TEST(FootstepPlan, AHalfFirstStepShiftsEveryLaterFootstepByHalfAStep) {
-  GaitConfig config;
+  GaitConfig config = test::surena_gait();
   config.first_step_fraction = 0.5;
   const FootstepPlan plan(config);
   ASSERT_EQ(plan.size(), 10u);
@@ -49,7 +50,7 @@ TEST(FootstepPlan, AHalfFirstStepShiftsEveryLaterFootstepByHalfAStep) {
 }
 
 TEST(FootstepPlan, EachStepStartsWhereThePreviousLeftTheFeet) {
-  const FootstepPlan plan(GaitConfig{});
+  const FootstepPlan plan(test::surena_gait());
   for (std::size_t k = 1; k < plan.size(); ++k) {
     const Footstep& previous = plan.step(k - 1);
     const Footstep& step = plan.step(k);
@@ -59,15 +60,15 @@ TEST(FootstepPlan, EachStepStartsWhereThePreviousLeftTheFeet) {
 }
 
 TEST(FootstepPlan, RightFirstSwingMirrorsTheStart) {
-  GaitConfig config;
-  config.first_swing = Foot::right;
+  GaitConfig config = test::surena_gait();
+  config.first_swing = Foot::kRight;
   const FootstepPlan plan(config);
-  EXPECT_EQ(plan.step(0).swing_foot, Foot::right);
+  EXPECT_EQ(plan.step(0).swing_foot, Foot::kRight);
   EXPECT_NEAR(plan.step(0).stance_xy.y(), 0.5 * config.step_width_m, kTol_m);
 }
 
 TEST(FootstepPlan, RegenerateChangesOnlyLaterSteps) {
-  const GaitConfig config;
+  const GaitConfig config = test::surena_gait();
   FootstepPlan plan(config);
   const FootstepPlan original(config);
   plan.regenerate_from(4, 0.1, false);
@@ -80,7 +81,7 @@ TEST(FootstepPlan, RegenerateChangesOnlyLaterSteps) {
 }
 
 TEST(FootstepPlan, StopMakesTheGivenStepTheFinalOne) {
-  FootstepPlan plan(GaitConfig{});
+  FootstepPlan plan(test::surena_gait());
   plan.regenerate_from(3, 0.25, true);
   ASSERT_EQ(plan.size(), 4u);
   EXPECT_TRUE(plan.step(3).is_final);

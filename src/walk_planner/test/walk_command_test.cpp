@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "pattern_checks.hpp"
+#include "surena_gait.hpp"
 #include "walk_planner/walking_pattern.hpp"
 
 namespace walk_planner {
@@ -13,7 +14,7 @@ constexpr double kJumpTol_m = 1e-4;
 constexpr double kRecursionTol_m = 1e-6;
 
 WalkingPattern walking() {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   EXPECT_EQ(pattern.start(0.0), CommandStatus::accepted);
   return pattern;
 }
@@ -93,7 +94,7 @@ TEST(WalkCommand, StepLengthChangeInDoubleSupportSparesTheStepBeingEntered) {
   const WalkingPattern before = walking();
   WalkingPattern after = before;
   const double now_s = before.timeline().single_support_end_s(2) + 0.05;  // transfer into step 3
-  ASSERT_EQ(after.sample(now_s).phase, GaitPhase::double_support);
+  ASSERT_EQ(after.sample(now_s).phase, PatternPhase::double_support);
   ASSERT_EQ(after.set_step_length(now_s, 0.3), CommandStatus::accepted);
   expect_identical_on(before, after, 0.0, before.timeline().single_support_end_s(3));
   EXPECT_EQ(after.footsteps().step(3).swing_to_xy, before.footsteps().step(3).swing_to_xy);
@@ -144,7 +145,7 @@ TEST(WalkCommand, CommandsWithNothingLeftToChangeAreRefused) {
 }
 
 TEST(WalkCommand, StatusesOfStartStopAndLength) {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   EXPECT_EQ(pattern.stop(1.0), CommandStatus::not_walking);
   EXPECT_EQ(pattern.set_step_length(1.0, std::numeric_limits<double>::quiet_NaN()), CommandStatus::invalid_step_length);
   EXPECT_EQ(pattern.set_step_length(1.0, 0.5), CommandStatus::invalid_step_length);
@@ -158,16 +159,16 @@ TEST(WalkCommand, StatusesOfStartStopAndLength) {
 }
 
 TEST(WalkCommand, StopBeforeTheWalkBeginsCancelsIt) {
-  WalkingPattern pattern{GaitConfig{}};
+  WalkingPattern pattern{test::surena_gait()};
   ASSERT_EQ(pattern.start(0.5), CommandStatus::accepted);  // walk waits for the lowering (2 s)
   const GaitSample before = pattern.sample(1.0);
   ASSERT_EQ(pattern.stop(1.0), CommandStatus::accepted);
   EXPECT_FALSE(pattern.has_started());
   EXPECT_EQ(pattern.sample(1.0).com_position, before.com_position);
-  EXPECT_EQ(pattern.sample(4.0).phase, GaitPhase::standing);
+  EXPECT_EQ(pattern.sample(4.0).phase, PatternPhase::standing);
   EXPECT_FALSE(pattern.sample(4.0).walking_finished);
   EXPECT_EQ(pattern.start(5.0), CommandStatus::accepted);
-  EXPECT_EQ(pattern.sample(5.1).phase, GaitPhase::double_support);
+  EXPECT_EQ(pattern.sample(5.1).phase, PatternPhase::double_support);
 }
 
 TEST(WalkCommand, RepeatedCommandsEveryStepStayContinuous) {

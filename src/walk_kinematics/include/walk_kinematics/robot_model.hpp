@@ -9,6 +9,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace walk_kinematics {
@@ -30,6 +31,8 @@ struct Frame {
   double mass_kg = 0.0;
   Eigen::Vector3d com_in_frame = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia_at_com_in_frame = Eigen::Matrix3d::Zero();  ///< [kg m^2]
+  /// The link's collision boxes (the soles), axis-aligned in the frame: centre and full size [m].
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> collision_boxes;
 };
 
 /// Loads and validates the URDF: the 12 joints of docs/conventions.md with their names, order, revolute
@@ -50,9 +53,9 @@ class RobotModel {
   const JointLimits& jointLimits(int joint_index) const { return limits_.at(static_cast<std::size_t>(joint_index)); }
   /// Frame index of the child link of each actuated joint (the link the joint moves).
   int jointChildFrame(int joint_index) const { return joint_child_frame_.at(static_cast<std::size_t>(joint_index)); }
-  const LegChain& legChain(Leg leg) const { return leg_chains_[static_cast<std::size_t>(leg)]; }
+  const LegChain& legChain(Foot leg) const { return leg_chains_[index(leg)]; }
   /// Frame index of the foot link (ankle frame) of a leg.
-  int footFrame(Leg leg) const { return foot_frame_[static_cast<std::size_t>(leg)]; }
+  int footFrame(Foot leg) const { return foot_frame_[index(leg)]; }
   double totalMassKg() const { return total_mass_kg_; }
   const std::string& sourcePath() const { return source_path_; }
 
