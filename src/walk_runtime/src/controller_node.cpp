@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "walk_runtime/fault_report.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/node_main.hpp"
@@ -81,11 +82,11 @@ class ControllerLoop {
     node_.record_tick(sensor.stamp().tick());
   }
 
-  // A fault report that differs from the last one is a new fault (counted); its end clears the message.
+  // Each fault item that appears is counted once (fault_report.hpp); the end of all clears the message.
   void report_sensor_faults(const std::string& faults) {
     if (faults == sensor_faults_) return;
     if (!faults.empty()) {
-      node_.count_fault();
+      node_.count_fault(new_fault_count(sensor_faults_, faults));
       node_.set_message("sensor fault: " + faults);
     } else {
       node_.set_message("sensor faults cleared (were: " + sensor_faults_ + ")");

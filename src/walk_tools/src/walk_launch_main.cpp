@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
           }
         },
         0.05);
-    std::fprintf(stderr, "[launch] stopping all processes\n");
+    supervisor.report("[launch] stopping all processes");
     supervisor.stop_all();
     while (!supervisor.all_stopped()) {
       supervisor.poll();

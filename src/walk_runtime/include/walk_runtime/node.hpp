@@ -72,7 +72,7 @@ class NodeRuntime {
   void add_dropped_inputs(std::function<unsigned long()> counter) { drop_counters_.push_back(std::move(counter)); }
   unsigned long dropped_inputs() const;
   void count_missed_deadline() { ++missed_deadlines_; }
-  void count_fault() { ++faults_; }
+  void count_fault(unsigned long n = 1) { faults_ += n; }
   void set_message(const std::string& message) { message_ = message; }
 
   // Runs until SIGINT/SIGTERM or request_stop(): on every wake (data, request, or `idle_period_s`

@@ -36,6 +36,8 @@ class ProcessSupervisor {
   std::string start(const std::string& name);
   std::string stop(const std::string& name);
   void stop_all();
+  // A launcher line ("[launch] ..."): to stderr and, as process "launch", to the output callback.
+  void report(const std::string& line);
   void poll();
   bool all_stopped() const;
   // A required process exited and will not be restarted (the end of the run), and its exit code.
@@ -80,7 +82,6 @@ class ProcessSupervisor {
   void spawn(Managed& process);
   void on_exit(Managed& process, int wait_status);
   void escalate(Managed& process, Clock::time_point now);
-  void report(const std::string& line);
   void pump(const std::string& name, OutputPipe& pipe, bool until_closed);
   void close_pipe(const std::string& name, OutputPipe& pipe);
   void emit(const std::string& name, const OutputPipe& pipe, const std::string& line);
