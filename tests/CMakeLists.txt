@@ -4,8 +4,9 @@ find_package(walk_cmake REQUIRED)
 include(CTest)
 # Each system test runs real processes from the installed workspace (install/bin on PATH, as after
 # `source install/setup.bash`) in its own DDS domain, so tests never hear each other.
+# Arguments after the domain go to the script.
 function(walk_system_test name script domain)
-  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/${script}
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/${script} ${ARGN}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "WALK_DOMAIN_ID=${domain}" TIMEOUT 300)
 endfunction()
@@ -30,7 +31,8 @@ walk_system_test(foxglove_recording foxglove_recording_test.sh 48)
 walk_system_test(sensor_faults sensor_faults_test.sh 49)
 walk_system_test(chaos chaos_test.sh 56)
 walk_system_test(limits limits_test.sh 57)
-walk_system_test(planner_loss planner_loss_test.sh 58)
+walk_system_test(planner_loss safe_stop_test.sh 58 planner)
+walk_system_test(commander_loss safe_stop_test.sh 59 commander)
 set_tests_properties(foxglove_recording PROPERTIES SKIP_RETURN_CODE 77)
 # The libFuzzer targets of tests/fuzz, a fixed seeded number of runs each (scripts/fuzz runs them longer); skips
 # without clang's fuzzer runtime.

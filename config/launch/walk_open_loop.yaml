@@ -19,3 +19,4 @@ processes:
   - name: commander
     executable: walk_commander
     config: config/control/commander.yaml
+    restart: on_failure  # a restarted commander holds the robot in double support (safe stop), it does not rejoin the walk

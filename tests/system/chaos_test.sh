@@ -20,8 +20,9 @@ print("\n".join("FAIL: " + p for p in problems) or "walked on; joint steps withi
 sys.exit(1 if problems else 0)
 PY
 
-# The commander dies mid-walk (no restart policy: it is required for walking). The simulator (the
-# driver) holds the measured joint positions after hold_after_missed_ticks: the robot must stay up.
+# The commander dies mid-walk, in real time. The simulator (the driver) holds the measured joint
+# positions after hold_after_missed_ticks; the launcher restarts the commander (restart: on_failure),
+# which finds the plan walking and begins its safe stop instead of rejoining. The robot must stay up.
 log="$out/commander_kill.log"
 walk_launch config/launch/walk_full.yaml --set sim.timing=realtime --set commander.correction_deadline_s=0.003 \
   --set sim.max_sim_time_s=14 --set "recorder.output=$out/kill.mcap" --set recorder.overwrite=true >"$log" 2>&1 &
@@ -35,14 +36,11 @@ kill -9 "$commander_pid"
 wait $launcher
 trap - EXIT
 check "the driver holds the measured joints" grep -q "no new command: holding the measured joint positions" "$log"
+check "the restarted commander stops safely" grep -qE "\[commander\] safe stop at tick [0-9]+: started mid-walk" "$log"
+check "... and holds in double support" grep -q "\[commander\] safe stop: held in double support" "$log"
 check "export the recording" walk_export "$out/kill.mcap" "$out/kill_csv"
-python3 - "$out/kill_csv" <<'PY' || fail "after the commander died the robot fell"
-import sys
-sys.path.insert(0, "scripts")
-import walk_metrics
-m = walk_metrics.evaluate(sys.argv[1], "config/robot/surena_v.urdf")
-print("after the commander died: %s" % ("fell at %.2f s" % m["fell_at_s"] if m["fell"] else "stood until the end"))
-sys.exit(1 if m["fell"] else 0)
-PY
+# In real time the double support is not reached every time (docs/decisions.md, "Chaos"): only a fall
+# fails here; the lockstep test commander_loss checks the held double support.
+check "after the commander died: no fall" python3 tests/system/check_double_support.py "$out/kill_csv" --no-fall-only
 rm -rf "$out"
 echo "chaos test passed"

@@ -14,13 +14,25 @@ double cosine_ramp(double fraction) {
   return 0.5 - 0.5 * std::cos(M_PI * f);
 }
 
+bool loaded(const FootForcesN& forces_n, std::size_t foot, double contact_force_n) {
+  return std::isfinite(forces_n[foot]) && forces_n[foot] > contact_force_n;
+}
+
 }  // namespace
 
-void SafeStop::begin(const GaitTarget& last) {
+int SafeStop::foot_in_the_air(const GaitTarget& last, const FootForcesN& forces_n) const {
+  const bool right = loaded(forces_n, 0, config_.contact_force_n);
+  const bool left = loaded(forces_n, 1, config_.contact_force_n);
+  const bool known = std::isfinite(forces_n[0]) && std::isfinite(forces_n[1]);
+  if (known && right != left) return right ? 1 : 0;
+  const double rise_m = last.ankle[0].position_in_world.z() - last.ankle[1].position_in_world.z();
+  return rise_m > config_.in_air_above_m ? 0 : (-rise_m > config_.in_air_above_m ? 1 : -1);
+}
+
+void SafeStop::begin(const GaitTarget& last, const FootForcesN& forces_n) {
   start_ = last;
   elapsed_s_ = 0.0;
-  const double rise_m = last.ankle[0].position_in_world.z() - last.ankle[1].position_in_world.z();
-  lowered_foot_ = rise_m > config_.in_air_above_m ? 0 : (-rise_m > config_.in_air_above_m ? 1 : -1);
+  lowered_foot_ = foot_in_the_air(last, forces_n);
   phase_ = lowered_foot_ >= 0 ? Phase::kLowering : Phase::kShifting;
 }
 

@@ -94,3 +94,16 @@ TEST(SafeStop, BothFeetDownSkipsTheLoweringAndABadTimeStepHolds) {
   stop.reset();
   EXPECT_FALSE(stop.engaged());
 }
+
+TEST(SafeStop, TheForceSensorsTellWhichFootIsInTheAir) {
+  SafeStop stop;
+  // The geometry says both feet are down (the encoders do not see the links bend); the sensors say
+  // the left foot carries nothing.
+  stop.begin(standing_target(), {425.0, 3.0});
+  EXPECT_EQ(stop.lowered_foot(), 1);
+  // Both loaded, or unknown: the geometry decides.
+  stop.begin(standing_target(), {200.0, 220.0});
+  EXPECT_EQ(stop.lowered_foot(), -1);
+  stop.begin(mid_swing(), {std::nan(""), 0.0});
+  EXPECT_EQ(stop.lowered_foot(), 1);
+}

@@ -2,12 +2,18 @@
 // What the commander does when the plan stops mid-walk (the planner died or hangs): with no plan there
 // is no next step, so the robot is put into a held double-support posture, quasi-statically, starting
 // from the last target the commander placed (corrections included, so nothing steps):
-//   1. lower (lower_time_s): a foot in the air (its ankle more than in_air_above_m above the other) goes
-//      straight down to the other ankle's height, sole level (heading kept); the CoM is held;
+//   1. lower (lower_time_s): a foot in the air goes straight down to the other ankle's height, sole
+//      level (heading kept); the CoM is held. Which foot is in the air: the force sensors say so when
+//      one foot carries more than contact_force_n and the other not (the encoders do not see the links
+//      bend, so a foot can be up by less than in_air_above_m in their view); else the geometry (an
+//      ankle more than in_air_above_m above the other);
 //   2. shift (shift_time_s): the CoM moves in xy to the midpoint of the two ankles, inside the
 //      double-support polygon; its height is kept;
 //   3. held.
 // Each motion is a cosine ramp: it starts and ends at rest. Frames: world, as GaitTarget. No I/O.
+#include <array>
+#include <limits>
+
 #include "walk_commander/gait_target.hpp"
 
 namespace walk_commander {
@@ -16,7 +22,13 @@ struct SafeStopConfig {
   double lower_time_s = 0.6;
   double shift_time_s = 2.0;
   double in_air_above_m = 0.005;
+  double contact_force_n = 40.0;  // about 10 % of the 429 N weight
 };
+
+/// Vertical force on each foot's sensor [N], 0 right, 1 left; NaN where unknown.
+using FootForcesN = std::array<double, 2>;
+constexpr FootForcesN kUnknownForces{std::numeric_limits<double>::quiet_NaN(),
+                                     std::numeric_limits<double>::quiet_NaN()};
 
 class SafeStop {
  public:
@@ -24,7 +36,7 @@ class SafeStop {
 
   explicit SafeStop(const SafeStopConfig& config = SafeStopConfig{}) : config_(config) {}
 
-  void begin(const GaitTarget& last);
+  void begin(const GaitTarget& last, const FootForcesN& forces_n = kUnknownForces);
   void reset() { phase_ = Phase::kOff; }
   GaitTarget step(double dt_s);  ///< the target for this tick; advances the ramps by dt_s
 
@@ -34,6 +46,7 @@ class SafeStop {
 
  private:
   GaitTarget at(double lower_fraction, double shift_fraction) const;
+  int foot_in_the_air(const GaitTarget& last, const FootForcesN& forces_n) const;
 
   SafeStopConfig config_;
   Phase phase_ = Phase::kOff;

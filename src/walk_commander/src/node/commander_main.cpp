@@ -5,7 +5,8 @@
 // it holds its last command; on enable it blends again from the measured joints.
 // The plan stops mid-walk (the planner's status is gone, or no reference for a sensor tick within
 // reference_deadline_s): a safe stop (walk_commander/safe_stop.hpp) lowers the foot in the air and
-// holds the robot in double support, latched until the commander is re-enabled.
+// holds the robot in double support, latched until the commander is re-enabled. A commander that starts
+// while the plan is already walking (restarted after a crash) does the same from the measured posture.
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "commander_messages.hpp"
 #include "correction_collector.hpp"
 #include "walk_commander/joint_commander.hpp"
+#include "walk_commander/measured_target.hpp"
 #include "walk_commander/safe_stop.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
@@ -46,6 +48,7 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.reference_deadline_s = cfg.number_or("reference_deadline_s", s.reference_deadline_s, 0.005, 60.0);
   s.safe_stop.lower_time_s = cfg.number_or("safe_stop_lower_time_s", s.safe_stop.lower_time_s, 0.05, 5.0);
   s.safe_stop.shift_time_s = cfg.number_or("safe_stop_shift_time_s", s.safe_stop.shift_time_s, 0.05, 10.0);
+  s.safe_stop.contact_force_n = cfg.number_or("safe_stop_contact_force_n", s.safe_stop.contact_force_n, 1.0, 1000.0);
   s.first_command_deadline_s = cfg.number_or("first_command_deadline_s", s.first_command_deadline_s, 0.001, 600.0);
   s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", s.mixer.decay_time_constant_s, 0.005, 5.0);
   if (cfg.has_section("sum_limits")) {
@@ -65,6 +68,7 @@ class CommanderLoop {
   CommanderLoop(runtime::NodeRuntime& node, const CommanderSettings& settings, const walk_kinematics::RobotModel& model)
       : node_(node),
         settings_(settings),
+        model_(model),
         commander_(model, settings.core),
         safe_stop_(settings.safe_stop),
         collector_(settings.mixer),
@@ -149,7 +153,12 @@ class CommanderLoop {
   void try_tick() {
     const std::uint64_t tick = pending_->stamp().tick();
     const msg::GaitReference* reference = reference_by_tick_.find(tick);
-    if (!safe_stop_.engaged() && reference == nullptr && plan_lost()) begin_safe_stop(tick);
+    if (reference != nullptr && joins_mid_walk(*reference)) begin_mid_walk_stop(*pending_);
+    if (!safe_stop_.engaged() && reference == nullptr && plan_lost()) {
+      safe_stop_.begin(last_target_, walk_commander::measured_foot_forces(*pending_));
+      announce_safe_stop(
+          tick, planner_gone_ ? "no plan (the planner is gone)" : "no plan (no reference within reference_deadline_s)");
+    }
     if (safe_stop_.engaged()) {
       compute_safe_stop(*pending_);
       pending_.reset();
@@ -205,12 +214,29 @@ class CommanderLoop {
            Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.reference_deadline_s);
   }
 
-  void begin_safe_stop(std::uint64_t tick) {
-    safe_stop_.begin(last_target_);
-    const std::string what = "safe stop at tick " + std::to_string(tick) + ": no plan (" +
-                             (planner_gone_ ? "the planner is gone" : "no reference within reference_deadline_s") +
-                             "), " + walk_commander::to_string(safe_stop_.phase()) +
-                             "; re-enable the commander to walk again";
+  // The first reference this commander hears is already walking: it was restarted after a crash (or
+  // started very late). A running plan is not taken over from a posture it did not place.
+  bool joins_mid_walk(const msg::GaitReference& reference) const {
+    const bool walking =
+        reference.phase() == msg::PHASE_DOUBLE_SUPPORT || reference.phase() == msg::PHASE_SINGLE_SUPPORT;
+    return walking && !has_last_ && node_.active() && !safe_stop_.engaged() &&
+           runtime::check_sensor_state(*pending_).empty();
+  }
+
+  void begin_mid_walk_stop(const msg::SensorState& sensor) {
+    const auto q = walk_commander::measured_joints(sensor);
+    commander_.reset(q);
+    needs_reset_ = false;
+    const auto& o = sensor.imu().orientation();
+    const Eigen::Matrix3d pelvis = Eigen::Quaterniond(o.w(), o.x(), o.y(), o.z()).normalized().toRotationMatrix();
+    safe_stop_.begin(walk_commander::measured_target(model_, q, walk_commander::level_heading(pelvis)),
+                     walk_commander::measured_foot_forces(sensor));
+    announce_safe_stop(sensor.stamp().tick(), "started mid-walk (a running plan is not taken over)");
+  }
+
+  void announce_safe_stop(std::uint64_t tick, const std::string& why) {
+    const std::string what = "safe stop at tick " + std::to_string(tick) + ": " + why + ", " +
+                             walk_commander::to_string(safe_stop_.phase()) + "; re-enable the commander to walk again";
     node_.count_fault();
     node_.set_message(what);
     std::fprintf(stderr, "[%s] %s\n", node_.name().c_str(), what.c_str());
@@ -221,10 +247,11 @@ class CommanderLoop {
   void compute_safe_stop(const msg::SensorState& sensor) {
     msg::JointCommand command = last_;
     if (node_.active()) {
-      const double dt_s = sensor.stamp().time_s() - last_.stamp().time_s();
+      const double dt_s = has_last_ ? sensor.stamp().time_s() - last_.stamp().time_s() : 0.0;
       const auto phase = safe_stop_.phase();
       const auto out = commander_.compute(safe_stop_.step(dt_s), dt_s);
       if (out.status != walk_commander::CommandStatus::kOk) report_fault(sensor, out);
+      if (!has_last_ && out.status == walk_commander::CommandStatus::kRejected) return;  // the driver holds
       if (out.status != walk_commander::CommandStatus::kRejected)
         for (std::size_t j = 0; j < 12; ++j) command.position()[j] = out.q_rad[j];
       if (safe_stop_.phase() != phase) {
@@ -266,6 +293,7 @@ class CommanderLoop {
 
   runtime::NodeRuntime& node_;
   const CommanderSettings& settings_;
+  const walk_kinematics::RobotModel& model_;
   walk_commander::JointCommander commander_;
   walk_commander::SafeStop safe_stop_;
   walk_commander::GaitTarget last_target_;  // the last corrected target placed: where a safe stop starts

@@ -42,6 +42,10 @@ void to_message(const walk_control::Correction& correction, walk::msg::Correctio
   out.com_offset().z(correction.com_offset_m.z());
 }
 
+FootForcesN measured_foot_forces(const walk::msg::SensorState& sensor) {
+  return {sensor.feet()[0].ankle_wrench().force().z(), sensor.feet()[1].ankle_wrench().force().z()};
+}
+
 walk_control::JointVector measured_joints(const walk::msg::SensorState& sensor) {
   walk_control::JointVector q{};
   for (std::size_t j = 0; j < q.size(); ++j) q[j] = sensor.joint_position()[j];
