@@ -14,7 +14,10 @@ first_command_deadline_s: 10  # the first command waits for every running contro
 reference_deadline_s: 0.5     # no gait reference this long after sensor tick k (or the planner's status gone):
                               # the plan has stopped mid-walk, a safe stop begins (walk_commander/safe_stop.hpp)
 safe_stop_lower_time_s: 0.6   # safe stop: the foot in the air is lowered to the other's height in this time,
-safe_stop_contact_force_n: 40 # (in the air: its F/T reads less than this while the other's reads more)
+safe_stop_contact_force_n: 40 # (in the air: its F/T reads less than this while the other's reads more),
+safe_stop_search_force_n: 100 # then, while its F/T reads less than this, it feels for the ground,
+safe_stop_search_speed_m_per_s: 0.01  # going down this slowly,
+safe_stop_search_depth_m: 0.02        # at most this far below the other foot,
 safe_stop_shift_time_s: 2.0   # then the CoM moves between the feet in this time, then held (re-enable to walk)
 decay_time_constant_s: 0.2    # a dropped controller's last correction decays with this time constant
 sum_limits:                   # saturation of the summed correction

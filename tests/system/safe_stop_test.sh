@@ -17,25 +17,26 @@ case "$victim" in
 esac
 out=$(mktemp -d)
 log="$out/launch.log"
-walk_launch config/launch/walk_full.yaml --set sim.max_sim_time_s=14 --set "recorder.output=$out/run.mcap" \
+walk_launch config/launch/walk_full.yaml --set sim.max_sim_time_s=18 --set "recorder.output=$out/run.mcap" \
   --set recorder.overwrite=true --inactive state_publisher >"$log" 2>&1 &
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher; rm -rf "$out"' EXIT
-nodes_up() { walkctl list | awk -v v="$victim" '$1 == "sim" && $2 == "running" {s = 1} $1 == v && $2 == "running" {p = 1} END { exit !(s && p) }'; }
-check "the simulator and the $victim run" eventually nodes_up 60
-sim_pid=$(walkctl list | awk '$1 == "sim" && $2 == "running" {print $3}')
-victim_pid=$(walkctl list | awk -v v="$victim" '$1 == v && $2 == "running" {print $3}')
-check "their pids are known" test -n "$sim_pid" -a -n "$victim_pid"
-# The reference stream, read as it comes: the walk is frozen (SIGSTOP of the lockstep simulator, which
-# every other process waits for) within a few ticks of the first reference early in the single support
-# (PHASE_SINGLE_SUPPORT = 3) of step 3 or later, so the foot is in the air when the plan stops.
+# The reference stream is read from the start (a reader that joins late could find the walk past step
+# 6): the walk is frozen (SIGSTOP of the lockstep simulator, which every other process waits for)
+# within a few ticks of the first reference early in the single support (PHASE_SINGLE_SUPPORT = 3) of
+# steps 3-6, so the foot is in the air when the plan stops. Pids from the launcher's children (no DDS
+# round trip between the match and the freeze).
+child_pid() { pgrep -P "$launcher" -x "$1"; }
 early_in_swing() {
   timeout 90 walkctl echo walk/planner/reference | awk '
     /^step_index: / { step = $2 } /^phase: / { phase = $2 } /^phase_progress: / { progress = $2 }
-    /^---$/ { if (step >= 3 && phase == 3 && progress > 0.15 && progress < 0.35) { found = 1; exit } }
-    END { exit !found }' && kill -STOP "$sim_pid"
+    /^---$/ { if (step >= 3 && step <= 6 && phase == 3 && progress > 0.15 && progress < 0.35) { found = 1; exit } }
+    END { exit !found }' && kill -STOP "$(child_pid walk_sim)"
 }
 check "the walk is frozen early in a swing" early_in_swing
+sim_pid=$(child_pid walk_sim)
+victim_pid=$(child_pid "walk_$victim")
+check "the simulator's and the $victim's pids are known" test -n "$sim_pid" -a -n "$victim_pid"
 kill -9 "$victim_pid"
 kill -CONT "$sim_pid"
 wait $launcher

@@ -32,18 +32,35 @@ int SafeStop::foot_in_the_air(const GaitTarget& last, const FootForcesN& forces_
 void SafeStop::begin(const GaitTarget& last, const FootForcesN& forces_n) {
   start_ = last;
   elapsed_s_ = 0.0;
+  shift_start_s_ = 0.0;
+  searched_m_ = 0.0;
   lowered_foot_ = foot_in_the_air(last, forces_n);
   phase_ = lowered_foot_ >= 0 ? Phase::kLowering : Phase::kShifting;
 }
 
-GaitTarget SafeStop::step(double dt_s) {
+GaitTarget SafeStop::step(double dt_s, const FootForcesN& forces_n) {
   if (phase_ == Phase::kOff) return start_;
-  if (std::isfinite(dt_s) && dt_s > 0.0) elapsed_s_ += dt_s;
-  const double lower_s = lowered_foot_ >= 0 ? config_.lower_time_s : 0.0;
-  const double lower = lower_s > 0.0 ? elapsed_s_ / lower_s : 1.0;
-  const double shift = config_.shift_time_s > 0.0 ? (elapsed_s_ - lower_s) / config_.shift_time_s : 1.0;
-  phase_ = lower < 1.0 ? Phase::kLowering : (shift < 1.0 ? Phase::kShifting : Phase::kHeld);
-  return at(lower, shift);
+  const double dt = std::isfinite(dt_s) && dt_s > 0.0 ? dt_s : 0.0;
+  elapsed_s_ += dt;
+  const double lower = config_.lower_time_s > 0.0 ? elapsed_s_ / config_.lower_time_s : 1.0;
+  if (phase_ == Phase::kLowering && lower >= 1.0) phase_ = Phase::kSearching;
+  if (phase_ == Phase::kSearching) search(dt, forces_n);
+  const double shift = config_.shift_time_s > 0.0 ? (elapsed_s_ - shift_start_s_) / config_.shift_time_s : 1.0;
+  if (phase_ == Phase::kShifting && shift >= 1.0) phase_ = Phase::kHeld;
+  const bool shifting = phase_ == Phase::kShifting || phase_ == Phase::kHeld;
+  return at(lowered_foot_ >= 0 ? lower : 1.0, shifting ? shift : 0.0);
+}
+
+// Down at the search speed while the lowered foot's sensor says it carries too little; an unknown
+// reading ends the search (nothing to feel with).
+void SafeStop::search(double dt_s, const FootForcesN& forces_n) {
+  const double force_n = forces_n[static_cast<std::size_t>(lowered_foot_)];
+  if (!std::isfinite(force_n) || force_n >= config_.search_force_n || searched_m_ >= config_.search_depth_m) {
+    phase_ = Phase::kShifting;
+    shift_start_s_ = elapsed_s_;
+    return;
+  }
+  searched_m_ = std::min(config_.search_depth_m, searched_m_ + config_.search_speed_m_per_s * dt_s);
 }
 
 GaitTarget SafeStop::at(double lower_fraction, double shift_fraction) const {
@@ -54,7 +71,7 @@ GaitTarget SafeStop::at(double lower_fraction, double shift_fraction) const {
     AnkleTarget& foot = target.ankle[static_cast<std::size_t>(lowered_foot_)];
     const double s = cosine_ramp(lower_fraction);
     foot.position_in_world.z() =
-        from.position_in_world.z() + s * (stance.position_in_world.z() - from.position_in_world.z());
+        from.position_in_world.z() + s * (stance.position_in_world.z() - from.position_in_world.z()) - searched_m_;
     const Eigen::Quaterniond tilted(from.rotation_in_world);
     const Eigen::Quaterniond level(Eigen::AngleAxisd(from.yaw_rad(), Eigen::Vector3d::UnitZ()));
     foot.rotation_in_world = tilted.slerp(s, level).toRotationMatrix();
@@ -70,6 +87,7 @@ const char* to_string(SafeStop::Phase phase) {
   switch (phase) {
     case SafeStop::Phase::kOff: return "off";
     case SafeStop::Phase::kLowering: return "lowering the foot in the air";
+    case SafeStop::Phase::kSearching: return "feeling for the ground";
     case SafeStop::Phase::kShifting: return "moving the CoM between the feet";
     case SafeStop::Phase::kHeld: return "held in double support";
   }

@@ -107,3 +107,33 @@ TEST(SafeStop, TheForceSensorsTellWhichFootIsInTheAir) {
   stop.begin(mid_swing(), {std::nan(""), 0.0});
   EXPECT_EQ(stop.lowered_foot(), 1);
 }
+
+TEST(SafeStop, AFootThatDoesNotCarryItsShareFeelsSlowlyForTheGround) {
+  SafeStopConfig config;
+  SafeStop stop(config);
+  const FootForcesN in_the_air{420.0, 0.0};
+  stop.begin(mid_swing(), in_the_air);
+  for (int k = 0; k < 120; ++k) stop.step(0.005, in_the_air);  // the lowering
+  GaitTarget t = stop.step(0.005, in_the_air);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kSearching);
+  for (int k = 0; k < 100; ++k) t = stop.step(0.005, in_the_air);  // 0.5 s more without contact
+  EXPECT_NEAR(t.ankle[1].position_in_world.z(), 0.055 - 0.5 * config.search_speed_m_per_s, 2e-4);  // +-4 ticks
+  EXPECT_LT((t.com_in_world - mid_swing().com_in_world).norm(), 1e-9);                             // the CoM waits
+  const GaitTarget found = stop.step(0.005, {300.0, 120.0});
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kShifting);
+  const GaitTarget held = run(stop, config.shift_time_s + 0.1);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kHeld);
+  EXPECT_NEAR(held.ankle[1].position_in_world.z(), found.ankle[1].position_in_world.z(), 1e-12);
+}
+
+TEST(SafeStop, TheSearchEndsAtItsDepth) {
+  SafeStopConfig config;
+  SafeStop stop(config);
+  const FootForcesN never{420.0, 0.0};
+  stop.begin(mid_swing(), never);
+  GaitTarget t;
+  for (int k = 0; k < 2000; ++k) t = stop.step(0.005, never);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kHeld);
+  EXPECT_NEAR(t.ankle[1].position_in_world.z(), 0.055 - config.search_depth_m, 1e-12);
+  EXPECT_NEAR(stop.searched_m(), config.search_depth_m, 1e-12);
+}

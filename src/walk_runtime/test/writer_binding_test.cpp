@@ -50,3 +50,20 @@ TEST(WriterBinding, NewInstancesAreRefusedWhenEverySlotIsTaken) {
   EXPECT_FALSE(binding.accept(key(12), key(1)));
   EXPECT_TRUE(binding.accept(key(10), key(1)));  // the bound ones still pass
 }
+
+TEST(WriterBinding, AWriterSilentLongerThanTheSilenceIsReplaced) {
+  using Clock = WriterBinding<4>::Clock;
+  WriterBinding<4> binding(std::chrono::milliseconds(500));
+  const EndpointKey command = key(0), killed = key(1), restarted = key(2);
+  const Clock::time_point t0{};
+  EXPECT_TRUE(binding.accept(command, killed, t0));
+  // Still talking: the newcomer is refused however long the bound writer has been bound.
+  EXPECT_TRUE(binding.accept(command, killed, t0 + std::chrono::milliseconds(900)));
+  EXPECT_FALSE(binding.accept(command, restarted, t0 + std::chrono::milliseconds(1300)));
+  EXPECT_EQ(binding.takeovers(), 0u);
+  // Silent for more than 0.5 s (its process was killed; DDS has not noticed yet): taken over.
+  EXPECT_TRUE(binding.accept(command, restarted, t0 + std::chrono::milliseconds(1500)));
+  EXPECT_EQ(binding.takeovers(), 1u);
+  EXPECT_FALSE(binding.accept(command, killed, t0 + std::chrono::milliseconds(1510)));
+  EXPECT_EQ(binding.bound_instances(), 1u);
+}

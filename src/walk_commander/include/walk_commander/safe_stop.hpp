@@ -7,10 +7,14 @@
 //      one foot carries more than contact_force_n and the other not (the encoders do not see the links
 //      bend, so a foot can be up by less than in_air_above_m in their view); else the geometry (an
 //      ankle more than in_air_above_m above the other);
-//   2. shift (shift_time_s): the CoM moves in xy to the midpoint of the two ankles, inside the
+//   2. search: if that foot's F/T then carries less than search_force_n, it feels for the ground at
+//      search_speed_m_per_s (slow: no impact to mistake for contact), at most search_depth_m further
+//      down, until it does. The encoders' view of its height is off by what the links bend and the
+//      robot leans (about a centimetre after a second held on one foot, in real time);
+//   3. shift (shift_time_s): the CoM moves in xy to the midpoint of the two ankles, inside the
 //      double-support polygon; its height is kept;
-//   3. held.
-// Each motion is a cosine ramp: it starts and ends at rest. Frames: world, as GaitTarget. No I/O.
+//   4. held.
+// The ramps are cosines: they start and end at rest. Frames: world, as GaitTarget. No I/O.
 #include <array>
 #include <limits>
 
@@ -23,6 +27,9 @@ struct SafeStopConfig {
   double shift_time_s = 2.0;
   double in_air_above_m = 0.005;
   double contact_force_n = 40.0;  // about 10 % of the 429 N weight
+  double search_force_n = 100.0;  // about a quarter of it: the lowered foot takes a share
+  double search_speed_m_per_s = 0.01;
+  double search_depth_m = 0.02;
 };
 
 /// Vertical force on each foot's sensor [N], 0 right, 1 left; NaN where unknown.
@@ -32,20 +39,23 @@ constexpr FootForcesN kUnknownForces{std::numeric_limits<double>::quiet_NaN(),
 
 class SafeStop {
  public:
-  enum class Phase { kOff, kLowering, kShifting, kHeld };
+  enum class Phase { kOff, kLowering, kSearching, kShifting, kHeld };
 
   explicit SafeStop(const SafeStopConfig& config = SafeStopConfig{}) : config_(config) {}
 
   void begin(const GaitTarget& last, const FootForcesN& forces_n = kUnknownForces);
   void reset() { phase_ = Phase::kOff; }
-  GaitTarget step(double dt_s);  ///< the target for this tick; advances the ramps by dt_s
+  /// The target for this tick: advances the motion by dt_s; the forces end the search.
+  GaitTarget step(double dt_s, const FootForcesN& forces_n = kUnknownForces);
 
   bool engaged() const { return phase_ != Phase::kOff; }
   Phase phase() const { return phase_; }
   int lowered_foot() const { return lowered_foot_; }  ///< 0 right, 1 left, -1: both were down
+  double searched_m() const { return searched_m_; }   ///< how far the search went below the other foot
 
  private:
   GaitTarget at(double lower_fraction, double shift_fraction) const;
+  void search(double dt_s, const FootForcesN& forces_n);
   int foot_in_the_air(const GaitTarget& last, const FootForcesN& forces_n) const;
 
   SafeStopConfig config_;
@@ -53,6 +63,8 @@ class SafeStop {
   GaitTarget start_;
   int lowered_foot_ = -1;
   double elapsed_s_ = 0.0;
+  double shift_start_s_ = 0.0;
+  double searched_m_ = 0.0;
 };
 
 const char* to_string(SafeStop::Phase phase);

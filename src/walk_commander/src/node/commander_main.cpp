@@ -49,6 +49,10 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.safe_stop.lower_time_s = cfg.number_or("safe_stop_lower_time_s", s.safe_stop.lower_time_s, 0.05, 5.0);
   s.safe_stop.shift_time_s = cfg.number_or("safe_stop_shift_time_s", s.safe_stop.shift_time_s, 0.05, 10.0);
   s.safe_stop.contact_force_n = cfg.number_or("safe_stop_contact_force_n", s.safe_stop.contact_force_n, 1.0, 1000.0);
+  s.safe_stop.search_force_n = cfg.number_or("safe_stop_search_force_n", s.safe_stop.search_force_n, 1.0, 1000.0);
+  s.safe_stop.search_speed_m_per_s =
+      cfg.number_or("safe_stop_search_speed_m_per_s", s.safe_stop.search_speed_m_per_s, 0.001, 0.1);
+  s.safe_stop.search_depth_m = cfg.number_or("safe_stop_search_depth_m", s.safe_stop.search_depth_m, 0.0, 0.05);
   s.first_command_deadline_s = cfg.number_or("first_command_deadline_s", s.first_command_deadline_s, 0.001, 600.0);
   s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", s.mixer.decay_time_constant_s, 0.005, 5.0);
   if (cfg.has_section("sum_limits")) {
@@ -249,7 +253,7 @@ class CommanderLoop {
     if (node_.active()) {
       const double dt_s = has_last_ ? sensor.stamp().time_s() - last_.stamp().time_s() : 0.0;
       const auto phase = safe_stop_.phase();
-      const auto out = commander_.compute(safe_stop_.step(dt_s), dt_s);
+      const auto out = commander_.compute(safe_stop_.step(dt_s, walk_commander::measured_foot_forces(sensor)), dt_s);
       if (out.status != walk_commander::CommandStatus::kOk) report_fault(sensor, out);
       if (!has_last_ && out.status == walk_commander::CommandStatus::kRejected) return;  // the driver holds
       if (out.status != walk_commander::CommandStatus::kRejected)

@@ -3,8 +3,12 @@
 // instance is bound to it; samples of that instance from any other writer are refused (a second sensor
 // driver, a stray commander, a process posing as a layer under its name), so a receiver acts on one
 // source per stream. A bound writer whose liveliness is lost or that unmatched is released: a restarted
-// process (a new writer) takes over with its first sample. Plain: DDS handles come in as bytes.
+// process (a new writer) takes over with its first sample. So does a new writer when the bound one has
+// been silent for `silence` (0.5 s: a hundred control ticks): a SIGKILLed process's writer is declared
+// lost only when its participant's lease ends (20 s here), and a restarted commander must not wait
+// that long with the robot held. Plain: DDS handles come in as bytes, time as an argument.
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 
@@ -15,14 +19,25 @@ using EndpointKey = std::array<std::uint8_t, 16>;  // a DDS instance handle or w
 template <std::size_t Capacity = 16>
 class WriterBinding {
  public:
-  // True when `writer` may deliver `instance`: it is bound to it, or the instance is free and binds
-  // now. False for another writer's instance and, when every slot is taken, for a new instance.
-  bool accept(const EndpointKey& instance, const EndpointKey& writer) {
+  using Clock = std::chrono::steady_clock;
+
+  explicit WriterBinding(Clock::duration silence = std::chrono::milliseconds(500)) : silence_(silence) {}
+
+  // True when `writer` may deliver `instance`: it is bound to it, or the instance is free (or its
+  // writer silent for longer than `silence`) and binds now. False for another writer's instance and,
+  // when every slot is taken, for a new instance.
+  bool accept(const EndpointKey& instance, const EndpointKey& writer, Clock::time_point now = Clock::now()) {
     for (std::size_t i = 0; i < count_; ++i) {
-      if (slots_[i].instance == instance) return slots_[i].writer == writer;
+      Slot& slot = slots_[i];
+      if (slot.instance != instance) continue;
+      if (slot.writer != writer && now - slot.last_accepted <= silence_) return false;
+      if (slot.writer != writer) ++takeovers_;
+      slot.writer = writer;
+      slot.last_accepted = now;
+      return true;
     }
     if (count_ == Capacity) return false;
-    slots_[count_++] = {instance, writer};
+    slots_[count_++] = {instance, writer, now};
     return true;
   }
   // The writer is gone (liveliness lost, unmatched): its instances are free again.
@@ -36,14 +51,18 @@ class WriterBinding {
     }
   }
   std::size_t bound_instances() const { return count_; }
+  unsigned long takeovers() const { return takeovers_; }  ///< instances taken from a silent writer
 
  private:
   struct Slot {
     EndpointKey instance{};
     EndpointKey writer{};
+    Clock::time_point last_accepted{};
   };
+  Clock::duration silence_;
   std::array<Slot, Capacity> slots_{};
   std::size_t count_ = 0;
+  unsigned long takeovers_ = 0;
 };
 
 }  // namespace walk::runtime
