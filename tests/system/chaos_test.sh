@@ -39,8 +39,9 @@ check "the driver holds the measured joints" grep -q "no new command: holding th
 check "the restarted commander stops safely" grep -qE "\[commander\] safe stop at tick [0-9]+: started mid-walk" "$log"
 check "... and holds in double support" grep -q "\[commander\] safe stop: held in double support" "$log"
 check "export the recording" walk_export "$out/kill.mcap" "$out/kill_csv"
-# In real time the double support is not reached every time (docs/decisions.md, "Chaos"): only a fall
-# fails here; the lockstep test commander_loss checks the held double support.
+# The end state is printed (five runs: all in double support, docs/decisions.md "Chaos"), but only a
+# fall fails here: real time is timing-dependent; the lockstep test commander_loss asserts the double
+# support.
 check "after the commander died: no fall" python3 tests/system/check_double_support.py "$out/kill_csv" --no-fall-only
 rm -rf "$out"
 echo "chaos test passed"
