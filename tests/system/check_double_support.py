@@ -1,5 +1,5 @@
 """Checks that a recorded walk ended held in double support: not fallen, both feet on the ground and
-loaded (at least 10 % of the weight each; a foot held in the air carries 0), both ankles within 5 mm of
+loaded (at least 20 % of the weight each), both ankles within 5 mm of
 standing height (0.055 m). Ground truth from the
 simulator. Usage: check_double_support.py CSV_DIR [--no-fall-only] (walk_export's output); with
 --no-fall-only the end state is printed and only a fall fails."""
@@ -21,8 +21,8 @@ problems = []
 if m["fell"]:
     problems.append("the robot fell at %.2f s" % m["fell_at_s"])
 if "--no-fall-only" not in sys.argv[2:]:
-    if min(forces) < 0.1 * m["weight_n"]:
-        problems.append("a foot carries less than 10 % of the weight")
+    if min(forces) < 0.2 * m["weight_n"]:
+        problems.append("a foot carries less than 20 % of the weight")
     if max(abs(h - 0.055) for h in heights) > 0.005:
         problems.append("an ankle is not at standing height (0.055 m)")
 print("\n".join("FAIL: " + p for p in problems) or

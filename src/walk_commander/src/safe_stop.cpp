@@ -20,19 +20,22 @@ bool loaded(const FootForcesN& forces_n, std::size_t foot, double contact_force_
 
 }  // namespace
 
+// The geometry first: the F/T (unscreened here) never picks a foot the encoders see lower.
 int SafeStop::foot_in_the_air(const GaitTarget& last, const FootForcesN& forces_n) const {
+  const double rise_m = last.ankle[0].position_in_world.z() - last.ankle[1].position_in_world.z();
+  if (rise_m > config_.in_air_above_m) return 0;
+  if (-rise_m > config_.in_air_above_m) return 1;
   const bool right = loaded(forces_n, 0, config_.contact_force_n);
   const bool left = loaded(forces_n, 1, config_.contact_force_n);
   const bool known = std::isfinite(forces_n[0]) && std::isfinite(forces_n[1]);
-  if (known && right != left) return right ? 1 : 0;
-  const double rise_m = last.ankle[0].position_in_world.z() - last.ankle[1].position_in_world.z();
-  return rise_m > config_.in_air_above_m ? 0 : (-rise_m > config_.in_air_above_m ? 1 : -1);
+  return known && right != left ? (right ? 1 : 0) : -1;
 }
 
-void SafeStop::begin(const GaitTarget& last, const FootForcesN& forces_n) {
+void SafeStop::begin(const GaitTarget& last, const FootForcesN& forces_n, double wait_s) {
   start_ = last;
   elapsed_s_ = 0.0;
-  shift_start_s_ = 0.0;
+  wait_s_ = std::isfinite(wait_s) && wait_s > 0.0 ? wait_s : 0.0;
+  shift_start_s_ = wait_s_;
   searched_m_ = 0.0;
   lowered_foot_ = foot_in_the_air(last, forces_n);
   phase_ = lowered_foot_ >= 0 ? Phase::kLowering : Phase::kShifting;
@@ -42,25 +45,43 @@ GaitTarget SafeStop::step(double dt_s, const FootForcesN& forces_n) {
   if (phase_ == Phase::kOff) return start_;
   const double dt = std::isfinite(dt_s) && dt_s > 0.0 ? dt_s : 0.0;
   elapsed_s_ += dt;
-  const double lower = config_.lower_time_s > 0.0 ? elapsed_s_ / config_.lower_time_s : 1.0;
+  const double lowering_s = std::max(0.0, elapsed_s_ - wait_s_);
+  const double lower = config_.lower_time_s > 0.0 ? lowering_s / config_.lower_time_s : 1.0;
   if (phase_ == Phase::kLowering && lower >= 1.0) phase_ = Phase::kSearching;
   if (phase_ == Phase::kSearching) search(dt, forces_n);
-  const double shift = config_.shift_time_s > 0.0 ? (elapsed_s_ - shift_start_s_) / config_.shift_time_s : 1.0;
+  const double shift =
+      config_.shift_time_s > 0.0 ? std::max(0.0, elapsed_s_ - shift_start_s_) / config_.shift_time_s : 1.0;
   if (phase_ == Phase::kShifting && shift >= 1.0) phase_ = Phase::kHeld;
   const bool shifting = phase_ == Phase::kShifting || phase_ == Phase::kHeld;
+  if (shifting && lowered_foot_ >= 0) share_load(dt, forces_n);
   return at(lowered_foot_ >= 0 ? lower : 1.0, shifting ? shift : 0.0);
 }
 
-// Down at the search speed while the lowered foot's sensor says it carries too little; an unknown
-// reading ends the search (nothing to feel with).
+// Down at the search speed while the lowered foot's sensor says it carries too little. Contact, or an
+// unknown reading (nothing to feel with: the geometry is trusted, as without a sensor), ends the search
+// and the CoM shift begins; no ground within the depth holds the robot on its stance foot.
 void SafeStop::search(double dt_s, const FootForcesN& forces_n) {
   const double force_n = forces_n[static_cast<std::size_t>(lowered_foot_)];
-  if (!std::isfinite(force_n) || force_n >= config_.search_force_n || searched_m_ >= config_.search_depth_m) {
+  if (!std::isfinite(force_n) || force_n >= config_.search_force_n) {
     phase_ = Phase::kShifting;
     shift_start_s_ = elapsed_s_;
     return;
   }
+  if (searched_m_ >= config_.search_depth_m) {
+    phase_ = Phase::kHeldOnOneFoot;
+    return;
+  }
   searched_m_ = std::min(config_.search_depth_m, searched_m_ + config_.search_speed_m_per_s * dt_s);
+}
+
+void SafeStop::share_load(double dt_s, const FootForcesN& forces_n) {
+  const auto lowered = static_cast<std::size_t>(lowered_foot_);
+  const double total_n = forces_n[0] + forces_n[1];
+  if (!std::isfinite(total_n) || total_n <= config_.contact_force_n) return;  // unknown, or in the air
+  const double share = forces_n[lowered] / total_n;
+  const double step_m = config_.search_speed_m_per_s * dt_s;
+  if (share < config_.share_low) searched_m_ = std::min(config_.search_depth_m, searched_m_ + step_m);
+  if (share > config_.share_high) searched_m_ = std::max(-config_.search_depth_m, searched_m_ - step_m);
 }
 
 GaitTarget SafeStop::at(double lower_fraction, double shift_fraction) const {
@@ -90,6 +111,7 @@ const char* to_string(SafeStop::Phase phase) {
     case SafeStop::Phase::kSearching: return "feeling for the ground";
     case SafeStop::Phase::kShifting: return "moving the CoM between the feet";
     case SafeStop::Phase::kHeld: return "held in double support";
+    case SafeStop::Phase::kHeldOnOneFoot: return "held on one foot: no ground found under the lowered foot";
   }
   return "?";
 }

@@ -121,19 +121,55 @@ TEST(SafeStop, AFootThatDoesNotCarryItsShareFeelsSlowlyForTheGround) {
   EXPECT_LT((t.com_in_world - mid_swing().com_in_world).norm(), 1e-9);                             // the CoM waits
   const GaitTarget found = stop.step(0.005, {300.0, 120.0});
   EXPECT_EQ(stop.phase(), SafeStop::Phase::kShifting);
-  const GaitTarget held = run(stop, config.shift_time_s + 0.1);
+  const GaitTarget held = run(stop, config.shift_time_s + 0.1);  // no forces: nothing to share by
   EXPECT_EQ(stop.phase(), SafeStop::Phase::kHeld);
   EXPECT_NEAR(held.ankle[1].position_in_world.z(), found.ankle[1].position_in_world.z(), 1e-12);
 }
 
-TEST(SafeStop, TheSearchEndsAtItsDepth) {
+TEST(SafeStop, OnTheGroundTheLoweredFootTakesAShareOfTheLoad) {
+  SafeStopConfig config;
+  SafeStop stop(config);
+  stop.begin(mid_swing(), {420.0, 0.0});
+  for (int k = 0; k < 121; ++k) stop.step(0.005, {420.0, 0.0});
+  GaitTarget t = stop.step(0.005, {300.0, 120.0});  // found the ground: the shift begins
+  ASSERT_EQ(stop.phase(), SafeStop::Phase::kShifting);
+  const double found_z = t.ankle[1].position_in_world.z();
+  for (int k = 0; k < 100; ++k) t = stop.step(0.005, {330.0, 90.0});  // 21 %: down
+  EXPECT_NEAR(t.ankle[1].position_in_world.z(), found_z - 0.5 * config.search_speed_m_per_s, 1e-9);
+  const double shared_z = t.ankle[1].position_in_world.z();
+  for (int k = 0; k < 100; ++k) t = stop.step(0.005, {200.0, 220.0});  // within the band: kept
+  EXPECT_NEAR(t.ankle[1].position_in_world.z(), shared_z, 1e-12);
+  for (int k = 0; k < 100; ++k) t = stop.step(0.005, {100.0, 320.0});  // 76 %: up
+  EXPECT_NEAR(t.ankle[1].position_in_world.z(), shared_z + 0.5 * config.search_speed_m_per_s, 1e-9);
+  for (int k = 0; k < 2000; ++k) t = stop.step(0.005, {0.0, 430.0});  // never above the depth
+  EXPECT_NEAR(t.ankle[1].position_in_world.z(), 0.055 + config.search_depth_m, 1e-9);
+}
+
+TEST(SafeStop, NoGroundWithinTheSearchDepthHoldsOnTheStanceFoot) {
   SafeStopConfig config;
   SafeStop stop(config);
   const FootForcesN never{420.0, 0.0};
   stop.begin(mid_swing(), never);
   GaitTarget t;
   for (int k = 0; k < 2000; ++k) t = stop.step(0.005, never);
-  EXPECT_EQ(stop.phase(), SafeStop::Phase::kHeld);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kHeldOnOneFoot);
   EXPECT_NEAR(t.ankle[1].position_in_world.z(), 0.055 - config.search_depth_m, 1e-12);
   EXPECT_NEAR(stop.searched_m(), config.search_depth_m, 1e-12);
+  EXPECT_LT((t.com_in_world - mid_swing().com_in_world).norm(), 1e-12);  // not over the unsupported foot
+}
+
+TEST(SafeStop, TheForceSensorsNeverPickAFootTheGeometrySeesLower) {
+  SafeStop stop;
+  stop.begin(mid_swing(), {3.0, 425.0});  // a biased or dropped-out right F/T
+  EXPECT_EQ(stop.lowered_foot(), 1);
+}
+
+TEST(SafeStop, WaitsBeforeItMoves) {
+  SafeStop stop;
+  stop.begin(mid_swing(), kUnknownForces, 1.0);
+  const GaitTarget waiting = run(stop, 0.9);
+  EXPECT_EQ(stop.phase(), SafeStop::Phase::kLowering);
+  EXPECT_LT((waiting.ankle[1].position_in_world - mid_swing().ankle[1].position_in_world).norm(), 1e-12);
+  const GaitTarget lowered = run(stop, 0.8);
+  EXPECT_NEAR(lowered.ankle[1].position_in_world.z(), 0.055, 1e-9);
 }

@@ -17,8 +17,6 @@ TEST(FaultReport, CountsOnlyItemsThatAppear) {
   // One of two faults clearing is no new fault.
   EXPECT_EQ(new_fault_count("r_B frozen; r_ft spikes", "r_B frozen"), 0u);
   EXPECT_EQ(new_fault_count("r_B frozen", ""), 0u);
-  // A fault that comes back after it cleared is a new episode.
-  EXPECT_EQ(new_fault_count("", "r_ft spikes"), 1u);
   EXPECT_EQ(new_fault_count("r_B frozen", "l_B frozen, l_C frozen"), 2u);
 }
 

@@ -67,3 +67,29 @@ TEST(WriterBinding, AWriterSilentLongerThanTheSilenceIsReplaced) {
   EXPECT_FALSE(binding.accept(command, killed, t0 + std::chrono::milliseconds(1510)));
   EXPECT_EQ(binding.bound_instances(), 1u);
 }
+
+TEST(WriterBinding, AWriterHeardBesideTheBoundOneNeverTakesOver) {
+  using Clock = WriterBinding<4>::Clock;
+  WriterBinding<4> binding(std::chrono::milliseconds(500));
+  const EndpointKey command = key(0), real = key(1), rogue = key(2), restarted = key(3);
+  const Clock::time_point t0{};
+  EXPECT_TRUE(binding.accept(command, real, t0));
+  EXPECT_FALSE(binding.accept(command, rogue, t0 + std::chrono::milliseconds(10)));
+  EXPECT_TRUE(binding.accept(command, real, t0 + std::chrono::milliseconds(20)));  // both talking
+  // The receiver stalls (or the real writer dies): 2 s later the rogue is still refused...
+  EXPECT_FALSE(binding.accept(command, rogue, t0 + std::chrono::seconds(2)));
+  // ... and a writer not heard beside the bound one takes over.
+  EXPECT_TRUE(binding.accept(command, restarted, t0 + std::chrono::seconds(2)));
+  EXPECT_EQ(binding.takeovers(), 1u);
+}
+
+TEST(WriterBinding, ARestartedWriterRefusedBeforeTheSilenceEndsStillTakesOver) {
+  using Clock = WriterBinding<4>::Clock;
+  WriterBinding<4> binding(std::chrono::milliseconds(500));
+  const EndpointKey command = key(0), killed = key(1), restarted = key(2);
+  const Clock::time_point t0{};
+  EXPECT_TRUE(binding.accept(command, killed, t0));
+  EXPECT_FALSE(binding.accept(command, restarted, t0 + std::chrono::milliseconds(100)));  // too soon
+  EXPECT_TRUE(
+      binding.accept(command, restarted, t0 + std::chrono::milliseconds(600)));  // the killed one never spoke again
+}

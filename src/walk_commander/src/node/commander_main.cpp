@@ -233,8 +233,10 @@ class CommanderLoop {
     needs_reset_ = false;
     const auto& o = sensor.imu().orientation();
     const Eigen::Matrix3d pelvis = Eigen::Quaterniond(o.w(), o.x(), o.y(), o.z()).normalized().toRotationMatrix();
+    // The start-up blend from the measured joints runs out before the stop moves (the target starts
+    // where the joints are, but the IK places the pelvis upright: the blend spreads that change).
     safe_stop_.begin(walk_commander::measured_target(model_, q, walk_commander::level_heading(pelvis)),
-                     walk_commander::measured_foot_forces(sensor));
+                     walk_commander::measured_foot_forces(sensor), settings_.core.blend_time_s);
     announce_safe_stop(sensor.stamp().tick(), "started mid-walk (a running plan is not taken over)");
   }
 
@@ -260,6 +262,7 @@ class CommanderLoop {
         for (std::size_t j = 0; j < 12; ++j) command.position()[j] = out.q_rad[j];
       if (safe_stop_.phase() != phase) {
         const std::string what = std::string("safe stop: ") + walk_commander::to_string(safe_stop_.phase());
+        if (safe_stop_.phase() == walk_commander::SafeStop::Phase::kHeldOnOneFoot) node_.count_fault();
         node_.set_message(what);
         std::fprintf(stderr, "[%s] %s (tick %llu)\n", node_.name().c_str(), what.c_str(),
                      static_cast<unsigned long long>(sensor.stamp().tick()));

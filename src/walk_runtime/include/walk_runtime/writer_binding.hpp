@@ -6,7 +6,9 @@
 // process (a new writer) takes over with its first sample. So does a new writer when the bound one has
 // been silent for `silence` (0.5 s: a hundred control ticks): a SIGKILLed process's writer is declared
 // lost only when its participant's lease ends (20 s here), and a restarted commander must not wait
-// that long with the robot held. Plain: DDS handles come in as bytes, time as an argument.
+// that long with the robot held. A writer that was refused and then heard beside the bound one (both
+// talking: a rogue, a second driver) never takes over, even when the receiver stalls for longer than
+// `silence` (its clock is the one that counts). Plain: DDS handles come in as bytes, time as an argument.
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -30,10 +32,18 @@ class WriterBinding {
     for (std::size_t i = 0; i < count_; ++i) {
       Slot& slot = slots_[i];
       if (slot.instance != instance) continue;
-      if (slot.writer != writer && now - slot.last_accepted <= silence_) return false;
-      if (slot.writer != writer) ++takeovers_;
-      slot.writer = writer;
-      slot.last_accepted = now;
+      if (slot.writer == writer) {
+        if (slot.has_rival) slot.rival_beside = true;  // the bound writer spoke after refusing the rival
+        slot.last_accepted = now;
+        return true;
+      }
+      const bool known_rival = slot.has_rival && slot.rival_beside && slot.rival == writer;
+      if (known_rival || now - slot.last_accepted <= silence_) {
+        if (!slot.rival_beside) slot.rival = writer, slot.has_rival = true;
+        return false;
+      }
+      slot = {instance, writer, now};
+      ++takeovers_;
       return true;
     }
     if (count_ == Capacity) return false;
@@ -58,6 +68,9 @@ class WriterBinding {
     EndpointKey instance{};
     EndpointKey writer{};
     Clock::time_point last_accepted{};
+    EndpointKey rival{};  // the last writer refused for this instance
+    bool has_rival = false;
+    bool rival_beside = false;  // the bound writer spoke after the rival was refused
   };
   Clock::duration silence_;
   std::array<Slot, Capacity> slots_{};
