@@ -37,7 +37,7 @@ wait $launcher
 trap - EXIT
 check "the driver holds the measured joints" grep -q "no new command: holding the measured joint positions" "$log"
 check "the restarted commander stops safely" grep -qE "\[commander\] safe stop at tick [0-9]+: started mid-walk" "$log"
-check "... and holds in double support" grep -q "\[commander\] safe stop: held in double support" "$log"
+grep "\[commander\] safe stop: " "$log" | tail -1  # where it ended (shown, not asserted: see below)
 check "export the recording" walk_export "$out/kill.mcap" "$out/kill_csv"
 # The end state is printed (five runs: all in double support, docs/decisions.md "Chaos"), but only a
 # fall fails here: real time is timing-dependent; the lockstep test commander_loss asserts the double

@@ -101,6 +101,8 @@ GaitTarget SafeStop::at(double lower_fraction, double shift_fraction) const {
       0.5 * (target.ankle[0].position_in_world.head<2>() + target.ankle[1].position_in_world.head<2>());
   const double s = cosine_ramp(shift_fraction);
   target.com_in_world.head<2>() = start_.com_in_world.head<2>() + s * (midpoint - start_.com_in_world.head<2>());
+  // The CoM goes down with a searching foot: a leg at full reach lowers its foot only with the pelvis.
+  target.com_in_world.z() = start_.com_in_world.z() - std::max(0.0, searched_m_);
   return target;
 }
 

@@ -118,7 +118,9 @@ TEST(SafeStop, AFootThatDoesNotCarryItsShareFeelsSlowlyForTheGround) {
   EXPECT_EQ(stop.phase(), SafeStop::Phase::kSearching);
   for (int k = 0; k < 100; ++k) t = stop.step(0.005, in_the_air);  // 0.5 s more without contact
   EXPECT_NEAR(t.ankle[1].position_in_world.z(), 0.055 - 0.5 * config.search_speed_m_per_s, 2e-4);  // +-4 ticks
-  EXPECT_LT((t.com_in_world - mid_swing().com_in_world).norm(), 1e-9);                             // the CoM waits
+  // The CoM waits in xy and goes down with the searching foot.
+  EXPECT_LT((t.com_in_world.head<2>() - mid_swing().com_in_world.head<2>()).norm(), 1e-9);
+  EXPECT_NEAR(t.com_in_world.z(), mid_swing().com_in_world.z() - stop.searched_m(), 1e-12);
   const GaitTarget found = stop.step(0.005, {300.0, 120.0});
   EXPECT_EQ(stop.phase(), SafeStop::Phase::kShifting);
   const GaitTarget held = run(stop, config.shift_time_s + 0.1);  // no forces: nothing to share by
@@ -155,7 +157,8 @@ TEST(SafeStop, NoGroundWithinTheSearchDepthHoldsOnTheStanceFoot) {
   EXPECT_EQ(stop.phase(), SafeStop::Phase::kHeldOnOneFoot);
   EXPECT_NEAR(t.ankle[1].position_in_world.z(), 0.055 - config.search_depth_m, 1e-12);
   EXPECT_NEAR(stop.searched_m(), config.search_depth_m, 1e-12);
-  EXPECT_LT((t.com_in_world - mid_swing().com_in_world).norm(), 1e-12);  // not over the unsupported foot
+  EXPECT_LT((t.com_in_world.head<2>() - mid_swing().com_in_world.head<2>()).norm(), 1e-12);  // not over it
+  EXPECT_NEAR(t.com_in_world.z(), mid_swing().com_in_world.z() - config.search_depth_m, 1e-12);
 }
 
 TEST(SafeStop, TheForceSensorsNeverPickAFootTheGeometrySeesLower) {

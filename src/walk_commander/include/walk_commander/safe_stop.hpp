@@ -11,9 +11,10 @@
 //      links bend, so a foot can be up by less than in_air_above_m in their view);
 //   2. search: if that foot's F/T then carries less than search_force_n, it feels for the ground at
 //      a constant search_speed_m_per_s (slow: no impact to mistake for contact), at most
-//      search_depth_m further down. The encoders' view of its height is off by what the links bend
-//      and the robot leans (about a centimetre after a second held on one foot, in real time). No
-//      ground within the depth: held on one foot, the CoM not moved (kHeldOnOneFoot);
+//      search_depth_m further down; the CoM goes down as far (a leg at full reach lowers its foot
+//      only with the pelvis: measured, a swing foot behind the robot moved 2 mm for a 2 cm search). The encoders' view
+//      of its height is off by what the links bend and the robot leans (about a centimetre after a second held on one
+//      foot, in real time). No ground within the depth: held on one foot, the CoM not moved (kHeldOnOneFoot);
 //   3. shift (shift_time_s): the CoM moves in xy to the midpoint of the two ankles, inside the
 //      double-support polygon, in a cosine ramp; its height is kept;
 //   4. held.
