@@ -39,8 +39,8 @@ check "the driver holds the measured joints" grep -q "no new command: holding th
 check "the restarted commander stops safely" grep -qE "\[commander\] safe stop at tick [0-9]+: started mid-walk" "$log"
 grep "\[commander\] safe stop: " "$log" | tail -1  # where it ended (shown, not asserted: see below)
 check "export the recording" walk_export "$out/kill.mcap" "$out/kill_csv"
-# The end state is printed (three runs on the final code: all in double support, docs/decisions.md
-# "Chaos"), but only a fall fails here: real time is timing-dependent; the lockstep test commander_loss asserts the double
+# The end state is printed (six runs: five in double support, docs/decisions.md "Chaos"), but only a
+# fall fails here: real time is timing-dependent; the lockstep test commander_loss asserts the double
 # support.
 check "after the commander died: no fall" python3 tests/system/check_double_support.py "$out/kill_csv" --no-fall-only
 rm -rf "$out"

@@ -6,6 +6,7 @@
 // writer are dropped and counted before they reach the callback.
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -85,6 +86,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
       : participant_(participant),
         on_sample_(std::move(on_sample)),
         on_gone_(std::move(on_gone)),
+        topic_(topic),
         one_writer_per_instance_(writers == Writers::kOnePerInstance) {
     reader_ = participant.create_reader(participant.topic(topic, type_support<T>()), profile, this, history);
   }
@@ -137,7 +139,12 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   bool from_bound_writer(const eprosima::fastdds::dds::SampleInfo& info) {
     if (!one_writer_per_instance_) return true;
     std::lock_guard<std::mutex> lock(binding_mutex_);
-    return binding_.accept(endpoint_key(info.instance_handle), endpoint_key(info.publication_handle));
+    const unsigned long takeovers = binding_.takeovers();
+    const bool accepted = binding_.accept(endpoint_key(info.instance_handle), endpoint_key(info.publication_handle));
+    // Rare (a restarted process) and worth a trace: a stream changed hands without DDS saying so.
+    if (binding_.takeovers() != takeovers)
+      std::fprintf(stderr, "%s: a new writer took over from a silent one\n", topic_.c_str());
+    return accepted;
   }
   void release(const eprosima::fastdds::dds::InstanceHandle_t& writer) {
     std::lock_guard<std::mutex> lock(binding_mutex_);
@@ -148,6 +155,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   OnSample on_sample_;
   OnGone on_gone_;
+  const std::string topic_;
   const bool one_writer_per_instance_;
   std::mutex binding_mutex_;  // the listener's callbacks may come from different DDS threads
   WriterBinding<> binding_;
