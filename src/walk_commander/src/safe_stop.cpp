@@ -54,7 +54,7 @@ GaitTarget SafeStop::step(double dt_s, const FootForcesN& forces_n) {
   if (phase_ == Phase::kShifting && shift >= 1.0) phase_ = Phase::kHeld;
   const bool shifting = phase_ == Phase::kShifting || phase_ == Phase::kHeld;
   if (shifting && lowered_foot_ >= 0) share_load(dt, forces_n);
-  return at(lowered_foot_ >= 0 ? lower : 1.0, shifting ? shift : 0.0);
+  return at(lower, shifting ? shift : 0.0);
 }
 
 // Down at the search speed while the lowered foot's sensor says it carries too little. Contact, or an

@@ -11,6 +11,10 @@ EndpointKey key(std::uint8_t n) {
   k[15] = n;
   return k;
 }
+// A receive time, ms after an arbitrary origin.
+WriterBinding<4>::Clock::time_point at_ms(long ms) {
+  return WriterBinding<4>::Clock::time_point{} + std::chrono::milliseconds(ms);
+}
 }  // namespace
 
 TEST(WriterBinding, TheFirstWriterOfAnInstanceIsTheOnlyOneHeard) {
@@ -52,44 +56,37 @@ TEST(WriterBinding, NewInstancesAreRefusedWhenEverySlotIsTaken) {
 }
 
 TEST(WriterBinding, AWriterSilentLongerThanTheSilenceIsReplaced) {
-  using Clock = WriterBinding<4>::Clock;
   WriterBinding<4> binding(std::chrono::milliseconds(500));
   const EndpointKey command = key(0), killed = key(1), restarted = key(2);
-  const Clock::time_point t0{};
-  EXPECT_TRUE(binding.accept(command, killed, t0));
+  EXPECT_TRUE(binding.accept(command, killed, at_ms(0)));
   // Still talking: the newcomer is refused however long the bound writer has been bound.
-  EXPECT_TRUE(binding.accept(command, killed, t0 + std::chrono::milliseconds(900)));
-  EXPECT_FALSE(binding.accept(command, restarted, t0 + std::chrono::milliseconds(1300)));
+  EXPECT_TRUE(binding.accept(command, killed, at_ms(900)));
+  EXPECT_FALSE(binding.accept(command, restarted, at_ms(1300)));
   EXPECT_EQ(binding.takeovers(), 0u);
   // Silent for more than 0.5 s (its process was killed; DDS has not noticed yet): taken over.
-  EXPECT_TRUE(binding.accept(command, restarted, t0 + std::chrono::milliseconds(1500)));
+  EXPECT_TRUE(binding.accept(command, restarted, at_ms(1500)));
   EXPECT_EQ(binding.takeovers(), 1u);
-  EXPECT_FALSE(binding.accept(command, killed, t0 + std::chrono::milliseconds(1510)));
+  EXPECT_FALSE(binding.accept(command, killed, at_ms(1510)));
   EXPECT_EQ(binding.bound_instances(), 1u);
 }
 
 TEST(WriterBinding, AWriterHeardBesideTheBoundOneNeverTakesOver) {
-  using Clock = WriterBinding<4>::Clock;
   WriterBinding<4> binding(std::chrono::milliseconds(500));
   const EndpointKey command = key(0), real = key(1), rogue = key(2), restarted = key(3);
-  const Clock::time_point t0{};
-  EXPECT_TRUE(binding.accept(command, real, t0));
-  EXPECT_FALSE(binding.accept(command, rogue, t0 + std::chrono::milliseconds(10)));
-  EXPECT_TRUE(binding.accept(command, real, t0 + std::chrono::milliseconds(20)));  // both talking
+  EXPECT_TRUE(binding.accept(command, real, at_ms(0)));
+  EXPECT_FALSE(binding.accept(command, rogue, at_ms(10)));
+  EXPECT_TRUE(binding.accept(command, real, at_ms(20)));  // both talking
   // The receiver stalls (or the real writer dies): 2 s later the rogue is still refused...
-  EXPECT_FALSE(binding.accept(command, rogue, t0 + std::chrono::seconds(2)));
+  EXPECT_FALSE(binding.accept(command, rogue, at_ms(2000)));
   // ... and a writer not heard beside the bound one takes over.
-  EXPECT_TRUE(binding.accept(command, restarted, t0 + std::chrono::seconds(2)));
+  EXPECT_TRUE(binding.accept(command, restarted, at_ms(2000)));
   EXPECT_EQ(binding.takeovers(), 1u);
 }
 
 TEST(WriterBinding, ARestartedWriterRefusedBeforeTheSilenceEndsStillTakesOver) {
-  using Clock = WriterBinding<4>::Clock;
   WriterBinding<4> binding(std::chrono::milliseconds(500));
   const EndpointKey command = key(0), killed = key(1), restarted = key(2);
-  const Clock::time_point t0{};
-  EXPECT_TRUE(binding.accept(command, killed, t0));
-  EXPECT_FALSE(binding.accept(command, restarted, t0 + std::chrono::milliseconds(100)));  // too soon
-  EXPECT_TRUE(
-      binding.accept(command, restarted, t0 + std::chrono::milliseconds(600)));  // the killed one never spoke again
+  EXPECT_TRUE(binding.accept(command, killed, at_ms(0)));
+  EXPECT_FALSE(binding.accept(command, restarted, at_ms(100)));  // too soon
+  EXPECT_TRUE(binding.accept(command, restarted, at_ms(600)));   // the killed one never spoke again
 }

@@ -231,8 +231,7 @@ class CommanderLoop {
     const auto q = walk_commander::measured_joints(sensor);
     commander_.reset(q);
     needs_reset_ = false;
-    const auto& o = sensor.imu().orientation();
-    const Eigen::Matrix3d pelvis = Eigen::Quaterniond(o.w(), o.x(), o.y(), o.z()).normalized().toRotationMatrix();
+    const Eigen::Matrix3d pelvis = walk_commander::measured_pelvis_rotation(sensor);
     // The start-up blend from the measured joints runs out before the stop moves (the target starts
     // where the joints are, but the IK places the pelvis upright: the blend spreads that change).
     safe_stop_.begin(walk_commander::measured_target(model_, q, walk_commander::level_heading(pelvis)),

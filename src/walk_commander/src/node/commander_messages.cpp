@@ -46,6 +46,11 @@ FootForcesN measured_foot_forces(const walk::msg::SensorState& sensor) {
   return {sensor.feet()[0].ankle_wrench().force().z(), sensor.feet()[1].ankle_wrench().force().z()};
 }
 
+Eigen::Matrix3d measured_pelvis_rotation(const walk::msg::SensorState& sensor) {
+  const auto& o = sensor.imu().orientation();
+  return Eigen::Quaterniond(o.w(), o.x(), o.y(), o.z()).normalized().toRotationMatrix();
+}
+
 walk_control::JointVector measured_joints(const walk::msg::SensorState& sensor) {
   walk_control::JointVector q{};
   for (std::size_t j = 0; j < q.size(); ++j) q[j] = sensor.joint_position()[j];

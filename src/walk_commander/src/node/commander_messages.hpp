@@ -11,7 +11,8 @@ namespace walk_commander {
 GaitTarget to_gait_target(const walk::msg::GaitReference& reference);
 walk_control::Correction to_correction(const walk::msg::Correction& correction);
 walk_control::JointVector measured_joints(const walk::msg::SensorState& sensor);
-FootForcesN measured_foot_forces(const walk::msg::SensorState& sensor);  // F/T force z, 0 right, 1 left
+FootForcesN measured_foot_forces(const walk::msg::SensorState& sensor);          // F/T force z, 0 right, 1 left
+Eigen::Matrix3d measured_pelvis_rotation(const walk::msg::SensorState& sensor);  // the IMU's, in world
 void to_message(const walk_control::Correction& correction, walk::msg::Correction& out);
 
 }  // namespace walk_commander
