@@ -14,8 +14,7 @@ walk_launch tests/system/limits.launch.yaml --set recorder.output="$dir/walk.mca
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher; rm -rf "$dir"' EXIT
 # 18 s simulated: the walk (16 s) is over and the rogue stopped at tick 3000, so the counters are final.
-# 150 s: the lockstep roll call can wait its full 60 s for the recorder (seen twice in clean-clone runs).
-check "the stack walks past 18 s simulated" eventually "walkctl list | awk '/^sim / { exit !(\$4 >= 3600) }'" 150
+check "the stack walks past 18 s simulated" eventually "walkctl list | awk '/^sim / { exit !(\$4 >= 3600) }'" 60
 table=$(walkctl list)
 echo "$table"
 rogue=$(walkctl get rogue)

@@ -55,8 +55,7 @@ walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/live.mcap" 
 launcher=$!
 trap 'kill -INT $launcher 2>/dev/null; wait $launcher; rm -rf "$dir"' EXIT
 walking() { [ "$(walkctl echo walk/sensor/state --field stamp.tick --once | awk '{print $2}')" -gt 400 ]; }
-# 150 s: the lockstep roll call can wait its full 60 s for the recorder (docs/timing.md).
-check "live: the walk is under way" eventually walking 150
+check "live: the walk is under way" eventually walking $UP_TIMEOUT_S
 check "live: walkctl set sim fault_bump_stuck 2 (r_B)" contains "$(walkctl set sim fault_bump_stuck 2)" "set fault_bump_stuck"
 wait $launcher
 trap 'rm -rf "$dir"' EXIT

@@ -1,16 +1,12 @@
 #include <gtest/gtest.h>
 
+#include "endpoint_key_for_test.hpp"
 #include "walk_runtime/writer_binding.hpp"
 
 using walk::runtime::EndpointKey;
 using walk::runtime::WriterBinding;
 
 namespace {
-EndpointKey key(std::uint8_t n) {
-  EndpointKey k{};
-  k[15] = n;
-  return k;
-}
 // A receive time, ms after an arbitrary origin.
 WriterBinding<4>::Clock::time_point at_ms(long ms) {
   return WriterBinding<4>::Clock::time_point{} + std::chrono::milliseconds(ms);

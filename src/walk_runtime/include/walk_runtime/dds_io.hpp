@@ -19,6 +19,7 @@
 #include "walk_interfaces/topics.hpp"
 #include "walk_runtime/participant.hpp"
 #include "walk_runtime/writer_binding.hpp"
+#include "walk_runtime/writer_presence.hpp"
 
 namespace walk::runtime {
 
@@ -98,7 +99,13 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   Reader& operator=(const Reader&) = delete;
 
   int matched() const { return matched_.load(); }
-  int alive_writers() const { return alive_writers_.load(); }
+  // Matched writers not declared lost by liveliness since (writer_presence.hpp: why not DDS's count).
+  int present_writers() const {
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    return presence_.present();
+  }
+  // DDS's own alive count, for diagnostics only.
+  int dds_alive_count() const { return dds_alive_count_.load(); }
   unsigned long missed_deadlines() const { return missed_deadlines_.load(); }
   // Samples refused because another writer is bound to their instance (Writers::kOnePerInstance).
   unsigned long dropped_samples() const { return dropped_samples_.load(); }
@@ -123,12 +130,24 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
     matched_ = status.current_count;
-    if (status.current_count_change < 0) release(status.last_publication_handle);
+    const EndpointKey writer = endpoint_key(status.last_publication_handle);
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (status.current_count_change > 0) presence_.on_matched(writer);
+    if (status.current_count_change < 0) {
+      presence_.on_unmatched(writer);
+      binding_.release(writer);
+    }
   }
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
-    alive_writers_ = status.alive_count;
-    if (status.alive_count_change < 0) release(status.last_publication_handle);
+    dds_alive_count_ = status.alive_count;
+    const EndpointKey writer = endpoint_key(status.last_publication_handle);
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (status.alive_count_change > 0) presence_.on_alive(writer);
+    if (status.alive_count_change < 0) {
+      presence_.on_lost(writer);
+      binding_.release(writer);
+    }
   }
   void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
                                     const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
@@ -138,17 +157,13 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
  private:
   bool from_bound_writer(const eprosima::fastdds::dds::SampleInfo& info) {
     if (!one_writer_per_instance_) return true;
-    std::lock_guard<std::mutex> lock(binding_mutex_);
+    std::lock_guard<std::mutex> lock(writers_mutex_);
     const unsigned long takeovers = binding_.takeovers();
     const bool accepted = binding_.accept(endpoint_key(info.instance_handle), endpoint_key(info.publication_handle));
     // Rare (a restarted process) and worth a trace: a stream changed hands without DDS saying so.
     if (binding_.takeovers() != takeovers)
       std::fprintf(stderr, "%s: a new writer took over from a silent one\n", topic_.c_str());
     return accepted;
-  }
-  void release(const eprosima::fastdds::dds::InstanceHandle_t& writer) {
-    std::lock_guard<std::mutex> lock(binding_mutex_);
-    binding_.release(endpoint_key(writer));
   }
 
   Participant& participant_;
@@ -157,12 +172,13 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   OnGone on_gone_;
   const std::string topic_;
   const bool one_writer_per_instance_;
-  std::mutex binding_mutex_;  // the listener's callbacks may come from different DDS threads
+  mutable std::mutex writers_mutex_;  // the listener's callbacks may come from different DDS threads
   WriterBinding<> binding_;
+  WriterPresence presence_;
   std::atomic<unsigned long> dropped_samples_{0};
   T sample_;  // reused: no allocation per sample for bounded types
   std::atomic<int> matched_{0};
-  std::atomic<int> alive_writers_{0};
+  std::atomic<int> dds_alive_count_{0};
   std::atomic<unsigned long> missed_deadlines_{0};
 };
 

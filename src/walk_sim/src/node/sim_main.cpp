@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     runtime::Reader<msg::RecordProgress> progress_reader(
         node.dds(), topics::kRecordProgress, runtime::QosProfile::kControlLoop,
         [&](const msg::RecordProgress& p) { progress.push(p), wake(); });
-    const auto recorders = [&] { return progress_reader.alive_writers(); };
+    const auto recorders = [&] { return progress_reader.present_writers(); };
     const auto take_gate_inputs = [&] {
       statuses.drain([&](const msg::NodeStatus& s) { gate.roll().on_status(s); });
       tables.drain([&](const msg::LauncherStatus& t) { gate.roll().on_launcher(t); });
@@ -110,6 +110,9 @@ int main(int argc, char** argv) {
             std::string why;
             if (lockstep && !gate.may_start(Clock::now(), recorders(), why)) return;
             if (!why.empty()) std::fprintf(stderr, "[%s] lockstep start: %s\n", node.name().c_str(), why.c_str());
+            if (progress_reader.dds_alive_count() != recorders())  // the race writer_presence.hpp works around
+              std::fprintf(stderr, "[%s] walk/record/progress: %d present writers, %d alive by DDS's count\n",
+                           node.name().c_str(), recorders(), progress_reader.dds_alive_count());
             driver.start(Clock::now());
             started = true;
           }
