@@ -6,6 +6,8 @@
 // writer for the whole participant, reported to readers only on a change, so an assertion that lands
 // before the match turns the writer alive unseen. A matched writer counts from its match; a loss of
 // liveliness (a SIGKILLed or SIGSTOPped process) takes it out until it is alive again or unmatched.
+// A writer killed before its first liveliness assertion (within about 0.2 s of its creation) has no
+// lease to lose: it counts until it unmatches, when its participant's lease ends (20 s).
 // Plain: DDS handles come in as bytes.
 #include <algorithm>
 #include <vector>
