@@ -4,7 +4,9 @@
 #     while the encoders track the commands within 3 mrad RMS and 10 mrad (the drives are stiff, the
 #     compliance is out of their view);
 #  2. compliance.scale 0 builds a rigid robot: no deflection at all;
-#  3. ground_height_error_m takes effect: the robot starts at the planned height and ends 1 cm lower.
+#  3. ground_height_error_m takes effect: the robot starts at the planned height and ends 1 cm lower;
+#  4. ground_unevenness takes effect: with 6 mm strips a later stance foot stands flat on the floor
+#     (sole within 2 mm of the terrain under it) at least 3 mm above the planned height.
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 run() {  # run NAME LAUNCH [walk_launch args...]
@@ -44,5 +46,26 @@ PY
 echo "right ankle height: start $start_z m, end $end_z m (plan 0.055 m throughout)"
 check "the robot starts at the planned height" awk -v z="$start_z" 'BEGIN { exit !(z > 0.053 && z < 0.057) }'
 check "and ends on the floor 1 cm lower" awk -v z="$end_z" 'BEGIN { exit !(z > 0.042 && z < 0.048) }'
+run uneven config/launch/walk_open_loop.yaml --set sim.compliance.scale=0 --set sim.max_sim_time_s=6.5 \
+  --set sim.ground_unevenness.max_m=0.006 --set sim.ground_unevenness.seed=3
+read -r first_z highest_z < <(python3 - "$dir/uneven" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/walk.sim.ground_truth.csv")))
+stances = []  # per loaded contact (> 150 N) with the sole flat on the terrain: the ankle's lowest height
+for foot in (0, 1):
+    contact = []
+    for r in rows + [None]:
+        if r is not None and float(r["contact_wrench[%d].force.z" % foot]) > 150:
+            contact.append((float(r["foot_pose[%d].position.z" % foot]), abs(float(r["sole_height_m[%d]" % foot]))))
+        elif contact:
+            if max(h for _, h in contact) < 0.002:
+                stances.append(min(z for z, _ in contact))
+            contact = []
+print(min(stances), max(stances))
+PY
+)
+echo "uneven floor: flat stance ankles from $first_z m to $highest_z m (plan 0.055 m)"
+check "the robot starts at the planned height" awk -v z="$first_z" 'BEGIN { exit !(z > 0.054 && z < 0.056) }'
+check "and later stands flat on a strip at least 3 mm higher" awk -v z="$highest_z" 'BEGIN { exit !(z > 0.058 && z < 0.062) }'
 echo "walk compliance test passed"
 rm -rf "$dir"
