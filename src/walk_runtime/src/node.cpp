@@ -44,9 +44,13 @@ NodeRuntime::NodeRuntime(NodeOptions options) : options_(std::move(options)) {
 
 NodeRuntime::~NodeRuntime() {
   if (!participant_) return;
+  // A node that ends in ERROR (a refused configuration exits within milliseconds, before discovery)
+  // waits up to 2 s for a status reader, so that the launcher and walkctl learn why it stopped.
+  const bool failed = state_ == NodeState::STATE_ERROR;
+  if (failed) status_writer_->wait_for_readers(1, 2.0);
   state_ = NodeState::STATE_FINALIZED;
   publish_status();
-  status_writer_->wait_for_acks(0.2);
+  status_writer_->wait_for_acks(failed ? 1.0 : 0.2);
   request_reader_.reset();
   reply_writer_.reset();
   status_writer_.reset();

@@ -21,6 +21,7 @@
 #include "walk_record/node/recorder.hpp"
 #include "walk_record/node/recording_files.hpp"
 #include "walk_runtime/node.hpp"
+#include "walk_runtime/node_main.hpp"
 
 using namespace walk;
 using walk_record::node::Recorder;
@@ -77,87 +78,114 @@ void recover_leftovers_near(const std::string& output_path) {
 
 std::string short_topic(const std::string& topic) { return topic.rfind("walk/", 0) == 0 ? topic.substr(5) : topic; }
 
-}  // namespace
+// Configure (options, recovery of a killed recorder's files, the recording participant), then record
+// until stopped and close the file. A configuration error throws before node.configured(): run_node
+// reports it as the node's error state and exits 2.
+class RecorderProcess {
+ public:
+  explicit RecorderProcess(runtime::NodeRuntime& node)
+      : node_(node),
+        options_(read_options(node.load_config(), overwrite_)),
+        // walk/record/progress: how far the recording is complete; a lockstep simulator keeps close to it.
+        progress_writer_(node.dds(), topics::kRecordProgress, runtime::QosProfile::kControlLoop),
+        // Its own participant: the node's participant already holds the typed NodeStatus/Request/Reply
+        // types under the names the raw types must be registered with.
+        recording_(node.name() + "_recording", runtime::domain_id_from_env()),
+        recorder_(recording_, prepared(options_)) {
+    declare_counts();
+    node.on_activate([this] { recorder_.set_recording(true); });
+    node.on_deactivate([this] { recorder_.set_recording(false); });
+  }
 
-int main(int argc, char** argv) {
-  bool configured = false;  // exit 2 (configuration refused: not restarted) only before this
-  try {
-    runtime::NodeOptions node_options = runtime::parse_node_args(argc, argv, "recorder");
-    node_options.role = msg::NodeRole::ROLE_RECORDER;
-    runtime::NodeRuntime node(node_options);
-    bool overwrite = false;
-    RecorderOptions options = read_options(node.load_config(), overwrite);
-    // walk/record/progress: how far the recording is complete; a lockstep simulator keeps close to it.
-    runtime::Writer<msg::RecordProgress> progress_writer(node.dds(), topics::kRecordProgress,
-                                                         runtime::QosProfile::kControlLoop);
-    // Only now touch the disk: under --check-config the first node.dds() above has already ended the check.
+  int run() {
+    recorder_.set_recording(node_.active());
+    std::fprintf(stderr, "walk_record: recording %zu topics to %s\n", recorder_.counts().size(),
+                 options_.output_path.c_str());
+    const int code = node_.spin([this] { on_wake(); });
+    return close() ? code : 1;
+  }
+
+ private:
+  // Only now touch the disk: under --check-config the first node.dds() has already ended the check.
+  RecorderOptions& prepared(RecorderOptions& options) {
     const auto directory = std::filesystem::path(options.output_path).parent_path();
     if (!directory.empty()) std::filesystem::create_directories(directory);
     recover_leftovers_near(options.output_path);
     // After recovery: a recovered file may now hold the configured name (a recorder restarted by the
     // launcher after a crash), and a .tmp still there belongs to a live recorder.
-    if (!overwrite) options.output_path = walk_record::node::free_output_path(options.output_path);
-    options.on_progress = [&progress_writer](std::uint64_t tick) {
+    if (!overwrite_) options.output_path = walk_record::node::free_output_path(options.output_path);
+    options.on_progress = [this](std::uint64_t tick) {
       msg::RecordProgress progress;
       progress.stamp().tick(tick);
-      progress_writer.write(progress);
+      progress_writer_.write(progress);
     };
-    // Its own participant: the node's participant already holds the typed NodeStatus/Request/Reply
-    // types under the names the raw types must be registered with.
-    runtime::Participant recording(node.name() + "_recording", runtime::domain_id_from_env());
-    Recorder recorder(recording, options);
-    // The node publishes its status once more after the recorder is gone: the getters read a copy.
-    auto recorded = std::make_shared<std::map<std::string, double>>();
-    for (const auto& count : recorder.counts()) {
+    return options;
+  }
+
+  // The node publishes its status once more after the recorder is gone: the getters read a copy.
+  void declare_counts() {
+    for (const auto& count : recorder_.counts()) {
       const std::string topic = count.topic;
-      (*recorded)[topic] = 0.0;
-      node.parameters().declare(
+      (*recorded_)[topic] = 0.0;
+      auto recorded = recorded_;
+      node_.parameters().declare(
           {"n/" + short_topic(topic), "messages", 0.0, 1e18, false, "recorded on " + topic + " (read-only)"},
           [recorded, topic] { return recorded->at(topic); },
           [](double) { return std::string("read-only: a count of recorded messages"); });
     }
-    node.on_activate([&] { recorder.set_recording(true); });
-    node.on_deactivate([&] { recorder.set_recording(false); });
-    node.configured();
-    configured = true;
-    recorder.set_recording(node.active());
-    std::fprintf(stderr, "walk_record: recording %zu topics to %s\n", recorder.counts().size(),
-                 options.output_path.c_str());
+  }
 
-    std::uint64_t dropped_reported = 0;
-    const int code = node.spin([&] {
-      std::uint64_t total = 0;
-      for (const auto& c : recorder.counts()) {
-        total += c.recorded;
-        (*recorded)[c.topic] = static_cast<double>(c.recorded);
-      }
-      const std::uint64_t dropped = recorder.dropped_total();
-      for (; dropped_reported < dropped; ++dropped_reported) node.count_rejected_input();
-      std::ostringstream message;
-      message << total << " msgs, " << dropped << " dropped, " << recorder.lost_upstream() << " lost upstream -> "
-              << options.output_path;
-      node.set_message(message.str());
-      if (!recorder.write_error().empty() && node.state() != runtime::NodeState::STATE_ERROR) {
-        node.fail("writing " + options.output_path + ": " + recorder.write_error());
-      }
-    });
-    const auto closed = recorder.close();
-    for (const auto& c : recorder.counts()) {
+  void on_wake() {
+    std::uint64_t total = 0;
+    for (const auto& c : recorder_.counts()) {
+      total += c.recorded;
+      (*recorded_)[c.topic] = static_cast<double>(c.recorded);
+    }
+    const std::uint64_t dropped = recorder_.dropped_total();
+    for (; dropped_reported_ < dropped; ++dropped_reported_) node_.count_rejected_input();
+    std::ostringstream message;
+    message << total << " msgs, " << dropped << " dropped, " << recorder_.lost_upstream() << " lost upstream -> "
+            << options_.output_path;
+    node_.set_message(message.str());
+    if (!recorder_.write_error().empty() && node_.state() != runtime::NodeState::STATE_ERROR) {
+      node_.fail("writing " + options_.output_path + ": " + recorder_.write_error());
+    }
+  }
+
+  bool close() {
+    const auto closed = recorder_.close();
+    for (const auto& c : recorder_.counts()) {
       std::fprintf(stderr, "walk_record: %-30s %10llu recorded %6llu dropped %6llu lost\n", c.topic.c_str(),
                    static_cast<unsigned long long>(c.recorded), static_cast<unsigned long long>(c.dropped),
                    static_cast<unsigned long long>(c.lost));
     }
     if (!closed) {
-      std::fprintf(stderr, "walk_record: closing %s failed: %s\n", options.output_path.c_str(),
+      std::fprintf(stderr, "walk_record: closing %s failed: %s\n", options_.output_path.c_str(),
                    closed.message().c_str());
-      return 1;
+      return false;
     }
-    std::fprintf(stderr, "walk_record: closed %s (%llu dropped, %llu lost upstream)\n", options.output_path.c_str(),
-                 static_cast<unsigned long long>(recorder.dropped_total()),
-                 static_cast<unsigned long long>(recorder.lost_upstream()));
-    return code;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "walk_record: %s\n", e.what());
-    return configured ? 1 : 2;
+    std::fprintf(stderr, "walk_record: closed %s (%llu dropped, %llu lost upstream)\n", options_.output_path.c_str(),
+                 static_cast<unsigned long long>(recorder_.dropped_total()),
+                 static_cast<unsigned long long>(recorder_.lost_upstream()));
+    return true;
   }
+
+  runtime::NodeRuntime& node_;
+  bool overwrite_ = false;
+  RecorderOptions options_;
+  runtime::Writer<msg::RecordProgress> progress_writer_;
+  runtime::Participant recording_;
+  Recorder recorder_;
+  std::shared_ptr<std::map<std::string, double>> recorded_ = std::make_shared<std::map<std::string, double>>();
+  std::uint64_t dropped_reported_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return runtime::run_node(argc, argv, "recorder", msg::NodeRole::ROLE_RECORDER, [](runtime::NodeRuntime& node) {
+    RecorderProcess recorder(node);
+    node.configured();
+    return recorder.run();
+  });
 }

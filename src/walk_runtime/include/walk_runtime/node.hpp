@@ -36,7 +36,8 @@ inline constexpr const char* kDroppedInputsParameter = "dropped_inputs";
 class NodeRuntime {
  public:
   explicit NodeRuntime(NodeOptions options);
-  ~NodeRuntime();  // publishes FINALIZED, then the participant removes its shared memory
+  ~NodeRuntime();  // publishes FINALIZED (a failed node first waits up to 2 s for a status reader), then
+                   // the participant removes its shared memory
   NodeRuntime(const NodeRuntime&) = delete;
   NodeRuntime& operator=(const NodeRuntime&) = delete;
 

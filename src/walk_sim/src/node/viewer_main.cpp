@@ -8,9 +8,11 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "sim_node_config.hpp"
 #include "walk_runtime/node.hpp"
+#include "walk_runtime/node_main.hpp"
 #include "walk_sim/robot_names.hpp"
 #include "walk_sim/simulation.hpp"
 
@@ -44,65 +46,68 @@ bool open_window(const mjModel* m, Window& w) {
   return true;
 }
 
+void draw(const mjModel* m, mjData* d, Window& window) {
+  mj_kinematics(m, d);
+  for (int i = 0; i < 3; ++i) window.camera.lookat[i] = d->qpos[i];
+  window.camera.lookat[2] = 0.4;
+  mjrRect viewport{0, 0, 0, 0};
+  glfwGetFramebufferSize(window.handle, &viewport.width, &viewport.height);
+  mjv_updateScene(m, d, &window.option, nullptr, &window.camera, mjCAT_ALL, &window.scene);
+  mjr_render(viewport, &window.scene, &window.context);
+  glfwSwapBuffers(window.handle);
+  glfwPollEvents();
+}
+
+void close_window(Window& window) {
+  mjv_freeScene(&window.scene);
+  mjr_freeContext(&window.context);
+  glfwTerminate();
+}
+
+int run_viewer(runtime::NodeRuntime& node) {
+  const auto config = walk_sim::node::load_sim_node_config(node.load_config());
+  walk_sim::Simulation sim(config.urdf_path, config.sim);
+  const mjModel* m = sim.model();
+  Window window;
+  if (!open_window(m, window)) {
+    throw std::runtime_error("no display (set DISPLAY, or use the simulator's snapshots: for PNGs)");
+  }
+  mjData* d = mj_makeData(m);
+  runtime::Inbox<msg::SensorState> sensors;
+  runtime::Inbox<msg::GroundTruth> truths;
+  runtime::Reader<msg::SensorState> sensor_reader(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+                                                  [&](const msg::SensorState& s) { sensors.push(s); });
+  runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth, runtime::QosProfile::kControlLoop,
+                                                 [&](const msg::GroundTruth& g) { truths.push(g); });
+  node.configured();
+  unsigned long frames = 0;
+  const int code = node.spin(
+      [&] {
+        sensors.drain([&](const msg::SensorState& s) {
+          for (std::size_t j = 0; j < walk_sim::kJointNames.size(); ++j) {
+            d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, walk_sim::kJointNames[j])]] = s.joint_position()[j];
+          }
+          node.record_tick(s.stamp().tick());
+        });
+        truths.drain([&](const msg::GroundTruth& g) {
+          const auto& p = g.base_pose();
+          const double qpos[7] = {p.position().x(),    p.position().y(),    p.position().z(),   p.orientation().w(),
+                                  p.orientation().x(), p.orientation().y(), p.orientation().z()};
+          for (int i = 0; i < 7; ++i) d->qpos[i] = qpos[i];
+        });
+        draw(m, d, window);
+        ++frames;
+        if (glfwWindowShouldClose(window.handle)) node.loop().request_stop();
+      },
+      1.0 / 60.0);
+  std::fprintf(stderr, "[%s] drew %lu frames\n", node.name().c_str(), frames);
+  close_window(window);
+  mj_deleteData(d);
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool configured = false;  // exit 2 (configuration refused: not restarted) only before this
-  try {
-    runtime::NodeRuntime node(runtime::parse_node_args(argc, argv, "viewer"));
-    const auto config = walk_sim::node::load_sim_node_config(node.load_config());
-    walk_sim::Simulation sim(config.urdf_path, config.sim);
-    const mjModel* m = sim.model();
-    mjData* d = mj_makeData(m);
-    Window window;
-    if (!open_window(m, window)) {
-      std::fprintf(stderr, "walk_viewer: no display (set DISPLAY, or use the simulator's snapshots: for PNGs)\n");
-      return 2;
-    }
-    runtime::Inbox<msg::SensorState> sensors;
-    runtime::Inbox<msg::GroundTruth> truths;
-    runtime::Reader<msg::SensorState> sensor_reader(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-                                                    [&](const msg::SensorState& s) { sensors.push(s); });
-    runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth, runtime::QosProfile::kControlLoop,
-                                                   [&](const msg::GroundTruth& g) { truths.push(g); });
-    node.configured();
-    configured = true;
-    unsigned long frames = 0;
-    const int code = node.spin(
-        [&] {
-          sensors.drain([&](const msg::SensorState& s) {
-            for (std::size_t j = 0; j < walk_sim::kJointNames.size(); ++j) {
-              d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, walk_sim::kJointNames[j])]] = s.joint_position()[j];
-            }
-            node.record_tick(s.stamp().tick());
-          });
-          truths.drain([&](const msg::GroundTruth& g) {
-            const auto& p = g.base_pose();
-            const double qpos[7] = {p.position().x(),    p.position().y(),    p.position().z(),   p.orientation().w(),
-                                    p.orientation().x(), p.orientation().y(), p.orientation().z()};
-            for (int i = 0; i < 7; ++i) d->qpos[i] = qpos[i];
-          });
-          mj_kinematics(m, d);
-          for (int i = 0; i < 3; ++i) window.camera.lookat[i] = d->qpos[i];
-          window.camera.lookat[2] = 0.4;
-          mjrRect viewport{0, 0, 0, 0};
-          glfwGetFramebufferSize(window.handle, &viewport.width, &viewport.height);
-          mjv_updateScene(m, d, &window.option, nullptr, &window.camera, mjCAT_ALL, &window.scene);
-          mjr_render(viewport, &window.scene, &window.context);
-          glfwSwapBuffers(window.handle);
-          glfwPollEvents();
-          ++frames;
-          if (glfwWindowShouldClose(window.handle)) node.loop().request_stop();
-        },
-        1.0 / 60.0);
-    std::fprintf(stderr, "[%s] drew %lu frames\n", node.name().c_str(), frames);
-    mjv_freeScene(&window.scene);
-    mjr_freeContext(&window.context);
-    glfwTerminate();
-    mj_deleteData(d);
-    return code;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "walk_viewer: %s\n", e.what());
-    return configured ? 1 : 2;
-  }
+  return runtime::run_node(argc, argv, "viewer", msg::NodeRole::ROLE_OTHER, run_viewer);
 }
