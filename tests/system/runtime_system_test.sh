@@ -18,7 +18,14 @@ bad_log=$(mktemp)
 walk_launch tests/system/echo_pair.launch.yaml --set relay.rate_hz=-5 --duration 3 >"$bad_log" 2>&1
 check "a refused configuration is reported and not restarted" grep -q "relay refused its configuration (exit 2): not restarted" "$bad_log"
 check "the misconfigured relay was started once" test "$(grep -c 'started relay' "$bad_log")" -eq 1
-rm -f "$bad_log"
+# A process that cannot stay up is retried restart_limit times (backing off), then given up on.
+printf 'processes:\n  - {name: crashing, executable: false, restart: on_failure, restart_delay_s: 0.05, restart_limit: 2}\n' \
+  >"$bad_log.launch.yaml"
+walk_launch "$bad_log.launch.yaml" --duration 4 >"$bad_log" 2>&1
+check "a process failing at once is given up after restart_limit restarts" \
+  grep -q "crashing failed 3 times in a row within 10 s of its start: not restarted (restart_limit 2)" "$bad_log"
+check "it was started 3 times (once, then 2 restarts)" test "$(grep -c 'started crashing' "$bad_log")" -eq 3
+rm -f "$bad_log" "$bad_log.launch.yaml"
 log=$(mktemp)
 walk_launch tests/system/echo_pair.launch.yaml --duration 60 >"$log" 2>&1 &
 launcher=$!

@@ -54,6 +54,7 @@ ProcessSpec load_process(const config::ConfigReader& item) {
   spec.args = item.texts_or("args", {});
   spec.restart = restart_policy(item);
   spec.restart_delay_s = item.number_or("restart_delay_s", 0.5, 0.0, 60.0);
+  spec.restart_limit = static_cast<unsigned>(item.integer_or("restart_limit", spec.restart_limit, 0, 1000000));
   spec.autostart = item.flag_or("autostart", true);
   spec.required = item.flag_or("required", false);
   if (item.has("set")) {

@@ -67,6 +67,7 @@ std::string ProcessSupervisor::start(const std::string& name) {
   if (process == nullptr) return "no process named '" + name + "' in the launch file";
   if (process->stage != Stage::kStopped && process->stage != Stage::kRestartPending)
     return name + " is already running";
+  process->quick_failures = 0;  // the operator's start: the restart limit counts afresh
   spawn(*process);
   return "";
 }
@@ -189,9 +190,17 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
   if (misconfigured && !process.stop_requested && process.spec.restart != RestartPolicy::kNever) {
     report(formatted("[launch] %s refused its configuration (exit 2): not restarted", process.spec.name.c_str()));
   }
-  if (restart) {
-    const auto now = Clock::now();
-    const bool quick = std::chrono::duration<double>(now - process.started).count() < kStableRun_s;
+  const auto now = Clock::now();
+  const bool quick = std::chrono::duration<double>(now - process.started).count() < kStableRun_s;
+  process.quick_failures = quick && failed ? process.quick_failures + 1 : 0;
+  const bool given_up =
+      restart && process.spec.restart_limit > 0 && process.quick_failures > process.spec.restart_limit;
+  if (given_up) {
+    report(
+        formatted("[launch] %s failed %u times in a row within %.0f s of its start: not restarted (restart_limit %u)",
+                  process.spec.name.c_str(), process.quick_failures, kStableRun_s, process.spec.restart_limit));
+  }
+  if (restart && !given_up) {
     // Quick failures in a row double the delay (from at least kMinBackOff_s, so a restart_delay_s of 0 backs
     // off too); a run that lasted starts again from restart_delay_s.
     process.next_delay_s = quick && process.restarts > 0

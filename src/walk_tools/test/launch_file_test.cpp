@@ -23,6 +23,7 @@ processes:
     config: config/sim.yaml
     set: {timing: lockstep, pd: {kp: 3000}}
     restart: on_failure
+    restart_limit: 4
   - name: bump
     executable: walk_bump
     autostart: false
@@ -37,6 +38,8 @@ TEST(LaunchFile, LoadsProcessesOverridesAndPolicies) {
   ASSERT_EQ(spec.processes.size(), 2u);
   const auto& sim = spec.processes[0];
   EXPECT_EQ(sim.restart, tools::RestartPolicy::kOnFailure);
+  EXPECT_EQ(sim.restart_limit, 4u);
+  EXPECT_EQ(spec.processes[1].restart_limit, 10u) << "the default";
   EXPECT_FALSE(spec.processes[1].autostart);
   const auto argv = tools::command_line(sim);
   const std::vector<std::string> expected{"walk_sim",    "--name",          "sim",   "--config",   "config/sim.yaml",
@@ -59,6 +62,7 @@ TEST(LaunchFile, BadFilesNameTheKey) {
   expect_error("processes:\n  - name: a\n", "processes[0].executable: missing");
   expect_error("processes:\n  - {name: a, executable: x, restart: sometimes}\n",
                "processes[0].restart: expected one of never on_failure always");
+  expect_error("processes:\n  - {name: a, executable: x, restart_limit: -1}\n", "processes[0].restart_limit: expected");
   expect_error("processes:\n  - {name: a, executable: x, colour: red}\n", "unknown key(s): processes[0].colour");
   expect_error("processes:\n  - {name: a, executable: x}\n  - {name: a, executable: y}\n",
                "processes[1].name: expected a name not used");

@@ -89,6 +89,31 @@ TEST(ProcessSupervisor, AConfigurationErrorIsNotRestartedAndQuickFailuresBackOff
   EXPECT_LE(s.status()[1].restarts, 6u) << "the restart delay doubles after each quick failure";
 }
 
+TEST(ProcessSupervisor, GivesUpAfterRestartLimitQuickFailuresInARowUntilStartedAgain) {
+  ProcessSpec crashy = shell("crashy_limited", "exit 3", RestartPolicy::kOnFailure);
+  crashy.restart_limit = 3;
+  std::vector<std::string> lines;
+  ProcessSupervisor s({crashy}, 1, 1, [&](const std::string&, const std::string& line) { lines.push_back(line); });
+  s.start_autostart();
+  // Back-off 0.05, 0.1, 0.2 s: three restarts, then the fourth quick failure ends it, well within 3 s.
+  const auto gave_up = [&] {
+    return std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+      return l.find("not restarted (restart_limit 3)") != std::string::npos;
+    });
+  };
+  ASSERT_TRUE(poll_until(s, gave_up, 3.0));
+  EXPECT_EQ(s.status()[0].restarts, 3u);
+  EXPECT_FALSE(s.status()[0].running);
+  // It stays given up ...
+  poll_until(
+      s, [] { return false; }, 0.5);
+  EXPECT_EQ(s.status()[0].restarts, 3u);
+  // ... until the operator starts it again: the limit counts afresh.
+  EXPECT_EQ(s.start("crashy_limited"), "");
+  ASSERT_TRUE(poll_until(
+      s, [&] { return s.status()[0].restarts >= 5; }, 3.0));
+}
+
 TEST(ProcessSupervisor, HandsOnEveryLineAChildPrintsWithItsName) {
   std::vector<std::pair<std::string, std::string>> lines;
   ProcessSupervisor s({shell("talker", "echo 'to stdout'; echo 'to stderr' >&2; printf 'no newline'")}, 1.0, 1.0,

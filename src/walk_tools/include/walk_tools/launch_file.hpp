@@ -11,7 +11,8 @@
 //       set: {timing: lockstep, scenario: $(var course)}
 //       args: [--extra, flag] # more argv for the executable
 //       restart: on_failure   # never | on_failure | always; never after exit 2 (configuration refused);
-//                             # restart_delay_s (0.5) doubles after each run under 10 s, up to 8 s
+//                             # restart_delay_s (0.5) doubles after each run under 10 s, up to 8 s;
+//       restart_limit: 10     # give up after this many such quick failures in a row (0 = no limit)
 //       autostart: true       # false: listed, started only by `walkctl start NAME`
 //       required: false       # true: the run ends when it exits for good
 //
@@ -42,6 +43,7 @@ struct ProcessSpec {
   std::vector<config::Override> overrides;
   RestartPolicy restart = RestartPolicy::kNever;
   double restart_delay_s = 0.5;
+  unsigned restart_limit = 10;  // quick failures in a row before the launcher gives up; 0 = no limit
   bool autostart = true;
   bool required = false;
 };

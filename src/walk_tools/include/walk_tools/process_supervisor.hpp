@@ -1,7 +1,9 @@
 #pragma once
 // Starts, watches, restarts and stops the processes of a launch file. Restarts back off (the delay
-// doubles after each run shorter than kStableRun_s, up to kMaxRestartDelay_s) and never follow exit
-// code 2, the stack's "refused its command line or configuration": restarting would fail the same way. Non-blocking:
+// doubles after each run shorter than kStableRun_s, up to kMaxRestartDelay_s), stop after restart_limit
+// such quick failures in a row (a process that cannot stay up is reported, not retried forever), and
+// never follow exit code 2, the stack's "refused its command line or configuration": restarting would
+// fail the same way. Non-blocking:
 // poll() reaps exits, applies the restart policy and escalates a stop from SIGINT to SIGTERM to SIGKILL, so the
 // launcher's loop keeps answering requests while a process winds down.
 // Each child's stdout and stderr come back through pipes: poll() copies them line by line to the
@@ -66,6 +68,7 @@ class ProcessSupervisor {
     Stage stage = Stage::kStopped;
     pid_t pid = 0;
     unsigned restarts = 0;
+    unsigned quick_failures = 0;  // runs shorter than kStableRun_s in a row
     int last_exit_code = 0;
     bool stop_requested = false;
     Clock::time_point deadline;
