@@ -3,23 +3,9 @@
 namespace walk::topics {
 
 const std::array<TopicInfo, kTopicCount>& all() {
-  static const std::array<TopicInfo, kTopicCount> table{{
-      {kSensorState, "walk::msg::SensorState", false},
-      {kGroundTruth, "walk::msg::GroundTruth", false},
-      {kGaitReference, "walk::msg::GaitReference", false},
-      {kWalkCommand, "walk::msg::WalkCommand", false},
-      {kCorrection, "walk::msg::Correction", false},
-      {kJointCommand, "walk::msg::JointCommand", false},
-      {kAppliedCorrection, "walk::msg::Correction", false},
-      {kNodeStatus, "walk::msg::NodeStatus", true},
-      {kRequest, "walk::msg::Request", false},
-      {kReply, "walk::msg::Reply", false},
-      {kLauncherStatus, "walk::msg::LauncherStatus", true},
-      {kRecordProgress, "walk::msg::RecordProgress", false},
-      {kGroundTruthTransforms, "foxglove::FrameTransforms", false},
-      {kEstimatedTransforms, "foxglove::FrameTransforms", false},
-      {kLog, "foxglove::Log", false},
-  }};
+#define WALK_TOPIC_INFO(id, topic_name, Type, how) TopicInfo{topic_name, #Type, Delivery::how},
+  static const std::array<TopicInfo, kTopicCount> table{{WALK_TOPIC_TABLE(WALK_TOPIC_INFO)}};
+#undef WALK_TOPIC_INFO
   return table;
 }
 

@@ -13,14 +13,30 @@ std::string registered_name() {
   return support.getName();
 }
 
-TEST(Interfaces, TopicTableNamesTheRegisteredTypes) {
-  EXPECT_EQ(walk::topics::find(walk::topics::kSensorState)->type_name, registered_name<walk::msg::SensorState>());
-  EXPECT_EQ(walk::topics::find(walk::topics::kCorrection)->type_name, registered_name<walk::msg::Correction>());
-  EXPECT_EQ(walk::topics::find(walk::topics::kNodeStatus)->type_name, registered_name<walk::msg::NodeStatus>());
-  EXPECT_EQ(walk::topics::find(walk::topics::kEstimatedTransforms)->type_name,
-            registered_name<foxglove::FrameTransforms>());
-  EXPECT_EQ(walk::topics::find(walk::topics::kLog)->type_name, registered_name<foxglove::Log>());
+// Each typed row's name leads to the untyped row of the same type and delivery, whose type name is the
+// one its type support registers with DDS (the recorder and the player subscribe by that name).
+TEST(Interfaces, EveryRowNamesItsRegisteredTypeAndDelivery) {
+  std::size_t rows = 0;
+#define WALK_CHECK_ROW(id, topic_name, Type, how)                         \
+  {                                                                       \
+    const auto* info = walk::topics::find(walk::topics::id.name);         \
+    ASSERT_NE(info, nullptr) << topic_name;                               \
+    EXPECT_EQ(info->type_name, registered_name<Type>()) << topic_name;    \
+    EXPECT_EQ(info->delivery, walk::topics::Delivery::how) << topic_name; \
+    ++rows;                                                               \
+  }
+  WALK_TOPIC_TABLE(WALK_CHECK_ROW)
+#undef WALK_CHECK_ROW
+  EXPECT_EQ(rows, walk::topics::all().size());
   EXPECT_EQ(walk::topics::find("walk/no/such"), nullptr);
+  EXPECT_EQ(walk::topics::kNodeStatus.delivery, walk::topics::Delivery::kState);
+  EXPECT_EQ(walk::topics::kRequest.delivery, walk::topics::Delivery::kEvent);
+}
+
+TEST(Interfaces, TopicNamesAreUnique) {
+  const auto& rows = walk::topics::all();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = i + 1; j < rows.size(); ++j) EXPECT_NE(rows[i].topic, rows[j].topic);
 }
 
 TEST(Interfaces, EveryTopicTypeIsInTheEmbeddedIdl) {

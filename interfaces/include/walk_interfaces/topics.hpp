@@ -1,5 +1,9 @@
 #pragma once
-// Topic names and the type that travels on each: the one table every process and tool reads.
+// Every topic of the system in one table: its name, the type that travels on it and how it is
+// delivered. Readers and writers take a row (`runtime::Reader<T>(dds, topics::kSensorState, ...)`: the
+// type is checked at compile time and the QoS comes with the row), and the recorder, the player,
+// walkctl and docs/topics.md read the same rows through all(). A new topic is one row here (and its
+// type's TypeSupportOf line below when the type is new).
 #include <array>
 #include <string_view>
 
@@ -12,37 +16,80 @@
 
 namespace walk::topics {
 
-inline constexpr const char* kSensorState = "walk/sensor/state";
-inline constexpr const char* kGroundTruth = "walk/sim/ground_truth";
-inline constexpr const char* kGaitReference = "walk/planner/reference";
-inline constexpr const char* kWalkCommand = "walk/planner/command";
-inline constexpr const char* kCorrection = "walk/control/correction";
-inline constexpr const char* kJointCommand = "walk/commander/joint_command";
-// The sum of the live controllers' corrections the commander applied this tick (telemetry).
-inline constexpr const char* kAppliedCorrection = "walk/commander/applied_correction";
-inline constexpr const char* kNodeStatus = "walk/node/status";
-inline constexpr const char* kRequest = "walk/node/request";
-inline constexpr const char* kReply = "walk/node/reply";
-inline constexpr const char* kLauncherStatus = "walk/launcher/status";
-inline constexpr const char* kRecordProgress = "walk/record/progress";
-// For Foxglove's 3D panel (foxglove::FrameTransforms): every URDF link from the simulator's truth, and
-// the same tree as the robot believes it (frames prefixed "estimated/"; walk_state_publisher).
-inline constexpr const char* kGroundTruthTransforms = "walk/tf/ground_truth";
-inline constexpr const char* kEstimatedTransforms = "walk/tf/estimated";
-// Every process's output lines (foxglove::Log), published by walk_launch.
-inline constexpr const char* kLog = "walk/log";
+// How a topic is delivered: one QoS profile each (walk_runtime/qos.hpp builds them), the same on both
+// ends, so writers and readers always match (a reader asking for more than a writer offers would
+// silently never connect).
+enum class Delivery {
+  // Per-tick data (sensor state, reference, corrections, joint command): RELIABLE, KEEP_LAST
+  // kControlLoopHistoryDepth, VOLATILE, a deadline, AUTOMATIC liveliness so a dead writer is noticed
+  // within the lease.
+  kControlLoop,
+  // Latched state (node status, launcher status): RELIABLE + TRANSIENT_LOCAL on both ends, so a late
+  // joiner (walkctl, the recorder) gets the current value at once.
+  kState,
+  // One-off events (requests, replies, walk commands, log lines): RELIABLE, VOLATILE, a deep queue.
+  kEvent,
+};
+
+// As docs/topics.md and `walkctl topics` name it.
+constexpr const char* delivery_name(Delivery delivery) {
+  switch (delivery) {
+    case Delivery::kControlLoop: return "control loop";
+    case Delivery::kState: return "state (latched)";
+    case Delivery::kEvent: return "event";
+  }
+  return "?";
+}
+
+// One row of the table, typed: what a Reader<T> or Writer<T> is created from.
+template <class T>
+struct Topic {
+  using Message = T;
+  const char* name;
+  Delivery delivery;
+};
+
+// The table: identifier, name, type, delivery. (The applied correction is the commander's telemetry:
+// the sum of the live controllers' corrections it applied this tick. The two transform trees are for
+// Foxglove's 3D panel: every URDF link from the simulator's truth, and as the robot believes it, frames
+// prefixed "estimated/", from walk_state_publisher. walk/log carries every process's output lines,
+// published by walk_launch.)
+#define WALK_TOPIC_TABLE(ROW)                                                                       \
+  ROW(kSensorState, "walk/sensor/state", walk::msg::SensorState, kControlLoop)                      \
+  ROW(kGroundTruth, "walk/sim/ground_truth", walk::msg::GroundTruth, kControlLoop)                  \
+  ROW(kGaitReference, "walk/planner/reference", walk::msg::GaitReference, kControlLoop)             \
+  ROW(kWalkCommand, "walk/planner/command", walk::msg::WalkCommand, kEvent)                         \
+  ROW(kCorrection, "walk/control/correction", walk::msg::Correction, kControlLoop)                  \
+  ROW(kJointCommand, "walk/commander/joint_command", walk::msg::JointCommand, kControlLoop)         \
+  ROW(kAppliedCorrection, "walk/commander/applied_correction", walk::msg::Correction, kControlLoop) \
+  ROW(kNodeStatus, "walk/node/status", walk::msg::NodeStatus, kState)                               \
+  ROW(kRequest, "walk/node/request", walk::msg::Request, kEvent)                                    \
+  ROW(kReply, "walk/node/reply", walk::msg::Reply, kEvent)                                          \
+  ROW(kLauncherStatus, "walk/launcher/status", walk::msg::LauncherStatus, kState)                   \
+  ROW(kRecordProgress, "walk/record/progress", walk::msg::RecordProgress, kControlLoop)             \
+  ROW(kGroundTruthTransforms, "walk/tf/ground_truth", foxglove::FrameTransforms, kControlLoop)      \
+  ROW(kEstimatedTransforms, "walk/tf/estimated", foxglove::FrameTransforms, kControlLoop)           \
+  ROW(kLog, "walk/log", foxglove::Log, kEvent)
+
+#define WALK_TOPIC_CONSTANT(id, topic_name, Type, how) inline constexpr Topic<Type> id{topic_name, Delivery::how};
+WALK_TOPIC_TABLE(WALK_TOPIC_CONSTANT)
+#undef WALK_TOPIC_CONSTANT
 
 // Name the launcher answers to on walk/node/request.
 inline constexpr const char* kLauncherName = "launcher";
 
+// A row untyped, for tools that handle every topic by name (the recorder, the player, walkctl).
 struct TopicInfo {
   std::string_view topic;
   std::string_view type_name;  // fully qualified IDL name, as registered with DDS
-  bool latched;                // RELIABLE + TRANSIENT_LOCAL state topic
+  Delivery delivery;
 };
 
-// Every topic of the system, for the recorder and walkctl.
-inline constexpr std::size_t kTopicCount = 15;
+#define WALK_TOPIC_COUNT(id, topic_name, Type, how) +1
+inline constexpr std::size_t kTopicCount = 0 WALK_TOPIC_TABLE(WALK_TOPIC_COUNT);
+#undef WALK_TOPIC_COUNT
+
+// Every topic of the system, in the table's order.
 const std::array<TopicInfo, kTopicCount>& all();
 const TopicInfo* find(std::string_view topic);
 

@@ -68,11 +68,9 @@ BenchArgs parse_args(int argc, char** argv) {
   return args;
 }
 
-runtime::QosProfile profile(const char* topic) { return walk_record::node::profile_for(*topics::find(topic)); }
-
 template <class T>
 struct Channel {
-  Channel(runtime::Participant& p, const char* topic) : name(topic), writer(p, topic, profile(topic)) {}
+  Channel(runtime::Participant& p, const topics::Topic<T>& topic) : name(topic.name), writer(p, topic) {}
   void write(const T& m) { published += writer.write(m) ? 1 : 0; }
   std::string name;
   runtime::Writer<T> writer;
@@ -124,7 +122,7 @@ std::map<std::string, std::uint64_t> recorded_counts(const std::string& file) {
   auto cursor = reader.messages();
   for (walk_record::mcap::MessageView m; cursor.next(m);) {
     const std::string& topic = reader.channels().at(m.channel_id).topic;
-    if (topic == topics::kNodeStatus) {
+    if (topic == topics::kNodeStatus.name) {
       eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(m.size));
       std::copy(m.data, m.data + m.size, payload.data);
       payload.length = static_cast<uint32_t>(m.size);

@@ -17,14 +17,14 @@ class ControllerLoop {
   ControllerLoop(NodeRuntime& node, ControllerAdapter& adapter)
       : node_(node),
         adapter_(adapter),
-        writer_(node.dds(), topics::kCorrection, QosProfile::kControlLoop),
+        writer_(node.dds(), topics::kCorrection),
         // One sensor driver, one planner: a second writer is dropped and counted (docs/topics.md).
         sensor_reader_(
-            node.dds(), topics::kSensorState, QosProfile::kControlLoop,
+            node.dds(), topics::kSensorState,
             [this](const msg::SensorState& s) { sensors_.push(s), node_.loop().notify(); }, {}, History::kWithHistory,
             Writers::kOnePerInstance),
         reference_reader_(
-            node.dds(), topics::kGaitReference, QosProfile::kControlLoop,
+            node.dds(), topics::kGaitReference,
             [this](const msg::GaitReference& r) { references_.push(r), node_.loop().notify(); }, {},
             History::kWithHistory, Writers::kOnePerInstance) {
     node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples() + reference_reader_.dropped_samples(); });

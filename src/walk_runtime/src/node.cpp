@@ -28,10 +28,9 @@ NodeRuntime::NodeRuntime(NodeOptions options) : options_(std::move(options)) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   if (options_.check_config) return;  // no DDS: the configuration is checked, then the process exits
   participant_ = std::make_unique<Participant>(options_.name, domain_id_from_env(), ParticipantKind::kNode);
-  status_writer_ =
-      std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus, QosProfile::kState);
-  reply_writer_ = std::make_unique<Writer<walk::msg::Reply>>(*participant_, topics::kReply, QosProfile::kEvent);
-  request_reader_ = std::make_unique<Reader<walk::msg::Request>>(*participant_, topics::kRequest, QosProfile::kEvent,
+  status_writer_ = std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus);
+  reply_writer_ = std::make_unique<Writer<walk::msg::Reply>>(*participant_, topics::kReply);
+  request_reader_ = std::make_unique<Reader<walk::msg::Request>>(*participant_, topics::kRequest,
                                                                  [this](const walk::msg::Request& request) {
                                                                    if (request.target() == options_.name) {
                                                                      requests_.push(request);

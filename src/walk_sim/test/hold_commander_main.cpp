@@ -72,13 +72,12 @@ int main(int argc, char** argv) {
     const JointArray pose = standing_pose(sim.stance, model);
     const double knee_beyond_limit = model.jointLimits(3).upper_rad + 0.2;
 
-    runtime::Writer<msg::JointCommand> writer(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop);
+    runtime::Writer<msg::JointCommand> writer(node.dds(), topics::kJointCommand);
     runtime::Inbox<msg::SensorState> inbox;
-    runtime::Reader<msg::SensorState> reader(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-                                             [&](const msg::SensorState& s) {
-                                               inbox.push(s);
-                                               node.loop().notify();
-                                             });
+    runtime::Reader<msg::SensorState> reader(node.dds(), topics::kSensorState, [&](const msg::SensorState& s) {
+      inbox.push(s);
+      node.loop().notify();
+    });
     node.configured();
     msg::JointCommand command;
     StreamHash hash;

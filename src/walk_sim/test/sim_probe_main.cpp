@@ -112,16 +112,14 @@ int main(int argc, char** argv) {
     unsigned long duplicates = 0, duplicate_mismatches = 0;
     runtime::Inbox<msg::SensorState, 64> sensors;
     runtime::Inbox<msg::GroundTruth, 64> truths;
-    runtime::Reader<msg::SensorState> sensor_reader(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-                                                    [&](const msg::SensorState& s) {
-                                                      sensors.push(s);
-                                                      node.loop().notify();
-                                                    });
-    runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth, runtime::QosProfile::kControlLoop,
-                                                   [&](const msg::GroundTruth& t) {
-                                                     truths.push(t);
-                                                     node.loop().notify();
-                                                   });
+    runtime::Reader<msg::SensorState> sensor_reader(node.dds(), topics::kSensorState, [&](const msg::SensorState& s) {
+      sensors.push(s);
+      node.loop().notify();
+    });
+    runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth, [&](const msg::GroundTruth& t) {
+      truths.push(t);
+      node.loop().notify();
+    });
     node.configured();
     const auto drain = [&] {
       sensors.drain([&](const msg::SensorState& s) {

@@ -15,7 +15,7 @@ ToolClient::ToolClient()
       participant_(std::make_unique<runtime::Participant>(name_, runtime::domain_id_from_env(),
                                                           runtime::ParticipantKind::kPlain, &directory_)) {
   status_reader_ = std::make_unique<runtime::Reader<msg::NodeStatus>>(
-      *participant_, topics::kNodeStatus, QosProfile::kState,
+      *participant_, topics::kNodeStatus,
       [this](const msg::NodeStatus& s) {
         std::lock_guard<std::mutex> lock(mutex_);
         const std::string name = s.name().to_string();
@@ -31,21 +31,19 @@ ToolClient::ToolClient()
         std::lock_guard<std::mutex> lock(mutex_);
         nodes_.erase(key.name().to_string());
       });
-  launcher_reader_ = std::make_unique<runtime::Reader<msg::LauncherStatus>>(
-      *participant_, topics::kLauncherStatus, QosProfile::kState, [this](const msg::LauncherStatus& s) {
+  launcher_reader_ = std::make_unique<runtime::Reader<msg::LauncherStatus>>(*participant_, topics::kLauncherStatus,
+                                                                            [this](const msg::LauncherStatus& s) {
+                                                                              std::lock_guard<std::mutex> lock(mutex_);
+                                                                              launcher_ = s;
+                                                                            });
+  reply_reader_ =
+      std::make_unique<runtime::Reader<msg::Reply>>(*participant_, topics::kReply, [this](const msg::Reply& r) {
+        if (r.client() != name_) return;
         std::lock_guard<std::mutex> lock(mutex_);
-        launcher_ = s;
+        replies_[r.id()] = r;
       });
-  reply_reader_ = std::make_unique<runtime::Reader<msg::Reply>>(*participant_, topics::kReply, QosProfile::kEvent,
-                                                                [this](const msg::Reply& r) {
-                                                                  if (r.client() != name_) return;
-                                                                  std::lock_guard<std::mutex> lock(mutex_);
-                                                                  replies_[r.id()] = r;
-                                                                });
-  request_writer_ =
-      std::make_unique<runtime::Writer<msg::Request>>(*participant_, topics::kRequest, QosProfile::kEvent);
-  walk_writer_ =
-      std::make_unique<runtime::Writer<msg::WalkCommand>>(*participant_, topics::kWalkCommand, QosProfile::kEvent);
+  request_writer_ = std::make_unique<runtime::Writer<msg::Request>>(*participant_, topics::kRequest);
+  walk_writer_ = std::make_unique<runtime::Writer<msg::WalkCommand>>(*participant_, topics::kWalkCommand);
 }
 
 ToolClient::~ToolClient() {

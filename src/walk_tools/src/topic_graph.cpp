@@ -127,12 +127,8 @@ std::size_t TopicGraph::changes() const {
 std::string qos_text(runtime::QosProfile profile) {
   const dds::DataWriterQos qos = runtime::writer_qos(profile);
   std::ostringstream out;
-  switch (profile) {
-    case runtime::QosProfile::kControlLoop: out << "control loop"; break;
-    case runtime::QosProfile::kState: out << "state (latched)"; break;
-    case runtime::QosProfile::kEvent: out << "event"; break;
-  }
-  out << ": " << reliability_text(qos.reliability().kind) << ", " << durability_text(qos.durability().kind) << ", "
+  out << topics::delivery_name(profile) << ": " << reliability_text(qos.reliability().kind) << ", "
+      << durability_text(qos.durability().kind) << ", "
       << (qos.history().kind == dds::KEEP_LAST_HISTORY_QOS ? "KEEP_LAST " : "KEEP_ALL ") << qos.history().depth;
   if (qos.deadline().period != eprosima::fastrtps::c_TimeInfinite) {
     out << ", deadline " << seconds_text(qos.deadline().period);

@@ -152,13 +152,12 @@ int main(int argc, char** argv) {
   {
     runtime::NodeRuntime node(runtime::NodeOptions{topics::kLauncherName, "", {}, true});
     // Every line the processes print, and the launcher's own, also goes out on walk/log.
-    runtime::Writer<foxglove::Log> log_writer(node.dds(), topics::kLog, runtime::QosProfile::kEvent);
+    runtime::Writer<foxglove::Log> log_writer(node.dds(), topics::kLog);
     tools::ProcessSupervisor supervisor(spec.processes, spec.sigint_timeout_s, spec.sigterm_timeout_s,
                                         [&log_writer](const std::string& process, const std::string& line) {
                                           log_writer.write(to_log(process, line));
                                         });
-    runtime::Writer<msg::LauncherStatus> status_writer(node.dds(), topics::kLauncherStatus,
-                                                       runtime::QosProfile::kState);
+    runtime::Writer<msg::LauncherStatus> status_writer(node.dds(), topics::kLauncherStatus);
     node.on_request([&](const msg::Request& request, bool& ok, std::string& message) {
       const bool is_start = request.kind() == msg::RequestKind::REQUEST_START_PROCESS;
       if (!is_start && request.kind() != msg::RequestKind::REQUEST_STOP_PROCESS) return false;

@@ -16,7 +16,7 @@
 #include "walk_runtime/event_loop.hpp"
 #include "walk_runtime/inbox.hpp"
 #include "walk_runtime/node.hpp"
-#include "walk_runtime/topic_profile.hpp"
+#include "walk_runtime/qos.hpp"
 #include "walk_tools/message_text.hpp"
 #include "walk_tools/rate_stats.hpp"
 #include "walk_tools/tool_client.hpp"
@@ -95,7 +95,8 @@ int launcher_request(tools::ToolClient& client, const std::string& name, msg::Re
 
 // Latched state topics keep their history (the current status); per-tick topics start from now.
 runtime::History from_now(const std::string& topic) {
-  return topics::find(topic)->latched ? runtime::History::kWithHistory : runtime::History::kFromNow;
+  return topics::find(topic)->delivery == topics::Delivery::kState ? runtime::History::kWithHistory
+                                                                   : runtime::History::kFromNow;
 }
 
 // One message as `path: value` lines (the field walker's paths; only those under `field` when given),
@@ -125,8 +126,7 @@ int echo(tools::ToolClient& client, runtime::EventLoop& loop, const std::string&
          const std::string& field) {
   runtime::Inbox<T, 64> inbox;
   runtime::Reader<T> reader(
-      client.dds(), topic, runtime::profile_for(*topics::find(topic)), [&](const T& m) { inbox.push(m); }, {},
-      from_now(topic));
+      client.dds(), topic, topics::find(topic)->delivery, [&](const T& m) { inbox.push(m); }, {}, from_now(topic));
   long printed = 0;
   std::optional<std::string> error;
   while ((count <= 0 || printed < count) && !loop.stopping() && !error) {
@@ -153,7 +153,7 @@ int hz(tools::ToolClient& client, const std::string& topic, double window_s) {
   bool counting = false;
   const auto start = std::chrono::steady_clock::now();
   runtime::Reader<T> reader(
-      client.dds(), topic, runtime::profile_for(*topics::find(topic)),
+      client.dds(), topic, topics::find(topic)->delivery,
       [&](const T&) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (counting)
@@ -194,7 +194,7 @@ int topic_info(tools::ToolClient& client, const std::string& topic) {
   const topics::TopicInfo& info = *topics::find(topic);
   const tools::TopicEndpoints endpoints = client.topic_endpoints(topic, kSettle_s);
   std::printf("Topic: %s\nType: %s\nQoS profile: %s\n", topic.c_str(), std::string(info.type_name).c_str(),
-              tools::qos_text(runtime::profile_for(info)).c_str());
+              tools::qos_text(info.delivery).c_str());
   print_endpoints("Writers", endpoints.writers);
   print_endpoints("Readers", endpoints.readers);
   return 0;
@@ -225,8 +225,8 @@ CLI::Validator known_topic() {
 
 int print_topics() {
   for (const auto& t : topics::all()) {
-    std::printf("%-32s %s%s\n", std::string(t.topic).c_str(), std::string(t.type_name).c_str(),
-                t.latched ? "  (latched)" : "");
+    std::printf("%-34s %-26s %s\n", std::string(t.topic).c_str(), std::string(t.type_name).c_str(),
+                topics::delivery_name(t.delivery));
   }
   return 0;
 }
@@ -252,10 +252,11 @@ int main(int argc, char** argv) {
     return command;
   };
   auto* list_cmd = app.add_subcommand("list", "nodes and processes: state, rate, last tick, counters");
-  auto* topics_cmd = app.add_subcommand("topics", "every topic of the system and its type (same as topic list)");
+  auto* topics_cmd =
+      app.add_subcommand("topics", "every topic of the system: its type and QoS profile (same as topic list)");
   auto* topic_cmd = app.add_subcommand("topic", "topics: list, info");
   topic_cmd->require_subcommand(1);
-  auto* topic_list_cmd = topic_cmd->add_subcommand("list", "every topic of the system and its type");
+  auto* topic_list_cmd = topic_cmd->add_subcommand("list", "every topic of the system: its type and QoS profile");
   auto* topic_info_cmd = topic_cmd->add_subcommand(
       "info", "a topic's type, QoS profile, and the writers and readers on it (from DDS discovery)");
   topic_info_cmd->add_option("TOPIC", args.topic, "topic name (walkctl topics)")->required()->check(known_topic());

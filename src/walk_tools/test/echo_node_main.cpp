@@ -23,16 +23,14 @@ int main(int argc, char** argv) {
     std::unique_ptr<runtime::Reader<msg::SensorState>> sensor_reader;
     runtime::Inbox<msg::SensorState> inbox;
     if (role == "source") {
-      sensor_writer = std::make_unique<runtime::Writer<msg::SensorState>>(node.dds(), topics::kSensorState,
-                                                                          runtime::QosProfile::kControlLoop);
+      sensor_writer = std::make_unique<runtime::Writer<msg::SensorState>>(node.dds(), topics::kSensorState);
     } else {
-      correction_writer = std::make_unique<runtime::Writer<msg::Correction>>(node.dds(), topics::kCorrection,
-                                                                             runtime::QosProfile::kControlLoop);
-      sensor_reader = std::make_unique<runtime::Reader<msg::SensorState>>(
-          node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop, [&](const msg::SensorState& s) {
-            inbox.push(s);
-            node.loop().notify();
-          });
+      correction_writer = std::make_unique<runtime::Writer<msg::Correction>>(node.dds(), topics::kCorrection);
+      sensor_reader = std::make_unique<runtime::Reader<msg::SensorState>>(node.dds(), topics::kSensorState,
+                                                                          [&](const msg::SensorState& s) {
+                                                                            inbox.push(s);
+                                                                            node.loop().notify();
+                                                                          });
     }
     node.configured();
     std::uint64_t tick = 0;

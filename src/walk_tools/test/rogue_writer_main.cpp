@@ -98,9 +98,9 @@ class Rogue {
   int flood_;
   std::uint64_t sensor_flood_end_;
   Sent sent_;
-  runtime::Writer<msg::Correction> corrections_{node_.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop};
-  runtime::Writer<msg::JointCommand> commands_{node_.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop};
-  runtime::Writer<msg::SensorState> sensors_{node_.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop};
+  runtime::Writer<msg::Correction> corrections_{node_.dds(), topics::kCorrection};
+  runtime::Writer<msg::JointCommand> commands_{node_.dds(), topics::kJointCommand};
+  runtime::Writer<msg::SensorState> sensors_{node_.dds(), topics::kSensorState};
 };
 
 }  // namespace
@@ -128,9 +128,8 @@ int main(int argc, char** argv) {
     std::uint64_t last_tick = 0;
     bool any = false;
     runtime::Reader<msg::SensorState> reader(
-        node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
-        [&](const msg::SensorState& s) { sensors.push(s), node.loop().notify(); }, {}, runtime::History::kWithHistory,
-        runtime::Writers::kOnePerInstance);
+        node.dds(), topics::kSensorState, [&](const msg::SensorState& s) { sensors.push(s), node.loop().notify(); }, {},
+        runtime::History::kWithHistory, runtime::Writers::kOnePerInstance);
     node.configured();
     const int code = node.spin([&] {
       sensors.drain([&](const msg::SensorState& s) {

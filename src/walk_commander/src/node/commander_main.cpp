@@ -76,23 +76,23 @@ class CommanderLoop {
         commander_(model, settings.core),
         safe_stop_(settings.safe_stop),
         collector_(settings.mixer),
-        writer_(node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop),
-        applied_writer_(node.dds(), topics::kAppliedCorrection, runtime::QosProfile::kControlLoop),
+        writer_(node.dds(), topics::kJointCommand),
+        applied_writer_(node.dds(), topics::kAppliedCorrection),
         // One writer per stream (per layer for the corrections): a second one is dropped and counted.
         sensor_reader_(
-            node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+            node.dds(), topics::kSensorState,
             [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }, {}, kWithHistory,
             kOneWriter),
         reference_reader_(
-            node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
+            node.dds(), topics::kGaitReference,
             [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }, {}, kWithHistory,
             kOneWriter),
         correction_reader_(
-            node.dds(), topics::kCorrection, runtime::QosProfile::kControlLoop,
+            node.dds(), topics::kCorrection,
             [this](const msg::Correction& m) { corrections_.push(m), node_.loop().notify(); }, {}, kWithHistory,
             kOneWriter),
         status_reader_(
-            node.dds(), topics::kNodeStatus, runtime::QosProfile::kState,
+            node.dds(), topics::kNodeStatus,
             [this](const msg::NodeStatus& m) { statuses_.push(m), node_.loop().notify(); },
             [this](const msg::NodeStatus& key) {
               msg::NodeStatus gone = key;

@@ -22,13 +22,13 @@ class PlannerLoop {
       : node_(node),
         pattern_(gait),
         auto_start_s_(auto_start_s),
-        writer_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop),
+        writer_(node.dds(), topics::kGaitReference),
         // One sensor driver: a second writer's ticks are dropped and counted (docs/topics.md).
         sensor_reader_(
-            node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+            node.dds(), topics::kSensorState,
             [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }, {},
             runtime::History::kWithHistory, runtime::Writers::kOnePerInstance),
-        command_reader_(node.dds(), topics::kWalkCommand, runtime::QosProfile::kEvent,
+        command_reader_(node.dds(), topics::kWalkCommand,
                         [this](const msg::WalkCommand& m) { commands_.push(m), node_.loop().notify(); }) {
     node.on_deactivate([this] { stop_requested_ = true; });
     node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples(); });

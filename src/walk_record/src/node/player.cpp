@@ -21,7 +21,7 @@ QosProfile profile_of(const mcap::ChannelRecord& channel) {
     if (found->second == "event") return QosProfile::kEvent;
   }
   const auto* info = walk::topics::find(channel.topic);
-  return info != nullptr ? profile_for(*info) : QosProfile::kEvent;
+  return info != nullptr ? info->delivery : QosProfile::kEvent;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {

@@ -23,7 +23,7 @@ std::uint64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
 }
 
 dds::DataReaderQos recorder_qos(const walk::topics::TopicInfo& topic) {
-  dds::DataReaderQos qos = walk::runtime::reader_qos(profile_for(topic));
+  dds::DataReaderQos qos = walk::runtime::reader_qos(topic.delivery);
   qos.history().depth = kHistoryDepth;
   qos.resource_limits().max_instances = kMaxInstances;
   qos.resource_limits().max_samples_per_instance = kHistoryDepth;

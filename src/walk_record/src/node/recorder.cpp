@@ -66,7 +66,7 @@ Recorder::~Recorder() { close(); }
 void Recorder::add_channels(walk::runtime::Participant& participant) {
   std::map<std::string, std::uint16_t> schema_of_type;
   for (const auto& topic : options_.selection.of_system()) {
-    if (topic.topic == walk::topics::kRecordProgress) continue;  // our own report to the driver
+    if (topic.topic == walk::topics::kRecordProgress.name) continue;  // our own report to the driver
     const std::string type(topic.type_name);
     if (schema_of_type.count(type) == 0) {
       const char* idl = walk::msg::idl_text_of(type);
@@ -76,12 +76,12 @@ void Recorder::add_channels(walk::runtime::Participant& participant) {
       schema_of_type[type] = schema.value();
     }
     const std::map<std::string, std::string> metadata{{"dds_type", type},
-                                                      {"qos_profile", profile_name(profile_for(topic))}};
+                                                      {"qos_profile", profile_name(topic.delivery)}};
     auto channel = writer_.add_channel(schema_of_type[type], std::string(topic.topic), "cdr", metadata);
     if (!channel) throw std::runtime_error(channel.status().message());
     readers_.push_back(std::make_unique<RawTopicReader>(participant, subscriber_, topic, channel.value(), queue_,
                                                         recording_, progress_observer(std::string(topic.topic))));
-    if (topic.topic == walk::topics::kJointCommand) {
+    if (topic.topic == walk::topics::kJointCommand.name) {
       std::lock_guard<std::mutex> lock(progress_mutex_);
       command_reader_ = readers_.back().get();
     }
@@ -112,8 +112,8 @@ void Recorder::add_robot_description(const std::string& urdf_path) {
 
 RawTopicReader::OnTick Recorder::progress_observer(const std::string& topic) {
   if (!options_.on_progress) return {};
-  const bool sensor = topic == walk::topics::kSensorState;
-  if (!sensor && topic != walk::topics::kJointCommand) return {};
+  const bool sensor = topic == walk::topics::kSensorState.name;
+  if (!sensor && topic != walk::topics::kJointCommand.name) return {};
   return [this, sensor](std::uint64_t tick) {
     std::lock_guard<std::mutex> lock(progress_mutex_);
     std::int64_t& newest = sensor ? newest_sensor_tick_ : newest_command_tick_;
@@ -173,7 +173,7 @@ std::uint64_t Recorder::lost_upstream() const {
   std::uint64_t total = 0;
   for (const auto& count : counts()) {
     const auto* info = walk::topics::find(count.topic);
-    if (info != nullptr && profile_for(*info) != walk::runtime::QosProfile::kState) total += count.lost;
+    if (info != nullptr && info->delivery != walk::runtime::QosProfile::kState) total += count.lost;
   }
   return total;
 }

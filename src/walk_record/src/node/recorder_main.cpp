@@ -87,7 +87,7 @@ class RecorderProcess {
       : node_(node),
         options_(read_options(node.load_config(), overwrite_)),
         // walk/record/progress: how far the recording is complete; a lockstep simulator keeps close to it.
-        progress_writer_(node.dds(), topics::kRecordProgress, runtime::QosProfile::kControlLoop),
+        progress_writer_(node.dds(), topics::kRecordProgress),
         // Its own participant: the node's participant already holds the typed NodeStatus/Request/Reply
         // types under the names the raw types must be registered with.
         recording_(node.name() + "_recording", runtime::domain_id_from_env()),

@@ -66,9 +66,9 @@ TEST(RecorderDds, RecordsTheBytesTypedWritersSent) {
   Participant recording("test_recorder", kDomain);
   Participant system("test_system", kDomain);
   Recorder recorder(recording, options);
-  Writer<walk::msg::SensorState> sensor(system, walk::topics::kSensorState, QosProfile::kControlLoop);
-  Writer<walk::msg::Correction> correction(system, walk::topics::kCorrection, QosProfile::kControlLoop);
-  Writer<walk::msg::NodeStatus> status(system, walk::topics::kNodeStatus, QosProfile::kState);
+  Writer<walk::msg::SensorState> sensor(system, walk::topics::kSensorState);
+  Writer<walk::msg::Correction> correction(system, walk::topics::kCorrection);
+  Writer<walk::msg::NodeStatus> status(system, walk::topics::kNodeStatus);
   ASSERT_TRUE(sensor.wait_for_readers(1, 10) && correction.wait_for_readers(1, 10) && status.wait_for_readers(1, 10));
 
   constexpr std::uint64_t kTicks = 200;
@@ -134,13 +134,13 @@ TEST(RecorderDds, PlayerRepublishesWhatTypedReadersDecode) {
   std::vector<walk::msg::SensorState> sensors;
   std::map<std::string, int> corrections_by_source;
   bool corrections_match = true;
-  Reader<walk::msg::SensorState> sensor_reader(system, walk::topics::kSensorState, QosProfile::kControlLoop,
+  Reader<walk::msg::SensorState> sensor_reader(system, walk::topics::kSensorState,
                                                [&](const walk::msg::SensorState& s) {
                                                  std::lock_guard<std::mutex> lock(mutex);
                                                  sensors.push_back(s);
                                                });
   Reader<walk::msg::Correction> correction_reader(
-      system, walk::topics::kCorrection, QosProfile::kControlLoop, [&](const walk::msg::Correction& c) {
+      system, walk::topics::kCorrection, [&](const walk::msg::Correction& c) {
         std::lock_guard<std::mutex> lock(mutex);
         const int source = static_cast<int>(c.stamp().tick() % 2);
         corrections_match = corrections_match && c == bench::correction(c.stamp().tick(), source);
@@ -190,7 +190,7 @@ TEST(RecorderDds, PlayerKeepsRecordedSpacingScaledByRate) {
   }
   Participant system("test_system", kDomain);
   std::atomic<int> received{0};
-  Reader<walk::msg::JointCommand> reader(system, walk::topics::kJointCommand, QosProfile::kControlLoop,
+  Reader<walk::msg::JointCommand> reader(system, walk::topics::kJointCommand,
                                          [&](const walk::msg::JointCommand&) { ++received; });
   Participant playing("test_player", kDomain);
   mcap::McapReader file;

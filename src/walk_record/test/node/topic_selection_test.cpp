@@ -3,7 +3,6 @@
 #include "walk_record/node/topic_selection.hpp"
 
 using namespace walk_record::node;
-using walk::runtime::QosProfile;
 
 TEST(Wildcard, MatchesLikeAShellGlobAcrossSlashes) {
   EXPECT_TRUE(wildcard_match("walk/sensor/state", "walk/sensor/state"));
@@ -38,18 +37,6 @@ TEST(TopicSelection, AllowThenBlock) {
   EXPECT_EQ(topics.front().topic, "walk/sensor/state");
   EXPECT_TRUE(TopicSelection({}, {"walk/sim/*"}).selected("walk/sensor/state"));
   EXPECT_FALSE(TopicSelection({}, {"walk/sim/*"}).selected("walk/sim/ground_truth"));
-}
-
-TEST(TopicSelection, ProfilesAreThoseOfTheWriters) {
-  using namespace walk::topics;
-  EXPECT_EQ(profile_for(*find(kSensorState)), QosProfile::kControlLoop);
-  EXPECT_EQ(profile_for(*find(kCorrection)), QosProfile::kControlLoop);
-  EXPECT_EQ(profile_for(*find(kNodeStatus)), QosProfile::kState);
-  EXPECT_EQ(profile_for(*find(kLauncherStatus)), QosProfile::kState);
-  EXPECT_EQ(profile_for(*find(kRequest)), QosProfile::kEvent);
-  EXPECT_EQ(profile_for(*find(kReply)), QosProfile::kEvent);
-  // Latched in the table, but ToolClient writes it as an event.
-  EXPECT_EQ(profile_for(*find(kWalkCommand)), QosProfile::kEvent);
 }
 
 TEST(TopicSelection, SplitList) {

@@ -39,6 +39,9 @@ eprosima::fastdds::dds::TypeSupport type_support() {
 template <class T>
 class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
+  // A row of the topic table (walk_interfaces/topics.hpp): its name, and its delivery as the QoS.
+  Writer(Participant& participant, const topics::Topic<T>& topic) : Writer(participant, topic.name, topic.delivery) {}
+  // By name, for topics outside the table (tests).
   Writer(Participant& participant, const std::string& topic, QosProfile profile) : participant_(participant) {
     writer_ = participant.create_writer(participant.topic(topic, type_support<T>()), profile, this);
   }
@@ -82,6 +85,11 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   // Called with the key fields filled when an instance lost all its writers (keyed types only).
   using OnGone = std::function<void(const T&)>;
 
+  // A row of the topic table (walk_interfaces/topics.hpp): its name, and its delivery as the QoS.
+  Reader(Participant& participant, const topics::Topic<T>& topic, OnSample on_sample, OnGone on_gone = {},
+         History history = History::kWithHistory, Writers writers = Writers::kAny)
+      : Reader(participant, topic.name, topic.delivery, std::move(on_sample), std::move(on_gone), history, writers) {}
+  // By name, for topics outside the table (tests) and tools that read a row by its name.
   Reader(Participant& participant, const std::string& topic, QosProfile profile, OnSample on_sample,
          OnGone on_gone = {}, History history = History::kWithHistory, Writers writers = Writers::kAny)
       : participant_(participant),

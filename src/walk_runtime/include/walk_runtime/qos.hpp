@@ -1,19 +1,12 @@
 #pragma once
-// The three QoS profiles of the system; writers and readers of a topic always use the same one, so
-// they always match (a reader asking for more than a writer offers would silently never connect).
+// The three QoS profiles of the system, one per topics::Delivery (the topic table says which a topic
+// uses; walk_interfaces/topics.hpp describes each): writers and readers of a topic always use the same
+// one, so they always match.
+#include "walk_interfaces/topics.hpp"
+
 namespace walk::runtime {
 
-enum class QosProfile {
-  // Per-tick data (sensor state, reference, corrections, joint command): RELIABLE, KEEP_LAST
-  // kControlLoopHistoryDepth, VOLATILE, a deadline, AUTOMATIC liveliness so a dead writer is noticed
-  // within the lease.
-  kControlLoop,
-  // Latched state (node status, launcher status): RELIABLE + TRANSIENT_LOCAL on both ends, so a late
-  // joiner (walkctl, the recorder) gets the current value at once.
-  kState,
-  // One-off events (requests, replies, walk commands): RELIABLE, VOLATILE, a deep queue.
-  kEvent,
-};
+using QosProfile = walk::topics::Delivery;
 
 // Control-loop deadline and liveliness lease [s]: generous, because a lockstep simulation may run
 // slower than real time on a loaded machine; the commander's own per-tick deadline is separate.

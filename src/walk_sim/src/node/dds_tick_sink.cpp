@@ -14,8 +14,8 @@ DdsTickSink::DdsTickSink(walk::runtime::NodeRuntime& node, const Simulation& sim
     : node_(node),
       sim_(sim),
       snapshots_(std::move(snapshots)),
-      sensor_writer_(node.dds(), walk::topics::kSensorState, walk::runtime::QosProfile::kControlLoop),
-      truth_writer_(node.dds(), walk::topics::kGroundTruth, walk::runtime::QosProfile::kControlLoop) {
+      sensor_writer_(node.dds(), walk::topics::kSensorState),
+      truth_writer_(node.dds(), walk::topics::kGroundTruth) {
   std::sort(snapshots_.begin(), snapshots_.end(),
             [](const Snapshot& a, const Snapshot& b) { return a.time_s < b.time_s; });
 }

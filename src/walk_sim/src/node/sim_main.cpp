@@ -35,17 +35,16 @@ class SimProcess {
         faults_(config.sim.faults),
         // One commander: a second writer of joint commands is dropped and counted (docs/topics.md, Receivers).
         command_reader_(
-            node.dds(), topics::kJointCommand, runtime::QosProfile::kControlLoop,
-            [this](const msg::JointCommand& c) { commands_.push(c), wake(); }, {}, runtime::History::kWithHistory,
-            runtime::Writers::kOnePerInstance),
+            node.dds(), topics::kJointCommand, [this](const msg::JointCommand& c) { commands_.push(c), wake(); }, {},
+            runtime::History::kWithHistory, runtime::Writers::kOnePerInstance),
         // Lockstep: the roll call before tick 0 and the recorder's back-pressure (lockstep_gate.hpp).
         gate_(node.name(), {config.roll_call_timeout_s, config.roll_call_launcher_wait_s, config.recorder_window_ticks},
               Clock::now()),
-        status_reader_(node.dds(), topics::kNodeStatus, runtime::QosProfile::kState,
+        status_reader_(node.dds(), topics::kNodeStatus,
                        [this](const msg::NodeStatus& s) { statuses_.push(s), wake(); }),
-        table_reader_(node.dds(), topics::kLauncherStatus, runtime::QosProfile::kState,
+        table_reader_(node.dds(), topics::kLauncherStatus,
                       [this](const msg::LauncherStatus& t) { tables_.push(t), wake(); }),
-        progress_reader_(node.dds(), topics::kRecordProgress, runtime::QosProfile::kControlLoop,
+        progress_reader_(node.dds(), topics::kRecordProgress,
                          [this](const msg::RecordProgress& p) { progress_.push(p), wake(); }) {
     declare_gain_parameters();
     declare_compliance_parameter();

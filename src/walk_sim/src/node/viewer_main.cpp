@@ -75,9 +75,9 @@ int run_viewer(runtime::NodeRuntime& node) {
   mjData* d = mj_makeData(m);
   runtime::Inbox<msg::SensorState> sensors;
   runtime::Inbox<msg::GroundTruth> truths;
-  runtime::Reader<msg::SensorState> sensor_reader(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+  runtime::Reader<msg::SensorState> sensor_reader(node.dds(), topics::kSensorState,
                                                   [&](const msg::SensorState& s) { sensors.push(s); });
-  runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth, runtime::QosProfile::kControlLoop,
+  runtime::Reader<msg::GroundTruth> truth_reader(node.dds(), topics::kGroundTruth,
                                                  [&](const msg::GroundTruth& g) { truths.push(g); });
   node.configured();
   unsigned long frames = 0;

@@ -21,39 +21,15 @@ struct TypeTag {
   using type = T;
 };
 
-// Calls f(TypeTag<T>{}) with the type of `topic`; false when the topic is not one of the system's.
+// Calls f(TypeTag<T>{}) with the type of `topic` (a row of the topic table); false when the topic is
+// not one of the system's.
 template <class F>
 bool with_topic_type(const std::string& topic, F&& f) {
-  using namespace walk::topics;
-  if (topic == kSensorState)
-    f(TypeTag<msg::SensorState>{});
-  else if (topic == kGroundTruth)
-    f(TypeTag<msg::GroundTruth>{});
-  else if (topic == kGaitReference)
-    f(TypeTag<msg::GaitReference>{});
-  else if (topic == kWalkCommand)
-    f(TypeTag<msg::WalkCommand>{});
-  else if (topic == kCorrection || topic == kAppliedCorrection)
-    f(TypeTag<msg::Correction>{});
-  else if (topic == kJointCommand)
-    f(TypeTag<msg::JointCommand>{});
-  else if (topic == kNodeStatus)
-    f(TypeTag<msg::NodeStatus>{});
-  else if (topic == kRequest)
-    f(TypeTag<msg::Request>{});
-  else if (topic == kReply)
-    f(TypeTag<msg::Reply>{});
-  else if (topic == kLauncherStatus)
-    f(TypeTag<msg::LauncherStatus>{});
-  else if (topic == kRecordProgress)
-    f(TypeTag<msg::RecordProgress>{});
-  else if (topic == kGroundTruthTransforms || topic == kEstimatedTransforms)
-    f(TypeTag<foxglove::FrameTransforms>{});
-  else if (topic == kLog)
-    f(TypeTag<foxglove::Log>{});
-  else
-    return false;
-  return true;
+#define WALK_DISPATCH_ROW(id, topic_name, Type, how) \
+  if (topic == topic_name) return f(TypeTag<Type>{}), true;
+  WALK_TOPIC_TABLE(WALK_DISPATCH_ROW)
+#undef WALK_DISPATCH_ROW
+  return false;
 }
 
 }  // namespace walk::tools

@@ -46,13 +46,13 @@ class StatePublisher {
         belief_tree_(model, "estimated/"),
         truth_due_(1.0 / rate_hz),
         belief_due_(1.0 / rate_hz),
-        truth_writer_(node.dds(), topics::kGroundTruthTransforms, runtime::QosProfile::kControlLoop),
-        belief_writer_(node.dds(), topics::kEstimatedTransforms, runtime::QosProfile::kControlLoop),
-        sensor_reader_(node.dds(), topics::kSensorState, runtime::QosProfile::kControlLoop,
+        truth_writer_(node.dds(), topics::kGroundTruthTransforms),
+        belief_writer_(node.dds(), topics::kEstimatedTransforms),
+        sensor_reader_(node.dds(), topics::kSensorState,
                        [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),
-        reference_reader_(node.dds(), topics::kGaitReference, runtime::QosProfile::kControlLoop,
+        reference_reader_(node.dds(), topics::kGaitReference,
                           [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }),
-        truth_reader_(node.dds(), topics::kGroundTruth, runtime::QosProfile::kControlLoop,
+        truth_reader_(node.dds(), topics::kGroundTruth,
                       [this](const msg::GroundTruth& m) { truths_.push(m), node_.loop().notify(); }) {}
 
   void on_wake() {

@@ -27,7 +27,7 @@ class RawTopicReader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   // Called on the DDS thread with the stamp tick of every sample received (for the progress report).
   using OnTick = std::function<void(std::uint64_t)>;
-  // Reads `topic` with the QoS profile its writers use (profile_for) and a deeper reader history,
+  // Reads `topic` with the QoS profile its writers use (the topic table's delivery) and a deeper reader history,
   // so that a burst is never overwritten before the listener took it.
   RawTopicReader(walk::runtime::Participant& participant, eprosima::fastdds::dds::Subscriber* subscriber,
                  const walk::topics::TopicInfo& topic, std::uint16_t channel_id, RecordQueue& queue,

@@ -6,7 +6,6 @@
 
 #include "walk_interfaces/topics.hpp"
 #include "walk_runtime/qos.hpp"
-#include "walk_runtime/topic_profile.hpp"
 
 namespace walk_record::node {
 
@@ -28,7 +27,6 @@ class TopicSelection {
 };
 
 // The profile each topic's writers use (shared with walkctl).
-using walk::runtime::profile_for;
 
 // Splits "a,b,c" (empty items dropped).
 std::vector<std::string> split_list(const std::string& text);
