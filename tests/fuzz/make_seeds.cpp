@@ -38,6 +38,11 @@ void fill(foxglove::FrameTransforms& s) {
 }
 void fill(foxglove::Log& s) { s.message("walk_sim: started"); }
 void fill(walk::msg::Correction& s) { s.source("bump_layer"); }
+void fill(walk::msg::LayerTelemetry& s) {
+  s.source("bump_layer");
+  s.values().resize(2);
+  s.values()[0].name("du_left_m");
+}
 
 template <class T>
 Bytes serialize_one() {
@@ -50,20 +55,10 @@ Bytes serialize_one() {
 }
 
 Bytes sample_of(std::string_view type) {
-  using namespace walk::msg;
-  if (type == "walk::msg::SensorState") return serialize_one<SensorState>();
-  if (type == "walk::msg::GroundTruth") return serialize_one<GroundTruth>();
-  if (type == "walk::msg::GaitReference") return serialize_one<GaitReference>();
-  if (type == "walk::msg::WalkCommand") return serialize_one<WalkCommand>();
-  if (type == "walk::msg::Correction") return serialize_one<Correction>();
-  if (type == "walk::msg::JointCommand") return serialize_one<JointCommand>();
-  if (type == "walk::msg::NodeStatus") return serialize_one<NodeStatus>();
-  if (type == "walk::msg::Request") return serialize_one<Request>();
-  if (type == "walk::msg::Reply") return serialize_one<Reply>();
-  if (type == "walk::msg::LauncherStatus") return serialize_one<LauncherStatus>();
-  if (type == "walk::msg::RecordProgress") return serialize_one<RecordProgress>();
-  if (type == "foxglove::FrameTransforms") return serialize_one<foxglove::FrameTransforms>();
-  if (type == "foxglove::Log") return serialize_one<foxglove::Log>();
+#define WALK_SAMPLE_ROW(id, topic_name, Type, how) \
+  if (type == #Type) return serialize_one<Type>();
+  WALK_TOPIC_TABLE(WALK_SAMPLE_ROW)
+#undef WALK_SAMPLE_ROW
   std::abort();
 }
 

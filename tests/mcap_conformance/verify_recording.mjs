@@ -48,6 +48,7 @@ let TYPE_OF_TOPIC = {
   "walk/tf/ground_truth": "foxglove::FrameTransforms",
   "walk/tf/estimated": "foxglove::FrameTransforms",
   "walk/log": "foxglove::Log",
+  "walk/control/telemetry": "walk::msg::LayerTelemetry",
 };
 const NOT_RECORDED = ["walk/record/progress"];
 const PER_TICK_TOPICS = ["walk/sensor/state", "walk/sim/ground_truth", "walk/planner/reference",

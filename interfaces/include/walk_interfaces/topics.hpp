@@ -49,11 +49,12 @@ struct Topic {
   Delivery delivery;
 };
 
-// The table: identifier, name, type, delivery. (The applied correction is the commander's telemetry:
-// the sum of the live controllers' corrections it applied this tick. The two transform trees are for
-// Foxglove's 3D panel: every URDF link from the simulator's truth, and as the robot believes it, frames
-// prefixed "estimated/", from walk_state_publisher. walk/log carries every process's output lines,
-// published by walk_launch.)
+// The table: identifier, name, type, delivery. New rows go at the end: a topic's index in it is the
+// first byte of the committed fuzz seeds (tests/fuzz/corpus/fuzz_cdr_topics). The applied correction is
+// the commander's telemetry (the sum of the live controllers' corrections it applied this tick), the
+// layer telemetry each layer's (its law's internals). The two transform trees are for Foxglove's 3D
+// panel: every URDF link from the simulator's truth, and as the robot believes it, frames prefixed
+// "estimated/", from walk_state_publisher. walk/log carries every process's output lines (walk_launch).
 #define WALK_TOPIC_TABLE(ROW)                                                                       \
   ROW(kSensorState, "walk/sensor/state", walk::msg::SensorState, kControlLoop)                      \
   ROW(kGroundTruth, "walk/sim/ground_truth", walk::msg::GroundTruth, kControlLoop)                  \
@@ -69,7 +70,8 @@ struct Topic {
   ROW(kRecordProgress, "walk/record/progress", walk::msg::RecordProgress, kControlLoop)             \
   ROW(kGroundTruthTransforms, "walk/tf/ground_truth", foxglove::FrameTransforms, kControlLoop)      \
   ROW(kEstimatedTransforms, "walk/tf/estimated", foxglove::FrameTransforms, kControlLoop)           \
-  ROW(kLog, "walk/log", foxglove::Log, kEvent)
+  ROW(kLog, "walk/log", foxglove::Log, kEvent)                                                      \
+  ROW(kLayerTelemetry, "walk/control/telemetry", walk::msg::LayerTelemetry, kControlLoop)
 
 #define WALK_TOPIC_CONSTANT(id, topic_name, Type, how) inline constexpr Topic<Type> id{topic_name, Delivery::how};
 WALK_TOPIC_TABLE(WALK_TOPIC_CONSTANT)
@@ -125,6 +127,7 @@ WALK_TYPE_SUPPORT(GroundTruth)
 WALK_TYPE_SUPPORT(GaitReference)
 WALK_TYPE_SUPPORT(WalkCommand)
 WALK_TYPE_SUPPORT(Correction)
+WALK_TYPE_SUPPORT(LayerTelemetry)
 WALK_TYPE_SUPPORT(JointCommand)
 WALK_TYPE_SUPPORT(NodeStatus)
 WALK_TYPE_SUPPORT(Request)

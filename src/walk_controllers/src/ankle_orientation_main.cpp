@@ -64,11 +64,28 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
       out.feet()[f].ankle_dpitch(result.d_pitch_rad[f]);
       out.feet()[f].ankle_droll(result.d_roll_rad[f]);
     }
+    show_law(input, result);
     return walk_controllers::refusal(result.status, "ankle orientation");
   }
   std::string sensor_faults() const override { return bumps_.faults(); }
 
  private:
+  // Eq. (8)-(12) per foot: the measured sole-ground angles while the plane is valid, whether the law
+  // acted, and its output.
+  void show_law(const walk_control::AnkleOrientationInput& input, const walk_control::AnkleOrientationOutput& result) {
+    const char* names[2][5] = {
+        {"alpha_pitch_right_rad", "alpha_roll_right_rad", "acting_right", "d_pitch_right_rad", "d_roll_right_rad"},
+        {"alpha_pitch_left_rad", "alpha_roll_left_rad", "acting_left", "d_pitch_left_rad", "d_roll_left_rad"}};
+    for (std::size_t f = 0; f < 2; ++f) {
+      const bool plane = input.bump[f].plane_valid;
+      show(names[f][0], plane ? input.bump[f].pitch_rad : 0.0);
+      show(names[f][1], plane ? input.bump[f].roll_rad : 0.0);
+      show(names[f][2], result.active[f] ? 1.0 : 0.0);
+      show(names[f][3], result.d_pitch_rad[f]);
+      show(names[f][4], result.d_roll_rad[f]);
+    }
+  }
+
   std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
   double sole_depth_m_ = 0.0;
   walk_controllers::BumpScreening bumps_;

@@ -38,11 +38,24 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) out.feet()[f].ankle_dz(result.du_m[f]);
+    show_law(input, result);
     return walk_controllers::refusal(result.status, "bump layer");
   }
   std::string sensor_faults() const override { return bumps_.faults(); }
 
  private:
+  // Eq. (4)-(7) per foot: p_mod (commanded), p_m (measured) while valid, whether the law acted, du.
+  void show_law(const walk_control::BumpFootLengthInput& input, const walk_control::BumpFootLengthOutput& result) {
+    show("p_mod_right_m", input.commanded_sole_height_m[0]);
+    show("p_mod_left_m", input.commanded_sole_height_m[1]);
+    show("p_m_right_m", input.bump[0].height_valid ? input.bump[0].mean_height_m : 0.0);
+    show("p_m_left_m", input.bump[1].height_valid ? input.bump[1].mean_height_m : 0.0);
+    show("acting_right", result.active[0] ? 1.0 : 0.0);
+    show("acting_left", result.active[1] ? 1.0 : 0.0);
+    show("du_right_m", result.du_m[0]);
+    show("du_left_m", result.du_m[1]);
+  }
+
   std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
   double sole_depth_m_ = 0.0;
   walk_controllers::BumpScreening bumps_;

@@ -37,6 +37,12 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) out.feet()[f].ankle_dz(result.ankle_dz_m[f]);
+    // Eq. (1)-(3): desired and measured foot forces, the difference the law integrates, dz.
+    show("fd_right_n", input.desired_fz_n[0]);
+    show("fd_left_n", input.desired_fz_n[1]);
+    show("fm_right_n", input.measured_fz_n[0]);
+    show("fm_left_n", input.measured_fz_n[1]);
+    show("dz_m", result.dz_m);
     return walk_controllers::refusal(result.status, "force layer");
   }
   std::string sensor_faults() const override { return forces_.faults(); }

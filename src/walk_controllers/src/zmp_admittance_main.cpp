@@ -53,6 +53,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     input.measured_com_valid = true;
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
+    show_law(input, result);
     out.com_offset().x(result.com_offset_xy_m.x());
     out.com_offset().y(result.com_offset_xy_m.y());
     out.com_offset().z(0.0);
@@ -61,6 +62,23 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   std::string sensor_faults() const override { return imu_.faults(); }
 
  private:
+  // Eq. (13)-(15): desired and measured ZMP and CoM (world xy), u and the offset.
+  void show_law(const walk_control::ZmpComInput& input, const walk_control::ZmpComOutput& result) {
+    show("zmp_d_x_m", input.desired_zmp_xy.x());
+    show("zmp_d_y_m", input.desired_zmp_xy.y());
+    show("zmp_m_x_m", input.measured_zmp_valid ? input.measured_zmp_xy.x() : 0.0);
+    show("zmp_m_y_m", input.measured_zmp_valid ? input.measured_zmp_xy.y() : 0.0);
+    show("zmp_valid", input.measured_zmp_valid ? 1.0 : 0.0);
+    show("com_d_x_m", input.desired_com_xy.x());
+    show("com_d_y_m", input.desired_com_xy.y());
+    show("com_m_x_m", input.measured_com_xy.x());
+    show("com_m_y_m", input.measured_com_xy.y());
+    show("u_x_m_per_s", result.velocity_xy_m_per_s.x());
+    show("u_y_m_per_s", result.velocity_xy_m_per_s.y());
+    show("offset_x_m", result.com_offset_xy_m.x());
+    show("offset_y_m", result.com_offset_xy_m.y());
+  }
+
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
   std::optional<walk_control::ZmpEstimator> zmp_estimator_;  // the robot's sole depth, set at configure

@@ -167,6 +167,16 @@ void flatten(FlatRow& row, const std::string& path, const msg::ProcessInfo& m) {
   flatten(row, join(path, "restarts"), static_cast<std::uint32_t>(m.restarts()));
   flatten(row, join(path, "last_exit_code"), static_cast<std::int32_t>(m.last_exit_code()));
 }
+void flatten(FlatRow& row, const std::string& path, const msg::TelemetryValue& m) {
+  flatten(row, join(path, "name"), m.name());
+  flatten(row, join(path, "value"), m.value());
+}
+void flatten(FlatRow& row, const std::string& path, const msg::LayerTelemetry& m) {
+  flatten(row, join(path, "stamp"), m.stamp());
+  flatten(row, join(path, "source"), m.source());
+  flatten(row, join(path, "enabled"), m.enabled());
+  flatten(row, join(path, "values"), m.values());
+}
 void flatten(FlatRow& row, const std::string& path, const msg::RecordProgress& m) {
   flatten(row, join(path, "stamp"), m.stamp());
 }

@@ -70,6 +70,20 @@ inline walk::msg::Correction correction(std::uint64_t tick, int source) {
   return m;
 }
 
+inline walk::msg::LayerTelemetry layer_telemetry(std::uint64_t tick, int source) {
+  walk::msg::LayerTelemetry m;
+  m.stamp(stamp_of(tick));
+  m.source("bench_ctrl" + std::to_string(source));
+  m.enabled(source != 1);
+  for (int i = 0; i < 3; ++i) {
+    walk::msg::TelemetryValue v;
+    v.name("value" + std::to_string(i) + "_m");
+    v.value(tick_value(tick, i + source));
+    m.values().push_back(v);
+  }
+  return m;
+}
+
 inline walk::msg::NodeStatus node_status(std::uint64_t tick, int node) {
   walk::msg::NodeStatus m;
   m.name("bench_node" + std::to_string(node));

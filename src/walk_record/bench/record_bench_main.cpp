@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
   Channel<msg::WalkCommand> walk(participant, topics::kWalkCommand);
   Channel<foxglove::FrameTransforms> transforms(participant, topics::kEstimatedTransforms);
   Channel<foxglove::Log> log(participant, topics::kLog);
+  Channel<msg::LayerTelemetry> telemetry(participant, topics::kLayerTelemetry);
 
   const pid_t recorder = spawn_recorder(args, file);
   const auto spawned = Clock::now();
@@ -168,7 +169,8 @@ int main(int argc, char** argv) {
                        correction.writer.wait_for_readers(1, 5) && status.writer.wait_for_readers(1, 5) &&
                        launcher.writer.wait_for_readers(1, 5) && request.writer.wait_for_readers(1, 5) &&
                        reply.writer.wait_for_readers(1, 5) && walk.writer.wait_for_readers(1, 5) &&
-                       transforms.writer.wait_for_readers(1, 5) && log.writer.wait_for_readers(1, 5);
+                       transforms.writer.wait_for_readers(1, 5) && log.writer.wait_for_readers(1, 5) &&
+                       telemetry.writer.wait_for_readers(1, 5);
   if (!matched) {
     kill(recorder, SIGKILL);
     waitpid(recorder, nullptr, 0);
@@ -190,6 +192,7 @@ int main(int argc, char** argv) {
     reference.write(bench::gait_reference(tick));
     command.write(bench::joint_command(tick));
     for (int c = 0; c < kControllers; ++c) correction.write(bench::correction(tick, c));
+    for (int c = 0; c < kControllers; ++c) telemetry.write(bench::layer_telemetry(tick, c));
     if (tick % (per_second / 2) == 0) {
       for (int n = 0; n < kNodes; ++n) status.write(bench::node_status(tick, n));
     }
@@ -208,6 +211,7 @@ int main(int argc, char** argv) {
   const double cpu_publishing = cpu_seconds_of(recorder) - cpu_start;
   sensor.writer.wait_for_acks(2.0);
   correction.writer.wait_for_acks(2.0);
+  telemetry.writer.wait_for_acks(2.0);
   status.writer.wait_for_acks(2.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(recorder, SIGINT);
@@ -224,7 +228,8 @@ int main(int argc, char** argv) {
       {correction.name, correction.published}, {status.name, status.published},
       {launcher.name, launcher.published},     {request.name, request.published},
       {reply.name, reply.published},           {walk.name, walk.published},
-      {transforms.name, transforms.published}, {log.name, log.published}};
+      {transforms.name, transforms.published}, {log.name, log.published},
+      {telemetry.name, telemetry.published}};
   int missing_topics = 0;
   std::uint64_t published_total = 0, recorded_total = 0;
   try {

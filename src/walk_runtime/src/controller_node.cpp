@@ -18,6 +18,7 @@ class ControllerLoop {
       : node_(node),
         adapter_(adapter),
         writer_(node.dds(), topics::kCorrection),
+        telemetry_writer_(node.dds(), topics::kLayerTelemetry),
         // One sensor driver, one planner: a second writer is dropped and counted (docs/topics.md).
         sensor_reader_(
             node.dds(), topics::kSensorState,
@@ -64,6 +65,7 @@ class ControllerLoop {
       // The first tick only sets the time base: the correction starts at zero.
       if (has_last_) {
         const double dt_s = sensor.stamp().time_s() - last_time_s_;
+        adapter_.telemetry().values().clear();
         problem = adapter_.update(sensor, reference, dt_s, node_.active(), out);
       }
     }
@@ -73,13 +75,23 @@ class ControllerLoop {
       node_.set_message("rejected input: " + problem);
       out = has_last_ ? last_ : msg::Correction{};
     }
+    const bool computed = problem.empty() && has_last_;
     out.stamp(sensor.stamp());
     out.source(node_.name());
     writer_.write(out);
+    if (computed) publish_telemetry(sensor);
     last_ = out;
     last_time_s_ = sensor.stamp().time_s();
     has_last_ = true;
     node_.record_tick(sensor.stamp().tick());
+  }
+
+  void publish_telemetry(const msg::SensorState& sensor) {
+    msg::LayerTelemetry& telemetry = adapter_.telemetry();
+    telemetry.stamp(sensor.stamp());
+    telemetry.source(node_.name());
+    telemetry.enabled(node_.active());
+    telemetry_writer_.write(telemetry);
   }
 
   // Each fault item that appears is counted once (fault_report.hpp); the end of all clears the message.
@@ -100,6 +112,7 @@ class ControllerLoop {
   Inbox<msg::SensorState> sensors_;
   Inbox<msg::GaitReference> references_;
   Writer<msg::Correction> writer_;
+  Writer<msg::LayerTelemetry> telemetry_writer_;
   Reader<msg::SensorState> sensor_reader_;
   Reader<msg::GaitReference> reference_reader_;
   TickBuffer<msg::GaitReference, 16> reference_by_tick_;
@@ -111,6 +124,14 @@ class ControllerLoop {
 };
 
 }  // namespace
+
+void ControllerAdapter::show(const char* name, double value) {
+  if (telemetry_.values().size() >= kMaxTelemetryValues) return;
+  msg::TelemetryValue shown;
+  shown.name(name);
+  shown.value(value);
+  telemetry_.values().push_back(shown);
+}
 
 int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter) {
   return run_node(argc, argv, default_name, msg::NodeRole::ROLE_CONTROLLER, [&](NodeRuntime& node) {

@@ -48,6 +48,13 @@ export function benchExpected(topic, m) {
         feet: [foot(1e-6 * Number(m.stamp.tick)), foot(0)], com_offset: vector(source),
       };
     }
+    case "walk/control/telemetry": {
+      const source = Number(m.source.replace("bench_ctrl", ""));
+      return {
+        stamp: stamp(m.stamp.tick), source: `bench_ctrl${source}`, enabled: source !== 1,
+        values: [0, 1, 2].map((i) => ({ name: `value${i}_m`, value: tickValue(m.stamp.tick, i + source) })),
+      };
+    }
     case "walk/node/status": {
       const node = Number(m.name.replace("bench_node", ""));
       return {

@@ -47,6 +47,8 @@ void flatten(FlatRow& row, const std::string& path, const msg::GroundTruth& m);
 void flatten(FlatRow& row, const std::string& path, const msg::GaitReference& m);
 void flatten(FlatRow& row, const std::string& path, const msg::FootCorrection& m);
 void flatten(FlatRow& row, const std::string& path, const msg::Correction& m);
+void flatten(FlatRow& row, const std::string& path, const msg::TelemetryValue& m);
+void flatten(FlatRow& row, const std::string& path, const msg::LayerTelemetry& m);
 void flatten(FlatRow& row, const std::string& path, const msg::JointCommand& m);
 void flatten(FlatRow& row, const std::string& path, const msg::ParameterValue& m);
 void flatten(FlatRow& row, const std::string& path, const msg::NodeStatus& m);

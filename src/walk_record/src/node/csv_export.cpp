@@ -63,21 +63,12 @@ struct TopicState {
 
 }  // namespace
 
+// Every type of the topic table, by its schema (registered) name.
 RowDecoder row_decoder_for(const std::string& schema_name) {
-  using namespace walk::msg;
-  if (schema_name == "walk::msg::SensorState") return decoder_of<SensorState>();
-  if (schema_name == "walk::msg::GroundTruth") return decoder_of<GroundTruth>();
-  if (schema_name == "walk::msg::GaitReference") return decoder_of<GaitReference>();
-  if (schema_name == "walk::msg::WalkCommand") return decoder_of<WalkCommand>();
-  if (schema_name == "walk::msg::Correction") return decoder_of<Correction>();
-  if (schema_name == "walk::msg::JointCommand") return decoder_of<JointCommand>();
-  if (schema_name == "walk::msg::NodeStatus") return decoder_of<NodeStatus>();
-  if (schema_name == "walk::msg::Request") return decoder_of<Request>();
-  if (schema_name == "walk::msg::Reply") return decoder_of<Reply>();
-  if (schema_name == "walk::msg::LauncherStatus") return decoder_of<LauncherStatus>();
-  if (schema_name == "walk::msg::RecordProgress") return decoder_of<RecordProgress>();
-  if (schema_name == "foxglove::FrameTransforms") return decoder_of<foxglove::FrameTransforms>();
-  if (schema_name == "foxglove::Log") return decoder_of<foxglove::Log>();
+#define WALK_DECODER_ROW(id, topic_name, Type, how) \
+  if (schema_name == #Type) return decoder_of<Type>();
+  WALK_TOPIC_TABLE(WALK_DECODER_ROW)
+#undef WALK_DECODER_ROW
   return {};
 }
 

@@ -37,21 +37,12 @@ std::unique_ptr<TopicDataType> make() {
 
 }  // namespace
 
+// Every type of the topic table, by its registered name.
 std::unique_ptr<TopicDataType> make_generated_type(std::string_view type_name) {
-  using namespace walk::msg;
-  if (type_name == "walk::msg::SensorState") return make<SensorState>();
-  if (type_name == "walk::msg::GroundTruth") return make<GroundTruth>();
-  if (type_name == "walk::msg::GaitReference") return make<GaitReference>();
-  if (type_name == "walk::msg::WalkCommand") return make<WalkCommand>();
-  if (type_name == "walk::msg::Correction") return make<Correction>();
-  if (type_name == "walk::msg::JointCommand") return make<JointCommand>();
-  if (type_name == "walk::msg::NodeStatus") return make<NodeStatus>();
-  if (type_name == "walk::msg::Request") return make<Request>();
-  if (type_name == "walk::msg::Reply") return make<Reply>();
-  if (type_name == "walk::msg::LauncherStatus") return make<LauncherStatus>();
-  if (type_name == "walk::msg::RecordProgress") return make<RecordProgress>();
-  if (type_name == "foxglove::FrameTransforms") return make<foxglove::FrameTransforms>();
-  if (type_name == "foxglove::Log") return make<foxglove::Log>();
+#define WALK_MAKE_ROW(id, topic_name, Type, how) \
+  if (type_name == #Type) return make<Type>();
+  WALK_TOPIC_TABLE(WALK_MAKE_ROW)
+#undef WALK_MAKE_ROW
   return nullptr;
 }
 

@@ -8,7 +8,8 @@
 // simulator re-sends while it waits) re-sends the correction already computed for it. Invalid inputs
 // (NaN, out of range) are rejected and counted, and the previous correction is sent again for tick k.
 // Inactive (walkctl disable NAME): the adapter runs with its error forced to zero, so the correction
-// decays smoothly to zero instead of jumping.
+// decays smoothly to zero instead of jumping. Each computed tick the layer's telemetry (what its law saw
+// and did, as named numbers) follows the correction on walk/control/telemetry, for the recording.
 #include <string>
 
 #include "walk_config/config_reader.hpp"
@@ -16,6 +17,8 @@
 #include "walk_runtime/parameters.hpp"
 
 namespace walk::runtime {
+
+inline constexpr std::size_t kMaxTelemetryValues = 32;  // the bound of LayerTelemetry.values (walk_msgs.idl)
 
 class ControllerAdapter {
  public:
@@ -31,6 +34,18 @@ class ControllerAdapter {
   // The sensor faults the layer detected and works around after the last update, "" when none (e.g.
   // "r_B frozen"). The shell counts each new report as a fault and shows it as the status message.
   virtual std::string sensor_faults() const { return ""; }
+
+  // What update() showed of the law this tick; the shell publishes it on walk/control/telemetry after
+  // the correction and clears it before the next update.
+  msg::LayerTelemetry& telemetry() { return telemetry_; }
+
+ protected:
+  // Shows one named number of the law this tick (an error, a state, an output; SI, the unit in the
+  // name: "du_left_m"). At most 32 a tick; more are not shown.
+  void show(const char* name, double value);
+
+ private:
+  msg::LayerTelemetry telemetry_;
 };
 
 // Runs a controller process until SIGINT/SIGTERM; returns the exit code (2 on bad arguments/config).
