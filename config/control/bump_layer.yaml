@@ -12,3 +12,8 @@ max_lower: 0.0              # m
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001
 min_corners_for_plane: 3
+# Eq. (4) with the sole's own tilt (IMU + encoders) taken out of each corner's distance, so a tilted swing
+# foot reads its sole and not its lowest corner (BumpGeometry::level_height_m). Off: the paper's plain mean.
+# On, 3 seeds: final feet 11-19 mm (off: up to 24) but touchdown ratio 0.58-0.63 (off: 0.54-0.56), and
+# 0 of courses 1-10 (off: 1) (docs/decisions.md, "Bump layer: lift-only by default").
+level_height: false

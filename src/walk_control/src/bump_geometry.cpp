@@ -70,6 +70,18 @@ BumpEstimate BumpGeometry::estimate(const BumpReading& reading) const {
   return out;
 }
 
+double BumpGeometry::level_height_m(const BumpEstimate& estimate, SoleTilt sole) const {
+  if (!estimate.height_valid) return estimate.mean_height_m;
+  double sum_m = 0.0;
+  for (std::size_t i = 0; i < kCornerCount; ++i) {
+    if (!estimate.corner_in_travel[i]) continue;
+    const auto& corner = config_.corner_in_ankle[i];
+    sum_m += estimate.corner_distance_m[i] + corner.x_m * std::sin(sole.pitch_rad) -
+             corner.y_m * std::sin(sole.roll_rad) * std::cos(sole.pitch_rad);
+  }
+  return sum_m / estimate.corners_in_travel;
+}
+
 void BumpGeometry::fit_plane(BumpEstimate& estimate) const {
   // Least squares on h_i = h0 + gx*x_i + gy*y_i through the corners in travel (normal equations, 3x3).
   // Any three corners of the rectangle are non-collinear, so the system is well conditioned.

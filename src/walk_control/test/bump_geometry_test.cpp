@@ -28,6 +28,26 @@ TEST(BumpGeometry, FlatGroundInsideTravelGivesHeightAndZeroAngles) {
   EXPECT_NEAR(e.roll_rad, 0.0, kTol);
 }
 
+// A swing sole 25 mm above flat ground (at the ankle's sole point) tipped toe-down by 0.1 rad: only
+// the toe corners are in travel, 8.5 mm up. Eq. (4) reads the toe; the level height reads the sole.
+TEST(BumpGeometry, LevelHeightTakesTheSolesTiltOut) {
+  const double height_m = 0.025, pitch_rad = 0.1, roll_rad = -0.03;
+  BumpReading reading;
+  for (std::size_t i = 0; i < bump_layout::kCornerCount; ++i) {
+    const auto& c = test::surena().bump_corner_in_ankle[i];
+    const double z = -c.x_m * std::sin(pitch_rad) + c.y_m * std::sin(roll_rad) * std::cos(pitch_rad);
+    reading.compression_m[i] = std::max(0.0, bump_layout::kTravel_m - (height_m + z));
+  }
+  const BumpGeometry geometry = test::geometry();
+  const BumpEstimate e = geometry.estimate(reading);
+  ASSERT_EQ(e.corners_in_travel, 2);
+  EXPECT_LT(e.mean_height_m, 0.010);
+  EXPECT_NEAR(geometry.level_height_m(e, {pitch_rad, roll_rad}), height_m, kTol);
+  EXPECT_NEAR(geometry.level_height_m(e, {0.0, 0.0}), e.mean_height_m, kTol) << "a level sole: eq. (4) itself";
+  const BumpEstimate flat = geometry.estimate(test::flat_reading(0.012));
+  EXPECT_NEAR(geometry.level_height_m(flat, {0.0, 0.0}), 0.012, kTol);
+}
+
 TEST(BumpGeometry, FreeSensorsGiveNothingValid) {
   const BumpEstimate e = test::geometry().estimate(BumpReading{});  // all compressions 0: >= 2 cm above
   EXPECT_EQ(e.corners_in_travel, 0);

@@ -2,6 +2,7 @@
 
 #include "walk_control/bump_sensor_layout.hpp"
 #include "walk_control/param_table.hpp"
+#include "walk_control/sole_tilt.hpp"
 
 namespace walk_control {
 
@@ -57,6 +58,12 @@ class BumpGeometry {
   explicit BumpGeometry(Config config);
 
   BumpEstimate estimate(const BumpReading& reading) const;
+
+  /// Eq. (4) for a sole that is not level: each corner in travel gives the height of the ankle's sole
+  /// point above the ground as its distance plus what the sole's tilt (from the IMU and the encoders)
+  /// lowered that corner by, h = d_i + x_i sin(pitch) - y_i sin(roll) cos(pitch); the mean of those. A
+  /// level sole gives mean_height_m. Without it a swing foot tipped toe-down reads its toe, not its sole.
+  double level_height_m(const BumpEstimate& estimate, SoleTilt sole) const;
 
   const Config& config() const { return config_; }
 
