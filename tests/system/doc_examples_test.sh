@@ -46,7 +46,7 @@ declare -A expect=(
   ["walkctl get ankle_orientation"]="^  kp_pitch = "
   ["walkctl params ankle_orientation"]="^kp_pitch +[0-9.]+ +1/s "
   ["walkctl stop zmp_admittance"]="stopping zmp_admittance"
-  ["walkctl start zmp_admittance"]="started zmp_admittance"
+  ["walkctl start zmp_admittance"]="start(ed|ing) zmp_admittance"
   ["walkctl echo walk/control/correction --once"]="^stamp.tick: [0-9]+$"
   ["walkctl echo walk/sensor/state --field imu.orientation --once"]="^imu.orientation.w: "
   ["walkctl echo walk/sensor/state --field joint_position.3 --once"]="^joint_position\[3\]: "

@@ -65,17 +65,29 @@ void ProcessSupervisor::start_autostart() {
 std::string ProcessSupervisor::start(const std::string& name) {
   Managed* process = find(name);
   if (process == nullptr) return "no process named '" + name + "' in the launch file";
+  process->quick_failures = 0;  // the operator's start: the restart limit counts afresh
+  if (process->stop_requested && process->pid != 0) {
+    process->start_after_exit = true;  // a `stop` then `start`: it starts again as soon as it has exited
+    return "";
+  }
   if (process->stage != Stage::kStopped && process->stage != Stage::kRestartPending)
     return name + " is already running";
-  process->quick_failures = 0;  // the operator's start: the restart limit counts afresh
   spawn(*process);
   return "";
+}
+
+bool ProcessSupervisor::start_pending(const std::string& name) const {
+  for (const auto& process : processes_) {
+    if (process.spec.name == name) return process.start_after_exit;
+  }
+  return false;
 }
 
 std::string ProcessSupervisor::stop(const std::string& name) {
   Managed* process = find(name);
   if (process == nullptr) return "no process named '" + name + "' in the launch file";
   process->stop_requested = true;
+  process->start_after_exit = false;
   if (process->stage == Stage::kRestartPending) process->stage = Stage::kStopped;
   if (process->stage != Stage::kRunning) return process->stage == Stage::kStopped ? name + " is not running" : "";
   kill(process->pid, SIGINT);
@@ -209,6 +221,11 @@ void ProcessSupervisor::on_exit(Managed& process, int wait_status) {
                                : process.spec.restart_delay_s;
     process.stage = Stage::kRestartPending;
     process.deadline = now + seconds(process.next_delay_s);
+    return;
+  }
+  if (process.start_after_exit) {
+    process.start_after_exit = false;
+    spawn(process);
     return;
   }
   process.stage = Stage::kStopped;

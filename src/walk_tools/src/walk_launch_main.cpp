@@ -164,7 +164,10 @@ int main(int argc, char** argv) {
       const std::string name = request.parameter().to_string();
       const std::string error = is_start ? supervisor.start(name) : supervisor.stop(name);
       ok = error.empty();
-      message = ok ? (is_start ? "started " : "stopping ") + name : error;
+      const bool pending = is_start && ok && supervisor.start_pending(name);
+      message = !ok       ? error
+                : pending ? "starting " + name + " as soon as its stop completes"
+                          : (is_start ? "started " : "stopping ") + name;
       return true;
     });
     node.configured();

@@ -114,6 +114,30 @@ TEST(ProcessSupervisor, GivesUpAfterRestartLimitQuickFailuresInARowUntilStartedA
       s, [&] { return s.status()[0].restarts >= 5; }, 3.0));
 }
 
+TEST(ProcessSupervisor, AStartWhileItsStopIsUnderWayStartsItOnceItHasExited) {
+  // Takes 0.3 s to wind down after SIGINT, as a node does.
+  ProcessSupervisor s({shell("slow_stop", "trap 'sleep 0.3; exit 0' INT; while true; do sleep 0.05; done")}, 2.0, 2.0);
+  s.start_autostart();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const pid_t first = s.status()[0].pid;
+  EXPECT_EQ(s.stop("slow_stop"), "");
+  EXPECT_EQ(s.start("slow_stop"), "") << "not 'already running': the operator's stop-then-start";
+  EXPECT_TRUE(s.start_pending("slow_stop"));
+  ASSERT_TRUE(poll_until(
+      s, [&] { return s.status()[0].running && s.status()[0].pid != first; }, 3.0));
+  EXPECT_FALSE(s.start_pending("slow_stop"));
+  EXPECT_EQ(s.start("slow_stop"), "slow_stop is already running");
+  // A stop after the pending start cancels it.
+  EXPECT_EQ(s.stop("slow_stop"), "");
+  EXPECT_EQ(s.start("slow_stop"), "");
+  EXPECT_EQ(s.stop("slow_stop"), "");
+  ASSERT_TRUE(poll_until(
+      s, [&] { return s.all_stopped(); }, 3.0));
+  poll_until(
+      s, [] { return false; }, 0.3);
+  EXPECT_FALSE(s.status()[0].running);
+}
+
 TEST(ProcessSupervisor, HandsOnEveryLineAChildPrintsWithItsName) {
   std::vector<std::pair<std::string, std::string>> lines;
   ProcessSupervisor s({shell("talker", "echo 'to stdout'; echo 'to stderr' >&2; printf 'no newline'")}, 1.0, 1.0,

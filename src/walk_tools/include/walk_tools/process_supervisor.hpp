@@ -34,9 +34,12 @@ class ProcessSupervisor {
   ~ProcessSupervisor();  // stops everything still running, blocking
 
   void start_autostart();
-  // "" on success, else why not (unknown name, already running).
+  // "" on success, else why not (unknown name, already running). A process still exiting after stop()
+  // starts again as soon as it has exited.
   std::string start(const std::string& name);
   std::string stop(const std::string& name);
+  // start() was asked while the process was still exiting from a stop: it starts once it has exited.
+  bool start_pending(const std::string& name) const;
   void stop_all();
   // A launcher line ("[launch] ..."): to stderr and, as process "launch", to the output callback.
   void report(const std::string& line);
@@ -71,6 +74,7 @@ class ProcessSupervisor {
     unsigned quick_failures = 0;  // runs shorter than kStableRun_s in a row
     int last_exit_code = 0;
     bool stop_requested = false;
+    bool start_after_exit = false;  // started while its stop was under way: spawn again on exit
     Clock::time_point deadline;
     Clock::time_point started;
     double next_delay_s = 0.0;  // the restart back-off: restart_delay_s, doubled per quick failure
