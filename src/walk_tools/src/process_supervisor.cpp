@@ -65,13 +65,14 @@ void ProcessSupervisor::start_autostart() {
 std::string ProcessSupervisor::start(const std::string& name) {
   Managed* process = find(name);
   if (process == nullptr) return "no process named '" + name + "' in the launch file";
+  const bool stopping = process->stop_requested && process->pid != 0;
+  if (!stopping && process->stage != Stage::kStopped && process->stage != Stage::kRestartPending)
+    return name + " is already running";
   process->quick_failures = 0;  // the operator's start: the restart limit counts afresh
-  if (process->stop_requested && process->pid != 0) {
+  if (stopping) {
     process->start_after_exit = true;  // a `stop` then `start`: it starts again as soon as it has exited
     return "";
   }
-  if (process->stage != Stage::kStopped && process->stage != Stage::kRestartPending)
-    return name + " is already running";
   spawn(*process);
   return "";
 }
