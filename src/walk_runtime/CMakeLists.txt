@@ -21,4 +21,7 @@ target_compile_definitions(walk_runtime PRIVATE WALK_VERSION="${WALK_VERSION}")
 walk_add_gtest(walk_runtime_test test/parameters_test.cpp test/tick_buffer_test.cpp test/node_args_test.cpp
   test/dds_io_test.cpp test/shm_hygiene_test.cpp test/input_checks_test.cpp test/request_log_test.cpp test/roll_call_test.cpp test/participant_id_test.cpp test/command_line_test.cpp test/writer_binding_test.cpp test/writer_presence_test.cpp test/fault_report_test.cpp
   DEPS walk_runtime)
+# The bare Fast DDS chain of the loop's shape: the transport's floor (scripts/loop_bench, docs/timing.md).
+walk_add_executable(walk_loop_bench bench/loop_bench_main.cpp DEPS walk_runtime)
+walk_add_man_page(walk_loop_bench "the bare Fast DDS chain of the control loop's shape, timed")
 walk_export_package(DEPENDENCIES walk_interfaces walk_config Threads CLI11)

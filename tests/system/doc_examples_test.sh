@@ -20,6 +20,7 @@ declare -A skip=(
   ["scripts/build"]="rebuilds install/, which this suite runs from (scripts/test runs it first)"
   ["scripts/courses"]="50 courses x 6 configurations, hours (courses_campaign runs a small campaign)"
   ["scripts/courses --courses 5 --configs all_on,ankle_orientation_off --set ankle_orientation.kr=3"]="10 walks after a build, minutes (courses_campaign runs a small campaign)"
+  ["scripts/loop_bench"]="three rates x two real-time runs, about 2 minutes (loop_bench runs its --short mode)"
   ["walk_viewer --config config/sim/sim.yaml"]="needs a display"
 )
 # Placeholders and fixed paths, replaced by real values (paths into this test's folder).
