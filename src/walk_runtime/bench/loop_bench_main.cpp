@@ -149,19 +149,21 @@ int run_driver(const std::string& self, const DriverOptions& options) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const double wall_s = options.seconds;
-    std::printf("bare chain, %g Hz, %g s (after %g s of warm-up), 1 driver + %d layers + 1 commander\n", options.rate_hz,
-                options.seconds, options.warmup_s, kLayers);
+    std::printf("bare chain, %g Hz, %g s (after %g s of warm-up), 1 driver + %d layers + 1 commander\n",
+                options.rate_hz, options.seconds, options.warmup_s, kLayers);
     std::vector<double> latency_us;
     std::uint64_t without = 0;
     for (std::uint64_t tick = warmup_ticks; tick < ticks; ++tick) {
       // On time: back before the next tick is due (what a driver waiting for tick k's command can use).
       const bool on_time = answered[tick] && received[tick] < start + period * (tick + 1);
       if (!on_time) ++without;
-      if (answered[tick]) latency_us.push_back(std::chrono::duration<double, std::micro>(received[tick] - sent[tick]).count());
+      if (answered[tick])
+        latency_us.push_back(std::chrono::duration<double, std::micro>(received[tick] - sent[tick]).count());
     }
     const auto measured = ticks - warmup_ticks;
     std::printf("  ticks %llu, without a command in time %llu (%.2f %%)\n", static_cast<unsigned long long>(measured),
-                static_cast<unsigned long long>(without), 100.0 * static_cast<double>(without) / static_cast<double>(measured));
+                static_cast<unsigned long long>(without),
+                100.0 * static_cast<double>(without) / static_cast<double>(measured));
     std::printf("  latency sensor -> command [us]: p50 %.0f, p99 %.0f, max %.0f\n", percentile(latency_us, 0.5),
                 percentile(latency_us, 0.99), percentile(latency_us, 1.0));
     std::printf("  CPU [%% of a core]: driver %.1f", 100.0 * (cpu_seconds(0) - cpu_start[0]) / wall_s);
@@ -184,10 +186,18 @@ int main(int argc, char** argv) {
   DriverOptions options;
   std::string role = "driver";
   int index = 0;
-  app.add_option("--rate", options.rate_hz, "ticks per second")->check(runtime::number_above(0.0))->capture_default_str();
-  app.add_option("--seconds", options.seconds, "measured time [s]")->check(runtime::number_above(0.0))->capture_default_str();
-  app.add_option("--warmup", options.warmup_s, "unmeasured ticks first [s]")->check(runtime::number_at_least(0.0))->capture_default_str();
-  app.add_option("--role", role, "internal: the relay this process is")->check(CLI::IsMember({"driver", "layer", "commander"}))->group("");
+  app.add_option("--rate", options.rate_hz, "ticks per second")
+      ->check(runtime::number_above(0.0))
+      ->capture_default_str();
+  app.add_option("--seconds", options.seconds, "measured time [s]")
+      ->check(runtime::number_above(0.0))
+      ->capture_default_str();
+  app.add_option("--warmup", options.warmup_s, "unmeasured ticks first [s]")
+      ->check(runtime::number_at_least(0.0))
+      ->capture_default_str();
+  app.add_option("--role", role, "internal: the relay this process is")
+      ->check(CLI::IsMember({"driver", "layer", "commander"}))
+      ->group("");
   app.add_option("--index", index, "internal: the layer's index")->group("");
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   if (role == "layer") return run_layer(index);
