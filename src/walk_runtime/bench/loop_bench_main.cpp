@@ -15,6 +15,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -105,7 +106,7 @@ pid_t spawn(const std::vector<std::string>& args) {
 }
 
 double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
+  if (values.empty()) return std::nan("");  // printed as nan: no answer came at all
   std::sort(values.begin(), values.end());
   return values[static_cast<std::size_t>(p * static_cast<double>(values.size() - 1))];
 }
