@@ -67,8 +67,7 @@ walk_add_library(walk_record_node
   src/node/player.cpp
   src/node/csv_export.cpp
   DEPS walk_mcap walk_runtime::walk_runtime walk_fields::walk_fields)
-# fastdds_thread_id.cpp replaces a Fast DDS function by interposition: only in executables.
-walk_add_executable(walk_record src/node/recorder_main.cpp src/node/fastdds_thread_id.cpp DEPS walk_record_node)
+walk_add_executable(walk_record src/node/recorder_main.cpp DEPS walk_record_node)
 walk_add_executable(walk_play src/node/play_main.cpp DEPS walk_record_node)
 walk_add_executable(walk_export src/node/export_main.cpp DEPS walk_record_node)
 
@@ -81,9 +80,9 @@ walk_add_gtest(walk_record_node_test
   test/node/node_test_support.cpp
   DEPS walk_record_node)
 # Real DDS in one process (domains 36 and 37): its own binary, so that a DDS hiccup is told apart.
-# With the recorder's Fast DDS thread-id replacement, so that Fast DDS's own assertions check it.
+# With the stack's Fast DDS thread-id replacement (walk_runtime), so that Fast DDS's own assertions check it.
 walk_add_gtest(walk_record_dds_test test/node/recorder_dds_test.cpp test/node/node_test_support.cpp
-  test/node/fastdds_thread_id_test.cpp src/node/fastdds_thread_id.cpp DEPS walk_record_node)
+  DEPS walk_record_node walk_runtime::fastdds_thread_id)
 
 # --- benchmarks ----------------------------------------------------------------------------------
 walk_add_benchmark(mcap_bench bench/mcap_bench.cpp DEPS walk_mcap)

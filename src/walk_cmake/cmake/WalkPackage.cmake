@@ -60,6 +60,13 @@ function(walk_add_executable name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  # Every process answers Fast DDS's per-sample thread-id assertion from a cache (walk_runtime's
+  # src/fastdds_thread_id.cpp); in executables only, where interposition is sure to come first.
+  if(TARGET walk_runtime::fastdds_thread_id)
+    target_link_libraries(${name} PRIVATE walk_runtime::fastdds_thread_id)
+  elseif(TARGET walk_fastdds_thread_id)
+    target_link_libraries(${name} PRIVATE walk_fastdds_thread_id)
+  endif()
   _walk_warnings(${name})
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
