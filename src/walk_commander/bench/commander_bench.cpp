@@ -5,7 +5,7 @@
 #include "walk_commander/joint_commander.hpp"
 
 static void BM_CommanderTick(benchmark::State& state) {
-  const auto model = walk_kinematics::RobotModel::loadUrdfFile(WALK_BENCH_URDF);
+  const auto model = walk_kinematics::RobotModel::load_urdf_file(WALK_BENCH_URDF);
   walk_commander::JointCommander commander(model, {0.0, 1.0});
   commander.reset({});
   auto target = standing_target();

@@ -18,7 +18,7 @@ const char* to_string(CommandStatus status) {
 walk_control::JointLimits JointCommander::limits_from(const walk_kinematics::RobotModel& model, double velocity_scale) {
   walk_control::JointLimits limits;
   for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
-    const auto& l = model.jointLimits(j);
+    const auto& l = model.joint_limits(j);
     const auto i = static_cast<std::size_t>(j);
     limits.position_min_rad[i] = l.lower_rad;
     limits.position_max_rad[i] = l.upper_rad;

@@ -15,9 +15,9 @@ GaitTarget measured_target(const walk_kinematics::RobotModel& model, const walk_
   walk_kinematics::ForwardKinematics fk(model);
   fk.update(world_T_pelvis, q);
   GaitTarget target;
-  target.com_in_world = fk.comInWorld();
+  target.com_in_world = fk.com_in_world();
   for (const auto foot : {walk_kinematics::Foot::kRight, walk_kinematics::Foot::kLeft}) {
-    const Eigen::Isometry3d& ankle = fk.worldPose(model.footFrame(foot));
+    const Eigen::Isometry3d& ankle = fk.world_pose(model.foot_frame(foot));
     AnkleTarget& out = target.ankle[walk_kinematics::index(foot)];
     out.position_in_world = ankle.translation();
     out.rotation_in_world = ankle.linear();

@@ -11,7 +11,7 @@ using namespace walk_commander;
 namespace {
 
 const walk_kinematics::RobotModel& model() {
-  static const auto m = walk_kinematics::RobotModel::loadUrdfFile(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
+  static const auto m = walk_kinematics::RobotModel::load_urdf_file(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
   return m;
 }
 
@@ -43,8 +43,8 @@ TEST(JointCommander, PlacesTheWholeBodyComAndTheAnkles) {
   ASSERT_EQ(out.status, CommandStatus::kOk);
   walk_kinematics::ForwardKinematics fk(model());
   fk.update(out.world_T_pelvis, to_eigen(out.q_rad));
-  EXPECT_LT((fk.comInWorld() - target.com_in_world).norm(), 1e-6);
-  const auto right = fk.worldPose(model().footFrame(walk_kinematics::Foot::kRight));
+  EXPECT_LT((fk.com_in_world() - target.com_in_world).norm(), 1e-6);
+  const auto right = fk.world_pose(model().foot_frame(walk_kinematics::Foot::kRight));
   EXPECT_LT((right.translation() - target.ankle[0].position_in_world).norm(), 1e-6);
   EXPECT_GT(out.world_T_pelvis.translation().z(), target.com_in_world.z() + 0.05);  // heavy legs: pelvis above CoM
 }
@@ -63,8 +63,8 @@ TEST(JointCommander, ABackwardPelvisLeanMovesTheHipsTowardsExtensionAndKeepsTheT
   for (const int hip_pitch : {2, 8}) EXPECT_GT(leaned.q_rad[hip_pitch], straight.q_rad[hip_pitch] + 0.05);
   walk_kinematics::ForwardKinematics fk(model());
   fk.update(leaned.world_T_pelvis, to_eigen(leaned.q_rad));
-  EXPECT_LT((fk.comInWorld() - target.com_in_world).norm(), 1e-6);
-  const auto left = fk.worldPose(model().footFrame(walk_kinematics::Foot::kLeft));
+  EXPECT_LT((fk.com_in_world() - target.com_in_world).norm(), 1e-6);
+  const auto left = fk.world_pose(model().foot_frame(walk_kinematics::Foot::kLeft));
   EXPECT_LT((left.translation() - target.ankle[1].position_in_world).norm(), 1e-6);
 }
 
@@ -89,7 +89,7 @@ TEST(JointCommander, UnreachableTargetIsReportedClampedAndRateLimited) {
   EXPECT_EQ(out.status, CommandStatus::kPlacementFailed);
   EXPECT_EQ(commander.placement_failures(), 1u);
   for (std::size_t j = 0; j < 12; ++j) {
-    const auto& limits = model().jointLimits(static_cast<int>(j));
+    const auto& limits = model().joint_limits(static_cast<int>(j));
     EXPECT_LE(std::fabs(out.q_rad[j] - good.q_rad[j]), limits.velocity_rad_s * 0.005 + 1e-12) << j;
     EXPECT_GE(out.q_rad[j], limits.lower_rad);
     EXPECT_LE(out.q_rad[j], limits.upper_rad);
@@ -126,7 +126,7 @@ TEST(JointCommander, RespectsJointVelocityLimits) {
   measured[3] = measured[9] = 1.2;
   commander.reset(measured);
   const auto out = commander.compute(standing_target(), 0.005);
-  const double max_step = model().jointLimits(3).velocity_rad_s * 0.5 * 0.005;
+  const double max_step = model().joint_limits(3).velocity_rad_s * 0.5 * 0.005;
   EXPECT_NEAR(std::fabs(out.q_rad[3] - 1.2), max_step, 1e-12);
   EXPECT_NE(out.rate_limited_mask, 0);
 }

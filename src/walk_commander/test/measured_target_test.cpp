@@ -10,7 +10,7 @@ using namespace walk_commander;
 namespace {
 
 const walk_kinematics::RobotModel& model() {
-  static const auto m = walk_kinematics::RobotModel::loadUrdfFile(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
+  static const auto m = walk_kinematics::RobotModel::load_urdf_file(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
   return m;
 }
 

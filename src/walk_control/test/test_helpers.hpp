@@ -10,7 +10,7 @@
 
 namespace walk_control::test {
 
-inline const walk_kinematics::RobotDescription& surena() { return walk_kinematics::projectRobot(); }
+inline const walk_kinematics::RobotDescription& surena() { return walk_kinematics::project_robot(); }
 
 inline BumpGeometryConfig geometry_config() {
   BumpGeometryConfig config;

@@ -23,7 +23,7 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
         walk_controllers::params_from_config<walk_control::BumpFootLengthParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
-    const auto robot = walk_kinematics::describeRobot(*model_);
+    const auto robot = walk_kinematics::describe_robot(*model_);
     sole_depth_m_ = robot.sole_depth_m;
     geometry_.emplace(walk_controllers::bump_geometry_from(cfg, robot));
     // true: eq. (4) with the sole's own tilt (IMU + encoders) taken out of each corner's distance

@@ -17,7 +17,7 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
     walk_controllers::declare_params(parameters, controller_);
     // The robot's mass for the spike check (sum of Fz against the accelerometer), from `urdf`: the
     // description's, the mass the planner splits between the feet.
-    const auto robot = walk_kinematics::describeRobot(walk_controllers::robot_model_from(cfg));
+    const auto robot = walk_kinematics::describe_robot(walk_controllers::robot_model_from(cfg));
     forces_ = walk_controllers::ForceScreening(robot.total_mass_kg);
     // Off by default: the check also fires while a healthy robot stumbles on an obstacle (the pelvis
     // accelerometer is not the CoM's acceleration), and holding good readings then changes the paper's

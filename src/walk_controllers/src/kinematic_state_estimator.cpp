@@ -10,20 +10,20 @@ KinematicEstimate KinematicStateEstimator::estimate(const KinematicInput& input)
   Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
   world_T_pelvis.linear() = input.pelvis_orientation_in_world.normalized().toRotationMatrix();
   fk_.update(world_T_pelvis, input.q_rad);
-  const int right = model_.footFrame(walk_kinematics::Foot::kRight);
-  const int left = model_.footFrame(walk_kinematics::Foot::kLeft);
+  const int right = model_.foot_frame(walk_kinematics::Foot::kRight);
+  const int left = model_.foot_frame(walk_kinematics::Foot::kLeft);
   Eigen::Vector3d measured_anchor, planned_anchor;
   switch (input.support) {
     case walk_control::Support::kRightFoot:
-      measured_anchor = fk_.worldPose(right).translation();
+      measured_anchor = fk_.world_pose(right).translation();
       planned_anchor = input.planned_ankle_in_world[0];
       break;
     case walk_control::Support::kLeftFoot:
-      measured_anchor = fk_.worldPose(left).translation();
+      measured_anchor = fk_.world_pose(left).translation();
       planned_anchor = input.planned_ankle_in_world[1];
       break;
     default:
-      measured_anchor = 0.5 * (fk_.worldPose(right).translation() + fk_.worldPose(left).translation());
+      measured_anchor = 0.5 * (fk_.world_pose(right).translation() + fk_.world_pose(left).translation());
       planned_anchor = 0.5 * (input.planned_ankle_in_world[0] + input.planned_ankle_in_world[1]);
   }
   // Pass 2: shift the pelvis so the anchor lands on its planned place.
@@ -31,8 +31,8 @@ KinematicEstimate KinematicStateEstimator::estimate(const KinematicInput& input)
   fk_.update(world_T_pelvis, input.q_rad);
   KinematicEstimate out;
   out.world_T_pelvis = world_T_pelvis;
-  out.com_in_world = fk_.comInWorld();
-  out.ankle_in_world = {fk_.worldPose(right), fk_.worldPose(left)};
+  out.com_in_world = fk_.com_in_world();
+  out.ankle_in_world = {fk_.world_pose(right), fk_.world_pose(left)};
   return out;
 }
 

@@ -57,7 +57,7 @@ std::string refusal(walk_control::UpdateStatus status, const char* layer) {
 }
 
 walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg) {
-  return walk_kinematics::RobotModel::loadUrdfFile(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
+  return walk_kinematics::RobotModel::load_urdf_file(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
 }
 
 Eigen::Quaterniond imu_orientation(const walk::msg::SensorState& sensor) {

@@ -22,7 +22,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
     walk_control::ZmpEstimatorConfig zmp;
-    zmp.sole_depth_m = walk_kinematics::describeRobot(*model_).sole_depth_m;
+    zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     zmp_estimator_.emplace(zmp);
     controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);

@@ -10,7 +10,7 @@ namespace {
 using namespace walk_kinematics;
 
 const RobotModel& model() {
-  static const RobotModel loaded = RobotModel::loadUrdfFile(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
+  static const RobotModel loaded = RobotModel::load_urdf_file(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
   return loaded;
 }
 
@@ -24,8 +24,8 @@ JointVector standingPose() {
 void BM_LegIkBothLegs(benchmark::State& state) {
   const LegIk ik(model());
   const JointVector q = standingPose();
-  const Eigen::Isometry3d right = ankleInPelvis(model().legChain(Foot::kRight), q.head<6>());
-  const Eigen::Isometry3d left = ankleInPelvis(model().legChain(Foot::kLeft), q.tail<6>());
+  const Eigen::Isometry3d right = ankle_in_pelvis(model().leg_chain(Foot::kRight), q.head<6>());
+  const Eigen::Isometry3d left = ankle_in_pelvis(model().leg_chain(Foot::kLeft), q.tail<6>());
   for (auto _ : state) {
     benchmark::DoNotOptimize(ik.solve(Foot::kRight, right));
     benchmark::DoNotOptimize(ik.solve(Foot::kLeft, left));
@@ -40,7 +40,7 @@ void BM_ForwardKinematicsAndCom(benchmark::State& state) {
   pelvis.translation() << 0.1, 0.02, 0.70;
   for (auto _ : state) {
     fk.update(pelvis, q);
-    benchmark::DoNotOptimize(fk.comInWorld());
+    benchmark::DoNotOptimize(fk.com_in_world());
   }
 }
 BENCHMARK(BM_ForwardKinematicsAndCom)->Unit(benchmark::kMicrosecond);

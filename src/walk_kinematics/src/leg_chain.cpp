@@ -4,7 +4,7 @@
 
 namespace walk_kinematics {
 
-Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& unit_axis, double angle_rad) {
+Eigen::Matrix3d rotation_about(const Eigen::Vector3d& unit_axis, double angle_rad) {
   // Rodrigues' formula; cheaper than AngleAxis for the principal axes we mostly see.
   const double s = std::sin(angle_rad);
   const double c = std::cos(angle_rad);
@@ -13,17 +13,17 @@ Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& unit_axis, double angle_rad
   return Eigen::Matrix3d::Identity() + s * skew + (1.0 - c) * skew * skew;
 }
 
-Eigen::Isometry3d ankleInPelvis(const LegChain& chain, const LegJointVector& q) {
+Eigen::Isometry3d ankle_in_pelvis(const LegChain& chain, const LegJointVector& q) {
   Eigen::Isometry3d pelvis_T_link = Eigen::Isometry3d::Identity();
   for (int k = 0; k < kLegJointCount; ++k) {
     const auto i = static_cast<std::size_t>(k);
     pelvis_T_link = pelvis_T_link * chain.parent_T_joint[i];
-    pelvis_T_link.linear() = pelvis_T_link.linear() * rotationAbout(chain.axis_in_joint[i], q(k));
+    pelvis_T_link.linear() = pelvis_T_link.linear() * rotation_about(chain.axis_in_joint[i], q(k));
   }
   return pelvis_T_link;
 }
 
-Matrix6d ankleJacobianInPelvis(const LegChain& chain, const LegJointVector& q) {
+Matrix6d ankle_jacobian_in_pelvis(const LegChain& chain, const LegJointVector& q) {
   std::array<Eigen::Vector3d, kLegJointCount> axis_in_pelvis;
   std::array<Eigen::Vector3d, kLegJointCount> joint_in_pelvis;
   Eigen::Isometry3d pelvis_T_link = Eigen::Isometry3d::Identity();
@@ -32,7 +32,7 @@ Matrix6d ankleJacobianInPelvis(const LegChain& chain, const LegJointVector& q) {
     pelvis_T_link = pelvis_T_link * chain.parent_T_joint[i];
     axis_in_pelvis[i] = pelvis_T_link.linear() * chain.axis_in_joint[i];
     joint_in_pelvis[i] = pelvis_T_link.translation();
-    pelvis_T_link.linear() = pelvis_T_link.linear() * rotationAbout(chain.axis_in_joint[i], q(k));
+    pelvis_T_link.linear() = pelvis_T_link.linear() * rotation_about(chain.axis_in_joint[i], q(k));
   }
   const Eigen::Vector3d ankle = pelvis_T_link.translation();
   Matrix6d jacobian;

@@ -13,11 +13,11 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kReachSlackM = 1e-9;  // round-off slack on the reach test only
 constexpr double kNewtonDampingSq = 1e-12;
 
-double wrapToPi(double angle_rad) { return std::remainder(angle_rad, 2.0 * kPi); }
+double wrap_to_pi(double angle_rad) { return std::remainder(angle_rad, 2.0 * kPi); }
 
-void measureResidual(const LegChain& chain, const Eigen::Isometry3d& target, LegIkResult& result,
-                     Vector6d& error_in_pelvis) {
-  const Eigen::Isometry3d reached = ankleInPelvis(chain, result.q);
+void measure_residual(const LegChain& chain, const Eigen::Isometry3d& target, LegIkResult& result,
+                      Vector6d& error_in_pelvis) {
+  const Eigen::Isometry3d reached = ankle_in_pelvis(chain, result.q);
   const Eigen::AngleAxisd rotation_error(target.linear() * reached.linear().transpose());
   error_in_pelvis.head<3>() = target.translation() - reached.translation();
   error_in_pelvis.tail<3>() = rotation_error.angle() * rotation_error.axis();
@@ -32,13 +32,13 @@ LegIk::LegIk(const RobotModel& model) : LegIk(model, Options{}) {}
 LegIk::LegIk(const RobotModel& model, const Options& options) : options_(options) {
   for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
     LegData& data = legs_[index(leg)];
-    data.chain = model.legChain(leg);
+    data.chain = model.leg_chain(leg);
     // Ideal geometry: the hip axes meet at the sum of the yaw, roll and pitch joint offsets.
     data.hip_in_pelvis = data.chain.parent_T_joint[hip_yaw].translation() +
                          data.chain.parent_T_joint[hip_roll].translation() +
                          data.chain.parent_T_joint[hip_pitch].translation();
     for (int k = 0; k < kLegJointCount; ++k) {
-      const JointLimits& limits = model.jointLimits(firstJointOf(leg) + k);
+      const JointLimits& limits = model.joint_limits(first_joint_of(leg) + k);
       data.lower_rad[static_cast<std::size_t>(k)] = limits.lower_rad;
       data.upper_rad[static_cast<std::size_t>(k)] = limits.upper_rad;
     }
@@ -51,20 +51,20 @@ LegIkResult LegIk::solve(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis) con
   const LegData& data = legs_[index(leg)];
   LegIkResult result;
   bool reachable = true;
-  result.q = analyticSolution(data, ankle_in_pelvis, reachable);
+  result.q = analytic_solution(data, ankle_in_pelvis, reachable);
   if (!reachable) {
     Vector6d error;
-    measureResidual(data.chain, ankle_in_pelvis, result, error);
+    measure_residual(data.chain, ankle_in_pelvis, result, error);
     result.status = LegIkStatus::unreachable;
     return result;
   }
-  refineWithNewton(data, ankle_in_pelvis, result);
-  checkLimits(data, result);
+  refine_with_newton(data, ankle_in_pelvis, result);
+  check_limits(data, result);
   return result;
 }
 
-LegJointVector LegIk::analyticSolution(const LegData& leg, const Eigen::Isometry3d& ankle_in_pelvis,
-                                       bool& reachable) const {
+LegJointVector LegIk::analytic_solution(const LegData& leg, const Eigen::Isometry3d& ankle_in_pelvis,
+                                        bool& reachable) const {
   const Eigen::Matrix3d& rotation = ankle_in_pelvis.linear();
   const Eigen::Vector3d hip_in_ankle = rotation.transpose() * (leg.hip_in_pelvis - ankle_in_pelvis.translation());
   const double a = thigh_m_;
@@ -79,8 +79,8 @@ LegJointVector LegIk::analyticSolution(const LegData& leg, const Eigen::Isometry
   q(ankle_roll) = std::atan2(hip_in_ankle.y(), hip_in_ankle.z());
   q(ankle_pitch) = std::atan2(-a * std::sin(q(knee)), a * std::cos(q(knee)) + b) -
                    std::atan2(hip_in_ankle.x(), std::hypot(hip_in_ankle.y(), hip_in_ankle.z()));
-  const Eigen::Matrix3d hip_rotation = rotation * rotationAbout(Eigen::Vector3d::UnitX(), -q(ankle_roll)) *
-                                       rotationAbout(Eigen::Vector3d::UnitY(), -(q(knee) + q(ankle_pitch)));
+  const Eigen::Matrix3d hip_rotation = rotation * rotation_about(Eigen::Vector3d::UnitX(), -q(ankle_roll)) *
+                                       rotation_about(Eigen::Vector3d::UnitY(), -(q(knee) + q(ankle_pitch)));
   // hip_rotation = Rz(yaw) Rx(roll) Ry(pitch)
   q(hip_roll) = std::asin(std::clamp(hip_rotation(2, 1), -1.0, 1.0));
   q(hip_yaw) = std::atan2(-hip_rotation(0, 1), hip_rotation(1, 1));
@@ -88,24 +88,24 @@ LegJointVector LegIk::analyticSolution(const LegData& leg, const Eigen::Isometry
   return q;
 }
 
-void LegIk::refineWithNewton(const LegData& leg, const Eigen::Isometry3d& target, LegIkResult& result) const {
+void LegIk::refine_with_newton(const LegData& leg, const Eigen::Isometry3d& target, LegIkResult& result) const {
   Vector6d error;
-  measureResidual(leg.chain, target, result, error);
+  measure_residual(leg.chain, target, result, error);
   for (int iteration = 0; iteration < options_.max_newton_iterations; ++iteration) {
     if (result.position_residual_m < options_.tolerance_m && result.orientation_residual_rad < options_.tolerance_m) {
       return;
     }
-    const Matrix6d jacobian = ankleJacobianInPelvis(leg.chain, result.q);
+    const Matrix6d jacobian = ankle_jacobian_in_pelvis(leg.chain, result.q);
     const Matrix6d damped = jacobian * jacobian.transpose() + kNewtonDampingSq * Matrix6d::Identity();
     result.q += jacobian.transpose() * damped.ldlt().solve(error);
     for (int k = 0; k < kLegJointCount; ++k) {
-      result.q(k) = wrapToPi(result.q(k));
+      result.q(k) = wrap_to_pi(result.q(k));
     }
-    measureResidual(leg.chain, target, result, error);
+    measure_residual(leg.chain, target, result, error);
   }
 }
 
-void LegIk::checkLimits(const LegData& leg, LegIkResult& result) const {
+void LegIk::check_limits(const LegData& leg, LegIkResult& result) const {
   for (int k = 0; k < kLegJointCount; ++k) {
     const auto i = static_cast<std::size_t>(k);
     if (result.q(k) < leg.lower_rad[i] - options_.limit_tolerance_rad ||

@@ -13,7 +13,7 @@ namespace walk_kinematics {
 
 namespace {
 
-Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
   transform.translation() << pose.position.x, pose.position.y, pose.position.z;
   double x = 0.0, y = 0.0, z = 0.0, w = 1.0;
@@ -22,7 +22,7 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return transform;
 }
 
-int actuatedJointIndex(const std::string& joint_name) {
+int actuated_joint_index(const std::string& joint_name) {
   for (int i = 0; i < kJointCount; ++i) {
     if (kJointNames[static_cast<std::size_t>(i)] == joint_name) {
       return i;
@@ -31,12 +31,12 @@ int actuatedJointIndex(const std::string& joint_name) {
   return -1;
 }
 
-void readInertial(const urdf::Link& link, Frame& frame) {
+void read_inertial(const urdf::Link& link, Frame& frame) {
   if (!link.inertial) {
     return;
   }
   const urdf::Inertial& in = *link.inertial;
-  const Eigen::Isometry3d link_T_com = toIsometry(in.origin);
+  const Eigen::Isometry3d link_T_com = to_isometry(in.origin);
   Eigen::Matrix3d inertia_in_com_axes;
   inertia_in_com_axes << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   frame.mass_kg = in.mass;
@@ -45,12 +45,12 @@ void readInertial(const urdf::Link& link, Frame& frame) {
 }
 
 /// Axis-aligned collision boxes only (a rotated box would not be a sole outline); others are skipped.
-void readCollisionBoxes(const urdf::Link& link, Frame& frame) {
+void read_collision_boxes(const urdf::Link& link, Frame& frame) {
   for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
     if (!collision || !collision->geometry || collision->geometry->type != urdf::Geometry::BOX) {
       continue;
     }
-    const Eigen::Isometry3d link_T_box = toIsometry(collision->origin);
+    const Eigen::Isometry3d link_T_box = to_isometry(collision->origin);
     if (!link_T_box.linear().isIdentity(1e-12)) {
       continue;
     }
@@ -67,32 +67,32 @@ class RobotModelBuilder {
   static RobotModel build(const urdf::ModelInterface& urdf, const std::string& path) {
     RobotModel model;
     model.source_path_ = path;
-    addFramesParentsFirst(urdf, model);
-    recordJoints(urdf, model);
-    requireFixedFrames(model);
+    add_frames_parents_first(urdf, model);
+    record_joints(urdf, model);
+    require_fixed_frames(model);
     for (const Frame& frame : model.frames_) {
-      detail::validateInertial(frame, path);
+      detail::validate_inertial(frame, path);
       model.total_mass_kg_ += frame.mass_kg;
     }
     if (!(model.total_mass_kg_ > 0.0)) {
-      throw std::runtime_error(detail::urdfContext(path) + "total mass is zero");
+      throw std::runtime_error(detail::urdf_context(path) + "total mass is zero");
     }
-    buildLegChains(model);
+    build_leg_chains(model);
     return model;
   }
 
  private:
-  static void addFramesParentsFirst(const urdf::ModelInterface& urdf, RobotModel& model) {
+  static void add_frames_parents_first(const urdf::ModelInterface& urdf, RobotModel& model) {
     const urdf::LinkConstSharedPtr root = urdf.getRoot();
     if (!root || root->name != "pelvis") {
-      throw std::runtime_error(detail::urdfContext(model.source_path_) + "root link must be 'pelvis', found '" +
+      throw std::runtime_error(detail::urdf_context(model.source_path_) + "root link must be 'pelvis', found '" +
                                (root ? root->name : std::string("<none>")) + "'");
     }
     std::deque<std::pair<urdf::LinkConstSharedPtr, int>> pending{{root, -1}};
     while (!pending.empty()) {
       const auto [link, parent] = pending.front();
       pending.pop_front();
-      model.frames_.push_back(makeFrame(*link, parent, model.source_path_));
+      model.frames_.push_back(make_frame(*link, parent, model.source_path_));
       const int index = static_cast<int>(model.frames_.size()) - 1;
       for (const urdf::LinkSharedPtr& child : link->child_links) {
         pending.emplace_back(child, index);
@@ -100,35 +100,35 @@ class RobotModelBuilder {
     }
   }
 
-  static Frame makeFrame(const urdf::Link& link, int parent, const std::string& path) {
+  static Frame make_frame(const urdf::Link& link, int parent, const std::string& path) {
     Frame frame;
     frame.name = link.name;
     frame.parent = parent;
-    readInertial(link, frame);
-    readCollisionBoxes(link, frame);
+    read_inertial(link, frame);
+    read_collision_boxes(link, frame);
     if (parent < 0) {
       return frame;
     }
     const urdf::Joint& joint = *link.parent_joint;
-    frame.parent_T_joint = toIsometry(joint.parent_to_joint_origin_transform);
+    frame.parent_T_joint = to_isometry(joint.parent_to_joint_origin_transform);
     if (joint.type == urdf::Joint::FIXED) {
       return frame;
     }
-    frame.joint_index = actuatedJointIndex(joint.name);
+    frame.joint_index = actuated_joint_index(joint.name);
     if (joint.type != urdf::Joint::REVOLUTE || frame.joint_index < 0) {
-      throw std::runtime_error(detail::urdfContext(path) + "joint '" + joint.name +
+      throw std::runtime_error(detail::urdf_context(path) + "joint '" + joint.name +
                                "' is not one of the 12 revolute joints of docs/conventions.md "
                                "(only those and fixed joints are allowed)");
     }
     frame.axis_in_joint = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
     if (frame.axis_in_joint.norm() < 1e-9) {
-      throw std::runtime_error(detail::urdfContext(path) + "joint '" + joint.name + "' has a zero axis");
+      throw std::runtime_error(detail::urdf_context(path) + "joint '" + joint.name + "' has a zero axis");
     }
     frame.axis_in_joint.normalize();
     return frame;
   }
 
-  static void recordJoints(const urdf::ModelInterface& urdf, RobotModel& model) {
+  static void record_joints(const urdf::ModelInterface& urdf, RobotModel& model) {
     std::vector<std::string> joint_names(kJointNames.begin(), kJointNames.end());
     std::string missing;
     for (const std::string& name : joint_names) {
@@ -137,66 +137,66 @@ class RobotModelBuilder {
       }
     }
     if (!missing.empty()) {
-      throw std::runtime_error(detail::urdfContext(model.source_path_) + "missing joints: " + missing);
+      throw std::runtime_error(detail::urdf_context(model.source_path_) + "missing joints: " + missing);
     }
     model.joint_child_frame_.fill(-1);
-    for (int f = 0; f < model.frameCount(); ++f) {
+    for (int f = 0; f < model.frame_count(); ++f) {
       const int j = model.frames_[static_cast<std::size_t>(f)].joint_index;
       if (j >= 0) {
         model.joint_child_frame_[static_cast<std::size_t>(j)] = f;
       }
     }
     for (int j = 0; j < kJointCount; ++j) {
-      detail::validateLegJoint(model.frames_, model.joint_child_frame_[static_cast<std::size_t>(j)], j,
-                               model.source_path_);
+      detail::validate_leg_joint(model.frames_, model.joint_child_frame_[static_cast<std::size_t>(j)], j,
+                                 model.source_path_);
       const urdf::JointLimitsSharedPtr limits = urdf.getJoint(joint_names[static_cast<std::size_t>(j)])->limits;
       if (!limits) {
-        throw std::runtime_error(detail::urdfContext(model.source_path_) + "joint '" +
+        throw std::runtime_error(detail::urdf_context(model.source_path_) + "joint '" +
                                  joint_names[static_cast<std::size_t>(j)] + "' has no <limit>");
       }
       JointLimits& out = model.limits_[static_cast<std::size_t>(j)];
       out = JointLimits{limits->lower, limits->upper, limits->velocity, limits->effort};
-      detail::validateLimits(out, j, model.source_path_);
+      detail::validate_limits(out, j, model.source_path_);
     }
   }
 
-  static void requireFixedFrames(const RobotModel& model) {
+  static void require_fixed_frames(const RobotModel& model) {
     std::vector<std::string> required{"imu"};
     for (const char* prefix : {"r_", "l_"}) {
       for (const char* suffix : {"sole", "ft", "bump_A", "bump_B", "bump_C", "bump_D"}) {
         required.push_back(std::string(prefix) + suffix);
       }
     }
-    detail::requireFramesPresent(model.frames_, required, "fixed frames", model.source_path_);
+    detail::require_frames_present(model.frames_, required, "fixed frames", model.source_path_);
   }
 
-  static void buildLegChains(RobotModel& model) {
+  static void build_leg_chains(RobotModel& model) {
     for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
       LegChain& chain = model.leg_chains_[index(leg)];
       for (int k = 0; k < kLegJointCount; ++k) {
-        const int f = model.joint_child_frame_[static_cast<std::size_t>(firstJointOf(leg) + k)];
+        const int f = model.joint_child_frame_[static_cast<std::size_t>(first_joint_of(leg) + k)];
         chain.parent_T_joint[static_cast<std::size_t>(k)] = model.frames_[static_cast<std::size_t>(f)].parent_T_joint;
         chain.axis_in_joint[static_cast<std::size_t>(k)] = model.frames_[static_cast<std::size_t>(f)].axis_in_joint;
       }
       model.foot_frame_[index(leg)] =
-          model.joint_child_frame_[static_cast<std::size_t>(firstJointOf(leg) + ankle_roll)];
+          model.joint_child_frame_[static_cast<std::size_t>(first_joint_of(leg) + ankle_roll)];
     }
   }
 };
 
-RobotModel RobotModel::loadUrdfFile(const std::string& urdf_path) {
+RobotModel RobotModel::load_urdf_file(const std::string& urdf_path) {
   if (!std::ifstream(urdf_path).good()) {
-    throw std::runtime_error(detail::urdfContext(urdf_path) + "cannot open the file");
+    throw std::runtime_error(detail::urdf_context(urdf_path) + "cannot open the file");
   }
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_path);
   if (!urdf) {
-    throw std::runtime_error(detail::urdfContext(urdf_path) + "urdfdom could not parse the file");
+    throw std::runtime_error(detail::urdf_context(urdf_path) + "urdfdom could not parse the file");
   }
   return RobotModelBuilder::build(*urdf, urdf_path);
 }
 
-std::optional<int> RobotModel::findFrame(const std::string& name) const {
-  for (int i = 0; i < frameCount(); ++i) {
+std::optional<int> RobotModel::find_frame(const std::string& name) const {
+  for (int i = 0; i < frame_count(); ++i) {
     if (frames_[static_cast<std::size_t>(i)].name == name) {
       return i;
     }
@@ -204,10 +204,10 @@ std::optional<int> RobotModel::findFrame(const std::string& name) const {
   return std::nullopt;
 }
 
-int RobotModel::requireFrame(const std::string& name) const {
-  const std::optional<int> index = findFrame(name);
+int RobotModel::require_frame(const std::string& name) const {
+  const std::optional<int> index = find_frame(name);
   if (!index) {
-    throw std::runtime_error(detail::urdfContext(source_path_) + "no frame named '" + name + "'");
+    throw std::runtime_error(detail::urdf_context(source_path_) + "no frame named '" + name + "'");
   }
   return *index;
 }

@@ -11,27 +11,27 @@ namespace {
 constexpr std::array<const char*, kLegJointCount> kLegLinkSuffixes = {"hip_yaw_link", "hip_roll_link",    "thigh",
                                                                       "shank",        "ankle_pitch_link", "foot"};
 
-std::string legPrefix(int joint_index) {
-  return std::string(prefixOf(joint_index < kLegJointCount ? Foot::kRight : Foot::kLeft));
+std::string leg_prefix(int joint_index) {
+  return std::string(prefix_of(joint_index < kLegJointCount ? Foot::kRight : Foot::kLeft));
 }
 }  // namespace
 
-std::string urdfContext(const std::string& path) { return "URDF '" + path + "': "; }
+std::string urdf_context(const std::string& path) { return "URDF '" + path + "': "; }
 
-std::string expectedChildLink(int joint_index) {
-  return legPrefix(joint_index) + kLegLinkSuffixes[static_cast<std::size_t>(joint_index % kLegJointCount)];
+std::string expected_child_link(int joint_index) {
+  return leg_prefix(joint_index) + kLegLinkSuffixes[static_cast<std::size_t>(joint_index % kLegJointCount)];
 }
 
-std::string expectedParentLink(int joint_index) {
+std::string expected_parent_link(int joint_index) {
   const int local = joint_index % kLegJointCount;
   if (local == 0) {
     return "pelvis";
   }
-  return legPrefix(joint_index) + kLegLinkSuffixes[static_cast<std::size_t>(local - 1)];
+  return leg_prefix(joint_index) + kLegLinkSuffixes[static_cast<std::size_t>(local - 1)];
 }
 
-void validateInertial(const Frame& frame, const std::string& path) {
-  const std::string where = urdfContext(path) + "link '" + frame.name + "' ";
+void validate_inertial(const Frame& frame, const std::string& path) {
+  const std::string where = urdf_context(path) + "link '" + frame.name + "' ";
   if (!(frame.mass_kg >= 0.0)) {
     throw std::runtime_error(where + "has a negative mass");
   }
@@ -54,8 +54,8 @@ void validateInertial(const Frame& frame, const std::string& path) {
   }
 }
 
-void requireFramesPresent(const std::vector<Frame>& frames, const std::vector<std::string>& required,
-                          const std::string& what, const std::string& path) {
+void require_frames_present(const std::vector<Frame>& frames, const std::vector<std::string>& required,
+                            const std::string& what, const std::string& path) {
   std::string missing;
   for (const std::string& name : required) {
     bool found = false;
@@ -67,27 +67,27 @@ void requireFramesPresent(const std::vector<Frame>& frames, const std::vector<st
     }
   }
   if (!missing.empty()) {
-    throw std::runtime_error(urdfContext(path) + "missing " + what + ": " + missing);
+    throw std::runtime_error(urdf_context(path) + "missing " + what + ": " + missing);
   }
 }
 
-void validateLegJoint(const std::vector<Frame>& frames, int child_frame, int joint_index, const std::string& path) {
+void validate_leg_joint(const std::vector<Frame>& frames, int child_frame, int joint_index, const std::string& path) {
   const Frame& child = frames[static_cast<std::size_t>(child_frame)];
   const std::string parent_name =
       child.parent < 0 ? std::string("<none>") : frames[static_cast<std::size_t>(child.parent)].name;
-  const std::string want_parent = expectedParentLink(joint_index);
-  const std::string want_child = expectedChildLink(joint_index);
+  const std::string want_parent = expected_parent_link(joint_index);
+  const std::string want_child = expected_child_link(joint_index);
   if (child.name != want_child || parent_name != want_parent) {
-    throw std::runtime_error(urdfContext(path) + "joint '" +
+    throw std::runtime_error(urdf_context(path) + "joint '" +
                              std::string(kJointNames[static_cast<std::size_t>(joint_index)]) + "' connects '" +
                              parent_name + "' -> '" + child.name + "', expected '" + want_parent + "' -> '" +
                              want_child + "'");
   }
 }
 
-void validateLimits(const JointLimits& limits, int joint_index, const std::string& path) {
+void validate_limits(const JointLimits& limits, int joint_index, const std::string& path) {
   const std::string where =
-      urdfContext(path) + "joint '" + std::string(kJointNames[static_cast<std::size_t>(joint_index)]) + "' ";
+      urdf_context(path) + "joint '" + std::string(kJointNames[static_cast<std::size_t>(joint_index)]) + "' ";
   if (!(limits.lower_rad < limits.upper_rad)) {
     throw std::runtime_error(where + "has an empty position range (lower >= upper)");
   }

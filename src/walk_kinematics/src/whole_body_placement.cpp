@@ -16,17 +16,17 @@ WholeBodyPlacement::WholeBodyPlacement(const RobotModel& model) : WholeBodyPlace
 
 WholeBodyPlacement::WholeBodyPlacement(const RobotModel& model, const Options& options)
     : options_(options), leg_ik_(model), fk_(model) {
-  measureNominalStance(model);
+  measure_nominal_stance(model);
   reset();
 }
 
-void WholeBodyPlacement::measureNominalStance(const RobotModel& model) {
+void WholeBodyPlacement::measure_nominal_stance(const RobotModel& model) {
   // Pelvis upright at the world origin; each ankle straight under its hip, raised so the knees bend.
   fk_.update(Eigen::Isometry3d::Identity(), JointVector::Zero());
-  const double raise_m = (1.0 - kNominalLegExtension) * (leg_ik_.thighLengthM() + leg_ik_.shankLengthM());
+  const double raise_m = (1.0 - kNominalLegExtension) * (leg_ik_.thigh_length_m() + leg_ik_.shank_length_m());
   PlacementInput stance;
-  stance.right_ankle_in_world = fk_.worldPose(model.footFrame(Foot::kRight));
-  stance.left_ankle_in_world = fk_.worldPose(model.footFrame(Foot::kLeft));
+  stance.right_ankle_in_world = fk_.world_pose(model.foot_frame(Foot::kRight));
+  stance.left_ankle_in_world = fk_.world_pose(model.foot_frame(Foot::kLeft));
   stance.right_ankle_in_world.translation().z() += raise_m;
   stance.left_ankle_in_world.translation().z() += raise_m;
 
@@ -46,19 +46,19 @@ Eigen::Vector3d WholeBodyPlacement::evaluate(const PlacementInput& input, const 
   output.world_T_pelvis.linear() = input.pelvis_rotation_in_world;
   output.world_T_pelvis.translation() = pelvis_in_world;
   const Eigen::Isometry3d pelvis_T_world = output.world_T_pelvis.inverse(Eigen::Isometry);
-  output.right_leg = solveLeg(Foot::kRight, pelvis_T_world * input.right_ankle_in_world, output.reach_shortened_m[0]);
-  output.left_leg = solveLeg(Foot::kLeft, pelvis_T_world * input.left_ankle_in_world, output.reach_shortened_m[1]);
-  output.q.segment<kLegJointCount>(firstJointOf(Foot::kRight)) = output.right_leg.q;
-  output.q.segment<kLegJointCount>(firstJointOf(Foot::kLeft)) = output.left_leg.q;
+  output.right_leg = solve_leg(Foot::kRight, pelvis_T_world * input.right_ankle_in_world, output.reach_shortened_m[0]);
+  output.left_leg = solve_leg(Foot::kLeft, pelvis_T_world * input.left_ankle_in_world, output.reach_shortened_m[1]);
+  output.q.segment<kLegJointCount>(first_joint_of(Foot::kRight)) = output.right_leg.q;
+  output.q.segment<kLegJointCount>(first_joint_of(Foot::kLeft)) = output.left_leg.q;
   fk_.update(output.world_T_pelvis, output.q);
-  return fk_.comInWorld();
+  return fk_.com_in_world();
 }
 
-LegIkResult WholeBodyPlacement::solveLeg(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis,
-                                         double& shortened_m) const {
-  const double full_reach_m = leg_ik_.thighLengthM() + leg_ik_.shankLengthM();
-  return leg_ik_.solve(leg, softenReach(ankle_in_pelvis, leg_ik_.hipInPelvis(leg), full_reach_m,
-                                        options_.soft_reach_band_m, shortened_m));
+LegIkResult WholeBodyPlacement::solve_leg(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis,
+                                          double& shortened_m) const {
+  const double full_reach_m = leg_ik_.thigh_length_m() + leg_ik_.shank_length_m();
+  return leg_ik_.solve(leg, soften_reach(ankle_in_pelvis, leg_ik_.hip_in_pelvis(leg), full_reach_m,
+                                         options_.soft_reach_band_m, shortened_m));
 }
 
 PlacementOutput WholeBodyPlacement::solve(const PlacementInput& input) {

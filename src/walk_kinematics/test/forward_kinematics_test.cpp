@@ -17,10 +17,10 @@ constexpr double kHalfPi = 1.57079632679489661923;
 class ForwardKinematicsTest : public ::testing::Test {
  protected:
   Eigen::Vector3d positionOf(const std::string& frame) const {
-    return fk_.worldPose(surenaModel().requireFrame(frame)).translation();
+    return fk_.world_pose(surenaModel().require_frame(frame)).translation();
   }
   Eigen::Matrix3d rotationOf(const std::string& frame) const {
-    return fk_.worldPose(surenaModel().requireFrame(frame)).linear();
+    return fk_.world_pose(surenaModel().require_frame(frame)).linear();
   }
   ForwardKinematics fk_{surenaModel()};
   JointVector q_ = JointVector::Zero();
@@ -57,7 +57,7 @@ TEST_F(ForwardKinematicsTest, PositiveHipRollSwingsTheLegTowardPlusY) {
 }
 
 TEST_F(ForwardKinematicsTest, HipYawTurnsTheFootAboutTheLegAxis) {
-  q_(firstJointOf(Foot::kLeft) + hip_yaw) = 0.2;
+  q_(first_joint_of(Foot::kLeft) + hip_yaw) = 0.2;
   fk_.update(Eigen::Isometry3d::Identity(), q_);
   EXPECT_TRUE(positionOf("l_foot").isApprox(Eigen::Vector3d(0, 0.0975, -0.71), kTolM));
   const double c = std::cos(0.2), s = std::sin(0.2);
@@ -80,13 +80,13 @@ TEST_F(ForwardKinematicsTest, ZeroPoseComMatchesHandSum) {
   const double leg_z = 3.17 * 0.055 + 2.44 * 0.0 + 5.4 * -0.18 + 2.24 * -0.535 + 0.19 * -0.71 + 1.81 * -0.74;
   const double leg_x = 1.81 * 0.035;
   const Eigen::Vector3d expected(2.0 * leg_x / 43.75, 0.0, (13.25 * 0.10 + 2.0 * leg_z) / 43.75);
-  EXPECT_TRUE(fk_.comInWorld().isApprox(expected, 1e-12)) << fk_.comInWorld().transpose();
+  EXPECT_TRUE(fk_.com_in_world().isApprox(expected, 1e-12)) << fk_.com_in_world().transpose();
 
   Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
   world_T_pelvis.translation() << 0.3, -0.1, 0.8;
   world_T_pelvis.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   fk_.update(world_T_pelvis, q_);
-  EXPECT_TRUE(fk_.comInWorld().isApprox(world_T_pelvis * expected, 1e-12));
+  EXPECT_TRUE(fk_.com_in_world().isApprox(world_T_pelvis * expected, 1e-12));
 }
 
 TEST_F(ForwardKinematicsTest, LegChainAgreesWithWholeBodyFk) {
@@ -96,8 +96,8 @@ TEST_F(ForwardKinematicsTest, LegChainAgreesWithWholeBodyFk) {
     q_.tail<6>() = test::randomLegJoints(surenaModel(), Foot::kLeft, rng, 0.0);
     fk_.update(Eigen::Isometry3d::Identity(), q_);
     for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
-      const Eigen::Isometry3d chain = ankleInPelvis(surenaModel().legChain(leg), q_.segment<6>(firstJointOf(leg)));
-      EXPECT_TRUE(chain.isApprox(fk_.worldPose(surenaModel().footFrame(leg)), 1e-12));
+      const Eigen::Isometry3d chain = ankle_in_pelvis(surenaModel().leg_chain(leg), q_.segment<6>(first_joint_of(leg)));
+      EXPECT_TRUE(chain.isApprox(fk_.world_pose(surenaModel().foot_frame(leg)), 1e-12));
     }
   }
 }
@@ -107,15 +107,15 @@ TEST(LegJacobian, MatchesCentralFiniteDifferences) {
   constexpr double kTol = 1e-7;  // central differences: O(h^2) truncation plus round-off ~1e-10
   std::mt19937 rng(11);
   for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
-    const LegChain& chain = surenaModel().legChain(leg);
+    const LegChain& chain = surenaModel().leg_chain(leg);
     for (int sample = 0; sample < 100; ++sample) {
       const LegJointVector q = test::randomLegJoints(surenaModel(), leg, rng, 0.0);
-      const Matrix6d jacobian = ankleJacobianInPelvis(chain, q);
+      const Matrix6d jacobian = ankle_jacobian_in_pelvis(chain, q);
       for (int k = 0; k < kLegJointCount; ++k) {
         LegJointVector plus = q, minus = q;
         plus(k) += kStep;
         minus(k) -= kStep;
-        const Eigen::Isometry3d a = ankleInPelvis(chain, plus), b = ankleInPelvis(chain, minus);
+        const Eigen::Isometry3d a = ankle_in_pelvis(chain, plus), b = ankle_in_pelvis(chain, minus);
         const Eigen::Vector3d linear = (a.translation() - b.translation()) / (2.0 * kStep);
         const Eigen::AngleAxisd delta(a.linear() * b.linear().transpose());
         const Eigen::Vector3d angular = delta.angle() * delta.axis() / (2.0 * kStep);

@@ -19,7 +19,7 @@ double rotationDistance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 class LegIkTest : public ::testing::Test {
  protected:
   Eigen::Isometry3d fk(Foot leg, const LegJointVector& q) const {
-    return ankleInPelvis(surenaModel().legChain(leg), q);
+    return ankle_in_pelvis(surenaModel().leg_chain(leg), q);
   }
   LegIk ik_{surenaModel()};
 };
@@ -115,7 +115,7 @@ TEST_F(LegIkTest, MirroredRangesAcceptTheLeftCounterpart) {
 }
 
 TEST_F(LegIkTest, JointExactlyAtItsLimitIsOk) {
-  const JointLimits& yaw = surenaModel().jointLimits(hip_yaw);
+  const JointLimits& yaw = surenaModel().joint_limits(hip_yaw);
   LegJointVector q;
   q << yaw.upper_rad, 0.0, -0.3, 0.6, -0.3, 0.0;
   const LegIkResult result = ik_.solve(Foot::kRight, fk(Foot::kRight, q));

@@ -38,7 +38,7 @@ std::string writeModifiedUrdf(const std::string& name, const std::string& from, 
 
 std::string loadError(const std::string& path) {
   try {
-    RobotModel::loadUrdfFile(path);
+    RobotModel::load_urdf_file(path);
   } catch (const std::runtime_error& error) {
     return error.what();
   }
@@ -51,13 +51,13 @@ TEST(RobotModel, JointsAreInConventionOrderOnTheExpectedLinks) {
   const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                   Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
   for (int j = 0; j < kJointCount; ++j) {
-    const Frame& child = model.frame(model.jointChildFrame(j));
+    const Frame& child = model.frame(model.joint_child_frame(j));
     const std::string prefix = j < kLegJointCount ? "r_" : "l_";
     EXPECT_EQ(child.joint_index, j);
     EXPECT_EQ(child.name, prefix + children[j % kLegJointCount]);
     EXPECT_TRUE(child.axis_in_joint.isApprox(axes[j % kLegJointCount], 1e-12)) << child.name;
   }
-  EXPECT_EQ(model.frame(model.footFrame(Foot::kLeft)).name, "l_foot");
+  EXPECT_EQ(model.frame(model.foot_frame(Foot::kLeft)).name, "l_foot");
 }
 
 TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
@@ -66,8 +66,8 @@ TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
                                   {0.0, 83.5},  {-50.0, 40.0}, {-21.0, 19.0}};
   const bool mirrored[6] = {true, true, false, false, false, true};
   for (int k = 0; k < kLegJointCount; ++k) {
-    const JointLimits& right = model.jointLimits(k);
-    const JointLimits& left = model.jointLimits(kLegJointCount + k);
+    const JointLimits& right = model.joint_limits(k);
+    const JointLimits& left = model.joint_limits(kLegJointCount + k);
     EXPECT_NEAR(right.lower_rad, degToRad(right_deg[k][0]), kTolRad) << kJointNames[k];
     EXPECT_NEAR(right.upper_rad, degToRad(right_deg[k][1]), kTolRad) << kJointNames[k];
     EXPECT_NEAR(left.lower_rad, mirrored[k] ? -right.upper_rad : right.lower_rad, 1e-12) << kJointNames[6 + k];
@@ -79,13 +79,13 @@ TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
 
 TEST(RobotModel, MassesMatchTheBrief) {
   const RobotModel& model = surenaModel();
-  EXPECT_NEAR(model.totalMassKg(), 43.75, 1e-9);
-  EXPECT_DOUBLE_EQ(model.frame(model.requireFrame("pelvis")).mass_kg, 13.25);
+  EXPECT_NEAR(model.total_mass_kg(), 43.75, 1e-9);
+  EXPECT_DOUBLE_EQ(model.frame(model.require_frame("pelvis")).mass_kg, 13.25);
   const std::pair<const char*, double> per_leg[] = {{"hip_yaw_link", 3.17}, {"hip_roll_link", 2.44},    {"thigh", 5.4},
                                                     {"shank", 2.24},        {"ankle_pitch_link", 0.19}, {"foot", 1.81}};
   for (const char* prefix : {"r_", "l_"}) {
     for (const auto& [link, mass] : per_leg) {
-      EXPECT_DOUBLE_EQ(model.frame(model.requireFrame(std::string(prefix) + link)).mass_kg, mass) << link;
+      EXPECT_DOUBLE_EQ(model.frame(model.require_frame(std::string(prefix) + link)).mass_kg, mass) << link;
     }
   }
 }
@@ -98,14 +98,14 @@ TEST(RobotModel, FixedFramesSitWhereTheConventionsSay) {
       {"bump_C", {-0.085, -0.075, -0.055}}, {"bump_D", {-0.085, 0.075, -0.055}}};
   for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
     for (const auto& [name, position] : in_foot) {
-      const Frame& frame = model.frame(model.requireFrame(std::string(prefixOf(leg)) + name));
-      EXPECT_EQ(frame.parent, model.footFrame(leg)) << frame.name;
+      const Frame& frame = model.frame(model.require_frame(std::string(prefix_of(leg)) + name));
+      EXPECT_EQ(frame.parent, model.foot_frame(leg)) << frame.name;
       EXPECT_EQ(frame.joint_index, -1) << frame.name;
       EXPECT_TRUE(frame.parent_T_joint.translation().isApprox(position, 1e-12)) << frame.name;
       EXPECT_TRUE(frame.parent_T_joint.linear().isIdentity(1e-12)) << frame.name;
     }
   }
-  const Frame& imu = model.frame(model.requireFrame("imu"));
+  const Frame& imu = model.frame(model.require_frame("imu"));
   EXPECT_EQ(model.frame(imu.parent).name, "pelvis");
   EXPECT_TRUE(imu.parent_T_joint.isApprox(Eigen::Isometry3d::Identity(), 1e-12));
 }
@@ -155,8 +155,8 @@ TEST(RobotModel, EveryInertialIsPhysicallyValid) {
 
 TEST(RobotModel, UnknownFrameLookupThrowsWithItsName) {
   try {
-    surenaModel().requireFrame("r_toe");
-    FAIL() << "requireFrame did not throw";
+    surenaModel().require_frame("r_toe");
+    FAIL() << "require_frame did not throw";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("r_toe"), std::string::npos) << error.what();
   }
@@ -166,7 +166,7 @@ TEST(RobotModel, UnknownFrameLookupThrowsWithItsName) {
 // (0.055 m sole depth, the corners of docs/conventions.md, 0.085 m heel, 43.75 kg), and a lockstep walk
 // stays bit-identical only if the URDF gives exactly those doubles.
 TEST(RobotDescription, GivesTheConventionsNumbersBitForBit) {
-  const RobotDescription d = describeRobot(surenaModel());
+  const RobotDescription d = describe_robot(surenaModel());
   EXPECT_EQ(d.sole_depth_m, 0.055);
   const SolePoint expected[kBumpCornerCount] = {{0.165, 0.075}, {0.165, -0.075}, {-0.085, -0.075}, {-0.085, 0.075}};
   for (std::size_t c = 0; c < kBumpCornerCount; ++c) {
@@ -178,7 +178,7 @@ TEST(RobotDescription, GivesTheConventionsNumbersBitForBit) {
   EXPECT_NEAR(d.sole_back_m, 0.09, 1e-15);
   EXPECT_EQ(d.sole_width_m, 0.17);
   EXPECT_EQ(d.total_mass_kg, 43.75);
-  EXPECT_NEAR(surenaModel().totalMassKg(), d.total_mass_kg, 1e-12);
+  EXPECT_NEAR(surenaModel().total_mass_kg(), d.total_mass_kg, 1e-12);
   EXPECT_EQ(d.link_masses.size(), 13u);
   EXPECT_EQ(d.joint_names[0], "r_hip_yaw");
   EXPECT_EQ(d.joint_names[11], "l_ankle_roll");
@@ -188,7 +188,7 @@ TEST(RobotDescription, FeetWithDifferentSolesAreRefused) {
   const std::string path =
       writeModifiedUrdf("left_sole.urdf", "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.055\"",
                         "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.06\"");
-  EXPECT_THROW(loadRobotDescription(path), std::runtime_error);
+  EXPECT_THROW(load_robot_description(path), std::runtime_error);
 }
 
 }  // namespace

@@ -11,27 +11,28 @@ constexpr double kFull = 0.71;
 constexpr double kBand = 0.005;
 
 TEST(SoftReach, LeavesDistancesInsideTheFreeRangeAlone) {
-  EXPECT_DOUBLE_EQ(softReachDistance(0.5, kFull, kBand), 0.5);
-  EXPECT_DOUBLE_EQ(softReachDistance(kFull - 2 * kBand, kFull, kBand), kFull - 2 * kBand);
-  EXPECT_DOUBLE_EQ(softReachDistance(0.8, kFull, 0.0), 0.8);  // disabled
+  EXPECT_DOUBLE_EQ(soft_reach_distance(0.5, kFull, kBand), 0.5);
+  EXPECT_DOUBLE_EQ(soft_reach_distance(kFull - 2 * kBand, kFull, kBand), kFull - 2 * kBand);
+  EXPECT_DOUBLE_EQ(soft_reach_distance(0.8, kFull, 0.0), 0.8);  // disabled
 }
 
 TEST(SoftReach, NeverReachesFullExtensionAndIsSmoothAndMonotonic) {
   double previous = 0.0;
   const double h = 1e-7;
   for (double d = 0.6; d < 0.9; d += 0.0005) {
-    const double s = softReachDistance(d, kFull, kBand);
+    const double s = soft_reach_distance(d, kFull, kBand);
     EXPECT_LT(s, kFull - kBand + 1e-12) << d;
     EXPECT_GE(s, previous) << d;
     previous = s;
-    const double slope = (softReachDistance(d + h, kFull, kBand) - softReachDistance(d - h, kFull, kBand)) / (2 * h);
+    const double slope =
+        (soft_reach_distance(d + h, kFull, kBand) - soft_reach_distance(d - h, kFull, kBand)) / (2 * h);
     EXPECT_GE(slope, 0.0) << d;
     if (d < kFull) EXPECT_GT(slope, 0.05) << d;  // still moving inside the leg's reach
     EXPECT_LE(slope, 1.0 + 1e-6) << d;
   }
   // Continuous slope at the start of the band.
   const double start = kFull - 2 * kBand;
-  const double slope_in = (softReachDistance(start + h, kFull, kBand) - softReachDistance(start, kFull, kBand)) / h;
+  const double slope_in = (soft_reach_distance(start + h, kFull, kBand) - soft_reach_distance(start, kFull, kBand)) / h;
   EXPECT_NEAR(slope_in, 1.0, 1e-3);
 }
 
@@ -41,7 +42,7 @@ TEST(SoftReach, MovesTheAnkleAlongTheHipAnkleLineOnly) {
   ankle.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   ankle.translation() = hip + Eigen::Vector3d(-0.2, 0.0, -0.69);  // 0.718 m: out of reach
   double shortened = 0.0;
-  const Eigen::Isometry3d soft = softenReach(ankle, hip, kFull, kBand, shortened);
+  const Eigen::Isometry3d soft = soften_reach(ankle, hip, kFull, kBand, shortened);
   const Eigen::Vector3d before = ankle.translation() - hip;
   const Eigen::Vector3d after = soft.translation() - hip;
   EXPECT_GT(shortened, 0.0);
@@ -51,7 +52,7 @@ TEST(SoftReach, MovesTheAnkleAlongTheHipAnkleLineOnly) {
   EXPECT_TRUE(soft.linear().isApprox(ankle.linear()));
 
   ankle.translation() = hip + Eigen::Vector3d(0.0, 0.0, -0.6);  // inside: untouched
-  const Eigen::Isometry3d same = softenReach(ankle, hip, kFull, kBand, shortened);
+  const Eigen::Isometry3d same = soften_reach(ankle, hip, kFull, kBand, shortened);
   EXPECT_EQ(shortened, 0.0);
   EXPECT_TRUE(same.isApprox(ankle));
 }

@@ -10,7 +10,7 @@ namespace walk_kinematics::test {
 inline const char* kUrdfPath = WALK_SOURCE_ROOT "/config/robot/surena_v.urdf";
 
 inline const RobotModel& surenaModel() {
-  static const RobotModel model = RobotModel::loadUrdfFile(kUrdfPath);
+  static const RobotModel model = RobotModel::load_urdf_file(kUrdfPath);
   return model;
 }
 
@@ -18,7 +18,7 @@ inline const RobotModel& surenaModel() {
 inline LegJointVector randomLegJoints(const RobotModel& model, Foot leg, std::mt19937& rng, double margin_rad) {
   LegJointVector q;
   for (int k = 0; k < kLegJointCount; ++k) {
-    const JointLimits& limits = model.jointLimits(firstJointOf(leg) + k);
+    const JointLimits& limits = model.joint_limits(first_joint_of(leg) + k);
     q(k) = std::uniform_real_distribution<double>(limits.lower_rad + margin_rad, limits.upper_rad - margin_rad)(rng);
   }
   return q;

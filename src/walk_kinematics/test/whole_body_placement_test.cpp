@@ -71,7 +71,7 @@ PlacementInput walkingInput() {
 double independentComError(const PlacementInput& input, const PlacementOutput& output) {
   ForwardKinematics fk(surenaModel());
   fk.update(output.world_T_pelvis, output.q);
-  return (fk.comInWorld() - input.com_in_world).norm();
+  return (fk.com_in_world() - input.com_in_world).norm();
 }
 
 TEST(WholeBodyPlacement, StandingConvergesAndPelvisIsAboveTheCom) {
@@ -94,8 +94,8 @@ TEST(WholeBodyPlacement, WalkingStanceConvergesWithFeetWhereAsked) {
   EXPECT_LT(independentComError(input, output), kComTolM);
   ForwardKinematics fk(surenaModel());
   fk.update(output.world_T_pelvis, output.q);
-  EXPECT_TRUE(fk.worldPose(surenaModel().footFrame(Foot::kLeft)).isApprox(input.left_ankle_in_world, 1e-9));
-  EXPECT_TRUE(fk.worldPose(surenaModel().footFrame(Foot::kRight)).isApprox(input.right_ankle_in_world, 1e-9));
+  EXPECT_TRUE(fk.world_pose(surenaModel().foot_frame(Foot::kLeft)).isApprox(input.left_ankle_in_world, 1e-9));
+  EXPECT_TRUE(fk.world_pose(surenaModel().foot_frame(Foot::kRight)).isApprox(input.right_ankle_in_world, 1e-9));
   EXPECT_LE(output.iterations, 10);
 }
 
@@ -115,10 +115,10 @@ TEST(WholeBodyPlacement, SoftReachKeepsAStretchedLegBentAndOnlyThatLegShort) {
   EXPECT_GT(output.reach_shortened_m[0], 0.0);
   EXPECT_LT(output.reach_shortened_m[0], 0.05);
   EXPECT_EQ(output.reach_shortened_m[1], 0.0);
-  EXPECT_GT(output.q(firstJointOf(Foot::kRight) + 3), 0.1);  // the knee stays bent
+  EXPECT_GT(output.q(first_joint_of(Foot::kRight) + 3), 0.1);  // the knee stays bent
   ForwardKinematics fk(surenaModel());
   fk.update(output.world_T_pelvis, output.q);
-  EXPECT_TRUE(fk.worldPose(surenaModel().footFrame(Foot::kLeft)).isApprox(input.left_ankle_in_world, 1e-9));
+  EXPECT_TRUE(fk.world_pose(surenaModel().foot_frame(Foot::kLeft)).isApprox(input.left_ankle_in_world, 1e-9));
 }
 
 TEST(WholeBodyPlacement, ConvergesOverASweepOfComPositions) {

@@ -10,7 +10,7 @@ using walk_planner::GaitConfig;
 using walk_planner::WalkingPattern;
 
 /// The default gait on the project's robot.
-GaitConfig surena_gait() { return walk_planner::with_robot(GaitConfig{}, walk_kinematics::projectRobot()); }
+GaitConfig surena_gait() { return walk_planner::with_robot(GaitConfig{}, walk_kinematics::project_robot()); }
 
 /// sample() swept over the whole walk at 1 kHz, one sample per benchmark iteration.
 void BM_SampleAt1kHz(benchmark::State& state) {

@@ -6,7 +6,7 @@
 
 namespace walk_planner::test {
 
-inline const walk_kinematics::RobotDescription& surena() { return walk_kinematics::projectRobot(); }
+inline const walk_kinematics::RobotDescription& surena() { return walk_kinematics::project_robot(); }
 
 inline GaitConfig surena_gait() { return with_robot(GaitConfig{}, surena()); }
 

@@ -1,6 +1,7 @@
 // Real-time factor of the physics alone: simulated seconds per wall-clock second, robot standing
 // under position hold on flat ground (1 kHz, 12 PD joints, two sole boxes in contact).
 #include <benchmark/benchmark.h>
+#include <cmath>
 
 #include <chrono>
 
@@ -21,7 +22,7 @@ std::array<double, walk_sim::kJointCount> bent_knees() {
 void BM_PhysicsStandingOneSecond(benchmark::State& state) {
   walk_sim::Simulation sim(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf", walk_sim::SimConfig{});
   sim.reset(bent_knees());
-  const int steps_per_second = static_cast<int>(1.0 / sim.timestep_s() + 0.5);
+  const int steps_per_second = static_cast<int>(std::lround(1.0 / sim.timestep_s()));
   double simulated_s = 0.0;
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {

@@ -196,7 +196,7 @@ StepStatus Simulation::step(int n) {
     mj_step1(model_, data_);
     ++tick_;
   }
-  return data_->warning[mjWARN_BADQACC].number > bad_before ? StepStatus::Diverged : StepStatus::Ok;
+  return data_->warning[mjWARN_BADQACC].number > bad_before ? StepStatus::kDiverged : StepStatus::kOk;
 }
 
 void Simulation::read_sensors(SensorSample& out) {

@@ -49,7 +49,7 @@ void write_wedge(std::ostringstream& out, const std::string& name, const WedgeOb
   const double c = std::cos(wedge.yaw_rad);
   const double s = std::sin(wedge.yaw_rad);
   double local_x = 0, local_y = 0, half_x = 0, half_y = 0, roll = 0, pitch = 0;
-  if (wedge.rise == WedgeRise::AlongX) {
+  if (wedge.rise == WedgeRise::kAlongX) {
     local_x = run_offset;
     half_x = incline_length / 2;
     half_y = wedge.width_m / 2;

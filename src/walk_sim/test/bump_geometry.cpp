@@ -56,7 +56,7 @@ double distance_to_terrain(const Terrain& terrain, const Vec3& corner, const Vec
   for (const WedgeObstacle& w : terrain.wedges) {
     const double cy = std::cos(w.yaw_rad), sy = std::sin(w.yaw_rad);
     // Rise direction: local +x (pitched) or local +y (rolled), after yaw.
-    const bool along_x = w.rise == WedgeRise::AlongX;
+    const bool along_x = w.rise == WedgeRise::kAlongX;
     const double ux = along_x ? cy : -sy, uy = along_x ? sy : cy;
     const double vx = along_x ? -sy : cy, vy = along_x ? cy : sy;
     const double slope = w.height_m / w.length_m;
@@ -72,7 +72,7 @@ bool near_wedge_edge(const Terrain& terrain, const Vec3& point, double margin_m)
     const double cy = std::cos(w.yaw_rad), sy = std::sin(w.yaw_rad);
     const double dx = point[0] - w.centre_x_m, dy = point[1] - w.centre_y_m;
     const double local_x = dx * cy + dy * sy, local_y = -dx * sy + dy * cy;
-    const bool along_x = w.rise == WedgeRise::AlongX;
+    const bool along_x = w.rise == WedgeRise::kAlongX;
     const double half_x = (along_x ? w.length_m : w.width_m) / 2;
     const double half_y = (along_x ? w.width_m : w.length_m) / 2;
     const bool inside_grown = std::abs(local_x) < half_x + margin_m && std::abs(local_y) < half_y + margin_m;

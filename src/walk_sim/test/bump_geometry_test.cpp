@@ -19,7 +19,7 @@ TEST(BumpGeometry, FlatGroundAndAWedgeByHand) {
   for (double c : expected_compressions(flat, level)) EXPECT_NEAR(c, 0.008, 1e-12);
 
   Terrain wedge;
-  wedge.wedges.push_back(make_wedge(0.2, 0.0, 0.0, 0.5, 0.025, 10.0 * M_PI / 180.0, WedgeRise::AlongX));
+  wedge.wedges.push_back(make_wedge(0.2, 0.0, 0.0, 0.5, 0.025, 10.0 * M_PI / 180.0, WedgeRise::kAlongX));
   const double run = 0.025 / std::tan(10.0 * M_PI / 180.0);
   // A corner straight above the wedge at local u: top z = 0.025 (u + run/2) / run.
   const Vec3 corner{0.2 + 0.03, 0.0, 0.05};
@@ -31,7 +31,7 @@ TEST(BumpGeometry, FlatGroundAndAWedgeByHand) {
 TEST(BumpGeometry, AgreesWithTheSimulatorsRayCasts) {
   node::SimNodeConfig config = node::test::repo_sim_config("config/scenarios/wedge_drop.yaml");
   Simulation sim(config.urdf_path, config.sim);
-  const auto model = walk_kinematics::RobotModel::loadUrdfFile(config.urdf_path);
+  const auto model = walk_kinematics::RobotModel::load_urdf_file(config.urdf_path);
   sim.reset(node::standing_pose(config.stance, model));
   GroundTruth truth;
   sim.read_ground_truth(truth);

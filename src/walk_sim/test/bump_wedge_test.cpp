@@ -24,7 +24,7 @@ const Eigen::Vector3d kCorners[4] = {
 /// Distance along direction u from p to the wedge's incline or the ground (z = 0), whichever the
 /// ray meets first where that surface exists. Wedge with yaw 0; `along_x` selects the rise axis.
 double expected_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& u, const WedgeObstacle& w) {
-  const bool along_x = w.rise == WedgeRise::AlongX;
+  const bool along_x = w.rise == WedgeRise::kAlongX;
   const auto run_of = [&](const Eigen::Vector3d& v) { return along_x ? v.x() : v.y(); };
   const auto across_of = [&](const Eigen::Vector3d& v) { return along_x ? v.y() : v.x(); };
   const double centre_run = along_x ? w.centre_x_m : w.centre_y_m;
@@ -67,7 +67,7 @@ TEST_P(BumpOnWedge, CompressionsMatchTheGeometry) {
   // The right ankle of the straight-legged robot is at (0, -0.0975) under a pelvis at (0, 0).
   const double ankle_y = -0.0975;
   WedgeObstacle wedge = make_wedge(0, 0, 0, 0.22, kWedgeHeightM, kSlopeRad, c.rise);
-  if (c.rise == WedgeRise::AlongX) {  // rear corners 4.5 cm up the ramp, front ones past its top
+  if (c.rise == WedgeRise::kAlongX) {  // rear corners 4.5 cm up the ramp, front ones past its top
     wedge.centre_x_m = -0.13 + wedge.length_m / 2;
     wedge.centre_y_m = ankle_y;
   } else {  // right-side corners (B, C) 5 cm up the ramp, left-side ones past its top
@@ -111,11 +111,11 @@ TEST_P(BumpOnWedge, CompressionsMatchTheGeometry) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Wedges, BumpOnWedge,
-                         ::testing::Values(Case{WedgeRise::AlongX, 0.0, 1.0 / 2800, 1e-3},  // the required 1 mm
-                                           Case{WedgeRise::AlongY, 0.0, 1.0 / 2800, 1e-3},
-                                           Case{WedgeRise::AlongX, 0.08, 1.0 / 2800, 1e-3},  // foot tilted toe-down
-                                           Case{WedgeRise::AlongX, 0.0, 0.0, 1e-9},          // unquantised: exact
-                                           Case{WedgeRise::AlongY, 0.0, 0.0, 1e-9}));
+                         ::testing::Values(Case{WedgeRise::kAlongX, 0.0, 1.0 / 2800, 1e-3},  // the required 1 mm
+                                           Case{WedgeRise::kAlongY, 0.0, 1.0 / 2800, 1e-3},
+                                           Case{WedgeRise::kAlongX, 0.08, 1.0 / 2800, 1e-3},  // foot tilted toe-down
+                                           Case{WedgeRise::kAlongX, 0.0, 0.0, 1e-9},          // unquantised: exact
+                                           Case{WedgeRise::kAlongY, 0.0, 0.0, 1e-9}));
 
 }  // namespace
 }  // namespace walk_sim

@@ -60,7 +60,7 @@ Stream run(std::uint64_t seed) {
     auto target = pose;
     target[2] += 0.05 * std::sin(0.01 * tick);  // some motion, so the physics is exercised too
     sim.set_joint_targets(target);
-    EXPECT_EQ(sim.step(1), StepStatus::Ok);
+    EXPECT_EQ(sim.step(1), StepStatus::kOk);
     sim.read_sensors(sample);
     append_bytes(result.bytes, sample);
     for (const auto& foot : sample.bump_valid)

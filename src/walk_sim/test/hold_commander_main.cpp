@@ -68,9 +68,9 @@ int main(int argc, char** argv) {
     const std::string hash_file = cfg.text_or("stream_hash_file", "");
     cfg.finish();
     const SimNodeConfig sim = load_sim_node_config(config::ConfigReader::load(sim_config));
-    const auto model = walk_kinematics::RobotModel::loadUrdfFile(sim.urdf_path);
+    const auto model = walk_kinematics::RobotModel::load_urdf_file(sim.urdf_path);
     const JointArray pose = standing_pose(sim.stance, model);
-    const double knee_beyond_limit = model.jointLimits(3).upper_rad + 0.2;
+    const double knee_beyond_limit = model.joint_limits(3).upper_rad + 0.2;
 
     runtime::Writer<msg::JointCommand> writer(node.dds(), topics::kJointCommand);
     runtime::Inbox<msg::SensorState> inbox;

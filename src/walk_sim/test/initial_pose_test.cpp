@@ -17,7 +17,7 @@ using walk_kinematics::Foot;
 class InitialPose : public ::testing::Test {
  protected:
   SimNodeConfig config = test::repo_sim_config();
-  walk_kinematics::RobotModel model = walk_kinematics::RobotModel::loadUrdfFile(config.urdf_path);
+  walk_kinematics::RobotModel model = walk_kinematics::RobotModel::load_urdf_file(config.urdf_path);
 };
 
 TEST_F(InitialPose, KinematicsStandsAtThePlannedCoMHeightWithFeetFlat) {
@@ -26,21 +26,22 @@ TEST_F(InitialPose, KinematicsStandsAtThePlannedCoMHeightWithFeetFlat) {
   walk_kinematics::JointVector qv;
   for (std::size_t j = 0; j < kJointCount; ++j) qv[j] = q[j];
   fk.update(Eigen::Isometry3d::Identity(), qv);
-  const auto right_sole = fk.worldPose(model.requireFrame("r_sole"));
-  const auto left_sole = fk.worldPose(model.requireFrame("l_sole"));
+  const auto right_sole = fk.world_pose(model.require_frame("r_sole"));
+  const auto left_sole = fk.world_pose(model.require_frame("l_sole"));
   const double ground_z = right_sole.translation().z();
   EXPECT_NEAR(left_sole.translation().z(), ground_z, 1e-9);
-  const double com_height = fk.comInWorld().z() - ground_z;
+  const double com_height = fk.com_in_world().z() - ground_z;
   EXPECT_GT(com_height, 0.61);
   EXPECT_LT(com_height, 0.62);
   for (const auto& sole : {right_sole, left_sole}) {
     EXPECT_LT(Eigen::AngleAxisd(sole.rotation()).angle(), 1e-9) << "sole parallel to the pelvis (flat)";
   }
-  const double left_y = fk.worldPose(model.footFrame(Foot::kLeft)).translation().y();
-  const double right_y = fk.worldPose(model.footFrame(Foot::kRight)).translation().y();
+  const double left_y = fk.world_pose(model.foot_frame(Foot::kLeft)).translation().y();
+  const double right_y = fk.world_pose(model.foot_frame(Foot::kRight)).translation().y();
   EXPECT_NEAR(left_y - right_y, 0.195, 1e-9);
   // CoM over the support: between the heels (-0.09) and the toes (+0.16) of the ankles.
-  const double com_ahead_of_ankle = fk.comInWorld().x() - fk.worldPose(model.footFrame(Foot::kLeft)).translation().x();
+  const double com_ahead_of_ankle =
+      fk.com_in_world().x() - fk.world_pose(model.foot_frame(Foot::kLeft)).translation().x();
   EXPECT_GT(com_ahead_of_ankle, 0.0);
   EXPECT_LT(com_ahead_of_ankle, 0.05);
   const JointRanges ranges = joint_ranges(model);
@@ -61,10 +62,10 @@ TEST_F(InitialPose, WiderStanceRollsTheLegsAndKeepsSolesFlat) {
   walk_kinematics::JointVector qv;
   for (std::size_t j = 0; j < kJointCount; ++j) qv[j] = q[j];
   fk.update(Eigen::Isometry3d::Identity(), qv);
-  EXPECT_NEAR(fk.worldPose(model.footFrame(Foot::kLeft)).translation().y(), 0.125, 1e-9);
-  EXPECT_NEAR(fk.worldPose(model.footFrame(Foot::kRight)).translation().y(), -0.125, 1e-9);
+  EXPECT_NEAR(fk.world_pose(model.foot_frame(Foot::kLeft)).translation().y(), 0.125, 1e-9);
+  EXPECT_NEAR(fk.world_pose(model.foot_frame(Foot::kRight)).translation().y(), -0.125, 1e-9);
   EXPECT_GT(std::abs(q[1]), 0.01);
-  EXPECT_LT(Eigen::AngleAxisd(fk.worldPose(model.requireFrame("l_sole")).rotation()).angle(), 1e-9);
+  EXPECT_LT(Eigen::AngleAxisd(fk.world_pose(model.require_frame("l_sole")).rotation()).angle(), 1e-9);
 }
 
 TEST_F(InitialPose, SimulatedRobotStandsInIt) {
@@ -73,7 +74,7 @@ TEST_F(InitialPose, SimulatedRobotStandsInIt) {
   sim.reset(standing_pose(config.stance, model));
   GroundTruth start;
   sim.read_ground_truth(start);
-  ASSERT_EQ(sim.step(3000), StepStatus::Ok);
+  ASSERT_EQ(sim.step(3000), StepStatus::kOk);
   GroundTruth end;
   sim.read_ground_truth(end);
   EXPECT_GT(end.com_world_m[2], 0.60) << "whole-body CoM stays at the stance height (sag < 1 cm)";

@@ -122,7 +122,7 @@ TEST_F(MjcfKinematics, SiteFramesMatchTheUrdfChainComposedByHand) {
 // The controllers' kinematics library (walk_kinematics, urdfdom + Eigen) against MuJoCo's own:
 // frames and whole-body CoM for random configurations.
 TEST_F(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
-  const auto model = walk_kinematics::RobotModel::loadUrdfFile(test::urdf_path());
+  const auto model = walk_kinematics::RobotModel::load_urdf_file(test::urdf_path());
   walk_kinematics::ForwardKinematics fk(model);
   std::mt19937 rng(7);
   double worst_position = 0.0, worst_rotation = 0.0, worst_com = 0.0;
@@ -138,7 +138,7 @@ TEST_F(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
     for (std::size_t f = 0; f < kFootCount; ++f) {
       for (const char* frame : {kSoleFrames[f], kFtFrames[f], kBumpFrames[f][0], kBumpFrames[f][2]}) {
         const int site = mj_name2id(m, mjOBJ_SITE, frame);
-        const auto pose = fk.worldPose(model.requireFrame(frame));
+        const auto pose = fk.world_pose(model.require_frame(frame));
         worst_position = std::max(worst_position, (site_position(d, site) - pose.translation()).norm());
         worst_rotation = std::max(worst_rotation, (site_rotation(d, site) - pose.rotation()).cwiseAbs().maxCoeff());
       }
@@ -146,7 +146,7 @@ TEST_F(MjcfKinematics, ControllerKinematicsLibraryAgreesWithMujoco) {
     const int pelvis = mj_name2id(m, mjOBJ_BODY, "pelvis");
     const Eigen::Vector3d mujoco_com(d->subtree_com[3 * pelvis], d->subtree_com[3 * pelvis + 1],
                                      d->subtree_com[3 * pelvis + 2]);
-    worst_com = std::max(worst_com, (mujoco_com - fk.comInWorld()).norm());
+    worst_com = std::max(worst_com, (mujoco_com - fk.com_in_world()).norm());
   }
   EXPECT_LT(worst_position, 1e-9) << "metres";
   EXPECT_LT(worst_rotation, 1e-9) << "rotation matrix entries";

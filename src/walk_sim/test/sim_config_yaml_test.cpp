@@ -28,7 +28,7 @@ TEST(SimConfigYaml, RepositoryConfigLoads) {
   const SimNodeConfig c = test::repo_sim_config();
   EXPECT_EQ(c.control_rate_hz, 200);
   EXPECT_EQ(c.steps_per_tick(), 5);
-  EXPECT_EQ(c.timing, Timing::Lockstep);
+  EXPECT_EQ(c.timing, Timing::kLockstep);
   EXPECT_EQ(c.hold_after_missed_ticks, 20);
   EXPECT_DOUBLE_EQ(c.republish_period_s, 2.0);
   EXPECT_DOUBLE_EQ(c.stance.knee_rad, 0.55);
@@ -92,7 +92,7 @@ TEST(SimConfigYaml, SnapshotsAndRealtimeKeys) {
   const SimNodeConfig c = from_text(
       "timing: realtime\nrealtime: {hold_after_missed_ticks: 7}\ncontrol_rate_hz: 1000\n"
       "snapshots: [{time_s: 2.5, file: /tmp/a.png}]\nmax_sim_time_s: 3");
-  EXPECT_EQ(c.timing, Timing::Realtime);
+  EXPECT_EQ(c.timing, Timing::kRealtime);
   EXPECT_EQ(c.hold_after_missed_ticks, 7);
   EXPECT_EQ(c.steps_per_tick(), 1);
   ASSERT_EQ(c.snapshots.size(), 1u);
@@ -109,8 +109,8 @@ Footstep footstep(int i) { return {0.25 * i, (i % 2 == 1) ? 0.0975 : -0.0975}; }
 
 bool sole_centre_on(const WedgeObstacle& w, const Footstep& f) {
   const double sole_x = f.x + 0.035;  // sole centre ahead of the ankle (URDF)
-  const double along = w.rise == WedgeRise::AlongX ? sole_x - w.centre_x_m : f.y - w.centre_y_m;
-  const double across = w.rise == WedgeRise::AlongX ? f.y - w.centre_y_m : sole_x - w.centre_x_m;
+  const double along = w.rise == WedgeRise::kAlongX ? sole_x - w.centre_x_m : f.y - w.centre_y_m;
+  const double across = w.rise == WedgeRise::kAlongX ? f.y - w.centre_y_m : sole_x - w.centre_x_m;
   return std::abs(along) < w.length_m / 2 && std::abs(across) < w.width_m / 2;
 }
 
@@ -123,7 +123,7 @@ TEST(Scenario, TwoWedgesAreThePapersObstaclesOnTheWalkingPath) {
     const double slope_deg = w.slope_rad() * 180.0 / M_PI;
     EXPECT_GE(slope_deg, 7.0);
     EXPECT_LE(slope_deg, 12.0);
-    (w.rise == WedgeRise::AlongX ? pitched : rolled)++;
+    (w.rise == WedgeRise::kAlongX ? pitched : rolled)++;
     int feet_on_it = 0;
     for (int i = 1; i <= 10; ++i) feet_on_it += sole_centre_on(w, footstep(i));
     EXPECT_EQ(feet_on_it, 1) << "exactly one footstep lands on the wedge at x = " << w.centre_x_m;

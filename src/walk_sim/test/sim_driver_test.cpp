@@ -36,7 +36,8 @@ class Driver : public ::testing::Test {
     config = test::repo_sim_config();
     config.timing = timing;
     config.max_sim_time_s = max_sim_time_s;
-    model = std::make_unique<walk_kinematics::RobotModel>(walk_kinematics::RobotModel::loadUrdfFile(config.urdf_path));
+    model =
+        std::make_unique<walk_kinematics::RobotModel>(walk_kinematics::RobotModel::load_urdf_file(config.urdf_path));
     pose = standing_pose(config.stance, *model);
     sim = std::make_unique<Simulation>(config.urdf_path, config.sim);
     driver = std::make_unique<SimDriver>(config, *sim, pose, joint_ranges(*model), Vec3{0, 0, -0.055}, sink);
@@ -67,7 +68,7 @@ class Driver : public ::testing::Test {
 };
 
 TEST_F(Driver, LockstepPublishesTickZeroThenStepsOnlyOnTheMatchingCommand) {
-  make(Timing::Lockstep);
+  make(Timing::kLockstep);
   ASSERT_EQ(sink.sensors.size(), 1u);
   EXPECT_EQ(sink.sensors[0].stamp().tick(), 0u);
   EXPECT_EQ(sink.sensors[0].stamp().time_s(), 0.0);
@@ -99,11 +100,11 @@ TEST_F(Driver, LockstepPublishesTickZeroThenStepsOnlyOnTheMatchingCommand) {
 }
 
 TEST_F(Driver, OnlyTheFirstCommandOfATickIsApplied) {
-  make(Timing::Lockstep);
+  make(Timing::kLockstep);
   answer(10);
   const auto first = command(driver->tick());
   auto other = first;
-  other.position()[9] = model->jointLimits(9).upper_rad + 0.1;  // would be rejected if it were applied
+  other.position()[9] = model->joint_limits(9).upper_rad + 0.1;  // would be rejected if it were applied
   driver->on_command(first);
   driver->on_command(first);  // a re-send: the same command, not counted
   driver->on_command(other);
@@ -114,7 +115,7 @@ TEST_F(Driver, OnlyTheFirstCommandOfATickIsApplied) {
 }
 
 TEST_F(Driver, LockstepWaitsForTheRecorderWithoutRePublishing) {
-  make(Timing::Lockstep);
+  make(Timing::kLockstep);
   driver->on_command(command(0));
   for (int i = 0; i < 3; ++i) {
     now += std::chrono::seconds(5);
@@ -127,7 +128,7 @@ TEST_F(Driver, LockstepWaitsForTheRecorderWithoutRePublishing) {
 }
 
 TEST_F(Driver, LockstepRejectsNanAndOutOfRangeCommandsAndKeepsStanding) {
-  make(Timing::Lockstep);
+  make(Timing::kLockstep);
   answer(100);
   const double z_before = pelvis_z();
   auto bad = command(driver->tick());
@@ -135,7 +136,7 @@ TEST_F(Driver, LockstepRejectsNanAndOutOfRangeCommandsAndKeepsStanding) {
   driver->on_command(bad);
   driver->update(now, true);
   bad = command(driver->tick());
-  bad.position()[9] = model->jointLimits(9).upper_rad + 0.1;
+  bad.position()[9] = model->joint_limits(9).upper_rad + 0.1;
   driver->on_command(bad);
   driver->update(now, true);
   bad = command(driver->tick());
@@ -150,7 +151,7 @@ TEST_F(Driver, LockstepRejectsNanAndOutOfRangeCommandsAndKeepsStanding) {
 }
 
 TEST_F(Driver, InactivePausesLockstepAndKeepsRepublishing) {
-  make(Timing::Lockstep);
+  make(Timing::kLockstep);
   answer(10);
   driver->on_command(command(driver->tick()));
   const auto period =
@@ -166,7 +167,7 @@ TEST_F(Driver, InactivePausesLockstepAndKeepsRepublishing) {
 }
 
 TEST_F(Driver, StopsAtMaxSimTime) {
-  make(Timing::Lockstep, 0.1);
+  make(Timing::kLockstep, 0.1);
   answer(19);
   EXPECT_FALSE(driver->finished());
   answer(1);
@@ -180,7 +181,7 @@ TEST_F(Driver, LockstepRunsAreBitIdentical) {
   std::vector<walk::msg::SensorState> first;
   for (int run = 0; run < 2; ++run) {
     sink = RecordingSink{};
-    make(Timing::Lockstep);
+    make(Timing::kLockstep);
     answer(300);
     if (run == 0) first = sink.sensors;
   }
@@ -190,7 +191,7 @@ TEST_F(Driver, LockstepRunsAreBitIdentical) {
 }
 
 TEST_F(Driver, RealtimePacesByTheClockAndHoldsWhenTheCommanderIsSilent) {
-  make(Timing::Realtime);
+  make(Timing::kRealtime);
   const auto period = std::chrono::microseconds(5000);
   driver->update(now + period / 2, true);
   EXPECT_EQ(driver->tick(), 0u) << "not yet time";
@@ -223,7 +224,7 @@ TEST_F(Driver, RealtimePacesByTheClockAndHoldsWhenTheCommanderIsSilent) {
 }
 
 TEST_F(Driver, RealtimeDoesNotAdvanceWhileInactive) {
-  make(Timing::Realtime);
+  make(Timing::kRealtime);
   const auto period = std::chrono::microseconds(5000);
   for (int i = 0; i < 20; ++i) {
     now += period;

@@ -87,10 +87,7 @@ void write_row(std::FILE* f, std::uint64_t tick, const msg::SensorState& s, cons
   std::fprintf(f, "\n");
 }
 
-bool same_payload(const msg::SensorState& a, const msg::SensorState& b) {
-  msg::SensorState x = a;
-  return x == b;
-}
+bool same_payload(const msg::SensorState& a, const msg::SensorState& b) { return a == b; }
 
 }  // namespace
 

@@ -16,11 +16,11 @@ namespace {
 
 TEST(Snapshot, WritesAPngOfTheRobotOnAWedge) {
   SimConfig config;
-  config.terrain.wedges.push_back(make_wedge(0.4, -0.1, 0.3, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::AlongX));
+  config.terrain.wedges.push_back(make_wedge(0.4, -0.1, 0.3, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::kAlongX));
   config.terrain.boxes.push_back(BoxObstacle{0.4, 0.25, 0.15, 0.15, 0.02, 0.0, 1.0});
   Simulation sim(test::urdf_path(), config);
   sim.reset(test::bent_knee_pose(0.5));
-  ASSERT_EQ(sim.step(100), StepStatus::Ok);
+  ASSERT_EQ(sim.step(100), StepStatus::kOk);
   const std::string path = ::testing::TempDir() + "walk_sim_snapshot.png";
   save_png(sim, path, 320, 240);
   std::ifstream file(path, std::ios::binary);

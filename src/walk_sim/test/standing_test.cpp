@@ -25,7 +25,7 @@ TEST(Standing, StaysUpTenSecondsAndFeetCarryTheWeight) {
 
   double worst_force_error = 0.0;
   for (int ms = 0; ms < 10000; ++ms) {
-    ASSERT_EQ(sim.step(1), StepStatus::Ok) << "at t = " << sim.time_s();
+    ASSERT_EQ(sim.step(1), StepStatus::kOk) << "at t = " << sim.time_s();
     if (ms < 1000) continue;  // settling after the drop of the reset
     sim.read_sensors(sample);
     const double total = sample.ankle_wrench[0].force_n[2] + sample.ankle_wrench[1].force_n[2];
@@ -57,7 +57,7 @@ double left_knee_sag(double knee_kp) {
   Simulation sim(test::urdf_path(), config);
   const auto pose = test::bent_knee_pose(0.8);
   sim.reset(pose);
-  EXPECT_EQ(sim.step(2000), StepStatus::Ok);
+  EXPECT_EQ(sim.step(2000), StepStatus::kOk);
   GroundTruth truth;
   sim.read_ground_truth(truth);
   return pose[9] - truth.joint_position_rad[9];
@@ -77,7 +77,7 @@ TEST(Standing, EncoderOffsetIsInvisibleInTheReading) {
   Simulation sim(test::urdf_path(), config);
   const auto pose = test::bent_knee_pose(0.5);
   sim.reset(pose);
-  ASSERT_EQ(sim.step(2000), StepStatus::Ok);
+  ASSERT_EQ(sim.step(2000), StepStatus::kOk);
   GroundTruth truth;
   SensorSample sample;
   sim.read_ground_truth(truth);
@@ -95,7 +95,7 @@ std::array<double, kFootCount> ankle_z_standing_at(double ground_error_m, double
   config.terrain.ground_height_error_m = ground_error_m;
   Simulation sim(test::urdf_path(), config);
   sim.reset(test::bent_knee_pose(0.5), x_m);
-  EXPECT_EQ(sim.step(500), StepStatus::Ok);
+  EXPECT_EQ(sim.step(500), StepStatus::kOk);
   GroundTruth truth;
   sim.read_ground_truth(truth);
   std::array<double, kFootCount> z{};
@@ -145,7 +145,7 @@ TEST(Standing, UnevenFloorStripsAreSeededAndWithinTheirBound) {
   config.terrain.unevenness = u;
   Simulation sim(test::urdf_path(), config);
   sim.reset(test::bent_knee_pose(0.5), 1.15);
-  ASSERT_EQ(sim.step(300), StepStatus::Ok);
+  ASSERT_EQ(sim.step(300), StepStatus::kOk);
   GroundTruth truth;
   sim.read_ground_truth(truth);
   for (std::size_t f = 0; f < kFootCount; ++f) {
@@ -162,7 +162,7 @@ KneeState left_knee_standing(double compliance_scale) {
   config.compliance.scale = compliance_scale;
   Simulation sim(test::urdf_path(), config);
   sim.reset(test::bent_knee_pose(0.8));
-  EXPECT_EQ(sim.step(2000), StepStatus::Ok);
+  EXPECT_EQ(sim.step(2000), StepStatus::kOk);
   GroundTruth truth;
   SensorSample sample;
   sim.read_ground_truth(truth);

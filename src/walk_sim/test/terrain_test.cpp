@@ -10,12 +10,12 @@ namespace {
 Terrain two_obstacles() {
   Terrain terrain;
   terrain.boxes.push_back(BoxObstacle{0.5, 0.1, 0.2, 0.3, 0.02, 0.1, 0.8});
-  terrain.wedges.push_back(make_wedge(1.0, -0.1, 0.0, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::AlongY));
+  terrain.wedges.push_back(make_wedge(1.0, -0.1, 0.0, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::kAlongY));
   return terrain;
 }
 
 TEST(Terrain, WedgeRunFollowsHeightAndSlope) {
-  const WedgeObstacle wedge = make_wedge(0, 0, 0, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::AlongX);
+  const WedgeObstacle wedge = make_wedge(0, 0, 0, 0.3, 0.025, 10.0 * M_PI / 180, WedgeRise::kAlongX);
   EXPECT_NEAR(wedge.length_m, 0.025 / std::tan(10.0 * M_PI / 180), 1e-12);
   EXPECT_NEAR(wedge.slope_rad(), 10.0 * M_PI / 180, 1e-12);
 }

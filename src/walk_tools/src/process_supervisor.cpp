@@ -132,6 +132,7 @@ void ProcessSupervisor::spawn(Managed& process) {
     // launcher's DDS sockets and shared-memory port locks for its whole life.
     close_range(3, ~0U, 0);
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (const auto& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
     execvp(argv[0], argv.data());

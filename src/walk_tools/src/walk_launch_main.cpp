@@ -135,7 +135,8 @@ void report_stale(const std::vector<std::string>& removed, const char* when) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// An exception that escapes ends the launcher with its message (std::terminate): the wanted failure.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   int usage_exit_code = 0;
   const auto args = parse_args(argc, argv, usage_exit_code);
   if (!args) return usage_exit_code;

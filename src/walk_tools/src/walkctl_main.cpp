@@ -239,7 +239,8 @@ int walk_command(tools::ToolClient& client, msg::WalkCommandKind kind, double va
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// An exception that escapes ends walkctl with its message (std::terminate): the wanted failure.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   Args args;
   CLI::App app(
       "The command line of a running walking stack, in the conventions of `ros2 topic` and "

@@ -11,12 +11,12 @@ using namespace walk;
 namespace {
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = "/tmp/walk_tools_test_" + name;
+  std::string path = "/tmp/walk_tools_test_" + name;
   std::ofstream(path) << text;
   return path;
 }
 
-const char* kGood = R"(duration_s: 3
+constexpr const char* kGood = R"(duration_s: 3
 processes:
   - name: sim
     executable: walk_sim
@@ -50,7 +50,7 @@ TEST(LaunchFile, LoadsProcessesOverridesAndPolicies) {
 
 TEST(LaunchFile, BadFilesNameTheKey) {
   const auto expect_error = [](const std::string& text, const std::string& fragment,
-                               std::vector<config::Override> overrides = {}) {
+                               const std::vector<config::Override>& overrides = {}) {
     const std::string path = write_file("bad.yaml", text);
     try {
       tools::load_launch_file(path, overrides);
@@ -96,7 +96,7 @@ std::string load_error(const std::string& path, const tools::LaunchArgs& args = 
   return "no error";
 }
 
-const char* kBase = R"(args: {rate: 100, role: source}
+constexpr const char* kBase = R"(args: {rate: 100, role: source}
 processes:
   - name: source
     executable: walk_echo_node

@@ -9,6 +9,7 @@ namespace {
 
 TEST(RateStats, AnEvenStreamHasItsRateAndNoSpread) {
   std::vector<double> t;
+  t.reserve(201);
   for (int i = 0; i < 201; ++i) t.push_back(10.0 + 0.005 * i);
   const RateStats s = rate_stats(t);
   EXPECT_EQ(s.messages, 201u);

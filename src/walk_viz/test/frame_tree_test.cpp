@@ -8,7 +8,7 @@
 namespace {
 
 const walk_kinematics::RobotModel& model() {
-  static const auto m = walk_kinematics::RobotModel::loadUrdfFile(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
+  static const auto m = walk_kinematics::RobotModel::load_urdf_file(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
   return m;
 }
 
@@ -38,10 +38,10 @@ TEST(FrameTree, ChainedTransformsGiveTheForwardKinematicsOfEveryLink) {
   tree.update(world_T_pelvis, q);
   walk_kinematics::ForwardKinematics fk(model());
   fk.update(world_T_pelvis, q);
-  ASSERT_EQ(tree.transforms().size(), static_cast<std::size_t>(model().frameCount()));
-  for (int i = 0; i < model().frameCount(); ++i) {
+  ASSERT_EQ(tree.transforms().size(), static_cast<std::size_t>(model().frame_count()));
+  for (int i = 0; i < model().frame_count(); ++i) {
     const auto& name = model().frame(i).name;
-    EXPECT_TRUE(world_pose(tree.transforms(), name).isApprox(fk.worldPose(i), 1e-12)) << name;
+    EXPECT_TRUE(world_pose(tree.transforms(), name).isApprox(fk.world_pose(i), 1e-12)) << name;
   }
 }
 

@@ -335,7 +335,7 @@ int main(int argc, char** argv) {
     const auto cfg = node.load_config();
     const CommanderSettings settings = load_settings(cfg);
     cfg.finish();
-    const auto model = walk_kinematics::RobotModel::loadUrdfFile(settings.urdf);
+    const auto model = walk_kinematics::RobotModel::load_urdf_file(settings.urdf);
     CommanderLoop loop(node, settings, model);
     node.parameters().declare(
         {"expected_controllers", "", 0.0, 64.0, false, "controllers the commander waits for (read-only)"},

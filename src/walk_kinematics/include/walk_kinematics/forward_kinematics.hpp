@@ -19,11 +19,11 @@ class ForwardKinematics {
   void update(const Eigen::Isometry3d& world_T_pelvis, const JointVector& q);
 
   /// Pose of a frame in world after the last update().
-  const Eigen::Isometry3d& worldPose(int frame_index) const {
+  const Eigen::Isometry3d& world_pose(int frame_index) const {
     return world_T_frame_[static_cast<std::size_t>(frame_index)];
   }
   /// Whole-body centre of mass in world after the last update().
-  const Eigen::Vector3d& comInWorld() const { return com_in_world_; }
+  const Eigen::Vector3d& com_in_world() const { return com_in_world_; }
 
  private:
   const RobotModel* model_;

@@ -24,9 +24,9 @@ inline constexpr std::array<std::string_view, kJointCount> kJointNames = {
     "l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ankle_pitch", "l_ankle_roll"};
 
 /// Index of a leg's first joint in the 12-vector (0 for right, 6 for left).
-constexpr int firstJointOf(Foot leg) { return static_cast<int>(index(leg)) * kLegJointCount; }
+constexpr int first_joint_of(Foot leg) { return static_cast<int>(index(leg)) * kLegJointCount; }
 
 /// Link / frame name prefix of a leg: "r_" or "l_".
-constexpr std::string_view prefixOf(Foot leg) { return leg == Foot::kRight ? "r_" : "l_"; }
+constexpr std::string_view prefix_of(Foot leg) { return leg == Foot::kRight ? "r_" : "l_"; }
 
 }  // namespace walk_kinematics

@@ -19,13 +19,13 @@ struct LegChain {
 };
 
 /// Ankle (foot link origin) pose in the pelvis frame.
-Eigen::Isometry3d ankleInPelvis(const LegChain& chain, const LegJointVector& q);
+Eigen::Isometry3d ankle_in_pelvis(const LegChain& chain, const LegJointVector& q);
 
 /// Geometric Jacobian of the ankle w.r.t. the 6 leg joints, expressed in the pelvis frame:
 /// rows 0-2 linear velocity of the foot origin, rows 3-5 angular velocity of the foot.
-Matrix6d ankleJacobianInPelvis(const LegChain& chain, const LegJointVector& q);
+Matrix6d ankle_jacobian_in_pelvis(const LegChain& chain, const LegJointVector& q);
 
 /// Rotation of angle_rad about a unit axis (right-handed).
-Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& unit_axis, double angle_rad);
+Eigen::Matrix3d rotation_about(const Eigen::Vector3d& unit_axis, double angle_rad);
 
 }  // namespace walk_kinematics

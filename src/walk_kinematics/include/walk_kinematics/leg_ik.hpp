@@ -46,10 +46,10 @@ class LegIk {
 
   LegIkResult solve(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis) const;
 
-  double thighLengthM() const { return thigh_m_; }
+  double thigh_length_m() const { return thigh_m_; }
   /// The point the hip axes meet (the hip-ankle distance is measured from it), pelvis frame.
-  const Eigen::Vector3d& hipInPelvis(Foot leg) const { return legs_[index(leg)].hip_in_pelvis; }
-  double shankLengthM() const { return shank_m_; }
+  const Eigen::Vector3d& hip_in_pelvis(Foot leg) const { return legs_[index(leg)].hip_in_pelvis; }
+  double shank_length_m() const { return shank_m_; }
 
  private:
   struct LegData {
@@ -59,9 +59,9 @@ class LegIk {
     std::array<double, kLegJointCount> upper_rad{};
   };
 
-  LegJointVector analyticSolution(const LegData& leg, const Eigen::Isometry3d& ankle_in_pelvis, bool& reachable) const;
-  void refineWithNewton(const LegData& leg, const Eigen::Isometry3d& target, LegIkResult& result) const;
-  void checkLimits(const LegData& leg, LegIkResult& result) const;
+  LegJointVector analytic_solution(const LegData& leg, const Eigen::Isometry3d& ankle_in_pelvis, bool& reachable) const;
+  void refine_with_newton(const LegData& leg, const Eigen::Isometry3d& target, LegIkResult& result) const;
+  void check_limits(const LegData& leg, LegIkResult& result) const;
 
   Options options_;
   std::array<LegData, 2> legs_{};

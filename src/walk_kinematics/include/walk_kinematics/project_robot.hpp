@@ -6,8 +6,8 @@
 
 namespace walk_kinematics {
 
-inline const RobotDescription& projectRobot() {
-  static const RobotDescription robot = loadRobotDescription(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
+inline const RobotDescription& project_robot() {
+  static const RobotDescription robot = load_robot_description(WALK_SOURCE_ROOT "/config/robot/surena_v.urdf");
   return robot;
 }
 

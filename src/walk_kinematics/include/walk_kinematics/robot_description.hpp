@@ -24,7 +24,7 @@ struct LinkMass {
   double mass_kg = 0.0;
 };
 
-/// Both feet share one sole layout (ankle frames are not mirrored); loadRobotDescription checks that.
+/// Both feet share one sole layout (ankle frames are not mirrored); load_robot_description checks that.
 struct RobotDescription {
   double sole_depth_m = 0.0;  ///< ankle origin down to the sole surface (frame <prefix>sole)
   /// Bump plungers A..D in the ankle frame, on the sole (frames <prefix>bump_A..D).
@@ -37,13 +37,13 @@ struct RobotDescription {
   std::array<std::string, kJointCount> joint_names{};  ///< wire order (docs/conventions.md)
   std::vector<LinkMass> link_masses;                   ///< links with mass, parents first
   /// Sum of link_masses rounded once (compensated sum): the URDF's 43.75 kg, where a plain running sum
-  /// gives 43.75000000000001. RobotModel::totalMassKg keeps the plain sum its forward kinematics uses.
+  /// gives 43.75000000000001. RobotModel::total_mass_kg keeps the plain sum its forward kinematics uses.
   double total_mass_kg = 0.0;
 };
 
 /// The description of a loaded model. Throws std::runtime_error naming the file when the feet differ.
-RobotDescription describeRobot(const RobotModel& model);
-/// RobotModel::loadUrdfFile, then describeRobot.
-RobotDescription loadRobotDescription(const std::string& urdf_path);
+RobotDescription describe_robot(const RobotModel& model);
+/// RobotModel::load_urdf_file, then describe_robot.
+RobotDescription load_robot_description(const std::string& urdf_path);
 
 }  // namespace walk_kinematics

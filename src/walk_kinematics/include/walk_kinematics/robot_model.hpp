@@ -41,23 +41,23 @@ struct Frame {
 /// wrong (configuration time only).
 class RobotModel {
  public:
-  static RobotModel loadUrdfFile(const std::string& urdf_path);
+  static RobotModel load_urdf_file(const std::string& urdf_path);
 
-  int frameCount() const { return static_cast<int>(frames_.size()); }
+  int frame_count() const { return static_cast<int>(frames_.size()); }
   const Frame& frame(int index) const { return frames_.at(static_cast<std::size_t>(index)); }
   const std::vector<Frame>& frames() const { return frames_; }
-  std::optional<int> findFrame(const std::string& name) const;
-  /// Like findFrame, but throws std::runtime_error naming the frame and the file when it is absent.
-  int requireFrame(const std::string& name) const;
+  std::optional<int> find_frame(const std::string& name) const;
+  /// Like find_frame, but throws std::runtime_error naming the frame and the file when it is absent.
+  int require_frame(const std::string& name) const;
 
-  const JointLimits& jointLimits(int joint_index) const { return limits_.at(static_cast<std::size_t>(joint_index)); }
+  const JointLimits& joint_limits(int joint_index) const { return limits_.at(static_cast<std::size_t>(joint_index)); }
   /// Frame index of the child link of each actuated joint (the link the joint moves).
-  int jointChildFrame(int joint_index) const { return joint_child_frame_.at(static_cast<std::size_t>(joint_index)); }
-  const LegChain& legChain(Foot leg) const { return leg_chains_[index(leg)]; }
+  int joint_child_frame(int joint_index) const { return joint_child_frame_.at(static_cast<std::size_t>(joint_index)); }
+  const LegChain& leg_chain(Foot leg) const { return leg_chains_[index(leg)]; }
   /// Frame index of the foot link (ankle frame) of a leg.
-  int footFrame(Foot leg) const { return foot_frame_[index(leg)]; }
-  double totalMassKg() const { return total_mass_kg_; }
-  const std::string& sourcePath() const { return source_path_; }
+  int foot_frame(Foot leg) const { return foot_frame_[index(leg)]; }
+  double total_mass_kg() const { return total_mass_kg_; }
+  const std::string& source_path() const { return source_path_; }
 
  private:
   friend class RobotModelBuilder;

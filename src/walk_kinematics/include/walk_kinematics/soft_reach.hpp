@@ -10,11 +10,11 @@ namespace walk_kinematics {
 
 /// d for d <= full - 2 band; above, (full - 2 band) + band (1 - exp(-(d - full + 2 band) / band)).
 /// band <= 0 disables it (returns d).
-double softReachDistance(double distance_m, double full_reach_m, double band_m);
+double soft_reach_distance(double distance_m, double full_reach_m, double band_m);
 
-/// The ankle target moved along the hip-ankle line to softReachDistance; orientation unchanged.
+/// The ankle target moved along the hip-ankle line to soft_reach_distance; orientation unchanged.
 /// `shortened_m` receives how far it moved (0 when inside the free range).
-Eigen::Isometry3d softenReach(const Eigen::Isometry3d& ankle_in_pelvis, const Eigen::Vector3d& hip_in_pelvis,
-                              double full_reach_m, double band_m, double& shortened_m);
+Eigen::Isometry3d soften_reach(const Eigen::Isometry3d& ankle_in_pelvis, const Eigen::Vector3d& hip_in_pelvis,
+                               double full_reach_m, double band_m, double& shortened_m);
 
 }  // namespace walk_kinematics

@@ -58,8 +58,8 @@ class WholeBodyPlacement {
   /// IK of both legs and FK + CoM for a pelvis position; returns the CoM in world.
   Eigen::Vector3d evaluate(const PlacementInput& input, const Eigen::Vector3d& pelvis_in_world,
                            PlacementOutput& output);
-  void measureNominalStance(const RobotModel& model);
-  LegIkResult solveLeg(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis, double& shortened_m) const;
+  void measure_nominal_stance(const RobotModel& model);
+  LegIkResult solve_leg(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis, double& shortened_m) const;
 
   Options options_;
   LegIk leg_ik_;

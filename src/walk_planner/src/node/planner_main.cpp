@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   return runtime::run_node(argc, argv, "planner", msg::NodeRole::ROLE_PLANNER, [](runtime::NodeRuntime& node) {
     const auto cfg = node.load_config();
     const double auto_start_s = cfg.number_or("auto_start_s", -1.0, -1.0, 1e6);
-    const auto robot = walk_kinematics::loadRobotDescription(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
+    const auto robot = walk_kinematics::load_robot_description(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
     const auto gait = walk_planner::gait_config_from(cfg.section("gait"), robot);
     cfg.finish();
     PlannerLoop loop(node, gait, auto_start_s);

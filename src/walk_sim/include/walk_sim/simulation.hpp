@@ -16,8 +16,8 @@ namespace walk_sim {
 class SensorReadout;
 
 enum class StepStatus {
-  Ok,
-  Diverged,  ///< MuJoCo flagged a bad acceleration (it reset its data): call reset()
+  kOk,
+  kDiverged,  ///< MuJoCo flagged a bad acceleration (it reset its data): call reset()
 };
 
 /// The physics: a MuJoCo model built from the URDF (MjcfBuilder) on the configured terrain, joint

@@ -21,7 +21,7 @@ struct BoxObstacle {
 
 /// Which local axis the incline rises along. Pitched: rises along local +x (a slope about y);
 /// rolled: rises along local +y (a slope about x).
-enum class WedgeRise { AlongX, AlongY };
+enum class WedgeRise { kAlongX, kAlongY };
 
 /// An inclined ramp standing on the ground: its top face rises from 0 at the low edge to height_m
 /// at the high edge over the horizontal run length_m. Built as a thin box rotated by the slope and
@@ -34,7 +34,7 @@ struct WedgeObstacle {
   double length_m = 0.15;   ///< horizontal run along the rise direction
   double width_m = 0.3;     ///< across the rise direction
   double height_m = 0.025;  ///< height of the high edge above the ground
-  WedgeRise rise = WedgeRise::AlongX;
+  WedgeRise rise = WedgeRise::kAlongX;
   double friction = 1.0;
 
   double slope_rad() const;

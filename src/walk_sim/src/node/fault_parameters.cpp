@@ -39,7 +39,7 @@ void declare_value(ParameterTable& table, const ParameterSpec& spec, double& fie
 
 }  // namespace
 
-void declare_fault_parameters(ParameterTable& table, SensorFaultConfig& faults, Apply apply) {
+void declare_fault_parameters(ParameterTable& table, SensorFaultConfig& faults, const Apply& apply) {
   declare_mask(table, "fault_bump_dead", "corners reading 0", faults.bump_dead, faults, apply);
   declare_mask(table, "fault_bump_stuck", "corners holding their value", faults.bump_stuck, faults, apply);
   declare_mask(table, "fault_bump_noisy", "corners with extra noise", faults.bump_noisy, faults, apply);

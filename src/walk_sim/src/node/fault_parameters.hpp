@@ -11,6 +11,6 @@ namespace walk_sim::node {
 /// Declares the fault_* parameters on `table`, starting from `faults` (the config's). `apply` gets the
 /// edited config after every change (the simulation's set_sensor_faults, and the status message).
 void declare_fault_parameters(walk::runtime::ParameterTable& table, SensorFaultConfig& faults,
-                              std::function<void(const SensorFaultConfig&)> apply);
+                              const std::function<void(const SensorFaultConfig&)>& apply);
 
 }  // namespace walk_sim::node

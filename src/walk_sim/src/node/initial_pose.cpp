@@ -12,8 +12,8 @@ using walk_kinematics::Foot;
 JointRanges joint_ranges(const walk_kinematics::RobotModel& model) {
   JointRanges ranges;
   for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
-    ranges.lower_rad[j] = model.jointLimits(j).lower_rad;
-    ranges.upper_rad[j] = model.jointLimits(j).upper_rad;
+    ranges.lower_rad[j] = model.joint_limits(j).lower_rad;
+    ranges.upper_rad[j] = model.joint_limits(j).upper_rad;
   }
   return ranges;
 }
@@ -26,7 +26,7 @@ JointArray standing_pose(const StancePose& stance, const walk_kinematics::RobotM
   const walk_kinematics::LegIk ik(model);
   JointArray q{};
   for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
-    Eigen::Isometry3d ankle_in_pelvis = walk_kinematics::ankleInPelvis(model.legChain(leg), sagittal);
+    Eigen::Isometry3d ankle_in_pelvis = walk_kinematics::ankle_in_pelvis(model.leg_chain(leg), sagittal);
     const double side = leg == Foot::kLeft ? 1.0 : -1.0;
     ankle_in_pelvis.translation().y() = side * stance.feet_y_separation_m / 2.0;
     const auto result = ik.solve(leg, ankle_in_pelvis);

@@ -148,7 +148,7 @@ WedgeObstacle read_wedge(const ConfigReader& cfg) {
   const double width = cfg.number("width_m", 0.01, 10.0);
   const double height = cfg.number("height_m", 0.001, 0.1);
   const double slope = cfg.number("slope_deg", 1.0, 45.0) * kDegToRad;
-  const WedgeRise rise = cfg.choice("rise", {"x", "y"}) == "x" ? WedgeRise::AlongX : WedgeRise::AlongY;
+  const WedgeRise rise = cfg.choice("rise", {"x", "y"}) == "x" ? WedgeRise::kAlongX : WedgeRise::kAlongY;
   const double friction = cfg.number_or("friction", 1.0, 0.01, 5.0);
   cfg.finish();
   return make_wedge(x, y, yaw, width, height, slope, rise, friction);
@@ -213,8 +213,8 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
                       std::to_string(kPhysicsRateHz) + " (physics steps per tick), got " +
                       std::to_string(c.control_rate_hz));
   }
-  c.timing = root.choice_or("timing", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? Timing::Lockstep
-                                                                                          : Timing::Realtime;
+  c.timing = root.choice_or("timing", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? Timing::kLockstep
+                                                                                          : Timing::kRealtime;
   c.urdf_path = root.text_or("urdf", c.urdf_path);
   c.scenario_path = root.text_or("scenario", "");
   c.max_sim_time_s = root.number_or("max_sim_time_s", 0.0, 0.0, 1e6);

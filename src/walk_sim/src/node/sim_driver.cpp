@@ -54,7 +54,7 @@ void SimDriver::on_command(const walk::msg::JointCommand& command) {
     return;
   }
   if (second_for_pending_tick(command)) return;
-  if (config_.timing == Timing::Lockstep) {
+  if (config_.timing == Timing::kLockstep) {
     if (k != tick_) return;  // an answer to an earlier tick (e.g. to a re-publish): already used
   } else {
     if (k + 1 < tick_) {
@@ -71,13 +71,13 @@ void SimDriver::update(Clock::time_point now, bool active, bool may_step) {
   if (finished_) return;
   if (!active) {
     paused_ = true;
-    if (config_.timing == Timing::Lockstep && now - last_publish_time_ >= seconds(config_.republish_period_s)) {
+    if (config_.timing == Timing::kLockstep && now - last_publish_time_ >= seconds(config_.republish_period_s)) {
       sink_.republish(sensor_msg_);
       last_publish_time_ = now;
     }
     return;
   }
-  if (config_.timing == Timing::Lockstep) {
+  if (config_.timing == Timing::kLockstep) {
     update_lockstep(now, may_step);
   } else {
     update_realtime(now);
@@ -164,7 +164,7 @@ bool SimDriver::apply_pending(Clock::time_point now) {
 }
 
 void SimDriver::advance_and_publish(Clock::time_point now) {
-  if (sim_.step(config_.steps_per_tick()) != StepStatus::Ok) {
+  if (sim_.step(config_.steps_per_tick()) != StepStatus::kOk) {
     finished_ = true;
     sink_.diverged(tick_);
     return;

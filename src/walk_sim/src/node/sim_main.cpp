@@ -18,7 +18,7 @@ using namespace walk_sim::node;
 namespace {
 
 walk_sim::Vec3 sole_in_foot(const walk_kinematics::RobotModel& model) {
-  const auto sole = model.frame(model.requireFrame("r_sole")).parent_T_joint.translation();
+  const auto sole = model.frame(model.require_frame("r_sole")).parent_T_joint.translation();
   return {sole.x(), sole.y(), sole.z()};
 }
 
@@ -27,7 +27,7 @@ class SimProcess {
   SimProcess(runtime::NodeRuntime& node, const SimNodeConfig& config)
       : node_(node),
         config_(config),
-        model_(walk_kinematics::RobotModel::loadUrdfFile(config.urdf_path)),
+        model_(walk_kinematics::RobotModel::load_urdf_file(config.urdf_path)),
         sim_(config.urdf_path, config.sim),
         sink_(node, sim_, config.snapshots),
         driver_(config, sim_, standing_pose(config.stance, model_), joint_ranges(model_), sole_in_foot(model_), sink_),
@@ -57,7 +57,7 @@ class SimProcess {
   }
 
   int run() {
-    const double idle_s = config_.timing == Timing::Realtime ? 0.25 * config_.tick_period_s() : 0.01;
+    const double idle_s = config_.timing == Timing::kRealtime ? 0.25 * config_.tick_period_s() : 0.01;
     const int code = node_.spin([this] { on_wake(); }, idle_s);
     wait_for_recording();
     sink_.flush();
@@ -70,7 +70,7 @@ class SimProcess {
 
  private:
   void wake() { node_.loop().notify(); }
-  bool lockstep() const { return config_.timing == Timing::Lockstep; }
+  bool lockstep() const { return config_.timing == Timing::kLockstep; }
   int recorders() const { return progress_reader_.present_writers(); }
 
   void declare_gain_parameters() {

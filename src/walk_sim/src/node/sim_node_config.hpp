@@ -14,8 +14,8 @@ namespace walk_sim::node {
 inline constexpr int kPhysicsRateHz = 1000;
 
 enum class Timing {
-  Lockstep,  ///< step only when the commander's command for the current tick arrived
-  Realtime,  ///< wall-clock paced, newest command applied each tick (as hardware would)
+  kLockstep,  ///< step only when the commander's command for the current tick arrived
+  kRealtime,  ///< wall-clock paced, newest command applied each tick (as hardware would)
 };
 
 /// Symmetric slightly bent stance, soles flat: hip pitch + knee + ankle pitch = 0 per leg, the feet
@@ -49,7 +49,7 @@ struct Snapshot {
 struct SimNodeConfig {
   std::string file;  ///< where this came from, for messages
   int control_rate_hz = 200;
-  Timing timing = Timing::Lockstep;
+  Timing timing = Timing::kLockstep;
   std::string urdf_path = "config/robot/surena_v.urdf";
   std::string scenario_path;  ///< empty: flat ground, robot at the origin
   SimConfig sim;              ///< gains, joints, contact, noise, seed, offsets, terrain (scenario)

@@ -26,7 +26,7 @@ struct TypeTag {
 template <class F>
 bool with_topic_type(const std::string& topic, F&& f) {
 #define WALK_DISPATCH_ROW(id, topic_name, Type, how) \
-  if (topic == topic_name) return f(TypeTag<Type>{}), true;
+  if (topic == (topic_name)) return f(TypeTag<Type>{}), true;
   WALK_TOPIC_TABLE(WALK_DISPATCH_ROW)
 #undef WALK_DISPATCH_ROW
   return false;
