@@ -137,9 +137,11 @@ int run_driver(const std::string& self, const DriverOptions& options) {
     std::this_thread::sleep_for(std::chrono::seconds(1));  // discovery
     msg::SensorState sensor;
     std::vector<double> cpu_start;
+    Clock::time_point cpu_start_time;
     const auto start = Clock::now();
     for (std::uint64_t tick = 0; tick < ticks; ++tick) {
       if (tick == warmup_ticks) {
+        cpu_start_time = Clock::now();
         cpu_start = {cpu_seconds(0)};
         for (pid_t pid : relays) cpu_start.push_back(cpu_seconds(pid));
       }
@@ -149,7 +151,9 @@ int run_driver(const std::string& self, const DriverOptions& options) {
       writer.write(sensor);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    const double wall_s = options.seconds;
+    // The CPU window is the one actually measured: from the first measured tick to now (with the 100 ms
+    // for the last answers), not the nominal --seconds.
+    const double wall_s = std::chrono::duration<double>(Clock::now() - cpu_start_time).count();
     std::printf("bare chain, %g Hz, %g s (after %g s of warm-up), 1 driver + %d layers + 1 commander\n",
                 options.rate_hz, options.seconds, options.warmup_s, kLayers);
     std::vector<double> latency_us;
