@@ -79,3 +79,33 @@ TEST(RollCall, WaitsForTheRecordersProgressWriter) {
   EXPECT_EQ(roll.missing(0), "recorder progress (0 of 1)");
   EXPECT_TRUE(roll.complete(1));
 }
+
+TEST(RollCall, WaitsForTheRecorderToMatchEveryTickWriter) {
+  RollCall roll("sim");
+  roll.on_launcher(table({"recorder", "planner", "commander"}));
+  roll.on_status(status("planner", NodeState::STATE_ACTIVE, NodeRole::ROLE_PLANNER));
+  roll.on_status(status("commander", NodeState::STATE_ACTIVE, NodeRole::ROLE_COMMANDER, 0.0));
+  auto recorder = [](double sensor, double reference) {
+    walk::msg::NodeStatus s = status("recorder", NodeState::STATE_ACTIVE, NodeRole::ROLE_RECORDER);
+    for (const auto& [topic, value] : {std::pair{walk::topics::kSensorState.name, sensor},
+                                       std::pair{walk::topics::kGaitReference.name, reference}}) {
+      walk::msg::ParameterValue p;
+      p.name(walk::runtime::matched_writers_parameter(topic));
+      p.value(value);
+      s.parameters().push_back(p);
+    }
+    return s;
+  };
+  roll.on_status(recorder(1.0, 0.0));
+  EXPECT_EQ(roll.missing(1), "a recorder matching 0 of 1 writers of walk/planner/reference");
+  roll.on_status(recorder(0.0, 1.0));
+  EXPECT_EQ(roll.missing(1), "a recorder matching 0 of 1 writers of walk/sensor/state") << "the driver counts";
+  roll.on_status(recorder(1.0, 1.0));
+  EXPECT_TRUE(roll.complete(1)) << "the joint command is not recorded here: not waited for";
+}
+
+TEST(RollCall, OnlyTheTickTopicsAreMatched) {
+  EXPECT_TRUE(walk::runtime::recorder_must_match(walk::topics::kJointCommand.name));
+  EXPECT_TRUE(walk::runtime::recorder_must_match(walk::topics::kCorrection.name));
+  EXPECT_FALSE(walk::runtime::recorder_must_match(walk::topics::kNodeStatus.name));
+}

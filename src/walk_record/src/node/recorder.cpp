@@ -162,7 +162,7 @@ std::vector<TopicCounts> Recorder::counts() const {
   if (closed_) return final_counts_;
   std::vector<TopicCounts> out;
   for (const auto& reader : readers_) {
-    out.push_back({reader->topic(), reader->recorded(), reader->dropped(), reader->lost()});
+    out.push_back({reader->topic(), reader->recorded(), reader->dropped(), reader->lost(), reader->matched_writers()});
   }
   return out;
 }

@@ -22,6 +22,7 @@
 #include "walk_record/node/recording_files.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/node_main.hpp"
+#include "walk_runtime/roll_call.hpp"
 
 using namespace walk;
 using walk_record::node::Recorder;
@@ -123,6 +124,7 @@ class RecorderProcess {
   }
 
   // The node publishes its status once more after the recorder is gone: the getters read a copy.
+  // matched/<topic>: what the lockstep roll call waits for (walk_runtime/roll_call.hpp).
   void declare_counts() {
     for (const auto& count : recorder_.counts()) {
       const std::string topic = count.topic;
@@ -130,16 +132,25 @@ class RecorderProcess {
       auto recorded = recorded_;
       node_.parameters().declare(
           {"n/" + short_topic(topic), "messages", 0.0, 1e18, false, "recorded on " + topic + " (read-only)"},
-          [recorded, topic] { return recorded->at(topic); },
-          [](double) { return std::string("read-only: a count of recorded messages"); });
+          [recorded, topic] { return recorded->at(topic); }, read_only);
+      if (!runtime::recorder_must_match(topic)) continue;
+      (*matched_)[topic] = static_cast<double>(count.matched_writers);
+      auto matched = matched_;
+      node_.parameters().declare(
+          {runtime::matched_writers_parameter(topic), "writers", 0.0, 1e6, false,
+           "writers matched on " + topic + " (read-only)"},
+          [matched, topic] { return matched->at(topic); }, read_only);
     }
   }
+
+  static std::string read_only(double) { return "read-only: a count kept by the recorder"; }
 
   void on_wake() {
     std::uint64_t total = 0;
     for (const auto& c : recorder_.counts()) {
       total += c.recorded;
       (*recorded_)[c.topic] = static_cast<double>(c.recorded);
+      if (matched_->count(c.topic) != 0) (*matched_)[c.topic] = static_cast<double>(c.matched_writers);
     }
     const std::uint64_t dropped = recorder_.dropped_total();
     for (; dropped_reported_ < dropped; ++dropped_reported_) node_.count_rejected_input();
@@ -177,6 +188,7 @@ class RecorderProcess {
   runtime::Participant recording_;
   Recorder recorder_;
   std::shared_ptr<std::map<std::string, double>> recorded_ = std::make_shared<std::map<std::string, double>>();
+  std::shared_ptr<std::map<std::string, double>> matched_ = std::make_shared<std::map<std::string, double>>();
   std::uint64_t dropped_reported_ = 0;
 };
 

@@ -6,16 +6,28 @@
 //     that is inactive or active (configured; error or finalized nodes are not waited for),
 //   - every commander among them expects as many controllers (its read-only `expected_controllers`
 //     parameter) as the roll lists,
-//   - and the driver sees as many recorder progress writers as the roll lists recorders (so it knows
-//     whom to wait for before it steps: walk/record/progress).
+//   - the driver sees as many recorder progress writers as the roll lists recorders (so it knows
+//     whom to wait for before it steps: walk/record/progress),
+//   - and every recorder has matched the writers of the per-tick topics (sensor state, reference,
+//     corrections, joint command) of every driver, planner, controller and commander in the roll, as
+//     its read-only `matched/<topic>` parameters say. A recorder reads on a participant of its
+//     own that discovers the others on its own time: without this, a writer it matched after more than
+//     the history depth (32 ticks) had gone out lost its first samples.
 #include <cstddef>
 #include <map>
+#include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "walk_interfaces/topics.hpp"
 
 namespace walk::runtime {
+
+// The per-tick topics whose writers a recorder must have matched before tick 0, and its read-only
+// parameter for each: writers matched on `topic` (absent: the topic is not recorded).
+bool recorder_must_match(std::string_view topic);
+std::string matched_writers_parameter(std::string_view topic);
 
 class RollCall {
  public:
@@ -35,9 +47,12 @@ class RollCall {
   struct Member {
     walk::msg::NodeState state = walk::msg::NodeState::STATE_UNCONFIGURED;
     walk::msg::NodeRole role = walk::msg::NodeRole::ROLE_OTHER;
-    double expected_controllers = -1.0;  // commanders only; -1 before the parameter is seen
+    double expected_controllers = -1.0;             // commanders only; -1 before the parameter is seen
+    std::map<std::string, double> matched_writers;  // recorders only: matched/<topic> -> writers
   };
   static bool configured(const Member& m);
+  static void missing_matches(const Member& recorder, const std::map<walk::msg::NodeRole, int>& roles,
+                              std::ostream& out);
 
   std::string self_;
   bool launcher_seen_ = false;

@@ -37,6 +37,7 @@ struct TopicCounts {
   std::uint64_t recorded = 0;  // queued for the file
   std::uint64_t dropped = 0;   // refused by a full queue
   std::uint64_t lost = 0;      // reported lost by DDS before it reached us (see lost_upstream)
+  int matched_writers = 0;     // writers matched now (at close: then)
 };
 
 class Recorder {
