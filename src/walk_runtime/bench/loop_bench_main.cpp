@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -182,6 +183,19 @@ int run_driver(const std::string& self, const DriverOptions& options) {
   return 0;
 }
 
+// Secure mode (WALK_SECURITY_DIR): each relay speaks as the stack's process in its place, so that the
+// chain carries the same permissions and encryption as the stack (config/security/permissions.yaml).
+void take_identity(const std::string& role, int index) {
+  const char* dir = std::getenv("WALK_SECURITY_DIR");
+  if (dir == nullptr || *dir == '\0') return;
+  static const std::array<const char*, kLayers> kLayerIdentities{"force_layer", "bump_layer", "ankle_orientation",
+                                                                 "zmp_admittance"};
+  const char* identity = role == "layer"       ? kLayerIdentities.at(static_cast<std::size_t>(index))
+                         : role == "commander" ? "commander"
+                                               : "sim";
+  setenv("WALK_IDENTITY", identity, 1);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -205,6 +219,7 @@ int main(int argc, char** argv) {
       ->group("");
   app.add_option("--index", index, "internal: the layer's index")->group("");
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
+  take_identity(role, index);
   if (role == "layer") return run_layer(index);
   if (role == "commander") return run_commander();
   return run_driver(argv[0], options);

@@ -6,6 +6,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "walk_runtime/participant_id.hpp"
+#include "walk_runtime/security.hpp"
 
 namespace walk::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -105,6 +106,10 @@ Participant::Participant(const std::string& name, int domain_id, ParticipantKind
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod = seconds(kDiscoveryAnnouncement_s);
   // Never a port some peer may still map from a dead process (participant_id.hpp says why).
   qos.wire_protocol().participant_id = choose_participant_id(domain_id);
+  if (const auto security = security_from_env()) {
+    apply_security(*security, qos);
+    identity_ = security->identity;
+  }
   if (kind == ParticipantKind::kNode) {
     const std::string mark = kNodeParticipantMark;
     qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(mark.begin(), mark.end()));
@@ -117,6 +122,13 @@ Participant::Participant(const std::string& name, int domain_id, ParticipantKind
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw std::runtime_error(name + ": cannot create the DDS publisher/subscriber");
   }
+}
+
+// In secure mode the usual reason an endpoint is refused: the identity's permissions.
+std::string Participant::refused_hint(const char* verb) const {
+  if (identity_.empty()) return "";
+  return std::string(" (secure mode: identity ") + identity_ + "'s permissions may not let it " + verb +
+         " this topic; config/security/permissions.yaml)";
 }
 
 Participant::~Participant() {
@@ -136,14 +148,16 @@ dds::Topic* Participant::topic(const std::string& name, dds::TypeSupport type) {
 
 dds::DataWriter* Participant::create_writer(dds::Topic* topic, QosProfile profile, dds::DataWriterListener* listener) {
   dds::DataWriter* writer = publisher_->create_datawriter(topic, writer_qos(profile), listener);
-  if (writer == nullptr) throw std::runtime_error("cannot create a writer on " + topic->get_name());
+  if (writer == nullptr)
+    throw std::runtime_error("cannot create a writer on " + topic->get_name() + refused_hint("write"));
   return writer;
 }
 
 dds::DataReader* Participant::create_reader(dds::Topic* topic, QosProfile profile, dds::DataReaderListener* listener,
                                             History history) {
   dds::DataReader* reader = subscriber_->create_datareader(topic, reader_qos(profile, history), listener);
-  if (reader == nullptr) throw std::runtime_error("cannot create a reader on " + topic->get_name());
+  if (reader == nullptr)
+    throw std::runtime_error("cannot create a reader on " + topic->get_name() + refused_hint("read"));
   return reader;
 }
 

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -57,6 +58,7 @@ ProcessSpec load_process(const config::ConfigReader& item) {
   spec.restart_limit = static_cast<unsigned>(item.integer_or("restart_limit", spec.restart_limit, 0, 1000000));
   spec.autostart = item.flag_or("autostart", true);
   spec.required = item.flag_or("required", false);
+  spec.identity = item.text_or("identity", spec.name);
   if (item.has("set")) {
     const auto set = item.section("set");  // marks the key read; its content is the process's to check
     (void)set;
@@ -305,6 +307,19 @@ void start_inactive(LaunchSpec& spec, const std::string& name) {
     }
   }
   throw config::ConfigError(spec.file + ": --inactive " + name + ": no process named '" + name + "'");
+}
+
+std::vector<std::string> child_environment(const ProcessSpec& spec, char** inherited) {
+  std::vector<std::string> out;
+  bool secure = false;
+  for (char** entry = inherited; entry != nullptr && *entry != nullptr; ++entry) {
+    const std::string text(*entry);
+    if (text.rfind("WALK_IDENTITY=", 0) == 0) continue;
+    secure = secure || (text.rfind("WALK_SECURITY_DIR=", 0) == 0 && text.size() > std::strlen("WALK_SECURITY_DIR="));
+    out.push_back(text);
+  }
+  if (secure) out.push_back("WALK_IDENTITY=" + spec.identity);
+  return out;
 }
 
 std::vector<std::string> command_line(const ProcessSpec& spec) {

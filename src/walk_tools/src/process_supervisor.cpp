@@ -103,6 +103,12 @@ void ProcessSupervisor::stop_all() {
 
 void ProcessSupervisor::spawn(Managed& process) {
   const auto args = command_line(process.spec);
+  // Built before fork: the child of a threaded process should only exec.
+  const auto environment = child_environment(process.spec, environ);
+  std::vector<char*> envp;
+  envp.reserve(environment.size() + 1);
+  for (const auto& entry : environment) envp.push_back(const_cast<char*>(entry.c_str()));
+  envp.push_back(nullptr);
   int out[2] = {-1, -1}, err[2] = {-1, -1};
   if (pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0) {
     report("[launch] cannot create output pipes for " + process.spec.name + ": its output goes straight through");
@@ -135,7 +141,7 @@ void ProcessSupervisor::spawn(Managed& process) {
     argv.reserve(args.size() + 1);
     for (const auto& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
-    execvp(argv[0], argv.data());
+    execvpe(argv[0], argv.data(), envp.data());
     std::fprintf(stderr, "[launch] cannot start %s: executable '%s' not found\n", process.spec.name.c_str(), argv[0]);
     _exit(127);
   }

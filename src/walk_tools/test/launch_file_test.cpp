@@ -206,3 +206,24 @@ TEST(LaunchFile, LaunchArgsOnTheCommandLineAreNameEqualsValue) {
   EXPECT_THROW(tools::parse_launch_arg("1x=2"), config::ConfigError);
   EXPECT_THROW(tools::parse_launch_arg("a.b=2"), config::ConfigError);
 }
+
+TEST(LaunchFile, SecureModeGivesEachProcessItsIdentity) {
+  const auto spec = tools::load_launch_file(write_file("identity.yaml", R"(processes:
+  - name: sim
+    executable: walk_sim
+  - name: sim_b
+    executable: walk_sim
+    identity: sim
+)"));
+  EXPECT_EQ(spec.processes[0].identity, "sim") << "by default the process's name";
+  EXPECT_EQ(spec.processes[1].identity, "sim");
+  std::string path = "PATH=/bin", dir = "WALK_SECURITY_DIR=/certs", inherited_identity = "WALK_IDENTITY=launcher";
+  char* secure[] = {path.data(), dir.data(), inherited_identity.data(), nullptr};
+  EXPECT_EQ(tools::child_environment(spec.processes[1], secure),
+            (std::vector<std::string>{"PATH=/bin", "WALK_SECURITY_DIR=/certs", "WALK_IDENTITY=sim"}));
+  std::string empty_dir = "WALK_SECURITY_DIR=";
+  char* plain[] = {path.data(), empty_dir.data(), nullptr};
+  EXPECT_EQ(tools::child_environment(spec.processes[0], plain),
+            (std::vector<std::string>{"PATH=/bin", "WALK_SECURITY_DIR="}))
+      << "secure mode off: no identity";
+}

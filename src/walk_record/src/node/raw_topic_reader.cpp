@@ -62,7 +62,8 @@ RawTopicReader::RawTopicReader(walk::runtime::Participant& participant, dds::Sub
       on_tick_(std::move(on_tick)) {
   dds::Topic* dds_topic = participant.topic(topic_, raw_type_support(topic.type_name));
   reader_ = subscriber_->create_datareader(dds_topic, recorder_qos(topic), this);
-  if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_);
+  if (reader_ == nullptr)
+    throw std::runtime_error("cannot create a reader on " + topic_ + participant.refused_hint("read"));
 }
 
 RawTopicReader::~RawTopicReader() {

@@ -43,7 +43,8 @@ RawTopicWriter::RawTopicWriter(walk::runtime::Participant& participant, dds::Pub
     : publisher_(publisher), topic_(topic) {
   dds::Topic* dds_topic = participant.topic(topic, raw_type_support(type_name));
   writer_ = publisher_->create_datawriter(dds_topic, player_qos(profile), this);
-  if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic);
+  if (writer_ == nullptr)
+    throw std::runtime_error("cannot create a writer on " + topic + participant.refused_hint("write"));
 }
 
 RawTopicWriter::~RawTopicWriter() {

@@ -48,8 +48,11 @@ class Participant {
   void delete_writer(eprosima::fastdds::dds::DataWriter* writer);
   void delete_reader(eprosima::fastdds::dds::DataReader* reader);
   eprosima::fastdds::dds::DomainParticipant* raw() { return participant_; }
+  // For an endpoint DDS refused: in secure mode, " (secure mode: identity X's permissions ...)", else "".
+  std::string refused_hint(const char* verb) const;
 
  private:
+  std::string identity_;  // secure mode's identity (walk_runtime/security.hpp), "" otherwise
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -15,6 +15,7 @@
 //       restart_limit: 10     # give up after this many such quick failures in a row (0 = no limit)
 //       autostart: true       # false: listed, started only by `walkctl start NAME`
 //       required: false       # true: the run ends when it exits for good
+//       identity: sim         # secure mode (WALK_SECURITY_DIR): the identity it speaks as; default its name
 //
 // Args (as ROS 2 launch's `arg` and `$(var NAME)`): `$(var NAME)` is replaced in every string value of
 // the file (not in keys, not in the defaults under args:) by the arg's value: from `--arg NAME=VALUE`,
@@ -46,6 +47,7 @@ struct ProcessSpec {
   unsigned restart_limit = 10;  // quick failures in a row before the launcher gives up; 0 = no limit
   bool autostart = true;
   bool required = false;
+  std::string identity;  // secure mode's identity (walk_runtime/security.hpp): WALK_IDENTITY of the process
 };
 
 struct LaunchSpec {
@@ -75,5 +77,9 @@ void start_inactive(LaunchSpec& spec, const std::string& name);
 
 // argv for a process: executable, --name, --config, each --set, then args.
 std::vector<std::string> command_line(const ProcessSpec& spec);
+
+// The environment for a process ("NAME=VALUE" each): `inherited`, and in secure mode (WALK_SECURITY_DIR
+// set and not empty) WALK_IDENTITY = the process's identity in place of any inherited one.
+std::vector<std::string> child_environment(const ProcessSpec& spec, char** inherited);
 
 }  // namespace walk::tools

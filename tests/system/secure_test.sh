@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Issue 15 item 2, secure mode through the real processes (docs/deployment.md): scripts/make-certs, then
+# 1. the whole stack (walk_full.yaml, lockstep, recorded) walks its 10 steps with every topic secured;
+# 2. the same stack standing in real time, while
+#    - a participant without a certificate sees no node and cannot disable a layer;
+#    - the operator identity sees every node and may disable one;
+#    - an identity with the wrong permissions (a layer's) cannot send a node request or write joint
+#      commands: DDS refuses the writer;
+#    - a joint-command writer without a certificate is never matched by the simulator.
+source "$(dirname "$0")/lib.sh"
+dir=$(mktemp -d)
+log="$dir/launch.log"
+check "make the certificates" scripts/make-certs "$dir/sec"
+export WALK_SECURITY_DIR="$dir/sec"
+unset WALK_IDENTITY
+
+walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/walk.mcap" --set recorder.overwrite=true \
+  --duration 600 >"$log" 2>&1
+check "secured: the walk ran to the simulator's end time" grep -q "sim exited with code 0" "$log"
+check "secured: the recording is complete" grep -q "(0 dropped, 0 lost upstream)" "$log"
+check "export the recording" walk_export "$dir/walk.mcap" "$dir/csv"
+python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.03 || fail "secured walk checks (numbers above)"
+# Lockstep is deterministic: security must not change one joint command.
+env -u WALK_SECURITY_DIR walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/plain.mcap" \
+  --set recorder.overwrite=true --duration 600 >"$dir/plain.log" 2>&1
+check "export the unsecured recording" walk_export "$dir/plain.mcap" "$dir/plain"
+commands() { cut -d, -f3- "$1/walk.commander.joint_command.csv"; }
+check "secured and unsecured runs command the same joints, tick for tick" \
+  cmp -s <(commands "$dir/csv") <(commands "$dir/plain")
+
+log="$dir/standing.log"
+walk_launch config/launch/walk_full.yaml --set sim.timing=realtime --set planner.auto_start_s=-1 \
+  --set sim.max_sim_time_s=120 --set commander.correction_deadline_s=0.003 \
+  --set recorder.output="$dir/standing.mcap" --set recorder.overwrite=true --duration 120 >"$log" 2>&1 &
+launcher=$!
+trap 'kill -INT $launcher 2>/dev/null; wait $launcher 2>/dev/null; rm -rf "$dir"' EXIT
+operator() { WALK_IDENTITY=operator "$@"; }
+check "the operator sees every node" eventually "operator walkctl list | grep -qE '^zmp_admittance +active'" 60
+plain=$(env -u WALK_SECURITY_DIR walkctl list 2>&1)
+check "without a certificate no node is seen" test "$(grep -cE ' (active|inactive) ' <<<"$plain")" -eq 0
+check "without a certificate a layer cannot be disabled" \
+  bash -c '! env -u WALK_SECURITY_DIR walkctl disable force_layer >/dev/null 2>&1'
+refused=$(WALK_IDENTITY=bump_layer walkctl disable force_layer 2>&1)
+check "a layer's identity may not send node requests" test $? -ne 0
+check "... and says why" contains "$refused" "identity bump_layer's permissions"
+played=$(WALK_IDENTITY=bump_layer walk_play "$dir/walk.mcap" --topics walk/commander/joint_command 2>&1)
+check "a layer's identity may not write joint commands" test $? -ne 0
+check "... DDS refuses the writer" contains "$played" "cannot create a writer on walk/commander/joint_command"
+env -u WALK_SECURITY_DIR walk_play "$dir/walk.mcap" --topics walk/commander/joint_command --rate 0.2 \
+  >"$dir/play.log" 2>&1 &
+player=$!
+sleep 3
+writers=$(operator walkctl topic info walk/commander/joint_command)
+unsecured=$(env -u WALK_SECURITY_DIR walkctl topic info walk/commander/joint_command)
+kill $player 2>/dev/null
+check "the unauthenticated player does write joint commands (an unsecured tool sees it)" \
+  contains "$unsecured" "walk_play"
+check "... but the secured domain never matches it: the commander is the only writer" \
+  contains "$writers" "Writers: 1"
+check "the operator may disable a layer" operator walkctl disable force_layer
+check "... and it is inactive" eventually "operator walkctl list | grep -qE '^force_layer +inactive'" 10
+echo "secure mode test passed"
