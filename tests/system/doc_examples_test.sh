@@ -22,6 +22,7 @@ declare -A skip=(
   ["scripts/courses --courses 5 --configs all_on,ankle_orientation_off --set ankle_orientation.kr=3"]="10 walks after a build, minutes (courses_campaign runs a small campaign)"
   ["scripts/loop_bench"]="three rates x two real-time runs, about 2 minutes (loop_bench runs its --short mode)"
   ["walk_viewer --config config/sim/sim.yaml"]="needs a display"
+  ["WALK_SECURITY_DIR=runs/certs scripts/launch config/launch/walk_full.yaml"]="a whole secured walk (the secure test runs it)"
 )
 # Placeholders and fixed paths, replaced by real values (paths into this test's folder).
 declare -A value=(
@@ -29,6 +30,7 @@ declare -A value=(
   ["/tmp/course.yaml"]="$tmp/course.yaml"
   ["my_bump.yaml"]="$tmp/my_bump.yaml"
   ["runs/x"]="$tmp/x"
+  ["runs/certs"]="$tmp/certs"
 )
 # Arguments added to a launch example: short runs, recordings into this test's folder.
 stack="scripts/launch config/launch/walk_full.yaml"
@@ -41,6 +43,7 @@ declare -A extra=(
 declare -A expect=(
   ["walk_launch --check config/launch/walk_full.yaml"]="^ok: commander "
   ["walkctl list"]="^bump_layer +active"
+  ["scripts/make-certs runs/certs"]="^make-certs: 11 identities"
   ["walkctl disable bump_layer"]="state inactive"
   ["walkctl enable bump_layer"]="state active"
   ["walkctl set bump_layer kp 10"]="set kp"
