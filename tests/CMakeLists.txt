@@ -37,6 +37,7 @@ walk_system_test(limits limits_test.sh 57)
 walk_system_test(planner_loss safe_stop_test.sh 58 planner)
 walk_system_test(commander_loss safe_stop_test.sh 59 commander)
 walk_system_test(secure secure_test.sh 66)
+walk_system_test(two_hosts two_hosts_test.sh 67)
 set_tests_properties(foxglove_recording PROPERTIES SKIP_RETURN_CODE 77)
 # The libFuzzer targets of tests/fuzz, a fixed seeded number of runs each (scripts/fuzz runs them longer); skips
 # without clang's fuzzer runtime.

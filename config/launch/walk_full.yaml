@@ -1,6 +1,9 @@
-# The paper's whole architecture: simulator, planner, the four feedback layers, commander. The run
+# The paper's whole architecture: simulator, planner, the four feedback layers, commander
+# (config/launch/robot_host.yaml), here in lockstep, with the recorder and the state publisher. The run
 # ends when the simulator reaches max_sim_time_s. Switch layers live with walkctl enable/disable NAME.
 # Every topic is recorded to runs/ (MCAP: open it in Foxglove or PlotJuggler; walk_export for CSV).
+args: {timing: lockstep, correction_deadline_s: 0.5}
+include: [robot_host.yaml]
 processes:
   - name: recorder
     executable: walk_record
@@ -8,31 +11,3 @@ processes:
   - name: state_publisher   # the frame trees for Foxglove's 3D panel (walk/tf/*)
     executable: walk_state_publisher
     restart: on_failure
-  - name: sim
-    executable: walk_sim
-    config: config/sim/sim.yaml
-    set: {max_sim_time_s: 16}
-    required: true
-  - name: planner
-    executable: walk_planner
-    config: config/gait/walk_1kmh.yaml
-  - name: force_layer
-    executable: walk_force_layer
-    config: config/control/force_layer.yaml
-    restart: on_failure
-  - name: bump_layer
-    executable: walk_bump_layer
-    config: config/control/bump_layer.yaml
-    restart: on_failure
-  - name: ankle_orientation
-    executable: walk_ankle_orientation
-    config: config/control/ankle_orientation.yaml
-    restart: on_failure
-  - name: zmp_admittance
-    executable: walk_zmp_admittance
-    config: config/control/zmp_admittance.yaml
-    restart: on_failure
-  - name: commander
-    executable: walk_commander
-    config: config/control/commander.yaml
-    restart: on_failure  # a restarted commander holds the robot in double support (safe stop), it does not rejoin the walk

@@ -16,7 +16,7 @@ endif()
 walk_add_library(walk_runtime
   src/participant.cpp src/event_loop.cpp src/parameters.cpp src/node.cpp src/node_args.cpp
   src/shm_hygiene.cpp src/input_checks.cpp src/controller_node.cpp src/node_main.cpp src/roll_call.cpp src/participant_id.cpp src/command_line.cpp src/fault_report.cpp
-  src/security.cpp
+  src/security.cpp src/transport.cpp
   DEPS walk_interfaces::walk_interfaces walk_config::walk_config Threads::Threads CLI11::CLI11)
 target_compile_definitions(walk_runtime PRIVATE WALK_VERSION="${WALK_VERSION}")
 # Fast DDS's WriterProxy::get_thread_id() answered from a per-thread cache (src/fastdds_thread_id.cpp

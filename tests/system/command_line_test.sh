@@ -43,11 +43,22 @@ check "walkctl set refuses a value that is not finite" eval '[ $rc -eq 2 ] && co
 # joins DDS: with an impossible domain id, any participant would fail the check.
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# process_count FILE: the processes of a launch file and of the files it includes (relative to it).
+process_count() {
+  python3 - "$1" <<'PY'
+import os, sys, yaml
+def count(path):
+    spec = yaml.safe_load(open(path)) or {}
+    here = os.path.dirname(path)
+    return len(spec.get("processes") or []) + sum(count(os.path.join(here, f)) for f in spec.get("include") or [])
+print(count(sys.argv[1]))
+PY
+}
 for file in config/launch/*.yaml; do
   out=$(WALK_DOMAIN_ID=999 walk_launch --check "$file" 2>&1); rc=$?
   check "walk_launch --check $file exits 0 without DDS" eval '[ $rc -eq 0 ] || { echo "$out"; false; }'
-  check "walk_launch --check $file: one ok line per process" \
-    test "$(grep -c '^ok: ' <<<"$out")" -eq "$(grep -c '^  - name:' "$file")"
+  check "walk_launch --check $file: one ok line per process (its own and its includes')" \
+    test "$(grep -c '^ok: ' <<<"$out")" -eq "$(process_count "$file")"
 done
 { cat config/control/bump_layer.yaml; echo "kp_per_s: 10"; } >"$tmp/bump.yaml"
 cat >"$tmp/broken.launch.yaml" <<END

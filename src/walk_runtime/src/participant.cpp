@@ -7,6 +7,7 @@
 
 #include "walk_runtime/participant_id.hpp"
 #include "walk_runtime/security.hpp"
+#include "walk_runtime/transport.hpp"
 
 namespace walk::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -106,6 +107,7 @@ Participant::Participant(const std::string& name, int domain_id, ParticipantKind
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod = seconds(kDiscoveryAnnouncement_s);
   // Never a port some peer may still map from a dead process (participant_id.hpp says why).
   qos.wire_protocol().participant_id = choose_participant_id(domain_id);
+  apply_transport_from_env(qos);
   if (const auto security = security_from_env()) {
     apply_security(*security, qos);
     identity_ = security->identity;
