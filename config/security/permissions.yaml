@@ -35,3 +35,6 @@ identities:
   operator:            # walkctl, the viewer: the only identity that may send node requests and walk commands
     publish: [walk/node/request, walk/planner/command]
     subscribe: ["walk/*"]
+  discovery_server:    # walk_discovery_server, of two hosts (docs/deployment.md): no topic of its own
+    publish: []
+    subscribe: []

@@ -11,6 +11,8 @@ walk_add_library(walk_tools src/launch_file.cpp src/process_supervisor.cpp src/t
 walk_add_executable(walk_launch src/walk_launch_main.cpp DEPS walk_tools)
 # walkctl echo prints every type with the field walker, which the library does not need.
 walk_add_executable(walkctl src/walkctl_main.cpp DEPS walk_tools walk_fields::walk_fields)
+# The discovery server of two hosts (docs/deployment.md).
+walk_add_executable(walk_discovery_server src/discovery_server_main.cpp DEPS walk_tools)
 walk_add_executable(walk_echo_node test/echo_node_main.cpp DEPS walk_tools)
 # A writer with the right types and wrong values or timing (tests/system/limits_test.sh).
 walk_add_executable(walk_rogue_writer test/rogue_writer_main.cpp DEPS walk_tools)

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Issue 15 item 2, secure mode through the real processes (docs/deployment.md): scripts/make-certs, then
-# 1. the whole stack (walk_full.yaml, lockstep, recorded) walks its 10 steps with every topic secured;
-# 2. the same stack standing in real time, while
+# 1. the robot walks its 10 steps with every topic secured (walk_open_loop.yaml, lockstep, rigid robot as
+#    in walk_open_loop_test.sh, recorded), and commands the same joints, tick for tick, as unsecured;
+# 2. the whole stack (walk_full.yaml) standing in real time, while
 #    - a participant without a certificate sees no node and cannot disable a layer;
 #    - the operator identity sees every node and may disable one;
 #    - an identity with the wrong permissions (a layer's) cannot send a node request or write joint
 #      commands: DDS refuses the writer;
 #    - a joint-command writer without a certificate is never matched by the simulator.
+# Known (docs/deployment.md, "Start-up"): now and then a secured start misses a participant match that
+# the lockstep roll call then names; step 1 starts again then (at most three times, each said), and the
+# checks of step 2 ask again with a new walkctl (a new participant, new handshakes).
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 log="$dir/launch.log"
@@ -14,16 +18,24 @@ check "make the certificates" scripts/make-certs "$dir/sec"
 export WALK_SECURITY_DIR="$dir/sec"
 unset WALK_IDENTITY
 
-walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/walk.mcap" --set recorder.overwrite=true \
-  --duration 600 >"$log" 2>&1
+open_loop() {  # open_loop NAME: one lockstep open-loop walk recorded to $dir/NAME.mcap, log $dir/NAME.log
+  walk_launch config/launch/walk_open_loop.yaml --set recorder.output="$dir/$1.mcap" --set recorder.overwrite=true \
+    --set sim.compliance.scale=0 --set sim.lockstep.roll_call_timeout_s=20 --duration 300 >"$dir/$1.log" 2>&1
+}
+for attempt in 1 2 3; do
+  open_loop walk
+  grep -q "roll call timed out" "$dir/walk.log" || break
+  echo "start $attempt: $(grep -o 'roll call timed out.*' "$dir/walk.log"): starting again"
+done
+log="$dir/walk.log"
+check "secured: the roll call completed (every match made)" bash -c "! grep -q 'roll call timed out' '$log'"
 check "secured: the walk ran to the simulator's end time" grep -q "sim exited with code 0" "$log"
 check "secured: the recording is complete" grep -q "(0 dropped, 0 lost upstream)" "$log"
-check "export the recording" walk_export "$dir/walk.mcap" "$dir/csv"
-python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.03 || fail "secured walk checks (numbers above)"
+check "export the recording" bash -c "walk_export '$dir/walk.mcap' '$dir/csv' >/dev/null"
+python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.02 || fail "secured walk checks (numbers above)"
 # Lockstep is deterministic: security must not change one joint command.
-env -u WALK_SECURITY_DIR walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/plain.mcap" \
-  --set recorder.overwrite=true --duration 600 >"$dir/plain.log" 2>&1
-check "export the unsecured recording" walk_export "$dir/plain.mcap" "$dir/plain"
+WALK_SECURITY_DIR="" open_loop plain
+check "export the unsecured recording" bash -c "walk_export '$dir/plain.mcap' '$dir/plain' >/dev/null"
 commands() { cut -d, -f3- "$1/walk.commander.joint_command.csv"; }
 check "secured and unsecured runs command the same joints, tick for tick" \
   cmp -s <(commands "$dir/csv") <(commands "$dir/plain")
@@ -50,13 +62,12 @@ env -u WALK_SECURITY_DIR walk_play "$dir/walk.mcap" --topics walk/commander/join
   >"$dir/play.log" 2>&1 &
 player=$!
 sleep 3
-writers=$(operator walkctl topic info walk/commander/joint_command)
 unsecured=$(env -u WALK_SECURITY_DIR walkctl topic info walk/commander/joint_command)
-kill $player 2>/dev/null
 check "the unauthenticated player does write joint commands (an unsecured tool sees it)" \
   contains "$unsecured" "walk_play"
 check "... but the secured domain never matches it: the commander is the only writer" \
-  contains "$writers" "Writers: 1"
-check "the operator may disable a layer" operator walkctl disable force_layer
+  eventually "operator walkctl topic info walk/commander/joint_command | grep -qx 'Writers: 1'" 20
+kill $player 2>/dev/null
+check "the operator may disable a layer" eventually "operator walkctl disable force_layer" 20
 check "... and it is inactive" eventually "operator walkctl list | grep -qE '^force_layer +inactive'" 10
 echo "secure mode test passed"

@@ -29,7 +29,7 @@ variant() {
   local name=$1 server_ip=$2 fault=$3 robot=$4 operator=$5 out="$dir/$1"
   mkdir -p "$out"
   export ROS_DISCOVERY_SERVER="$server_ip:$port"
-  $robot fast-discovery-server -i 0 -l "$server_ip" -p "$port" >"$out/server.log" 2>&1 &
+  $robot walk_discovery_server --address "$server_ip" --port "$port" >"$out/server.log" 2>&1 &
   pids+=($!)
   log="$out/robot.log"
   $robot walk_launch config/launch/robot_host.yaml --set sim.max_sim_time_s=20 --duration 90 >"$log" 2>&1 &
