@@ -17,6 +17,8 @@ std::string registered_name() {
 // one its type support registers with DDS (the recorder and the player subscribe by that name).
 TEST(Interfaces, EveryRowNamesItsRegisteredTypeAndDelivery) {
   std::size_t rows = 0;
+// The table's row macro: its arguments are a member name, a type and an enumerator, not expressions.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define WALK_CHECK_ROW(id, topic_name, Type, how)                         \
   {                                                                       \
     const auto* info = walk::topics::find(walk::topics::id.name);         \
@@ -25,6 +27,7 @@ TEST(Interfaces, EveryRowNamesItsRegisteredTypeAndDelivery) {
     EXPECT_EQ(info->delivery, walk::topics::Delivery::how) << topic_name; \
     ++rows;                                                               \
   }
+  // NOLINTEND(bugprone-macro-parentheses)
   WALK_TOPIC_TABLE(WALK_CHECK_ROW)
 #undef WALK_CHECK_ROW
   EXPECT_EQ(rows, walk::topics::all().size());

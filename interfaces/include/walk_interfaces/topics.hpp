@@ -87,6 +87,7 @@ struct TopicInfo {
   Delivery delivery;
 };
 
+// NOLINTNEXTLINE(bugprone-macro-parentheses): a term of the sum 0 +1 +1 ..., not an expression alone
 #define WALK_TOPIC_COUNT(id, topic_name, Type, how) +1
 inline constexpr std::size_t kTopicCount = 0 WALK_TOPIC_TABLE(WALK_TOPIC_COUNT);
 #undef WALK_TOPIC_COUNT

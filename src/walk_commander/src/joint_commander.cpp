@@ -65,7 +65,7 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
 
   // A leg at a joint limit or out of reach still gets the IK's best joints (the limiter clamps them to
   // the limits and rate-limits them): freezing every joint on one limit would be worse. Reported.
-  const bool placement_ok = placed.status == walk_kinematics::PlacementStatus::ok;
+  const bool placement_ok = placed.status == walk_kinematics::PlacementStatus::kOk;
   if (placed.q.allFinite()) {
     for (std::size_t j = 0; j < last_solution_.size(); ++j) last_solution_[j] = placed.q(static_cast<Eigen::Index>(j));
     has_solution_ = true;

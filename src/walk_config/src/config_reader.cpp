@@ -42,8 +42,8 @@ ConfigReader ConfigReader::load(const std::string& path, const std::vector<Overr
   return ConfigReader(root, path);
 }
 
-ConfigReader::ConfigReader(YAML::Node node, std::string file, std::string key_path)
-    : node_(std::move(node)),
+ConfigReader::ConfigReader(const YAML::Node& node, std::string file, std::string key_path)
+    : node_(node),
       file_(std::move(file)),
       key_path_(std::move(key_path)),
       read_keys_(std::make_shared<std::set<std::string>>()) {}
@@ -129,7 +129,7 @@ std::string ConfigReader::text_or(const std::string& key, const std::string& fal
 }
 
 std::string ConfigReader::choice(const std::string& key, const std::vector<std::string>& choices) const {
-  const std::string value = text(key);
+  std::string value = text(key);
   for (const auto& c : choices) {
     if (c == value) return value;
   }

@@ -96,12 +96,10 @@ CornerFault BumpCornerMonitor::judge(std::size_t c, const BumpReading& raw, cons
     jitter_m_[c] +=
         std::min(1.0, dt_s / config_.jitter_tau_s) * (std::min(curvature_m_[c], kMaxCurvatureM) - jitter_m_[c]);
   const bool unchanged = !usable[c] || raw.compression_m[c] == last_m_[c];  // a dropped tick proves nothing
-  if (!unchanged) {
-    confirm_s_[c] = 0.0;
-  } else if (usable[c] && others_disagree_since_change(c, raw, usable)) {
+  if (unchanged && usable[c] && others_disagree_since_change(c, raw, usable)) {
     confirm_s_[c] += dt_s;
-  } else if (confirm_s_[c] < config_.frozen_confirm_s) {
-    confirm_s_[c] = 0.0;  // a verdict stands until the corner itself changes
+  } else if (!unchanged || confirm_s_[c] < config_.frozen_confirm_s) {
+    confirm_s_[c] = 0.0;  // once confirmed, a verdict stands until the corner itself changes
   }
 
   const CornerFault was = fault_[c];

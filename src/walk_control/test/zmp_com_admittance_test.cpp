@@ -9,7 +9,8 @@ namespace {
 
 constexpr double kDt = 0.005;
 
-ZmpComInput measured(Eigen::Vector2d zmp_error_measured_minus_desired, Eigen::Vector2d com_measured_minus_desired) {
+ZmpComInput measured(const Eigen::Vector2d& zmp_error_measured_minus_desired,
+                     const Eigen::Vector2d& com_measured_minus_desired) {
   ZmpComInput in;
   in.desired_zmp_xy = Eigen::Vector2d(0.1, 0.02);
   in.measured_zmp_xy = in.desired_zmp_xy + zmp_error_measured_minus_desired;

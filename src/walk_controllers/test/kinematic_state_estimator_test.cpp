@@ -28,7 +28,7 @@ walk_kinematics::PlacementOutput stance(const Eigen::Matrix3d& pelvis_rotation, 
 TEST(KinematicStateEstimator, RecoversComAndFeetOfAKnownStance) {
   const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const auto truth = stance(tilt, 0.1);
-  ASSERT_EQ(truth.status, walk_kinematics::PlacementStatus::ok);
+  ASSERT_EQ(truth.status, walk_kinematics::PlacementStatus::kOk);
   KinematicStateEstimator estimator(model());
   KinematicInput in;
   in.q_rad = truth.q;

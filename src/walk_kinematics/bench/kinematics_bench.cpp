@@ -15,7 +15,7 @@ const RobotModel& model() {
 }
 
 /// A mid-stance configuration: knees bent, some yaw/roll so no branch is trivial.
-JointVector standingPose() {
+JointVector standing_pose() {
   JointVector q;
   q << 0.05, -0.08, -0.45, 0.9, -0.42, 0.07, -0.03, 0.06, -0.40, 0.8, -0.38, -0.05;
   return q;
@@ -23,7 +23,7 @@ JointVector standingPose() {
 
 void BM_LegIkBothLegs(benchmark::State& state) {
   const LegIk ik(model());
-  const JointVector q = standingPose();
+  const JointVector q = standing_pose();
   const Eigen::Isometry3d right = ankle_in_pelvis(model().leg_chain(Foot::kRight), q.head<6>());
   const Eigen::Isometry3d left = ankle_in_pelvis(model().leg_chain(Foot::kLeft), q.tail<6>());
   for (auto _ : state) {
@@ -35,7 +35,7 @@ BENCHMARK(BM_LegIkBothLegs)->Unit(benchmark::kMicrosecond);
 
 void BM_ForwardKinematicsAndCom(benchmark::State& state) {
   ForwardKinematics fk(model());
-  const JointVector q = standingPose();
+  const JointVector q = standing_pose();
   Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
   pelvis.translation() << 0.1, 0.02, 0.70;
   for (auto _ : state) {
@@ -45,7 +45,7 @@ void BM_ForwardKinematicsAndCom(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardKinematicsAndCom)->Unit(benchmark::kMicrosecond);
 
-PlacementInput walkingInput() {
+PlacementInput walking_input() {
   PlacementInput input;
   input.com_in_world << 0.08, 0.03, 0.68;
   input.right_ankle_in_world.translation() << 0.0, -0.0975, 0.055;
@@ -55,7 +55,7 @@ PlacementInput walkingInput() {
 
 void BM_WholeBodyPlacementCold(benchmark::State& state) {
   WholeBodyPlacement placement(model());
-  const PlacementInput input = walkingInput();
+  const PlacementInput input = walking_input();
   for (auto _ : state) {
     placement.reset();
     benchmark::DoNotOptimize(placement.solve(input));
@@ -66,7 +66,7 @@ BENCHMARK(BM_WholeBodyPlacementCold)->Unit(benchmark::kMicrosecond);
 void BM_WholeBodyPlacementWarm(benchmark::State& state) {
   // Successive ticks: the CoM moves 1 mm per call, the warm start is the previous solution's offset.
   WholeBodyPlacement placement(model());
-  PlacementInput input = walkingInput();
+  PlacementInput input = walking_input();
   double dx = 0.001;
   for (auto _ : state) {
     input.com_in_world.x() += dx;

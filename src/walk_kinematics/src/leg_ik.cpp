@@ -34,17 +34,17 @@ LegIk::LegIk(const RobotModel& model, const Options& options) : options_(options
     LegData& data = legs_[index(leg)];
     data.chain = model.leg_chain(leg);
     // Ideal geometry: the hip axes meet at the sum of the yaw, roll and pitch joint offsets.
-    data.hip_in_pelvis = data.chain.parent_T_joint[hip_yaw].translation() +
-                         data.chain.parent_T_joint[hip_roll].translation() +
-                         data.chain.parent_T_joint[hip_pitch].translation();
+    data.hip_in_pelvis = data.chain.parent_T_joint[kHipYaw].translation() +
+                         data.chain.parent_T_joint[kHipRoll].translation() +
+                         data.chain.parent_T_joint[kHipPitch].translation();
     for (int k = 0; k < kLegJointCount; ++k) {
       const JointLimits& limits = model.joint_limits(first_joint_of(leg) + k);
       data.lower_rad[static_cast<std::size_t>(k)] = limits.lower_rad;
       data.upper_rad[static_cast<std::size_t>(k)] = limits.upper_rad;
     }
   }
-  thigh_m_ = legs_[0].chain.parent_T_joint[knee].translation().norm();
-  shank_m_ = legs_[0].chain.parent_T_joint[ankle_pitch].translation().norm();
+  thigh_m_ = legs_[0].chain.parent_T_joint[kKnee].translation().norm();
+  shank_m_ = legs_[0].chain.parent_T_joint[kAnklePitch].translation().norm();
 }
 
 LegIkResult LegIk::solve(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis) const {
@@ -55,7 +55,7 @@ LegIkResult LegIk::solve(Foot leg, const Eigen::Isometry3d& ankle_in_pelvis) con
   if (!reachable) {
     Vector6d error;
     measure_residual(data.chain, ankle_in_pelvis, result, error);
-    result.status = LegIkStatus::unreachable;
+    result.status = LegIkStatus::kUnreachable;
     return result;
   }
   refine_with_newton(data, ankle_in_pelvis, result);
@@ -75,16 +75,16 @@ LegJointVector LegIk::analytic_solution(const LegData& leg, const Eigen::Isometr
   const double cos_inner = std::clamp((a * a + b * b - distance * distance) / (2.0 * a * b), -1.0, 1.0);
 
   LegJointVector q;
-  q(knee) = kPi - std::acos(cos_inner);
-  q(ankle_roll) = std::atan2(hip_in_ankle.y(), hip_in_ankle.z());
-  q(ankle_pitch) = std::atan2(-a * std::sin(q(knee)), a * std::cos(q(knee)) + b) -
+  q(kKnee) = kPi - std::acos(cos_inner);
+  q(kAnkleRoll) = std::atan2(hip_in_ankle.y(), hip_in_ankle.z());
+  q(kAnklePitch) = std::atan2(-a * std::sin(q(kKnee)), a * std::cos(q(kKnee)) + b) -
                    std::atan2(hip_in_ankle.x(), std::hypot(hip_in_ankle.y(), hip_in_ankle.z()));
-  const Eigen::Matrix3d hip_rotation = rotation * rotation_about(Eigen::Vector3d::UnitX(), -q(ankle_roll)) *
-                                       rotation_about(Eigen::Vector3d::UnitY(), -(q(knee) + q(ankle_pitch)));
+  const Eigen::Matrix3d hip_rotation = rotation * rotation_about(Eigen::Vector3d::UnitX(), -q(kAnkleRoll)) *
+                                       rotation_about(Eigen::Vector3d::UnitY(), -(q(kKnee) + q(kAnklePitch)));
   // hip_rotation = Rz(yaw) Rx(roll) Ry(pitch)
-  q(hip_roll) = std::asin(std::clamp(hip_rotation(2, 1), -1.0, 1.0));
-  q(hip_yaw) = std::atan2(-hip_rotation(0, 1), hip_rotation(1, 1));
-  q(hip_pitch) = std::atan2(-hip_rotation(2, 0), hip_rotation(2, 2));
+  q(kHipRoll) = std::asin(std::clamp(hip_rotation(2, 1), -1.0, 1.0));
+  q(kHipYaw) = std::atan2(-hip_rotation(0, 1), hip_rotation(1, 1));
+  q(kHipPitch) = std::atan2(-hip_rotation(2, 0), hip_rotation(2, 2));
   return q;
 }
 
@@ -110,12 +110,12 @@ void LegIk::check_limits(const LegData& leg, LegIkResult& result) const {
     const auto i = static_cast<std::size_t>(k);
     if (result.q(k) < leg.lower_rad[i] - options_.limit_tolerance_rad ||
         result.q(k) > leg.upper_rad[i] + options_.limit_tolerance_rad) {
-      result.status = LegIkStatus::joint_limit;
+      result.status = LegIkStatus::kJointLimit;
       result.joint = k;
       return;
     }
   }
-  result.status = LegIkStatus::ok;
+  result.status = LegIkStatus::kOk;
 }
 
 }  // namespace walk_kinematics

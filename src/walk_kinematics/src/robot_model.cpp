@@ -174,12 +174,14 @@ class RobotModelBuilder {
     for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
       LegChain& chain = model.leg_chains_[index(leg)];
       for (int k = 0; k < kLegJointCount; ++k) {
-        const int f = model.joint_child_frame_[static_cast<std::size_t>(first_joint_of(leg) + k)];
+        const int f =
+            model.joint_child_frame_[static_cast<std::size_t>(first_joint_of(leg)) + static_cast<std::size_t>(k)];
         chain.parent_T_joint[static_cast<std::size_t>(k)] = model.frames_[static_cast<std::size_t>(f)].parent_T_joint;
         chain.axis_in_joint[static_cast<std::size_t>(k)] = model.frames_[static_cast<std::size_t>(f)].axis_in_joint;
       }
       model.foot_frame_[index(leg)] =
-          model.joint_child_frame_[static_cast<std::size_t>(first_joint_of(leg) + ankle_roll)];
+          model
+              .joint_child_frame_[static_cast<std::size_t>(first_joint_of(leg)) + static_cast<std::size_t>(kAnkleRoll)];
     }
   }
 };

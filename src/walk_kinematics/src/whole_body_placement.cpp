@@ -82,13 +82,13 @@ PlacementOutput WholeBodyPlacement::solve(const PlacementInput& input) {
     ++output.iterations;
   }
   output.com_error_m = error.norm();
-  const bool legs_ok = output.right_leg.status == LegIkStatus::ok && output.left_leg.status == LegIkStatus::ok;
+  const bool legs_ok = output.right_leg.status == LegIkStatus::kOk && output.left_leg.status == LegIkStatus::kOk;
   if (!legs_ok) {
-    output.status = PlacementStatus::leg_ik_failed;
+    output.status = PlacementStatus::kLegIkFailed;
   } else if (output.com_error_m >= options_.tolerance_m) {
-    output.status = PlacementStatus::not_converged;
+    output.status = PlacementStatus::kNotConverged;
   } else {
-    output.status = PlacementStatus::ok;
+    output.status = PlacementStatus::kOk;
     pelvis_minus_com_in_pelvis_ = rotation.transpose() * (pelvis - input.com_in_world);
   }
   return output;

@@ -9,60 +9,60 @@
 namespace walk_kinematics {
 namespace {
 
-using test::surenaModel;
+using test::surena_model;
 
 constexpr double kTolM = 1e-12;
 constexpr double kHalfPi = 1.57079632679489661923;
 
 class ForwardKinematicsTest : public ::testing::Test {
  protected:
-  Eigen::Vector3d positionOf(const std::string& frame) const {
-    return fk_.world_pose(surenaModel().require_frame(frame)).translation();
+  Eigen::Vector3d position_of(const std::string& frame) const {
+    return fk_.world_pose(surena_model().require_frame(frame)).translation();
   }
-  Eigen::Matrix3d rotationOf(const std::string& frame) const {
-    return fk_.world_pose(surenaModel().require_frame(frame)).linear();
+  Eigen::Matrix3d rotation_of(const std::string& frame) const {
+    return fk_.world_pose(surena_model().require_frame(frame)).linear();
   }
-  ForwardKinematics fk_{surenaModel()};
+  ForwardKinematics fk_{surena_model()};
   JointVector q_ = JointVector::Zero();
 };
 
 TEST_F(ForwardKinematicsTest, ZeroPoseStraightLegs) {
   fk_.update(Eigen::Isometry3d::Identity(), q_);
-  EXPECT_TRUE(positionOf("r_foot").isApprox(Eigen::Vector3d(0, -0.0975, -0.71), kTolM));
-  EXPECT_TRUE(positionOf("r_ft").isApprox(Eigen::Vector3d(0, -0.0975, -0.71), kTolM));
-  EXPECT_TRUE(positionOf("l_sole").isApprox(Eigen::Vector3d(0, 0.0975, -0.765), kTolM));
-  EXPECT_TRUE(positionOf("r_bump_A").isApprox(Eigen::Vector3d(0.165, -0.0225, -0.765), kTolM));
-  EXPECT_TRUE(positionOf("l_bump_C").isApprox(Eigen::Vector3d(-0.085, 0.0225, -0.765), kTolM));
-  EXPECT_TRUE(positionOf("l_hip_yaw_link").isApprox(Eigen::Vector3d(0, 0.0975, 0.11), kTolM));
-  EXPECT_LT(positionOf("imu").norm(), kTolM);
-  EXPECT_TRUE(rotationOf("l_foot").isIdentity(kTolM));
+  EXPECT_TRUE(position_of("r_foot").isApprox(Eigen::Vector3d(0, -0.0975, -0.71), kTolM));
+  EXPECT_TRUE(position_of("r_ft").isApprox(Eigen::Vector3d(0, -0.0975, -0.71), kTolM));
+  EXPECT_TRUE(position_of("l_sole").isApprox(Eigen::Vector3d(0, 0.0975, -0.765), kTolM));
+  EXPECT_TRUE(position_of("r_bump_A").isApprox(Eigen::Vector3d(0.165, -0.0225, -0.765), kTolM));
+  EXPECT_TRUE(position_of("l_bump_C").isApprox(Eigen::Vector3d(-0.085, 0.0225, -0.765), kTolM));
+  EXPECT_TRUE(position_of("l_hip_yaw_link").isApprox(Eigen::Vector3d(0, 0.0975, 0.11), kTolM));
+  EXPECT_LT(position_of("imu").norm(), kTolM);
+  EXPECT_TRUE(rotation_of("l_foot").isIdentity(kTolM));
 }
 
 TEST_F(ForwardKinematicsTest, KneeAtNinetyDegreesPutsTheShankHorizontalBackwards) {
-  q_(knee) = kHalfPi;
+  q_(kKnee) = kHalfPi;
   fk_.update(Eigen::Isometry3d::Identity(), q_);
-  EXPECT_TRUE(positionOf("r_foot").isApprox(Eigen::Vector3d(-0.35, -0.0975, -0.36), kTolM));
+  EXPECT_TRUE(position_of("r_foot").isApprox(Eigen::Vector3d(-0.35, -0.0975, -0.36), kTolM));
   Eigen::Matrix3d ry90;
   ry90 << 0, 0, 1, 0, 1, 0, -1, 0, 0;
-  EXPECT_TRUE(rotationOf("r_foot").isApprox(ry90, kTolM));
+  EXPECT_TRUE(rotation_of("r_foot").isApprox(ry90, kTolM));
   // The foot z axis now points along world +x, so the sole (at foot -z) is 0.055 m behind the ankle.
-  EXPECT_TRUE(positionOf("r_sole").isApprox(Eigen::Vector3d(-0.405, -0.0975, -0.36), kTolM));
+  EXPECT_TRUE(position_of("r_sole").isApprox(Eigen::Vector3d(-0.405, -0.0975, -0.36), kTolM));
 }
 
 TEST_F(ForwardKinematicsTest, PositiveHipRollSwingsTheLegTowardPlusY) {
-  q_(hip_roll) = 0.2;
+  q_(kHipRoll) = 0.2;
   fk_.update(Eigen::Isometry3d::Identity(), q_);
   const Eigen::Vector3d expected(0.0, -0.0975 + 0.71 * std::sin(0.2), -0.71 * std::cos(0.2));
-  EXPECT_TRUE(positionOf("r_foot").isApprox(expected, kTolM));
+  EXPECT_TRUE(position_of("r_foot").isApprox(expected, kTolM));
 }
 
 TEST_F(ForwardKinematicsTest, HipYawTurnsTheFootAboutTheLegAxis) {
-  q_(first_joint_of(Foot::kLeft) + hip_yaw) = 0.2;
+  q_(first_joint_of(Foot::kLeft) + kHipYaw) = 0.2;
   fk_.update(Eigen::Isometry3d::Identity(), q_);
-  EXPECT_TRUE(positionOf("l_foot").isApprox(Eigen::Vector3d(0, 0.0975, -0.71), kTolM));
+  EXPECT_TRUE(position_of("l_foot").isApprox(Eigen::Vector3d(0, 0.0975, -0.71), kTolM));
   const double c = std::cos(0.2), s = std::sin(0.2);
   const Eigen::Vector3d bump_a(0.165 * c - 0.075 * s, 0.0975 + 0.165 * s + 0.075 * c, -0.765);
-  EXPECT_TRUE(positionOf("l_bump_A").isApprox(bump_a, kTolM));
+  EXPECT_TRUE(position_of("l_bump_A").isApprox(bump_a, kTolM));
 }
 
 TEST_F(ForwardKinematicsTest, FloatingBasePoseComposes) {
@@ -71,7 +71,7 @@ TEST_F(ForwardKinematicsTest, FloatingBasePoseComposes) {
   world_T_pelvis.linear() = Eigen::AngleAxisd(kHalfPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   fk_.update(world_T_pelvis, q_);
   // Pelvis +x points along world +y: the right hip (pelvis -y) lies at world +x.
-  EXPECT_TRUE(positionOf("r_foot").isApprox(Eigen::Vector3d(1.0975, 2.0, -0.01), kTolM));
+  EXPECT_TRUE(position_of("r_foot").isApprox(Eigen::Vector3d(1.0975, 2.0, -0.01), kTolM));
 }
 
 TEST_F(ForwardKinematicsTest, ZeroPoseComMatchesHandSum) {
@@ -92,12 +92,13 @@ TEST_F(ForwardKinematicsTest, ZeroPoseComMatchesHandSum) {
 TEST_F(ForwardKinematicsTest, LegChainAgreesWithWholeBodyFk) {
   std::mt19937 rng(7);
   for (int sample = 0; sample < 50; ++sample) {
-    q_.head<6>() = test::randomLegJoints(surenaModel(), Foot::kRight, rng, 0.0);
-    q_.tail<6>() = test::randomLegJoints(surenaModel(), Foot::kLeft, rng, 0.0);
+    q_.head<6>() = test::random_leg_joints(surena_model(), Foot::kRight, rng, 0.0);
+    q_.tail<6>() = test::random_leg_joints(surena_model(), Foot::kLeft, rng, 0.0);
     fk_.update(Eigen::Isometry3d::Identity(), q_);
     for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
-      const Eigen::Isometry3d chain = ankle_in_pelvis(surenaModel().leg_chain(leg), q_.segment<6>(first_joint_of(leg)));
-      EXPECT_TRUE(chain.isApprox(fk_.world_pose(surenaModel().foot_frame(leg)), 1e-12));
+      const Eigen::Isometry3d chain =
+          ankle_in_pelvis(surena_model().leg_chain(leg), q_.segment<6>(first_joint_of(leg)));
+      EXPECT_TRUE(chain.isApprox(fk_.world_pose(surena_model().foot_frame(leg)), 1e-12));
     }
   }
 }
@@ -107,9 +108,9 @@ TEST(LegJacobian, MatchesCentralFiniteDifferences) {
   constexpr double kTol = 1e-7;  // central differences: O(h^2) truncation plus round-off ~1e-10
   std::mt19937 rng(11);
   for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
-    const LegChain& chain = surenaModel().leg_chain(leg);
+    const LegChain& chain = surena_model().leg_chain(leg);
     for (int sample = 0; sample < 100; ++sample) {
-      const LegJointVector q = test::randomLegJoints(surenaModel(), leg, rng, 0.0);
+      const LegJointVector q = test::random_leg_joints(surena_model(), leg, rng, 0.0);
       const Matrix6d jacobian = ankle_jacobian_in_pelvis(chain, q);
       for (int k = 0; k < kLegJointCount; ++k) {
         LegJointVector plus = q, minus = q;

@@ -11,12 +11,12 @@
 namespace walk_kinematics {
 namespace {
 
-using test::degToRad;
-using test::surenaModel;
+using test::deg_to_rad;
+using test::surena_model;
 
 constexpr double kTolRad = 1e-6;  // URDF limits are written with 6 decimals
 
-std::string readFile(const std::string& path) {
+std::string read_file(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -24,19 +24,19 @@ std::string readFile(const std::string& path) {
 }
 
 /// Writes the project URDF with one substring replaced and returns the new file's path.
-std::string writeModifiedUrdf(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = readFile(test::kUrdfPath);
+std::string write_modified_urdf(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = read_file(test::kUrdfPath);
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the URDF";
   if (at != std::string::npos) {
     text.replace(at, from.size(), to);
   }
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
 }
 
-std::string loadError(const std::string& path) {
+std::string load_error(const std::string& path) {
   try {
     RobotModel::load_urdf_file(path);
   } catch (const std::runtime_error& error) {
@@ -46,7 +46,7 @@ std::string loadError(const std::string& path) {
 }
 
 TEST(RobotModel, JointsAreInConventionOrderOnTheExpectedLinks) {
-  const RobotModel& model = surenaModel();
+  const RobotModel& model = surena_model();
   const char* children[] = {"hip_yaw_link", "hip_roll_link", "thigh", "shank", "ankle_pitch_link", "foot"};
   const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                   Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
@@ -61,15 +61,15 @@ TEST(RobotModel, JointsAreInConventionOrderOnTheExpectedLinks) {
 }
 
 TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
-  const RobotModel& model = surenaModel();
+  const RobotModel& model = surena_model();
   const double right_deg[6][2] = {{-15.8, 9.6}, {-32.7, 11.7}, {-30.5, 32.1},
                                   {0.0, 83.5},  {-50.0, 40.0}, {-21.0, 19.0}};
   const bool mirrored[6] = {true, true, false, false, false, true};
   for (int k = 0; k < kLegJointCount; ++k) {
     const JointLimits& right = model.joint_limits(k);
     const JointLimits& left = model.joint_limits(kLegJointCount + k);
-    EXPECT_NEAR(right.lower_rad, degToRad(right_deg[k][0]), kTolRad) << kJointNames[k];
-    EXPECT_NEAR(right.upper_rad, degToRad(right_deg[k][1]), kTolRad) << kJointNames[k];
+    EXPECT_NEAR(right.lower_rad, deg_to_rad(right_deg[k][0]), kTolRad) << kJointNames[k];
+    EXPECT_NEAR(right.upper_rad, deg_to_rad(right_deg[k][1]), kTolRad) << kJointNames[k];
     EXPECT_NEAR(left.lower_rad, mirrored[k] ? -right.upper_rad : right.lower_rad, 1e-12) << kJointNames[6 + k];
     EXPECT_NEAR(left.upper_rad, mirrored[k] ? -right.lower_rad : right.upper_rad, 1e-12) << kJointNames[6 + k];
     EXPECT_DOUBLE_EQ(right.velocity_rad_s, 6.0);
@@ -78,7 +78,7 @@ TEST(RobotModel, RightLimitsMatchTheBriefAndLeftMirrorsYawAndRoll) {
 }
 
 TEST(RobotModel, MassesMatchTheBrief) {
-  const RobotModel& model = surenaModel();
+  const RobotModel& model = surena_model();
   EXPECT_NEAR(model.total_mass_kg(), 43.75, 1e-9);
   EXPECT_DOUBLE_EQ(model.frame(model.require_frame("pelvis")).mass_kg, 13.25);
   const std::pair<const char*, double> per_leg[] = {{"hip_yaw_link", 3.17}, {"hip_roll_link", 2.44},    {"thigh", 5.4},
@@ -91,7 +91,7 @@ TEST(RobotModel, MassesMatchTheBrief) {
 }
 
 TEST(RobotModel, FixedFramesSitWhereTheConventionsSay) {
-  const RobotModel& model = surenaModel();
+  const RobotModel& model = surena_model();
   const std::pair<const char*, Eigen::Vector3d> in_foot[] = {
       {"sole", {0.0, 0.0, -0.055}},         {"ft", {0.0, 0.0, 0.0}},
       {"bump_A", {0.165, 0.075, -0.055}},   {"bump_B", {0.165, -0.075, -0.055}},
@@ -111,38 +111,38 @@ TEST(RobotModel, FixedFramesSitWhereTheConventionsSay) {
 }
 
 TEST(RobotModel, MissingFileErrorNamesTheFile) {
-  const std::string message = loadError("/nonexistent/robot.urdf");
+  const std::string message = load_error("/nonexistent/robot.urdf");
   EXPECT_NE(message.find("/nonexistent/robot.urdf"), std::string::npos) << message;
 }
 
 TEST(RobotModel, RenamedJointIsReportedWithTheFile) {
-  const std::string path = writeModifiedUrdf("renamed_joint.urdf", "joint name=\"l_knee\"", "joint name=\"l_kneee\"");
-  const std::string message = loadError(path);
+  const std::string path = write_modified_urdf("renamed_joint.urdf", "joint name=\"l_knee\"", "joint name=\"l_kneee\"");
+  const std::string message = load_error(path);
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("l_kneee"), std::string::npos) << message;
 }
 
 TEST(RobotModel, MissingFixedFrameIsNamed) {
-  std::string path = writeModifiedUrdf("no_bump.urdf", "<link name=\"l_bump_C\"/>", "<link name=\"l_bump_X\"/>");
-  std::string text = readFile(path);
+  std::string path = write_modified_urdf("no_bump.urdf", "<link name=\"l_bump_C\"/>", "<link name=\"l_bump_X\"/>");
+  std::string text = read_file(path);
   const std::size_t at = text.find("<child link=\"l_bump_C\"/>");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, std::string("<child link=\"l_bump_C\"/>").size(), "<child link=\"l_bump_X\"/>");
   std::ofstream(path) << text;
-  const std::string message = loadError(path);
+  const std::string message = load_error(path);
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("missing fixed frames: l_bump_C"), std::string::npos) << message;
 }
 
 TEST(RobotModel, InertiaViolatingTriangleInequalityIsRejected) {
-  const std::string path = writeModifiedUrdf("bad_inertia.urdf", "ixx=\"0.0624038\"", "ixx=\"1.0\"");
-  const std::string message = loadError(path);
+  const std::string path = write_modified_urdf("bad_inertia.urdf", "ixx=\"0.0624038\"", "ixx=\"1.0\"");
+  const std::string message = load_error(path);
   EXPECT_NE(message.find("r_thigh"), std::string::npos) << message;
   EXPECT_NE(message.find("triangle inequality"), std::string::npos) << message;
 }
 
 TEST(RobotModel, EveryInertialIsPhysicallyValid) {
-  for (const Frame& frame : surenaModel().frames()) {
+  for (const Frame& frame : surena_model().frames()) {
     if (frame.mass_kg == 0.0) {
       continue;
     }
@@ -155,7 +155,7 @@ TEST(RobotModel, EveryInertialIsPhysicallyValid) {
 
 TEST(RobotModel, UnknownFrameLookupThrowsWithItsName) {
   try {
-    surenaModel().require_frame("r_toe");
+    surena_model().require_frame("r_toe");
     FAIL() << "require_frame did not throw";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("r_toe"), std::string::npos) << error.what();
@@ -166,7 +166,7 @@ TEST(RobotModel, UnknownFrameLookupThrowsWithItsName) {
 // (0.055 m sole depth, the corners of docs/conventions.md, 0.085 m heel, 43.75 kg), and a lockstep walk
 // stays bit-identical only if the URDF gives exactly those doubles.
 TEST(RobotDescription, GivesTheConventionsNumbersBitForBit) {
-  const RobotDescription d = describe_robot(surenaModel());
+  const RobotDescription d = describe_robot(surena_model());
   EXPECT_EQ(d.sole_depth_m, 0.055);
   const SolePoint expected[kBumpCornerCount] = {{0.165, 0.075}, {0.165, -0.075}, {-0.085, -0.075}, {-0.085, 0.075}};
   for (std::size_t c = 0; c < kBumpCornerCount; ++c) {
@@ -178,7 +178,7 @@ TEST(RobotDescription, GivesTheConventionsNumbersBitForBit) {
   EXPECT_NEAR(d.sole_back_m, 0.09, 1e-15);
   EXPECT_EQ(d.sole_width_m, 0.17);
   EXPECT_EQ(d.total_mass_kg, 43.75);
-  EXPECT_NEAR(surenaModel().total_mass_kg(), d.total_mass_kg, 1e-12);
+  EXPECT_NEAR(surena_model().total_mass_kg(), d.total_mass_kg, 1e-12);
   EXPECT_EQ(d.link_masses.size(), 13u);
   EXPECT_EQ(d.joint_names[0], "r_hip_yaw");
   EXPECT_EQ(d.joint_names[11], "l_ankle_roll");
@@ -186,8 +186,8 @@ TEST(RobotDescription, GivesTheConventionsNumbersBitForBit) {
 
 TEST(RobotDescription, FeetWithDifferentSolesAreRefused) {
   const std::string path =
-      writeModifiedUrdf("left_sole.urdf", "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.055\"",
-                        "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.06\"");
+      write_modified_urdf("left_sole.urdf", "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.055\"",
+                          "<child link=\"l_sole\"/>\n    <origin xyz=\"0 0 -0.06\"");
   EXPECT_THROW(load_robot_description(path), std::runtime_error);
 }
 

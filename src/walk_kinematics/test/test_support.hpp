@@ -7,15 +7,15 @@
 
 namespace walk_kinematics::test {
 
-inline const char* kUrdfPath = WALK_SOURCE_ROOT "/config/robot/surena_v.urdf";
+inline constexpr const char* kUrdfPath = WALK_SOURCE_ROOT "/config/robot/surena_v.urdf";
 
-inline const RobotModel& surenaModel() {
+inline const RobotModel& surena_model() {
   static const RobotModel model = RobotModel::load_urdf_file(kUrdfPath);
   return model;
 }
 
 /// Uniform sample of a leg's joints, `margin_rad` inside every limit.
-inline LegJointVector randomLegJoints(const RobotModel& model, Foot leg, std::mt19937& rng, double margin_rad) {
+inline LegJointVector random_leg_joints(const RobotModel& model, Foot leg, std::mt19937& rng, double margin_rad) {
   LegJointVector q;
   for (int k = 0; k < kLegJointCount; ++k) {
     const JointLimits& limits = model.joint_limits(first_joint_of(leg) + k);
@@ -24,6 +24,6 @@ inline LegJointVector randomLegJoints(const RobotModel& model, Foot leg, std::mt
   return q;
 }
 
-inline double degToRad(double deg) { return deg * 3.14159265358979323846 / 180.0; }
+inline double deg_to_rad(double deg) { return deg * 3.14159265358979323846 / 180.0; }
 
 }  // namespace walk_kinematics::test

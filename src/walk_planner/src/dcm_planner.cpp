@@ -20,7 +20,7 @@ void DcmPlanner::reset_standing(const Eigen::Vector2d& midpoint_xy) {
   segments_.clear();
   segments_.push_back(make_polynomial_segment(0.0, std::numeric_limits<double>::infinity(),
                                               Polynomial2d::constant(midpoint_xy), midpoint_xy, omega_,
-                                              SegmentTag{SegmentKind::standing, 0}));
+                                              SegmentTag{SegmentKind::kStanding, 0}));
 }
 
 const DcmSegment& DcmPlanner::segment_at(double t_s) const {
@@ -82,20 +82,20 @@ void DcmPlanner::plan_from(double boundary_s, const DcmStepInput* steps, std::si
     const DcmBoundary to = exponential_boundary(r.dcm_single_support_begin_xy, step.vrp_xy, omega_);
     const Polynomial2d transfer = plan_dcm_transition(from, to, step.single_support_begin_s - t_s);
     com_xy = append(make_polynomial_segment(t_s, step.single_support_begin_s, transfer, com_xy, omega_,
-                                            SegmentTag{SegmentKind::double_support, step.step_index}));
+                                            SegmentTag{SegmentKind::kDoubleSupport, step.step_index}));
     com_xy = append(make_exponential_segment(step.single_support_begin_s, step.single_support_end_s, step.vrp_xy,
                                              r.dcm_single_support_begin_xy, com_xy, omega_,
-                                             SegmentTag{SegmentKind::single_support, step.step_index}));
+                                             SegmentTag{SegmentKind::kSingleSupport, step.step_index}));
     from = exponential_boundary(r.dcm_single_support_end_xy, step.vrp_xy, omega_);
     t_s = step.single_support_end_s;
   }
   const int after_last = steps[count - 1].step_index + 1;
   const Polynomial2d stop = plan_dcm_stop(from, com_xy, final_vrp_xy, final_transfer_s, omega_);
   com_xy = append(make_polynomial_segment(t_s, t_s + final_transfer_s, stop, com_xy, omega_,
-                                          SegmentTag{SegmentKind::double_support, after_last}));
+                                          SegmentTag{SegmentKind::kDoubleSupport, after_last}));
   segments_.push_back(make_polynomial_segment(t_s + final_transfer_s, std::numeric_limits<double>::infinity(),
                                               Polynomial2d::constant(final_vrp_xy), com_xy, omega_,
-                                              SegmentTag{SegmentKind::standing, after_last}));
+                                              SegmentTag{SegmentKind::kStanding, after_last}));
 }
 
 }  // namespace walk_planner

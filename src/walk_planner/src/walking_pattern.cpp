@@ -10,11 +10,11 @@ namespace walk_planner {
 
 const char* to_string(CommandStatus status) {
   switch (status) {
-    case CommandStatus::accepted: return "accepted";
-    case CommandStatus::not_walking: return "not walking";
-    case CommandStatus::already_walking: return "already walking";
-    case CommandStatus::nothing_left_to_change: return "every remaining step has begun";
-    case CommandStatus::invalid_step_length: return "step length not finite or outside [0, 0.40] m";
+    case CommandStatus::kAccepted: return "accepted";
+    case CommandStatus::kNotWalking: return "not walking";
+    case CommandStatus::kAlreadyWalking: return "already walking";
+    case CommandStatus::kNothingLeftToChange: return "every remaining step has begun";
+    case CommandStatus::kInvalidStepLength: return "step length not finite or outside [0, 0.40] m";
   }
   return "unknown";
 }
@@ -60,21 +60,21 @@ void WalkingPattern::fill_phase(const DcmSegment& segment, double t_s, GaitSampl
   out.step_index = segment.tag.step_index;
   const double duration_s = segment.end_s - segment.begin_s;
   switch (segment.tag.kind) {
-    case SegmentKind::standing: {
+    case SegmentKind::kStanding: {
       const bool before_walk = segment.tag.step_index == 0;
       out.support = Support::kDouble;
       out.walking_finished = started_ && !before_walk;
-      out.phase = before_walk && t_s < height_.duration_s() ? PatternPhase::lowering : PatternPhase::standing;
+      out.phase = before_walk && t_s < height_.duration_s() ? PatternPhase::kLowering : PatternPhase::kStanding;
       out.phase_progress =
-          out.phase == PatternPhase::lowering ? t_s / height_.duration_s() : (out.walking_finished ? 1.0 : 0.0);
+          out.phase == PatternPhase::kLowering ? t_s / height_.duration_s() : (out.walking_finished ? 1.0 : 0.0);
       return;
     }
-    case SegmentKind::double_support:
-      out.phase = PatternPhase::double_support;
+    case SegmentKind::kDoubleSupport:
+      out.phase = PatternPhase::kDoubleSupport;
       out.support = Support::kDouble;
       break;
-    case SegmentKind::single_support:
-      out.phase = PatternPhase::single_support;
+    case SegmentKind::kSingleSupport:
+      out.phase = PatternPhase::kSingleSupport;
       out.support = footsteps_.step(static_cast<std::size_t>(segment.tag.step_index)).swing_foot == Foot::kLeft
                         ? Support::kRightFoot
                         : Support::kLeftFoot;
@@ -91,7 +91,7 @@ void WalkingPattern::fill_feet(const DcmSegment& segment, double t_s, GaitSample
   FootMotion right;
   double left_pitch = 0.0;
   double right_pitch = 0.0;
-  if (segment.tag.kind == SegmentKind::single_support) {
+  if (segment.tag.kind == SegmentKind::kSingleSupport) {
     const Footstep& step = footsteps_.step(step_index);
     const SwingFoot swing(step.swing_from_xy, step.swing_to_xy, config_.swing_height_m,
                           segment.end_s - segment.begin_s);
@@ -104,7 +104,7 @@ void WalkingPattern::fill_feet(const DcmSegment& segment, double t_s, GaitSample
     left.position << footsteps_.foot_before_step_xy(step_index, Foot::kLeft), 0.0;
     right.position << footsteps_.foot_before_step_xy(step_index, Foot::kRight), 0.0;
     // Between two steps: the foot that has just landed rolls flat about its heel.
-    if (segment.tag.kind == SegmentKind::double_support && step_index > 0) {
+    if (segment.tag.kind == SegmentKind::kDoubleSupport && step_index > 0) {
       const Foot landed = footsteps_.step(step_index - 1).swing_foot;
       (landed == Foot::kLeft ? left_pitch : right_pitch) = heel.landing_pitch_rad(progress);
     }
@@ -120,50 +120,50 @@ void WalkingPattern::fill_feet(const DcmSegment& segment, double t_s, GaitSample
 
 CommandStatus WalkingPattern::start(double now_s) {
   if (started_) {
-    return CommandStatus::already_walking;
+    return CommandStatus::kAlreadyWalking;
   }
   started_ = true;
   timeline_ = StepTimeline(config_, std::max(now_s, height_.duration_s()));
   plan_dcm_from(timeline_.walk_start_s(), 0);
-  return CommandStatus::accepted;
+  return CommandStatus::kAccepted;
 }
 
 CommandStatus WalkingPattern::stop(double now_s) {
   if (!started_) {
-    return CommandStatus::not_walking;
+    return CommandStatus::kNotWalking;
   }
   const ReplanPoint point = replan_point(now_s);
-  if (point.status != CommandStatus::accepted) {
+  if (point.status != CommandStatus::kAccepted) {
     return point.status;
   }
   if (point.first_step == 0) {  // the walk has not begun yet: cancel it, keep standing
     started_ = false;
     dcm_.reset_standing(initial_midpoint_xy());
-    return CommandStatus::accepted;
+    return CommandStatus::kAccepted;
   }
   stopping_ = true;
   footsteps_.regenerate_from(point.first_step, step_length_m_, true);
   plan_dcm_from(point.boundary_s, point.first_step);
-  return CommandStatus::accepted;
+  return CommandStatus::kAccepted;
 }
 
 CommandStatus WalkingPattern::set_step_length(double now_s, double step_length_m) {
   if (!std::isfinite(step_length_m) || step_length_m < 0.0 || step_length_m > kMaxStepLength_m) {
-    return CommandStatus::invalid_step_length;
+    return CommandStatus::kInvalidStepLength;
   }
   if (!started_) {
     step_length_m_ = step_length_m;
     footsteps_.regenerate_from(0, step_length_m_, false);
-    return CommandStatus::accepted;
+    return CommandStatus::kAccepted;
   }
   const ReplanPoint point = replan_point(now_s);
-  if (point.status != CommandStatus::accepted) {
+  if (point.status != CommandStatus::kAccepted) {
     return point.status;
   }
   step_length_m_ = step_length_m;
   footsteps_.regenerate_from(point.first_step, step_length_m_, stopping_);
   plan_dcm_from(point.boundary_s, point.first_step);
-  return CommandStatus::accepted;
+  return CommandStatus::kAccepted;
 }
 
 Eigen::Vector2d WalkingPattern::initial_midpoint_xy() const {
@@ -173,7 +173,7 @@ Eigen::Vector2d WalkingPattern::initial_midpoint_xy() const {
 WalkingPattern::ReplanPoint WalkingPattern::replan_point(double now_s) const {
   const SegmentTag tag = dcm_.segment_at(std::max(now_s, 0.0)).tag;
   ReplanPoint point;
-  if (tag.kind == SegmentKind::standing && tag.step_index == 0) {
+  if (tag.kind == SegmentKind::kStanding && tag.step_index == 0) {
     point.boundary_s = timeline_.walk_start_s();  // walk planned but not begun
     point.first_step = 0;
     return point;
@@ -183,7 +183,7 @@ WalkingPattern::ReplanPoint WalkingPattern::replan_point(double now_s) const {
   const std::size_t current = static_cast<std::size_t>(tag.step_index);
   point.first_step = current + 1;
   if (point.first_step >= footsteps_.size()) {
-    point.status = CommandStatus::nothing_left_to_change;
+    point.status = CommandStatus::kNothingLeftToChange;
     return point;
   }
   point.boundary_s = timeline_.single_support_end_s(current);

@@ -53,7 +53,7 @@ TEST(DcmPlanner, SampledDcmMeetsTheRecursionAtEveryStep) {
     EXPECT_LT((dcm.evaluate(end_s).dcm_xy - r.dcm_single_support_end_xy).norm(), kRecursionTol_m) << k;
     // The single-support exponential, continued to t_eos, reaches xi_eos (the paper's end-of-step DCM).
     const DcmSegment& single = dcm.segment_at(0.5 * (begin_s + end_s));
-    ASSERT_EQ(single.tag.kind, SegmentKind::single_support);
+    ASSERT_EQ(single.tag.kind, SegmentKind::kSingleSupport);
     const Eigen::Vector2d at_eos = evaluate_segment(single, r.end_of_step_s, dcm.omega()).dcm_xy;
     EXPECT_LT((at_eos - r.dcm_end_of_step_xy).norm(), kRecursionTol_m) << k;
     // And its ZMP is the VRP on the stance foot.

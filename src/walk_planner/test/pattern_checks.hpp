@@ -105,7 +105,7 @@ inline double first_zmp_outside_support_s(const WalkingPattern& pattern, double 
     const GaitSample s = pattern.sample(t);
     const Eigen::Vector2d left = s.left_ankle.position.head<2>();
     const Eigen::Vector2d right = s.right_ankle.position.head<2>();
-    const bool ok = s.phase == PatternPhase::single_support
+    const bool ok = s.phase == PatternPhase::kSingleSupport
                         ? inside_sole(s.zmp_xy, s.support == Support::kLeftFoot ? left : right)
                         : inside_support_polygon(s.zmp_xy, left, right);
     if (!ok) {

@@ -39,7 +39,7 @@ TEST(PlannerMessages, ReferenceCarriesFeetPhaseAndForcesInWireOrder) {
   for (double t = 0.0; t < 6.0; t += 0.005) {
     const auto s = pattern.sample(t);
     to_message(s, 7, t, m);
-    if (s.phase == PatternPhase::single_support && s.left_ankle.velocity.z() < 0.0) {
+    if (s.phase == PatternPhase::kSingleSupport && s.left_ankle.velocity.z() < 0.0) {
       EXPECT_EQ(m.phase(), walk::msg::PHASE_SINGLE_SUPPORT);
       EXPECT_EQ(m.support(), walk::msg::SUPPORT_RIGHT);
       EXPECT_EQ(m.swing_descending(), 1u);

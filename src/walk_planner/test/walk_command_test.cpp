@@ -15,7 +15,7 @@ constexpr double kRecursionTol_m = 1e-6;
 
 WalkingPattern walking() {
   WalkingPattern pattern{test::surena_gait()};
-  EXPECT_EQ(pattern.start(0.0), CommandStatus::accepted);
+  EXPECT_EQ(pattern.start(0.0), CommandStatus::kAccepted);
   return pattern;
 }
 
@@ -72,7 +72,7 @@ TEST(WalkCommand, StepLengthChangeInSingleSupportReplansOnlyLaterSteps) {
   const WalkingPattern before = walking();
   WalkingPattern after = before;
   const double now_s = 0.5 * (before.timeline().single_support_begin_s(3) + before.timeline().single_support_end_s(3));
-  ASSERT_EQ(after.set_step_length(now_s, 0.15), CommandStatus::accepted);
+  ASSERT_EQ(after.set_step_length(now_s, 0.15), CommandStatus::kAccepted);
 
   expect_identical_on(before, after, 0.0, before.timeline().single_support_end_s(3));
   for (std::size_t k = 0; k <= 3; ++k) {
@@ -94,8 +94,8 @@ TEST(WalkCommand, StepLengthChangeInDoubleSupportSparesTheStepBeingEntered) {
   const WalkingPattern before = walking();
   WalkingPattern after = before;
   const double now_s = before.timeline().single_support_end_s(2) + 0.05;  // transfer into step 3
-  ASSERT_EQ(after.sample(now_s).phase, PatternPhase::double_support);
-  ASSERT_EQ(after.set_step_length(now_s, 0.3), CommandStatus::accepted);
+  ASSERT_EQ(after.sample(now_s).phase, PatternPhase::kDoubleSupport);
+  ASSERT_EQ(after.set_step_length(now_s, 0.3), CommandStatus::kAccepted);
   expect_identical_on(before, after, 0.0, before.timeline().single_support_end_s(3));
   EXPECT_EQ(after.footsteps().step(3).swing_to_xy, before.footsteps().step(3).swing_to_xy);
   const Footstep& changed = after.footsteps().step(4);
@@ -108,7 +108,7 @@ TEST(WalkCommand, StopMakesTheNextStepTheFinalOne) {
   const WalkingPattern before = walking();
   WalkingPattern after = before;
   const double now_s = before.timeline().single_support_begin_s(3) + 0.2;
-  ASSERT_EQ(after.stop(now_s), CommandStatus::accepted);
+  ASSERT_EQ(after.stop(now_s), CommandStatus::kAccepted);
   expect_identical_on(before, after, 0.0, before.timeline().single_support_end_s(3));
   ASSERT_EQ(after.footsteps().size(), 5u);
   EXPECT_TRUE(after.footsteps().step(4).is_final);
@@ -121,14 +121,14 @@ TEST(WalkCommand, StopMakesTheNextStepTheFinalOne) {
   EXPECT_LT((end.com_position.head<2>() - middle).norm(), 1e-6);
   EXPECT_LT(end.com_velocity.norm(), 1e-6);
   // A step-length change after the stop keeps the stop.
-  EXPECT_EQ(after.set_step_length(now_s + 0.1, 0.1), CommandStatus::accepted);
+  EXPECT_EQ(after.set_step_length(now_s + 0.1, 0.1), CommandStatus::kAccepted);
   EXPECT_EQ(after.footsteps().size(), 5u);
 }
 
 TEST(WalkCommand, StopInDoubleSupportFinishesTheStepBeingEntered) {
   WalkingPattern pattern = walking();
   const double now_s = pattern.timeline().single_support_end_s(5) + 0.02;
-  ASSERT_EQ(pattern.stop(now_s), CommandStatus::accepted);
+  ASSERT_EQ(pattern.stop(now_s), CommandStatus::kAccepted);
   ASSERT_EQ(pattern.footsteps().size(), 8u);  // step 6 keeps its length, step 7 brings the feet together
   EXPECT_FALSE(pattern.footsteps().step(6).is_final);
   EXPECT_TRUE(pattern.footsteps().step(7).is_final);
@@ -138,37 +138,37 @@ TEST(WalkCommand, StopInDoubleSupportFinishesTheStepBeingEntered) {
 TEST(WalkCommand, CommandsWithNothingLeftToChangeAreRefused) {
   WalkingPattern pattern = walking();
   const double last_step_s = pattern.timeline().single_support_begin_s(9) + 0.1;
-  EXPECT_EQ(pattern.stop(last_step_s), CommandStatus::nothing_left_to_change);
-  EXPECT_EQ(pattern.set_step_length(last_step_s, 0.2), CommandStatus::nothing_left_to_change);
-  EXPECT_EQ(pattern.stop(pattern.dcm_planner().motion_end_s() + 1.0), CommandStatus::nothing_left_to_change);
+  EXPECT_EQ(pattern.stop(last_step_s), CommandStatus::kNothingLeftToChange);
+  EXPECT_EQ(pattern.set_step_length(last_step_s, 0.2), CommandStatus::kNothingLeftToChange);
+  EXPECT_EQ(pattern.stop(pattern.dcm_planner().motion_end_s() + 1.0), CommandStatus::kNothingLeftToChange);
   EXPECT_EQ(pattern.footsteps().size(), 10u);
 }
 
 TEST(WalkCommand, StatusesOfStartStopAndLength) {
   WalkingPattern pattern{test::surena_gait()};
-  EXPECT_EQ(pattern.stop(1.0), CommandStatus::not_walking);
-  EXPECT_EQ(pattern.set_step_length(1.0, std::numeric_limits<double>::quiet_NaN()), CommandStatus::invalid_step_length);
-  EXPECT_EQ(pattern.set_step_length(1.0, 0.5), CommandStatus::invalid_step_length);
-  EXPECT_EQ(pattern.set_step_length(1.0, -0.01), CommandStatus::invalid_step_length);
+  EXPECT_EQ(pattern.stop(1.0), CommandStatus::kNotWalking);
+  EXPECT_EQ(pattern.set_step_length(1.0, std::numeric_limits<double>::quiet_NaN()), CommandStatus::kInvalidStepLength);
+  EXPECT_EQ(pattern.set_step_length(1.0, 0.5), CommandStatus::kInvalidStepLength);
+  EXPECT_EQ(pattern.set_step_length(1.0, -0.01), CommandStatus::kInvalidStepLength);
   // Before the start the length applies to the whole walk.
-  EXPECT_EQ(pattern.set_step_length(1.0, 0.2), CommandStatus::accepted);
+  EXPECT_EQ(pattern.set_step_length(1.0, 0.2), CommandStatus::kAccepted);
   EXPECT_NEAR(pattern.footsteps().step(0).swing_to_xy.x(), 0.2, 1e-12);
-  EXPECT_EQ(pattern.start(1.0), CommandStatus::accepted);
-  EXPECT_EQ(pattern.start(1.5), CommandStatus::already_walking);
-  EXPECT_STREQ(to_string(CommandStatus::already_walking), "already walking");
+  EXPECT_EQ(pattern.start(1.0), CommandStatus::kAccepted);
+  EXPECT_EQ(pattern.start(1.5), CommandStatus::kAlreadyWalking);
+  EXPECT_STREQ(to_string(CommandStatus::kAlreadyWalking), "already walking");
 }
 
 TEST(WalkCommand, StopBeforeTheWalkBeginsCancelsIt) {
   WalkingPattern pattern{test::surena_gait()};
-  ASSERT_EQ(pattern.start(0.5), CommandStatus::accepted);  // walk waits for the lowering (2 s)
+  ASSERT_EQ(pattern.start(0.5), CommandStatus::kAccepted);  // walk waits for the lowering (2 s)
   const GaitSample before = pattern.sample(1.0);
-  ASSERT_EQ(pattern.stop(1.0), CommandStatus::accepted);
+  ASSERT_EQ(pattern.stop(1.0), CommandStatus::kAccepted);
   EXPECT_FALSE(pattern.has_started());
   EXPECT_EQ(pattern.sample(1.0).com_position, before.com_position);
-  EXPECT_EQ(pattern.sample(4.0).phase, PatternPhase::standing);
+  EXPECT_EQ(pattern.sample(4.0).phase, PatternPhase::kStanding);
   EXPECT_FALSE(pattern.sample(4.0).walking_finished);
-  EXPECT_EQ(pattern.start(5.0), CommandStatus::accepted);
-  EXPECT_EQ(pattern.sample(5.1).phase, PatternPhase::double_support);
+  EXPECT_EQ(pattern.start(5.0), CommandStatus::kAccepted);
+  EXPECT_EQ(pattern.sample(5.1).phase, PatternPhase::kDoubleSupport);
 }
 
 TEST(WalkCommand, RepeatedCommandsEveryStepStayContinuous) {
@@ -177,7 +177,7 @@ TEST(WalkCommand, RepeatedCommandsEveryStepStayContinuous) {
   for (std::size_t k = 0; k < 6; ++k) {
     const double now_s = pattern.timeline().single_support_begin_s(k) + 0.3;
     const GaitSample before = pattern.sample(now_s);
-    ASSERT_EQ(pattern.set_step_length(now_s, lengths_m[k]), CommandStatus::accepted) << k;
+    ASSERT_EQ(pattern.set_step_length(now_s, lengths_m[k]), CommandStatus::kAccepted) << k;
     EXPECT_EQ(pattern.sample(now_s).zmp_xy, before.zmp_xy) << k;
     EXPECT_EQ(pattern.sample(now_s).com_position, before.com_position) << k;
   }

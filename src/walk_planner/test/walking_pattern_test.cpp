@@ -20,7 +20,7 @@ constexpr double kVelocityJumpTol_mps = 1e-3;
 
 WalkingPattern walking(const GaitConfig& config = test::surena_gait()) {
   WalkingPattern pattern(config);
-  EXPECT_EQ(pattern.start(0.0), CommandStatus::accepted);
+  EXPECT_EQ(pattern.start(0.0), CommandStatus::kAccepted);
   return pattern;
 }
 
@@ -45,7 +45,7 @@ TEST_P(SampledWalk, ZmpStaysInTheStanceSoleAndStepsAreSmall) {
     const GaitSample s = pattern.sample(t);
     const Eigen::Vector2d left = s.left_ankle.position.head<2>();
     const Eigen::Vector2d right = s.right_ankle.position.head<2>();
-    if (s.phase == PatternPhase::single_support) {
+    if (s.phase == PatternPhase::kSingleSupport) {
       ++single_support_samples;
       const Eigen::Vector2d stance = s.support == Support::kLeftFoot ? left : right;
       ASSERT_TRUE(inside_sole(s.zmp_xy, stance)) << "t = " << t << " zmp " << s.zmp_xy.transpose();
@@ -70,12 +70,12 @@ INSTANTIATE_TEST_SUITE_P(At200HzAnd1kHz, SampledWalk, ::testing::Values(0.005, 0
 TEST(WalkingPattern, PhasesFollowTheFootstepsInOrder) {
   const WalkingPattern pattern = walking();
   const StepTimeline& timeline = pattern.timeline();
-  EXPECT_EQ(pattern.sample(0.5).phase, PatternPhase::lowering);
-  EXPECT_EQ(pattern.sample(timeline.walk_start_s() + 0.01).phase, PatternPhase::double_support);
+  EXPECT_EQ(pattern.sample(0.5).phase, PatternPhase::kLowering);
+  EXPECT_EQ(pattern.sample(timeline.walk_start_s() + 0.01).phase, PatternPhase::kDoubleSupport);
   for (std::size_t k = 0; k < pattern.footsteps().size(); ++k) {
     const double mid_s = 0.5 * (timeline.single_support_begin_s(k) + timeline.single_support_end_s(k));
     const GaitSample s = pattern.sample(mid_s);
-    EXPECT_EQ(s.phase, PatternPhase::single_support) << k;
+    EXPECT_EQ(s.phase, PatternPhase::kSingleSupport) << k;
     EXPECT_EQ(s.step_index, static_cast<int>(k));
     EXPECT_NEAR(s.phase_progress, 0.5, 1e-9);
     const Support expected = k % 2 == 0 ? Support::kRightFoot : Support::kLeftFoot;  // left swings first
@@ -83,7 +83,7 @@ TEST(WalkingPattern, PhasesFollowTheFootstepsInOrder) {
     const AnklePose& swing = expected == Support::kRightFoot ? s.left_ankle : s.right_ankle;
     EXPECT_NEAR(swing.position.z(), pattern.config().ankle_height_m + pattern.config().swing_height_m, 1e-12);
     const GaitSample transfer = pattern.sample(timeline.single_support_end_s(k) + 0.05);
-    EXPECT_EQ(transfer.phase, PatternPhase::double_support) << k;
+    EXPECT_EQ(transfer.phase, PatternPhase::kDoubleSupport) << k;
     EXPECT_EQ(transfer.support, Support::kDouble);
   }
 }
@@ -117,7 +117,7 @@ TEST(WalkingPattern, LowersTheComSmoothlyBeforeWalking) {
   EXPECT_NEAR(pattern.sample(c.com_lowering_s).com_velocity.z(), 0.0, 1e-12);
   EXPECT_LT(pattern.sample(0.5 * c.com_lowering_s).com_velocity.z(), 0.0);
   const GaitSample standing = pattern.sample(30.0);
-  EXPECT_EQ(standing.phase, PatternPhase::standing);
+  EXPECT_EQ(standing.phase, PatternPhase::kStanding);
   EXPECT_FALSE(standing.walking_finished);
   EXPECT_LT(standing.com_position.head<2>().norm(), 1e-12);  // between the feet at x = 0, y = 0
   EXPECT_NEAR(standing.desired_forces.left_n, standing.desired_forces.right_n, 1e-9);
@@ -125,10 +125,10 @@ TEST(WalkingPattern, LowersTheComSmoothlyBeforeWalking) {
 
 TEST(WalkingPattern, WalkBeginsWhenStartedAfterTheLowering) {
   WalkingPattern pattern{test::surena_gait()};
-  EXPECT_EQ(pattern.start(3.0), CommandStatus::accepted);
+  EXPECT_EQ(pattern.start(3.0), CommandStatus::kAccepted);
   EXPECT_DOUBLE_EQ(pattern.timeline().walk_start_s(), 3.0);
-  EXPECT_EQ(pattern.sample(2.99).phase, PatternPhase::standing);
-  EXPECT_EQ(pattern.sample(3.01).phase, PatternPhase::double_support);
+  EXPECT_EQ(pattern.sample(2.99).phase, PatternPhase::kStanding);
+  EXPECT_EQ(pattern.sample(3.01).phase, PatternPhase::kDoubleSupport);
   WalkingPattern early{test::surena_gait()};
   early.start(0.5);  // during the lowering: walking waits for its end
   EXPECT_DOUBLE_EQ(early.timeline().walk_start_s(), early.config().com_lowering_s);
@@ -140,7 +140,7 @@ TEST(WalkingPattern, EndsAtRestBetweenTheFeet) {
   for (const double after_s : {0.0, 0.5, 5.0}) {
     const GaitSample s = pattern.sample(pattern.dcm_planner().motion_end_s() + after_s);
     EXPECT_TRUE(s.walking_finished);
-    EXPECT_EQ(s.phase, PatternPhase::standing);
+    EXPECT_EQ(s.phase, PatternPhase::kStanding);
     EXPECT_LT((s.com_position.head<2>() - middle).norm(), 1e-6);
     EXPECT_LT(s.com_velocity.norm(), 1e-6);
     EXPECT_LT((s.dcm_xy - middle).norm(), 1e-6);

@@ -102,6 +102,7 @@ pid_t spawn_recorder(const BenchArgs& args, const std::string& file) {
   std::vector<std::string> argv_text{args.recorder,    "--name", kRecorderName,   "--set",
                                      "output=" + file, "--set",  "overwrite=true"};
   std::vector<char*> argv;
+  argv.reserve(argv_text.size() + 1);
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
@@ -136,7 +137,9 @@ std::map<std::string, std::uint64_t> recorded_counts(const std::string& file) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Failures are reported and returned as exit codes; an exception that still escapes (allocation, the
+// standard library) ends the program through std::terminate, with its message.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   BenchArgs args;
   try {
     args = parse_args(argc, argv);

@@ -143,7 +143,7 @@ Status McapAssembler::add_attachment(const AttachmentRecord& attachment) {
   index.media_type = attachment.media_type;
   encode_attachment(staging_, attachment);
   index.length = staging_.size();
-  const Status written = flush_staging();
+  Status written = flush_staging();
   if (!written) return written;
   attachment_indexes_.push_back(std::move(index));
   statistics_.attachment_count = static_cast<std::uint32_t>(attachment_indexes_.size());

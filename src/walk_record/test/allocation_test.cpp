@@ -35,6 +35,7 @@ TEST(McapWriterAllocation, WriteAllocatesOnlyWhenItClosesAChunk) {
     ASSERT_TRUE(writer.open(test::temp_path("allocation.mcap")).is_ok());
     const auto schema = writer.add_schema("walk::Blob", "omgidl", "module walk { struct Blob { octet b[200]; }; };");
     std::vector<std::uint16_t> channels;
+    channels.reserve(10);
     for (int c = 0; c < 10; ++c) {
       channels.push_back(writer.add_channel(schema.value(), "/t" + std::to_string(c), "cdr").value());
     }

@@ -33,7 +33,7 @@ class CorruptedFile : public ::testing::Test {
   std::string corrupt_at(std::uint64_t offset) {
     std::vector<std::uint8_t> copy = bytes_;
     copy.at(offset) ^= 0xFF;
-    const std::string corrupted = test::temp_path("corrupted.mcap");
+    std::string corrupted = test::temp_path("corrupted.mcap");
     test::write_file(corrupted, copy.data(), copy.size());
     return corrupted;
   }

@@ -98,6 +98,7 @@ pid_t spawn(const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid == 0) {
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     execv("/proc/self/exe", argv.data());
@@ -121,6 +122,7 @@ struct DriverOptions {
 // The driver: spawns the relays, writes the sensor ticks at the rate, times each command's return.
 int run_driver(const std::string& self, const DriverOptions& options) {
   std::vector<pid_t> relays;
+  relays.reserve(kLayers + 1);
   for (int i = 0; i < kLayers; ++i) relays.push_back(spawn({self, "--role", "layer", "--index", std::to_string(i)}));
   relays.push_back(spawn({self, "--role", "commander"}));
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.rate_hz));
@@ -188,8 +190,8 @@ int run_driver(const std::string& self, const DriverOptions& options) {
 void take_identity(const std::string& role, int index) {
   const char* dir = std::getenv("WALK_SECURITY_DIR");
   if (dir == nullptr || *dir == '\0') return;
-  static const std::array<const char*, kLayers> kLayerIdentities{"force_layer", "bump_layer", "ankle_orientation",
-                                                                 "zmp_admittance"};
+  static constexpr std::array<const char*, kLayers> kLayerIdentities{"force_layer", "bump_layer", "ankle_orientation",
+                                                                     "zmp_admittance"};
   const char* identity = role == "layer"       ? kLayerIdentities.at(static_cast<std::size_t>(index))
                          : role == "commander" ? "commander"
                                                : "sim";
@@ -198,7 +200,9 @@ void take_identity(const std::string& role, int index) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Failures are reported and returned as exit codes; an exception that still escapes (allocation, the
+// standard library) ends the program through std::terminate, with its message.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   CLI::App app{"The floor of the control loop's DDS cost: a bare Fast DDS chain of the stack's shape, timed.",
                "walk_loop_bench"};
   runtime::set_up_command_line(app);

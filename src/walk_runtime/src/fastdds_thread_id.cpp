@@ -29,7 +29,7 @@ bool cache_enabled() {
 }
 
 // The one thread of a forked child has a new id but inherits the parent thread's cache.
-const int reset_in_child = pthread_atfork(nullptr, nullptr, [] { cached_tid = 0; });
+const int kResetInChild = pthread_atfork(nullptr, nullptr, [] { cached_tid = 0; });
 
 }  // namespace
 
@@ -40,7 +40,7 @@ extern "C" int walk_fastdds_thread_id(const void* writer_proxy) __asm__(
     "_ZNK8eprosima8fastrtps4rtps11WriterProxy13get_thread_idEv");
 
 extern "C" __attribute__((visibility("default"), used)) int walk_fastdds_thread_id(const void*) {
-  (void)reset_in_child;
+  (void)kResetInChild;
   static const bool cache = cache_enabled();
   if (!cache) return static_cast<int>(syscall(SYS_gettid));
   if (cached_tid == 0) cached_tid = static_cast<int>(syscall(SYS_gettid));

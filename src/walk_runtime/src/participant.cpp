@@ -138,7 +138,7 @@ Participant::~Participant() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-dds::Topic* Participant::topic(const std::string& name, dds::TypeSupport type) {
+dds::Topic* Participant::topic(const std::string& name, const dds::TypeSupport& type) {
   auto found = topics_.find(name);
   if (found != topics_.end()) return found->second;
   if (participant_->find_type(type.get_type_name()).empty()) type.register_type(participant_);

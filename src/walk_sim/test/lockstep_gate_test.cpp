@@ -7,7 +7,7 @@ namespace walk_sim::node {
 namespace {
 
 using Clock = LockstepGate::Clock;
-const Clock::time_point t0 = Clock::time_point{} + std::chrono::hours(1);
+const Clock::time_point kT0 = Clock::time_point{} + std::chrono::hours(1);
 
 walk::msg::LauncherStatus table(const char* name) {
   walk::msg::LauncherStatus status;
@@ -19,35 +19,35 @@ walk::msg::LauncherStatus table(const char* name) {
 }
 
 TEST(LockstepGate, TickZeroWaitsForTheRollCall) {
-  LockstepGate gate("sim", {}, t0);
+  LockstepGate gate("sim", {}, kT0);
   gate.roll().on_launcher(table("planner"));
   std::string why;
-  EXPECT_FALSE(gate.may_start(t0 + std::chrono::seconds(10), 0, why));
+  EXPECT_FALSE(gate.may_start(kT0 + std::chrono::seconds(10), 0, why));
   EXPECT_EQ(why, "planner (no configured status)");
   walk::msg::NodeStatus planner;
   planner.name("planner");
   planner.state(walk::msg::NodeState::STATE_ACTIVE);
   gate.roll().on_status(planner);
-  EXPECT_TRUE(gate.may_start(t0 + std::chrono::seconds(10), 0, why));
+  EXPECT_TRUE(gate.may_start(kT0 + std::chrono::seconds(10), 0, why));
   EXPECT_EQ(why, "");
 }
 
 TEST(LockstepGate, StartsAnywayWithoutALauncherOrAfterTheTimeout) {
-  LockstepGate gate("sim", {60.0, 3.0, 8}, t0);
+  LockstepGate gate("sim", {60.0, 3.0, 8}, kT0);
   std::string why;
-  EXPECT_FALSE(gate.may_start(t0 + std::chrono::seconds(2), 0, why));
-  EXPECT_TRUE(gate.may_start(t0 + std::chrono::seconds(4), 0, why));
+  EXPECT_FALSE(gate.may_start(kT0 + std::chrono::seconds(2), 0, why));
+  EXPECT_TRUE(gate.may_start(kT0 + std::chrono::seconds(4), 0, why));
   EXPECT_NE(why.find("not started by walk_launch"), std::string::npos);
 
-  LockstepGate launched("sim", {60.0, 3.0, 8}, t0);
+  LockstepGate launched("sim", {60.0, 3.0, 8}, kT0);
   launched.roll().on_launcher(table("planner"));
-  EXPECT_FALSE(launched.may_start(t0 + std::chrono::seconds(59), 0, why));
-  EXPECT_TRUE(launched.may_start(t0 + std::chrono::seconds(61), 0, why));
+  EXPECT_FALSE(launched.may_start(kT0 + std::chrono::seconds(59), 0, why));
+  EXPECT_TRUE(launched.may_start(kT0 + std::chrono::seconds(61), 0, why));
   EXPECT_NE(why.find("timed out, still missing: planner"), std::string::npos);
 }
 
 TEST(LockstepGate, StaysWithinTheWindowOfAnAliveRecorder) {
-  LockstepGate gate("sim", {60.0, 3.0, 8}, t0);
+  LockstepGate gate("sim", {60.0, 3.0, 8}, kT0);
   EXPECT_TRUE(gate.may_step(100, 0)) << "no recorder: never wait";
   EXPECT_TRUE(gate.may_step(7, 1)) << "the first ticks go before the first report";
   EXPECT_FALSE(gate.may_step(8, 1));

@@ -25,7 +25,7 @@ class ConfigReader {
   // `overrides` (from --set) are applied before any validation.
   static ConfigReader load(const std::string& path, const std::vector<Override>& overrides = {});
   // Wraps an already parsed node (tests, overrides); `file` is only used in messages.
-  ConfigReader(YAML::Node node, std::string file, std::string key_path = "");
+  ConfigReader(const YAML::Node& node, std::string file, std::string key_path = "");
 
   bool has(const std::string& key) const;
   double number(const std::string& key, double min, double max) const;

@@ -14,7 +14,7 @@ inline constexpr int kLegJointCount = 6;
 inline constexpr int kJointCount = 12;
 
 /// Per-leg joint order: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll.
-enum LegJoint : int { hip_yaw = 0, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll };
+enum LegJoint : int { kHipYaw = 0, kHipRoll, kHipPitch, kKnee, kAnklePitch, kAnkleRoll };
 
 using JointVector = Eigen::Matrix<double, kJointCount, 1>;
 using LegJointVector = Eigen::Matrix<double, kLegJointCount, 1>;

@@ -11,13 +11,13 @@
 namespace walk_kinematics {
 
 enum class LegIkStatus {
-  ok,           ///< solution within limits, residual below tolerance
-  unreachable,  ///< hip-ankle distance outside [|thigh - shank|, thigh + shank]; q points the leg at the target
-  joint_limit,  ///< exact solution exists but `joint` is outside its position range; q is NOT clamped
+  kOk,           ///< solution within limits, residual below tolerance
+  kUnreachable,  ///< hip-ankle distance outside [|thigh - shank|, thigh + shank]; q points the leg at the target
+  kJointLimit,   ///< exact solution exists but `joint` is outside its position range; q is NOT clamped
 };
 
 struct LegIkResult {
-  LegIkStatus status = LegIkStatus::ok;
+  LegIkStatus status = LegIkStatus::kOk;
   int joint = -1;  ///< leg-local joint index (LegJoint) of the first limit violation, -1 if none
   LegJointVector q = LegJointVector::Zero();
   double position_residual_m = 0.0;       ///< |p_target - p_fk(q)|

@@ -16,13 +16,13 @@ struct PlacementInput {
 };
 
 enum class PlacementStatus {
-  ok,             ///< CoM error below tolerance and both legs' IK ok
-  leg_ik_failed,  ///< converged or not, a leg's IK is unreachable or out of limits: see right_leg / left_leg
-  not_converged,  ///< legs fine but the CoM error is still above tolerance after max_iterations
+  kOk,            ///< CoM error below tolerance and both legs' IK ok
+  kLegIkFailed,   ///< converged or not, a leg's IK is unreachable or out of limits: see right_leg / left_leg
+  kNotConverged,  ///< legs fine but the CoM error is still above tolerance after max_iterations
 };
 
 struct PlacementOutput {
-  PlacementStatus status = PlacementStatus::ok;
+  PlacementStatus status = PlacementStatus::kOk;
   Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
   JointVector q = JointVector::Zero();  ///< right 0-5, left 6-11 (copied from the leg results)
   LegIkResult right_leg;

@@ -6,13 +6,13 @@
 
 namespace walk_planner {
 
-enum class SegmentKind { standing, double_support, single_support };
+enum class SegmentKind { kStanding, kDoubleSupport, kSingleSupport };
 
 /// What the robot does during a segment. step_index: the step whose swing this is (single support),
 /// the step whose swing follows (double support, standing before the walk), or the number of steps
 /// (final transfer and standing after the walk).
 struct SegmentTag {
-  SegmentKind kind = SegmentKind::standing;
+  SegmentKind kind = SegmentKind::kStanding;
   int step_index = 0;
 };
 

@@ -7,10 +7,10 @@
 namespace walk_planner {
 
 enum class PatternPhase {
-  lowering,        ///< CoM lowering from the initial height, before walking (both feet)
-  standing,        ///< still on both feet (before start, or after the walk)
-  double_support,  ///< weight transfer: initial, between steps, or the final stop
-  single_support,  ///< one foot swings (Support says which one stands)
+  kLowering,       ///< CoM lowering from the initial height, before walking (both feet)
+  kStanding,       ///< still on both feet (before start, or after the walk)
+  kDoubleSupport,  ///< weight transfer: initial, between steps, or the final stop
+  kSingleSupport,  ///< one foot swings (Support says which one stands)
 };
 
 /// Ankle pose in world: ankle = sole origin + ankle_height_m along z. Angles [rad], z-y-x order.
@@ -25,7 +25,7 @@ struct AnklePose {
 /// Everything the controllers need from the pattern at one instant (world frame, SI).
 struct GaitSample {
   double time_s = 0.0;
-  PatternPhase phase = PatternPhase::lowering;
+  PatternPhase phase = PatternPhase::kLowering;
   Support support = Support::kDouble;
   /// Single support: the swinging step. Double support / standing before a step: that step.
   /// After the last step: the number of steps.

@@ -14,11 +14,11 @@
 namespace walk_planner {
 
 enum class CommandStatus {
-  accepted,
-  not_walking,             ///< stop before start
-  already_walking,         ///< start while a walk is planned or running
-  nothing_left_to_change,  ///< every remaining step has begun (or the walk is over)
-  invalid_step_length,     ///< not finite or outside [0, kMaxStepLength_m]
+  kAccepted,
+  kNotWalking,           ///< stop before start
+  kAlreadyWalking,       ///< start while a walk is planned or running
+  kNothingLeftToChange,  ///< every remaining step has begun (or the walk is over)
+  kInvalidStepLength,    ///< not finite or outside [0, kMaxStepLength_m]
 };
 const char* to_string(CommandStatus status);
 
@@ -59,7 +59,7 @@ class WalkingPattern {
  private:
   /// Where a command takes effect: keep the pattern before boundary_s, replan from first_step.
   struct ReplanPoint {
-    CommandStatus status = CommandStatus::accepted;
+    CommandStatus status = CommandStatus::kAccepted;
     double boundary_s = 0.0;
     std::size_t first_step = 0;
   };

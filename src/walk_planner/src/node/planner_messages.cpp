@@ -25,10 +25,10 @@ void set(walk::msg::Pose& out, const AnklePose& ankle) {
 std::uint32_t phase_of(const GaitSample& s) {
   if (s.walking_finished) return walk::msg::PHASE_FINISHED;
   switch (s.phase) {
-    case PatternPhase::lowering: return walk::msg::PHASE_LOWERING;
-    case PatternPhase::standing: return walk::msg::PHASE_STANDING;
-    case PatternPhase::double_support: return walk::msg::PHASE_DOUBLE_SUPPORT;
-    case PatternPhase::single_support: return walk::msg::PHASE_SINGLE_SUPPORT;
+    case PatternPhase::kLowering: return walk::msg::PHASE_LOWERING;
+    case PatternPhase::kStanding: return walk::msg::PHASE_STANDING;
+    case PatternPhase::kDoubleSupport: return walk::msg::PHASE_DOUBLE_SUPPORT;
+    case PatternPhase::kSingleSupport: return walk::msg::PHASE_SINGLE_SUPPORT;
   }
   return walk::msg::PHASE_STANDING;
 }
@@ -68,7 +68,7 @@ void to_message(const GaitSample& s, std::uint64_t tick, double time_s, walk::ms
   out.step_index(static_cast<std::uint32_t>(s.step_index));
   out.phase_progress(s.phase_progress);
   const AnklePose& swing = s.support == Support::kLeftFoot ? s.right_ankle : s.left_ankle;
-  out.swing_descending(s.phase == PatternPhase::single_support && swing.velocity.z() < 0.0 ? 1u : 0u);
+  out.swing_descending(s.phase == PatternPhase::kSingleSupport && swing.velocity.z() < 0.0 ? 1u : 0u);
   set(out.com(), s.com_position);
   set(out.com_velocity(), s.com_velocity);
   set(out.dcm(), Eigen::Vector3d(s.dcm_xy.x(), s.dcm_xy.y(), s.com_position.z()));

@@ -8,7 +8,9 @@
 #include "walk_record/node/csv_export.hpp"
 #include "walk_runtime/command_line.hpp"
 
-int main(int argc, char** argv) {
+// Failures are reported and returned as exit codes; an exception that still escapes (allocation, the
+// standard library) ends the program through std::terminate, with its message.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   std::string file, out_dir;
   CLI::App app(
       "Writes one CSV per recorded topic (OUTDIR/walk.sensor.state.csv, ...): log_time_ns, "

@@ -51,7 +51,9 @@ std::optional<PlayArgs> parse_args(int argc, char** argv, int& exit_code) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Failures are reported and returned as exit codes; an exception that still escapes (allocation, the
+// standard library) ends the program through std::terminate, with its message.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   int exit_code = 0;
   const auto parsed = parse_args(argc, argv, exit_code);
   if (!parsed) return exit_code;

@@ -19,11 +19,11 @@ bool ends_with(const std::string& text, const std::string& suffix) {
 
 // NAME.mcap, else NAME.recovered-1.mcap, -2, ...: never overwrites a file.
 std::string free_name_for(const std::string& tmp_path) {
-  const std::string final_path = tmp_path.substr(0, tmp_path.size() - 4);  // drop ".tmp"
+  std::string final_path = tmp_path.substr(0, tmp_path.size() - 4);  // drop ".tmp"
   if (!fs::exists(final_path)) return final_path;
   const std::string stem = final_path.substr(0, final_path.size() - 5);  // drop ".mcap"
   for (int n = 1;; ++n) {
-    const std::string candidate = stem + ".recovered-" + std::to_string(n) + ".mcap";
+    std::string candidate = stem + ".recovered-" + std::to_string(n) + ".mcap";
     if (!fs::exists(candidate)) return candidate;
   }
 }
@@ -64,7 +64,7 @@ std::string free_output_path(const std::string& path) {
   if (!taken(path)) return path;
   const std::string stem = ends_with(path, ".mcap") ? path.substr(0, path.size() - 5) : path;
   for (int n = 1;; ++n) {
-    const std::string candidate = stem + "-" + std::to_string(n) + ".mcap";
+    std::string candidate = stem + "-" + std::to_string(n) + ".mcap";
     if (!taken(candidate)) return candidate;
   }
 }

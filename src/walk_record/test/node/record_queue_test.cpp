@@ -68,6 +68,7 @@ TEST(RecordQueue, ManyProducersLoseNothing) {
   RecordQueue queue(std::size_t{1} << 24);
   constexpr int kThreads = 4, kEach = 5000;
   std::vector<std::thread> producers;
+  producers.reserve(kThreads);
   for (int t = 0; t < kThreads; ++t) {
     producers.emplace_back([&queue, t] {
       for (int i = 0; i < kEach; ++i) {
@@ -86,7 +87,8 @@ TEST(RecordQueue, ManyProducersLoseNothing) {
     }
     taken += batch.messages.size();
   };
-  while (taken < static_cast<std::size_t>(kThreads * kEach) && queue.take(batch, 0.001)) consume();
+  while (taken < static_cast<std::size_t>(kThreads) * static_cast<std::size_t>(kEach) && queue.take(batch, 0.001))
+    consume();
   for (auto& p : producers) p.join();
   queue.close();
   while (queue.take(batch, 0.0)) consume();

@@ -39,7 +39,7 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   // Registers `type` (once per type name) and returns the topic (once per topic name).
-  eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type);
   eprosima::fastdds::dds::DataWriter* create_writer(eprosima::fastdds::dds::Topic* topic, QosProfile profile,
                                                     eprosima::fastdds::dds::DataWriterListener* listener);
   eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::Topic* topic, QosProfile profile,

@@ -20,9 +20,9 @@ JointRanges joint_ranges(const walk_kinematics::RobotModel& model) {
 
 JointArray standing_pose(const StancePose& stance, const walk_kinematics::RobotModel& model) {
   walk_kinematics::LegJointVector sagittal = walk_kinematics::LegJointVector::Zero();
-  sagittal[walk_kinematics::hip_pitch] = stance.hip_pitch_rad;
-  sagittal[walk_kinematics::knee] = stance.knee_rad;
-  sagittal[walk_kinematics::ankle_pitch] = stance.ankle_pitch_rad;
+  sagittal[walk_kinematics::kHipPitch] = stance.hip_pitch_rad;
+  sagittal[walk_kinematics::kKnee] = stance.knee_rad;
+  sagittal[walk_kinematics::kAnklePitch] = stance.ankle_pitch_rad;
   const walk_kinematics::LegIk ik(model);
   JointArray q{};
   for (const Foot leg : {Foot::kRight, Foot::kLeft}) {
@@ -30,7 +30,7 @@ JointArray standing_pose(const StancePose& stance, const walk_kinematics::RobotM
     const double side = leg == Foot::kLeft ? 1.0 : -1.0;
     ankle_in_pelvis.translation().y() = side * stance.feet_y_separation_m / 2.0;
     const auto result = ik.solve(leg, ankle_in_pelvis);
-    if (result.status != walk_kinematics::LegIkStatus::ok) {
+    if (result.status != walk_kinematics::LegIkStatus::kOk) {
       throw std::runtime_error("initial_pose: no in-range leg IK solution for feet " +
                                std::to_string(stance.feet_y_separation_m) + " m apart (status " +
                                std::to_string(static_cast<int>(result.status)) + ", joint " +
