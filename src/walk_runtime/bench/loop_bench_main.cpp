@@ -17,7 +17,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -28,6 +27,7 @@
 
 #include "walk_runtime/command_line.hpp"
 #include "walk_runtime/dds_io.hpp"
+#include "walk_runtime/security.hpp"
 
 using namespace walk;
 using Clock = std::chrono::steady_clock;
@@ -188,14 +188,12 @@ int run_driver(const std::string& self, const DriverOptions& options) {
 // Secure mode (WALK_SECURITY_DIR): each relay speaks as the stack's process in its place, so that the
 // chain carries the same permissions and encryption as the stack (config/security/permissions.yaml).
 void take_identity(const std::string& role, int index) {
-  const char* dir = std::getenv("WALK_SECURITY_DIR");
-  if (dir == nullptr || *dir == '\0') return;
   static constexpr std::array<const char*, kLayers> kLayerIdentities{"force_layer", "bump_layer", "ankle_orientation",
                                                                      "zmp_admittance"};
   const char* identity = role == "layer"       ? kLayerIdentities.at(static_cast<std::size_t>(index))
                          : role == "commander" ? "commander"
                                                : "sim";
-  setenv("WALK_IDENTITY", identity, 1);
+  runtime::speak_as(identity, runtime::GivenIdentity::kReplace);
 }
 
 }  // namespace

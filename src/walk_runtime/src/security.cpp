@@ -24,11 +24,17 @@ std::string uri(const std::string& path) { return "file://" + path; }
 
 }  // namespace
 
+bool secure_mode_requested() { return !env(kSecurityDirVariable).empty(); }
+
+void speak_as(const char* identity, GivenIdentity given) {
+  if (secure_mode_requested()) setenv(kIdentityVariable, identity, given == GivenIdentity::kReplace ? 1 : 0);
+}
+
 std::optional<SecurityFiles> security_from_env() {
-  const std::string dir = env("WALK_SECURITY_DIR");
-  if (dir.empty()) return std::nullopt;
+  if (!secure_mode_requested()) return std::nullopt;
+  const std::string dir = env(kSecurityDirVariable);
   SecurityFiles files;
-  files.identity = env("WALK_IDENTITY");
+  files.identity = env(kIdentityVariable);
   if (files.identity.empty() || files.identity.find('/') != std::string::npos) {
     throw std::runtime_error("secure mode (WALK_SECURITY_DIR=" + dir +
                              "): WALK_IDENTITY must name an identity of that directory (e.g. operator), got \"" +

@@ -81,3 +81,16 @@ TEST_F(SecurityEnv, EveryPluginIsConfigured) {
   EXPECT_EQ(properties["dds.sec.access.builtin.Access-Permissions.permissions"],
             "file://" + (dir_ / "operator/permissions.smime").string());
 }
+
+TEST_F(SecurityEnv, SpeakAsSetsTheIdentityOnlyInSecureMode) {
+  unsetenv("WALK_SECURITY_DIR");
+  walk::runtime::speak_as("launcher", walk::runtime::GivenIdentity::kReplace);
+  EXPECT_EQ(std::getenv("WALK_IDENTITY"), nullptr) << "secure mode off: nothing set";
+  setenv("WALK_SECURITY_DIR", dir_.c_str(), 1);
+  walk::runtime::speak_as("launcher", walk::runtime::GivenIdentity::kKeep);
+  EXPECT_STREQ(std::getenv("WALK_IDENTITY"), "launcher");
+  walk::runtime::speak_as("sim", walk::runtime::GivenIdentity::kKeep);
+  EXPECT_STREQ(std::getenv("WALK_IDENTITY"), "launcher") << "kKeep leaves a given identity";
+  walk::runtime::speak_as("sim", walk::runtime::GivenIdentity::kReplace);
+  EXPECT_STREQ(std::getenv("WALK_IDENTITY"), "sim");
+}

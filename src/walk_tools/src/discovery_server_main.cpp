@@ -4,7 +4,6 @@
 // as the identity `discovery_server` unless WALK_IDENTITY names another. Runs until SIGINT or SIGTERM.
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>
@@ -35,9 +34,6 @@ fdds::DomainParticipantQos server_qos(int id, const std::string& address, int po
     throw std::runtime_error("--address: not an IPv4 address: " + address);
   rtps::IPLocator::setPhysicalPort(locator, static_cast<uint16_t>(port));
   qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(locator);
-  if (const char* identity = std::getenv("WALK_IDENTITY"); identity == nullptr || *identity == '\0') {
-    setenv("WALK_IDENTITY", "discovery_server", 1);
-  }
   if (const auto security = walk::runtime::security_from_env()) walk::runtime::apply_security(*security, qos);
   return qos;
 }
@@ -59,6 +55,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   app.add_option("--address", address, "IPv4 address to listen on")->capture_default_str();
   app.add_option("--port", port, "UDP port to listen on")->check(CLI::Range(1, 65535))->capture_default_str();
   if (const auto code = walk::runtime::parse_command_line(app, argc, argv)) return *code;
+  walk::runtime::speak_as("discovery_server", walk::runtime::GivenIdentity::kKeep);
   fdds::DomainParticipantQos qos;
   try {
     qos = server_qos(id, address, port);

@@ -3,13 +3,13 @@
 // over DDS (walkctl start/stop NAME), and on Ctrl-C or the end of the run stops them all as ROS 2 launch
 // does: SIGINT, then SIGTERM, then SIGKILL. --check only checks every process's configuration.
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <string>
 #include <thread>
 
 #include "walk_runtime/command_line.hpp"
 #include "walk_runtime/node.hpp"
+#include "walk_runtime/security.hpp"
 #include "walk_runtime/shm_hygiene.hpp"
 #include "walk_runtime/wall_clock.hpp"
 #include "walk_tools/config_check.hpp"
@@ -151,8 +151,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   if (args->check) return check_processes(spec);
   report_stale(runtime::remove_stale_shm(), "before the run");
   // Secure mode: the launcher speaks as `launcher` unless told otherwise (its processes get their own).
-  const char* secure_dir = std::getenv("WALK_SECURITY_DIR");
-  if (secure_dir != nullptr && *secure_dir != '\0') setenv("WALK_IDENTITY", "launcher", 0);
+  runtime::speak_as("launcher", runtime::GivenIdentity::kKeep);
   int exit_code = 0;
   {
     runtime::NodeRuntime node(runtime::NodeOptions{topics::kLauncherName, "", {}, true});

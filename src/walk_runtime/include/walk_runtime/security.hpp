@@ -10,6 +10,19 @@
 
 namespace walk::runtime {
 
+inline constexpr char kSecurityDirVariable[] = "WALK_SECURITY_DIR";
+inline constexpr char kIdentityVariable[] = "WALK_IDENTITY";
+
+// Secure mode is asked for: WALK_SECURITY_DIR is set and not empty.
+bool secure_mode_requested();
+
+// Whether speak_as() leaves an identity already given in WALK_IDENTITY.
+enum class GivenIdentity { kKeep, kReplace };
+
+// In secure mode, makes `identity` this process's WALK_IDENTITY (kKeep: unless one is given). It changes
+// the environment: call it at the start of main, before any participant or thread exists.
+void speak_as(const char* identity, GivenIdentity given);
+
 struct SecurityFiles {
   std::string identity;
   std::string ca;           // identity CA and permissions CA
