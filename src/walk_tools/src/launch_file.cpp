@@ -3,12 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 
 #include "walk_config/config_reader.hpp"
-#include "walk_runtime/security.hpp"
 
 namespace walk::tools {
 namespace {
@@ -310,17 +310,15 @@ void start_inactive(LaunchSpec& spec, const std::string& name) {
 }
 
 std::vector<std::string> child_environment(const ProcessSpec& spec, char** inherited) {
-  const std::string identity_prefix = std::string(runtime::kIdentityVariable) + "=";
-  const std::string dir_prefix = std::string(runtime::kSecurityDirVariable) + "=";
   std::vector<std::string> out;
   bool secure = false;
   for (char** entry = inherited; entry != nullptr && *entry != nullptr; ++entry) {
     const std::string text(*entry);
-    if (text.rfind(identity_prefix, 0) == 0) continue;
-    secure = secure || (text.rfind(dir_prefix, 0) == 0 && text.size() > dir_prefix.size());
+    if (text.rfind("WALK_IDENTITY=", 0) == 0) continue;
+    secure = secure || (text.rfind("WALK_SECURITY_DIR=", 0) == 0 && text.size() > std::strlen("WALK_SECURITY_DIR="));
     out.push_back(text);
   }
-  if (secure) out.push_back(identity_prefix + spec.identity);
+  if (secure) out.push_back("WALK_IDENTITY=" + spec.identity);
   return out;
 }
 
