@@ -7,6 +7,8 @@ soft_reach_band_m: 0.004      # ankle targets within 2 x this of full leg reach 
                               # with; 2, 3, 5, 6 mm gave 38, 19, 16, 35 mm: docs/decisions.md)
 pelvis_pitch_rad: 0.0         # constant pelvis pitch (+ forward); -0.1 frees the hip flexion limit at a
                               # lower CoM, but that walk fell here (docs/decisions.md)
+lift_yields_to_hip_limit: true  # a layers' lift that would take a hip past its flexion limit is given up
+                              # (as far as needed) before the step length (docs/decisions.md, "A lift the hip cannot reach")
 correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
                               # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
 first_command_deadline_s: 10  # the first command waits for every running controller (lockstep roll

@@ -19,6 +19,7 @@ GaitTarget apply_correction(const GaitTarget& planned, const walk_control::Corre
   for (std::size_t foot = 0; foot < 2; ++foot) {
     const auto& c = correction.foot[foot];
     out.ankle[foot].position_in_world.z() += c.ankle_dz_m;
+    out.ankle[foot].correction_dz_m = planned.ankle[foot].correction_dz_m + c.ankle_dz_m;
     out.ankle[foot].rotation_in_world = planned.ankle[foot].rotation_in_world *
                                         Eigen::AngleAxisd(c.d_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix() *
                                         Eigen::AngleAxisd(c.d_roll_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();

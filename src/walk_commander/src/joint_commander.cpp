@@ -30,7 +30,12 @@ walk_control::JointLimits JointCommander::limits_from(const walk_kinematics::Rob
 JointCommander::JointCommander(const walk_kinematics::RobotModel& model, const CommanderConfig& config)
     : config_(config),
       placement_(model, {1e-9, 20, config.soft_reach_band_m}),
-      limiter_(limits_from(model, config.velocity_limit_scale)) {}
+      limiter_(limits_from(model, config.velocity_limit_scale)) {
+  for (std::size_t leg = 0; leg < 2; ++leg)
+    hip_pitch_lower_rad_[leg] =
+        model.joint_limits(static_cast<int>(leg) * walk_kinematics::kLegJointCount + walk_kinematics::kHipPitch)
+            .lower_rad;
+}
 
 void JointCommander::reset(const walk_control::JointVector& measured_q_rad) {
   limiter_.reset(measured_q_rad);
@@ -42,6 +47,52 @@ void JointCommander::reset(const walk_control::JointVector& measured_q_rad) {
   placement_.reset();
 }
 
+walk_kinematics::PlacementOutput JointCommander::solve(const GaitTarget& target,
+                                                       const std::array<double, 2>& lowered_m) {
+  walk_kinematics::PlacementInput input;
+  input.com_in_world = target.com_in_world;
+  input.right_ankle_in_world = target.ankle[0].pose();
+  input.left_ankle_in_world = target.ankle[1].pose();
+  input.right_ankle_in_world.translation().z() -= lowered_m[0];
+  input.left_ankle_in_world.translation().z() -= lowered_m[1];
+  const double pelvis_yaw = 0.5 * (target.ankle[0].yaw_rad() + target.ankle[1].yaw_rad());
+  input.pelvis_rotation_in_world = (Eigen::AngleAxisd(pelvis_yaw, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(config_.pelvis_pitch_rad, Eigen::Vector3d::UnitY()))
+                                       .toRotationMatrix();
+  return placement_.solve(input);
+}
+
+bool JointCommander::hip_past_flexion_limit(const walk_kinematics::PlacementOutput& placed, std::size_t leg) const {
+  const auto hip = static_cast<Eigen::Index>(leg * walk_kinematics::kLegJointCount + walk_kinematics::kHipPitch);
+  return placed.q(hip) < hip_pitch_lower_rad_[leg];
+}
+
+// With the hip pitch clamped at its flexion limit the knee still bends for the lift, so the foot ends up
+// behind its target: on the courses a swing foot lifted 35 mm over a board's edge landed 12 cm short
+// (docs/decisions.md). So a leg the IK puts past the limit while the layers lift its ankle keeps only the
+// part of the lift it can reach (bisection on the lift; never lower than the plan).
+walk_kinematics::PlacementOutput JointCommander::place(const GaitTarget& target,
+                                                       std::array<double, 2>& lift_given_up_m) {
+  constexpr int kBisections = 8;  // 40 mm of lift to 0.16 mm
+  std::array<double, 2> lowered_m{};
+  auto placed = solve(target, lowered_m);
+  if (!config_.lift_yields_to_hip_limit) return placed;
+  for (std::size_t leg = 0; leg < 2; ++leg) {
+    const double lift_m = target.ankle[leg].correction_dz_m;
+    if (!(lift_m > 0.0) || !hip_past_flexion_limit(placed, leg)) continue;
+    double fits_m = lift_m;  // lowered this much, the hip fits (or the whole lift is given up)
+    double past_m = 0.0;     // lowered this much, it does not
+    for (int i = 0; i < kBisections; ++i) {
+      lowered_m[leg] = 0.5 * (fits_m + past_m);
+      (hip_past_flexion_limit(solve(target, lowered_m), leg) ? past_m : fits_m) = lowered_m[leg];
+    }
+    lowered_m[leg] = fits_m;
+    placed = solve(target, lowered_m);
+  }
+  lift_given_up_m = lowered_m;
+  return placed;
+}
+
 CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
   CommandOutput out;
   if (!limiter_.initialized()) return out;
@@ -51,15 +102,7 @@ CommandOutput JointCommander::compute(const GaitTarget& target, double dt_s) {
     return out;
   }
 
-  walk_kinematics::PlacementInput input;
-  input.com_in_world = target.com_in_world;
-  input.right_ankle_in_world = target.ankle[0].pose();
-  input.left_ankle_in_world = target.ankle[1].pose();
-  const double pelvis_yaw = 0.5 * (target.ankle[0].yaw_rad() + target.ankle[1].yaw_rad());
-  input.pelvis_rotation_in_world = (Eigen::AngleAxisd(pelvis_yaw, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(config_.pelvis_pitch_rad, Eigen::Vector3d::UnitY()))
-                                       .toRotationMatrix();
-  const auto placed = placement_.solve(input);
+  const auto placed = place(target, out.lift_given_up_m);
   out.com_error_m = placed.com_error_m;
   out.world_T_pelvis = placed.world_T_pelvis;
 

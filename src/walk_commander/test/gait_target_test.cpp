@@ -13,6 +13,8 @@ TEST(GaitTarget, CorrectionsAddToHeightAnglesAndCom) {
   const auto out = apply_correction(standing_target(), c);
   EXPECT_NEAR(out.ankle[0].position_in_world.z(), 0.065, 1e-15);
   EXPECT_NEAR(out.ankle[1].position_in_world.z(), 0.055, 1e-15);
+  EXPECT_EQ(out.ankle[0].correction_dz_m, 0.01);  // the layers' part, which the commander may give up
+  EXPECT_EQ(out.ankle[1].correction_dz_m, 0.0);
   EXPECT_NEAR(out.com_in_world.x(), 0.02, 1e-15);
   // Pitch about the ankle's y, then roll about its x: the sole normal tilts accordingly.
   const Eigen::Vector3d normal = out.ankle[1].rotation_in_world * Eigen::Vector3d::UnitZ();

@@ -130,3 +130,65 @@ TEST(JointCommander, RespectsJointVelocityLimits) {
   EXPECT_NEAR(std::fabs(out.q_rad[3] - 1.2), max_step, 1e-12);
   EXPECT_NE(out.rate_limited_mask, 0);
 }
+
+namespace {
+
+// Left foot a little forward in the air, right foot supporting, CoM over it; the layers lift the left ankle by
+// lift_m on top of the plan, which asks the left hip for more flexion than its limit allows.
+GaitTarget forward_swing_lifted_by(double lift_m) {
+  GaitTarget t = standing_target(0.61);
+  t.com_in_world = {0.03, -0.06, 0.61};
+  t.ankle[1].position_in_world = {0.02, 0.0975, 0.055 + 0.03 + lift_m};
+  t.ankle[1].correction_dz_m = lift_m;
+  return t;
+}
+
+constexpr int kLeftHipPitch = 8;
+
+}  // namespace
+
+TEST(JointCommander, ALiftTheHipCannotReachIsGivenUpBeforeTheStepLength) {
+  const double hip_lower_rad = model().joint_limits(kLeftHipPitch).lower_rad;
+  const auto target = forward_swing_lifted_by(0.03);
+  JointCommander yielding(model(), {0.5, 1.0});
+  CommanderConfig clamping_config{0.5, 1.0};
+  clamping_config.lift_yields_to_hip_limit = false;
+  JointCommander clamping(model(), clamping_config);
+  yielding.reset({});
+  clamping.reset({});
+  const auto yielded = settle(yielding, target, 2.0);
+  const auto clamped = settle(clamping, target, 2.0);
+  walk_kinematics::ForwardKinematics fk(model());
+  const auto left_ankle = [&](const CommandOutput& out) {
+    fk.update(out.world_T_pelvis, to_eigen(out.q_rad));
+    return fk.world_pose(model().foot_frame(walk_kinematics::Foot::kLeft)).translation();
+  };
+
+  // Without yielding the hip is clamped at its limit and the foot ends up behind its target.
+  ASSERT_NEAR(clamped.q_rad[kLeftHipPitch], hip_lower_rad, 1e-9);
+  EXPECT_EQ(clamped.lift_given_up_m[1], 0.0);
+  EXPECT_LT(left_ankle(clamped).x(), target.ankle[1].position_in_world.x() - 0.01);
+
+  // Yielding keeps x and y and gives up only part of the lift: the hip just fits.
+  const double given_up_m = yielded.lift_given_up_m[1];
+  EXPECT_GT(given_up_m, 0.0);
+  EXPECT_LT(given_up_m, 0.03);
+  EXPECT_EQ(yielded.lift_given_up_m[0], 0.0);
+  EXPECT_GE(yielded.q_rad[kLeftHipPitch], hip_lower_rad);
+  EXPECT_LT(yielded.q_rad[kLeftHipPitch], hip_lower_rad + 0.01);
+  const Eigen::Vector3d reached = left_ankle(yielded);
+  EXPECT_NEAR(reached.x(), target.ankle[1].position_in_world.x(), 1e-6);
+  EXPECT_NEAR(reached.y(), target.ankle[1].position_in_world.y(), 1e-6);
+  EXPECT_NEAR(reached.z(), target.ankle[1].position_in_world.z() - given_up_m, 1e-6);
+}
+
+TEST(JointCommander, APlannedHeightIsNeverGivenUp) {
+  // The same reach with no layer lift: nothing to give up, the hip is clamped as before.
+  GaitTarget target = forward_swing_lifted_by(0.03);
+  target.ankle[1].correction_dz_m = 0.0;
+  JointCommander commander(model(), {0.5, 1.0});
+  commander.reset({});
+  const auto out = settle(commander, target, 2.0);
+  EXPECT_EQ(out.lift_given_up_m[1], 0.0);
+  EXPECT_EQ(out.status, CommandStatus::kPlacementFailed);
+}

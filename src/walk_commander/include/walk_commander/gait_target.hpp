@@ -17,6 +17,9 @@ namespace walk_commander {
 struct AnkleTarget {
   Eigen::Vector3d position_in_world = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation_in_world = Eigen::Matrix3d::Identity();
+  // The layers' part of position_in_world.z (ankle_dz summed): a lift the commander may give up where
+  // the leg cannot reach it (JointCommander, lift_yields_to_hip_limit).
+  double correction_dz_m = 0.0;
   Eigen::Isometry3d pose() const;
   double yaw_rad() const;  // heading of the ankle's x axis in the world xy plane
 };

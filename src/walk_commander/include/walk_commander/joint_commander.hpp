@@ -10,6 +10,8 @@
 //      first command never jumps;
 //   4. joint position and velocity limits; a NaN never leaves (walk_control::JointCommandLimiter).
 // No I/O, no allocation per compute().
+#include <array>
+
 #include "walk_commander/gait_target.hpp"
 #include "walk_control/joint_command_limiter.hpp"
 #include "walk_kinematics/robot_model.hpp"
@@ -26,6 +28,9 @@ struct CommanderConfig {
   // > 0: ankle targets near full leg reach are pulled back within this band (no straight-knee snap).
   // 4 mm is the measured best (docs/decisions.md, commander); config/control/commander.yaml says so too.
   double soft_reach_band_m = 0.004;
+  // A layers' lift that would take a hip past its flexion limit is given up, as far as needed, before
+  // the step length is (the limiter's clamp of the hip would otherwise leave the foot behind its target).
+  bool lift_yields_to_hip_limit = true;
 };
 
 enum class CommandStatus {
@@ -42,7 +47,8 @@ struct CommandOutput {
   std::uint16_t position_clamped_mask = 0;
   std::uint16_t rate_limited_mask = 0;
   double com_error_m = 0.0;
-  int limited_joint = -1;  // on kPlacementFailed: the first joint (0-11) at a limit, -1: out of reach
+  int limited_joint = -1;                   // on kPlacementFailed: the first joint (0-11) at a limit, -1: out of reach
+  std::array<double, 2> lift_given_up_m{};  // right, left: of the layers' lift (lift_yields_to_hip_limit)
   Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
 };
 
@@ -59,10 +65,14 @@ class JointCommander {
 
  private:
   static walk_control::JointLimits limits_from(const walk_kinematics::RobotModel& model, double velocity_scale);
+  walk_kinematics::PlacementOutput place(const GaitTarget& target, std::array<double, 2>& lift_given_up_m);
+  walk_kinematics::PlacementOutput solve(const GaitTarget& target, const std::array<double, 2>& lowered_m);
+  bool hip_past_flexion_limit(const walk_kinematics::PlacementOutput& placed, std::size_t leg) const;
 
   CommanderConfig config_;
   walk_kinematics::WholeBodyPlacement placement_;
   walk_control::JointCommandLimiter limiter_;
+  std::array<double, 2> hip_pitch_lower_rad_{};  // right, left: the flexion limits (URDF)
   walk_control::JointVector blend_start_{};
   walk_control::JointVector last_solution_{};
   walk_control::JointVector last_output_{};

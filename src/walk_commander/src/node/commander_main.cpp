@@ -44,6 +44,7 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.core.velocity_limit_scale = cfg.number_or("velocity_limit_scale", s.core.velocity_limit_scale, 0.05, 1.0);
   s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", s.core.pelvis_pitch_rad, -0.3, 0.3);
   s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", s.core.soft_reach_band_m, 0.0, 0.05);
+  s.core.lift_yields_to_hip_limit = cfg.flag_or("lift_yields_to_hip_limit", s.core.lift_yields_to_hip_limit);
   s.correction_deadline_s = cfg.number_or("correction_deadline_s", s.correction_deadline_s, 0.0005, 5.0);
   s.reference_deadline_s = cfg.number_or("reference_deadline_s", s.reference_deadline_s, 0.005, 60.0);
   s.safe_stop.lower_time_s = cfg.number_or("safe_stop_lower_time_s", s.safe_stop.lower_time_s, 0.05, 5.0);
