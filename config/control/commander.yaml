@@ -9,6 +9,10 @@ pelvis_pitch_rad: 0.0         # constant pelvis pitch (+ forward); -0.1 frees th
                               # lower CoM, but that walk fell here (docs/decisions.md)
 lift_yields_to_hip_limit: true  # a layers' lift that would take a hip past its flexion limit is given up
                               # (as far as needed) before the step length (docs/decisions.md, "A lift the hip cannot reach")
+touchdown_hold: true          # a swing foot whose F/T carries 80 N before its planned touchdown stays where
+                              # it met the ground (x, y) until its next swing (walk_control/touchdown_hold.hpp;
+                              # docs/decisions.md, "Early touchdown"); the ZMP layer's key of the same name
+                              # must agree
 correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
                               # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
 first_command_deadline_s: 10  # the first command waits for every running controller (lockstep roll

@@ -10,3 +10,5 @@ kr: 0.5                # 1/s
 offset_x_min: -0.07      # m
 offset_x_max: 0.09       # m
 offset_y_max: 0.05       # m
+touchdown_hold: true     # anchor the kinematic estimator at a foot held where it touched down early, as the
+                         # commander holds it (walk_control/touchdown_hold.hpp); must agree with commander.yaml

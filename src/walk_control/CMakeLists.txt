@@ -23,12 +23,13 @@ walk_add_library(walk_control
   src/bump_corner_monitor.cpp
   src/force_sensor_monitor.cpp
   src/imu_drift_monitor.cpp
+  src/touchdown_hold.cpp
   DEPS Eigen3::Eigen walk_kinematics::walk_kinematics)
 
 foreach(t
     param_table leaky_integrator bump_geometry force_distribution foot_force_controller
     bump_foot_length_controller ankle_orientation_controller zmp_com_admittance zmp_estimator
-    correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors)
+    correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors touchdown_hold)
   walk_add_gtest(${t}_test test/${t}_test.cpp DEPS walk_control)
 endforeach()
 

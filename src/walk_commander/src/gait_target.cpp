@@ -27,4 +27,14 @@ GaitTarget apply_correction(const GaitTarget& planned, const walk_control::Corre
   return out;
 }
 
+walk_control::PerFoot<Eigen::Vector2d> ankle_xy(const GaitTarget& target) {
+  return {target.ankle[0].position_in_world.head<2>(), target.ankle[1].position_in_world.head<2>()};
+}
+
+GaitTarget with_ankles_moved(const GaitTarget& target, const walk_control::PerFoot<Eigen::Vector2d>& offset_m) {
+  GaitTarget out = target;
+  for (std::size_t foot = 0; foot < 2; ++foot) out.ankle[foot].position_in_world.head<2>() += offset_m[foot];
+  return out;
+}
+
 }  // namespace walk_commander

@@ -33,6 +33,10 @@ walk_control::SupportState support_state(const walk::msg::GaitReference& referen
   return state;
 }
 
+walk_control::PlannedContact planned_contact(const walk::msg::GaitReference& reference) {
+  return walk_control::planned_contact(support_state(reference), reference.phase_progress());
+}
+
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor) {
   return {sensor.feet()[0].ankle_wrench().force().z(), sensor.feet()[1].ankle_wrench().force().z()};
 }

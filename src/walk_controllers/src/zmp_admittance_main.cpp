@@ -1,9 +1,11 @@
 // walk_zmp_admittance: ZMP-CoM admittance (paper eqs. 13-15, Choi 2007). The measured ZMP comes from
 // both ankle F/T sensors, the measured CoM from the kinematic state estimator (encoders + IMU, anchored
-// at the planned support foot); the output is a CoM offset, the integral of u = -kp e_zmp + kc e_com.
+// at the support foot: where the plan put it, or where an early touchdown held it, as the commander
+// holds it); the output is a CoM offset, the integral of u = -kp e_zmp + kc e_com.
 #include <memory>
 #include <optional>
 
+#include "walk_control/touchdown_hold.hpp"
 #include "walk_control/zmp_com_admittance.hpp"
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_controllers/bind_params.hpp"
@@ -24,16 +26,20 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     walk_control::ZmpEstimatorConfig zmp;
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     zmp_estimator_.emplace(zmp);
+    touchdown_hold_ = walk_control::TouchdownHold({cfg.flag_or("touchdown_hold", true)});
     controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
+    touchdown_hold_.reset();
     imu_.reset();
   }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
-    const auto state = estimator_->estimate(walk_controllers::kinematic_input(sensor, reference));
+    auto kinematic = walk_controllers::kinematic_input(sensor, reference);
+    hold_support_feet(kinematic, sensor, reference);
+    const auto state = estimator_->estimate(kinematic);
     imu_.update(sensor, dt_s);  // the CoM estimate leans with the IMU: report a drifting one
 
     walk_control::PerFoot<walk_control::FootWrench> wrenches{};
@@ -62,6 +68,16 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   std::string sensor_faults() const override { return imu_.faults(); }
 
  private:
+  // A foot the commander holds where it touched down early is anchored there, not at its plan.
+  void hold_support_feet(walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,
+                         const walk::msg::GaitReference& reference) {
+    walk_control::PerFoot<Eigen::Vector2d> planned_xy;
+    for (std::size_t f = 0; f < 2; ++f) planned_xy[f] = kinematic.planned_ankle_in_world[f].head<2>();
+    const auto& offsets = touchdown_hold_.update(planned_xy, walk_controllers::planned_contact(reference),
+                                                 walk_controllers::measured_fz(sensor));
+    for (std::size_t f = 0; f < 2; ++f) kinematic.planned_ankle_in_world[f].head<2>() += offsets[f];
+  }
+
   // Eq. (13)-(15): desired and measured ZMP and CoM (world xy), u and the offset.
   void show_law(const walk_control::ZmpComInput& input, const walk_control::ZmpComOutput& result) {
     show("zmp_d_x_m", input.desired_zmp_xy.x());
@@ -83,6 +99,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
   std::optional<walk_control::ZmpEstimator> zmp_estimator_;  // the robot's sole depth, set at configure
   walk_control::ZmpComAdmittance controller_;
+  walk_control::TouchdownHold touchdown_hold_;  // the commander's, on the same reference and F/T
   walk_controllers::ImuScreening imu_;
 };
 

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "walk_control/correction.hpp"
+#include "walk_control/foot.hpp"
 
 namespace walk_commander {
 
@@ -30,5 +31,9 @@ struct GaitTarget {
 };
 
 GaitTarget apply_correction(const GaitTarget& planned, const walk_control::Correction& correction);
+
+/// Both ankles' horizontal positions (world xy), and the target with them moved by offset_m.
+walk_control::PerFoot<Eigen::Vector2d> ankle_xy(const GaitTarget& target);
+GaitTarget with_ankles_moved(const GaitTarget& target, const walk_control::PerFoot<Eigen::Vector2d>& offset_m);
 
 }  // namespace walk_commander

@@ -16,6 +16,7 @@
 #include "walk_commander/joint_commander.hpp"
 #include "walk_commander/measured_target.hpp"
 #include "walk_commander/safe_stop.hpp"
+#include "walk_control/touchdown_hold.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/node_main.hpp"
@@ -31,6 +32,7 @@ struct CommanderSettings {
   walk_commander::CommanderConfig core;
   walk_control::MixerConfig mixer;
   walk_commander::SafeStopConfig safe_stop;
+  walk_control::TouchdownHoldConfig touchdown_hold;
   double correction_deadline_s = 0.5;
   double reference_deadline_s = 0.5;
   double first_command_deadline_s = 10.0;
@@ -45,6 +47,7 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", s.core.pelvis_pitch_rad, -0.3, 0.3);
   s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", s.core.soft_reach_band_m, 0.0, 0.05);
   s.core.lift_yields_to_hip_limit = cfg.flag_or("lift_yields_to_hip_limit", s.core.lift_yields_to_hip_limit);
+  s.touchdown_hold.enabled = cfg.flag_or("touchdown_hold", s.touchdown_hold.enabled);
   s.correction_deadline_s = cfg.number_or("correction_deadline_s", s.correction_deadline_s, 0.0005, 5.0);
   s.reference_deadline_s = cfg.number_or("reference_deadline_s", s.reference_deadline_s, 0.005, 60.0);
   s.safe_stop.lower_time_s = cfg.number_or("safe_stop_lower_time_s", s.safe_stop.lower_time_s, 0.05, 5.0);
@@ -75,6 +78,7 @@ class CommanderLoop {
         settings_(settings),
         model_(model),
         commander_(model, settings.core),
+        touchdown_hold_(settings.touchdown_hold),
         safe_stop_(settings.safe_stop),
         collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand),
@@ -193,6 +197,7 @@ class CommanderLoop {
     }
     if (needs_reset_) {
       commander_.reset(walk_commander::measured_joints(sensor));
+      touchdown_hold_.reset();
       needs_reset_ = false;
     }
     const double dt_s = has_last_ ? sensor.stamp().time_s() - last_.stamp().time_s() : 0.0;
@@ -200,7 +205,11 @@ class CommanderLoop {
     publish_applied(sensor, mixed.sum);
     msg::JointCommand command = has_last_ ? last_ : msg::JointCommand{};
     if (node_.active()) {
-      const auto target = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
+      const auto corrected = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
+      const auto target = walk_commander::with_ankles_moved(
+          corrected,
+          touchdown_hold_.update(walk_commander::ankle_xy(corrected), walk_commander::planned_contact(reference),
+                                 walk_commander::measured_foot_forces(sensor)));
       const auto out = commander_.compute(target, dt_s);
       if (out.status == walk_commander::CommandStatus::kNotReset) return;
       last_target_ = target;
@@ -302,6 +311,7 @@ class CommanderLoop {
   const CommanderSettings& settings_;
   const walk_kinematics::RobotModel& model_;
   walk_commander::JointCommander commander_;
+  walk_control::TouchdownHold touchdown_hold_;  // early touchdowns: the same in the ZMP layer's estimator
   walk_commander::SafeStop safe_stop_;
   walk_commander::GaitTarget last_target_;  // the last corrected target placed: where a safe stop starts
   std::string planner_name_;

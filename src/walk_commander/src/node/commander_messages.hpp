@@ -4,11 +4,14 @@
 #include "walk_commander/safe_stop.hpp"
 #include "walk_control/correction.hpp"
 #include "walk_control/joint_command_limiter.hpp"
+#include "walk_control/touchdown_hold.hpp"
 #include "walk_interfaces/topics.hpp"
 
 namespace walk_commander {
 
 GaitTarget to_gait_target(const walk::msg::GaitReference& reference);
+walk_control::PlannedContact planned_contact(
+    const walk::msg::GaitReference& reference);  // which foot the plan has in the air
 walk_control::Correction to_correction(const walk::msg::Correction& correction);
 walk_control::JointVector measured_joints(const walk::msg::SensorState& sensor);
 FootForcesN measured_foot_forces(const walk::msg::SensorState& sensor);          // F/T force z, 0 right, 1 left

@@ -5,6 +5,7 @@
 
 #include "walk_config/config_reader.hpp"
 #include "walk_control/foot.hpp"
+#include "walk_control/touchdown_hold.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_interfaces/topics.hpp"
 #include "walk_kinematics/robot_description.hpp"
@@ -18,6 +19,7 @@ walk_control::PerFoot<walk_control::BumpReading> bump_readings(const walk::msg::
 walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& cfg,
                                               const walk_kinematics::RobotDescription& robot);
 walk_control::SupportState support_state(const walk::msg::GaitReference& reference);
+walk_control::PlannedContact planned_contact(const walk::msg::GaitReference& reference);
 walk_control::PerFoot<double> measured_fz(const walk::msg::SensorState& sensor);
 // Each foot's F/T centre of pressure on its sole, ankle axes [m], valid where the foot carries at least
 // min_fz_n; the sole lies sole_depth_m below the ankle.
