@@ -3,9 +3,10 @@
 # the full stack in lockstep (deterministic), recorded and judged from the recording:
 #  A: r_B dead, l_C stuck, spikes on both F/T;  B: r_A noisy, l_B dropping out, a left F/T bias, IMU drift.
 # Each set walks on flat ground (no fall, 10 steps) and on a wedge course (tests/system/sensor_faults_wedge.yaml:
-# the healthy stack itself falls there about 3.5 s after the wedge, so the faulted one must not fall earlier
-# than the healthy one by more than 0.5 s). Each layer must have reported what it can see: the bump and
-# ankle layers the corners, the force layer spikes and the bias, the ZMP layer the IMU drift. With no fault
+# the healthy stack itself falls there about 4 s after the wedge, so the faulted one must not fall earlier
+# than the healthy one by more than 1 s). Each layer must have reported what it can see: the bump and
+# ankle layers the corners, the force layer spikes and the bias, the ZMP layer the IMU drift. With no fault,
+# until the healthy robot falls,
 # no layer reports one. Last, a live fault: walkctl set sim fault_bump_stuck 2 (r_B) mid-walk.
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
@@ -35,7 +36,10 @@ healthy_fall=$(python3 scripts/walk_metrics.py "$dir/wedge_healthy" --json | pyt
 # (The force layer is not asked: its spike check fires while the healthy robot stumbles before its fall.)
 check "no fault, wedge: the bump, ankle and ZMP layers report no sensor fault" judge wedge_healthy --not-before-s 0 \
   --quiet bump_layer --quiet ankle_orientation --quiet zmp_admittance
-not_before=$(python3 -c "print($healthy_fall - 0.5)")
+# 1 s: set B's IMU drift (4 deg of pitch by 7 s, reported, not corrected) takes away what the early-touchdown
+# hold gains on this course: B falls at 7.6 s with and without the hold, the healthy stack at 7.9 s without
+# it and 8.4 s with it (2026-12-22, docs/decisions.md "Early touchdown").
+not_before=$(python3 -c "print($healthy_fall - 1.0)")
 walk flat_a "${A[@]}"
 check "A on flat ground: walks on, dead and stuck corners excluded, spikes held" judge flat_a "${BUMP_A[@]}" "${FORCE_A[@]}"
 walk wedge_a "${A[@]}" "${WEDGE[@]}"

@@ -24,14 +24,31 @@ void TouchdownHold::reset() {
   for (auto& offset : offsets_m_) offset.setZero();
 }
 
+// The sole's load in the air (its own inertia, and any bias of the sensor) is measured in the swing's
+// middle; contact is a rise of contact_force_n over it, two ticks in a row (one is a spike), late in the swing.
+bool TouchdownHold::sensed_contact(AirLoad& air, double progress, double force_n) const {
+  if (!std::isfinite(force_n)) {
+    air.rising_ticks = 0;
+    return false;
+  }
+  if (progress > kAirWindow[0] && progress < kAirWindow[1]) {
+    air.sum_n += force_n;
+    ++air.samples;
+    return false;
+  }
+  if (progress <= config_.min_swing_progress || air.samples == 0) return false;
+  const bool rising = force_n - air.sum_n / air.samples > config_.contact_force_n;
+  air.rising_ticks = rising ? air.rising_ticks + 1 : 0;
+  return air.rising_ticks >= 2;
+}
+
 Eigen::Vector2d TouchdownHold::step(FootHold& foot, const Eigen::Vector2d& planned_xy,
                                     const Eigen::Vector2d& last_offset, bool in_air, double progress,
                                     double force_n) const {
   const bool lifting_off = in_air && !foot.was_in_air;
   foot.was_in_air = in_air;
-  const bool loaded = std::isfinite(force_n) && force_n > config_.contact_force_n;
-  // Early only: in the swing's first half the sole is leaving the ground it still touches.
-  const bool early_contact = config_.enabled && in_air && progress > 0.5 && loaded;
+  if (lifting_off) foot.air = {};
+  const bool early_contact = config_.enabled && in_air && sensed_contact(foot.air, progress, force_n);
   if (early_contact && foot.state != State::kHeld) {
     foot.state = State::kHeld;
     foot.held_xy_m = planned_xy + last_offset;  // where the foot was sent (a leaving foot: with its offset)

@@ -76,6 +76,8 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     const auto& offsets = touchdown_hold_.update(planned_xy, walk_controllers::planned_contact(reference),
                                                  walk_controllers::measured_fz(sensor));
     for (std::size_t f = 0; f < 2; ++f) kinematic.planned_ankle_in_world[f].head<2>() += offsets[f];
+    show("held_right_x_m", offsets[0].x());
+    show("held_left_x_m", offsets[1].x());
   }
 
   // Eq. (13)-(15): desired and measured ZMP and CoM (world xy), u and the offset.

@@ -7,9 +7,9 @@
 //
 // Per foot, from the plan's phase and the ankle F/T:
 //   free     the foot is where the plan puts it (offset 0);
-//   held     the foot is planned in the air, in the second half of its swing, but its F/T carries more
-//            than contact_force_n: its x and y stay where they were at that tick, through the rest of the
-//            swing and the foot's stance;
+//   held     the foot is planned in the air, in the last quarter of its swing, but its F/T rises by
+//            contact_force_n over its reading in mid-swing: its x and y stay where they were at that
+//            tick, through the rest of the swing and the foot's stance;
 //   leaving  the held foot's next swing starts from where it stands and blends into the plan's swing,
 //            the offset fading with a cosine ramp over the swing, so the next foothold is the plan's.
 // The commander moves its ankle targets by offset_m(); the ZMP layer's kinematic estimator anchors the
@@ -25,7 +25,12 @@ namespace walk_control {
 
 struct TouchdownHoldConfig {
   bool enabled = true;
-  double contact_force_n = 80.0;  ///< ankle F/T z above this while planned in the air = early contact
+  /// Early contact: the ankle F/T z rises this much over its reading in the middle of the swing (the
+  /// foot's own inertia, 20-26 N, and any sensor bias), two ticks in a row.
+  double contact_force_n = 80.0;
+  /// Only this late in the swing: before, a sole that touches is leaving the ground, or scuffs an edge it
+  /// must still clear, far from its foothold (held there, a scuff stopped a walk: docs/decisions.md).
+  double min_swing_progress = 0.75;
 };
 
 /// What the plan says of each foot this tick (from the gait reference).
@@ -54,13 +59,21 @@ class TouchdownHold {
   const PerFoot<Eigen::Vector2d>& offset_m() const { return offsets_m_; }
 
  private:
+  static constexpr double kAirWindow[2] = {0.3, 0.7};  // of the swing: where the sole's air load is read
+  struct AirLoad {
+    double sum_n = 0.0;
+    int samples = 0;
+    int rising_ticks = 0;
+  };
   struct FootHold {
     State state = State::kFree;
+    AirLoad air;
     Eigen::Vector2d held_xy_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d leaving_offset_m = Eigen::Vector2d::Zero();  // at the start of the next swing
     bool was_in_air = false;
   };
 
+  bool sensed_contact(AirLoad& air, double progress, double force_n) const;
   Eigen::Vector2d step(FootHold& foot, const Eigen::Vector2d& planned_xy, const Eigen::Vector2d& last_offset,
                        bool in_air, double progress, double force_n) const;
 
