@@ -19,20 +19,24 @@ walk_add_library(walk_runtime
   src/security.cpp src/transport.cpp
   DEPS walk_interfaces::walk_interfaces walk_config::walk_config Threads::Threads CLI11::CLI11)
 target_compile_definitions(walk_runtime PRIVATE WALK_VERSION="${WALK_VERSION}")
-# Fast DDS's WriterProxy::get_thread_id() answered from a per-thread cache (src/fastdds_thread_id.cpp
-# says why): compiled into every executable of the stack (walk_add_executable links this target), never
-# into a shared library. Installed as a source, so that other packages' executables compile it too.
-add_library(walk_fastdds_thread_id INTERFACE)
-set_target_properties(walk_fastdds_thread_id PROPERTIES EXPORT_NAME fastdds_thread_id)
-target_sources(walk_fastdds_thread_id INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/fastdds_thread_id.cpp>
-  $<INSTALL_INTERFACE:$<INSTALL_PREFIX>/share/walk_runtime/src/fastdds_thread_id.cpp>)
-install(FILES src/fastdds_thread_id.cpp DESTINATION share/walk_runtime/src)
-install(TARGETS walk_fastdds_thread_id EXPORT walk_runtime-targets)
+# Sources compiled into every executable of the stack (walk_add_executable links these targets), never
+# into a shared library; installed as sources, so that other packages' executables compile them too.
+function(walk_executable_source target export_name file)
+  add_library(${target} INTERFACE)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  target_sources(${target} INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${file}>
+                                     $<INSTALL_INTERFACE:$<INSTALL_PREFIX>/share/walk_runtime/${file}>)
+  install(FILES ${file} DESTINATION share/walk_runtime/src)
+  install(TARGETS ${target} EXPORT walk_runtime-targets)
+endfunction()
+# Fast DDS's WriterProxy::get_thread_id() answered from a per-thread cache (the file says why).
+walk_executable_source(walk_fastdds_thread_id fastdds_thread_id src/fastdds_thread_id.cpp)
+# Real-time scheduling and memory locking on request (WALK_RT_PRIORITY, WALK_MLOCK), before main().
+walk_executable_source(walk_realtime_start realtime_start src/realtime_start.cpp)
 walk_add_gtest(walk_runtime_test test/fastdds_thread_id_test.cpp test/parameters_test.cpp test/tick_buffer_test.cpp test/node_args_test.cpp
   test/dds_io_test.cpp test/shm_hygiene_test.cpp test/input_checks_test.cpp test/request_log_test.cpp test/roll_call_test.cpp test/participant_id_test.cpp test/command_line_test.cpp test/writer_binding_test.cpp test/writer_presence_test.cpp test/fault_report_test.cpp
-  test/security_test.cpp
-  DEPS walk_runtime walk_fastdds_thread_id)
+  test/security_test.cpp test/realtime_start_test.cpp
+  DEPS walk_runtime walk_fastdds_thread_id walk_realtime_start)
 # The bare Fast DDS chain of the loop's shape: the transport's floor (scripts/loop_bench, docs/timing.md).
 walk_add_executable(walk_loop_bench bench/loop_bench_main.cpp DEPS walk_runtime)
 walk_add_man_page(walk_loop_bench "the bare Fast DDS chain of the control loop's shape, timed")
