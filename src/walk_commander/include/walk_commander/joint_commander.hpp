@@ -4,8 +4,10 @@
 //   1. pelvis placement: the pelvis (yaw between the feet, pitch from config) is placed so that the whole-body
 //      CoM, legs from IK, is at the target CoM (the legs are about 15 kg each: pelvis != CoM);
 //   2. leg IK for both ankle poses relative to the pelvis, each pulled back smoothly when it nears full
-//      leg reach (soft_reach_band_m: no straight-knee snap); a leg at a joint limit or out of reach keeps
-//      the IK's best joints, clamped to the limits by step 4, and is reported;
+//      leg reach (soft_reach_band_m: no straight-knee snap); a layers' lift that would take a hip past
+//      its flexion limit is given up as far as needed (lift_yields_to_hip_limit), so the clamp does not
+//      cost the step length; a leg at a joint limit or out of reach keeps the IK's best joints, clamped
+//      to the limits by step 4, and is reported;
 //   3. start-up blend: from the measured joints at reset() to the IK solution over blend_time_s, so the
 //      first command never jumps;
 //   4. joint position and velocity limits; a NaN never leaves (walk_control::JointCommandLimiter).

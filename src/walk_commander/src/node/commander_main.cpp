@@ -2,7 +2,8 @@
 // joint command tick k (walk/commander/joint_command). It waits for the expected controllers up to
 // correction_deadline_s after sensor tick k arrived; a controller that misses it is dropped and its
 // last correction decays to zero (see correction_collector.hpp). Inactive (walkctl disable commander):
-// it holds its last command; on enable it blends again from the measured joints.
+// it holds its last command; on enable it blends again from the measured joints. A swing foot that
+// touches down early (its F/T) is held where it met the ground (walk_control/touchdown_hold.hpp).
 // The plan stops mid-walk (the planner's status is gone, or no reference for a sensor tick within
 // reference_deadline_s): a safe stop (walk_commander/safe_stop.hpp) lowers the foot in the air and
 // holds the robot in double support, latched until the commander is re-enabled. A commander that starts
