@@ -9,7 +9,8 @@
 #   netns:    two network namespaces joined by a veth pair, the link down for 2 s (skipped, and said so,
 #             where namespaces are not permitted).
 # Each must show: the operator sees every robot node; the robot walks on through the fault (no fall, the
-# walk ends on its plan: the operator's own recording); walkctl and the recorder recover after it.
+# walk ends on its plan: the operator's own recording); walkctl and the recorder recover after it; once
+# the robot, the recorder and the server have stopped, no shared-memory file of theirs is left.
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 port=$((11000 + ${WALK_DOMAIN_ID:-0}))
@@ -27,6 +28,8 @@ trap cleanup EXIT
 # variant NAME SERVER_IP FAULT ROBOT_PREFIX OPERATOR_PREFIX: the prefixes run a command on that side.
 variant() {
   local name=$1 server_ip=$2 fault=$3 robot=$4 operator=$5 out="$dir/$1"
+  local shm_before
+  shm_before=$(fastdds_shm)
   mkdir -p "$out"
   export ROS_DISCOVERY_SERVER="$server_ip:$port"
   $robot walk_discovery_server --address "$server_ip" --port "$port" >"$out/server.log" 2>&1 &
@@ -60,7 +63,13 @@ variant() {
   # No fall, and the walk ended on its plan: the robot did not wait for the operator.
   python3 tests/system/check_walk.py "$out/csv" --final-tol 0.10 || fail "$name: walk checks (numbers above)"
   kill -INT "${pids[0]}" 2>/dev/null
+  wait "${pids[0]}"
   pids=()
+  # The server maps every client's port, so it is the one to remove them when it stops (the launcher
+  # could not after its run): files a normal stop left behind are new, and used by no live process.
+  local left
+  left=$(comm -13 <(echo "$shm_before") <(fastdds_shm) | grep -v '^$' | unused_shm)
+  check "$name: no shared-memory file is left after the stop" test -z "$left"
 }
 
 # Loopback: the operator side frozen for $1 s.

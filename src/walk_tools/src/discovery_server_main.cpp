@@ -1,7 +1,8 @@
 // walk_discovery_server: a Fast DDS discovery server for the two-host setup (docs/deployment.md), in
 // place of Fast DDS's own tool: the same participant (SERVER, the default GUID prefix of server ID, so
 // that ROS_DISCOVERY_SERVER's list finds it), and in secure mode (WALK_SECURITY_DIR) it authenticates
-// as the identity `discovery_server` unless WALK_IDENTITY names another. Runs until SIGINT or SIGTERM.
+// as the identity `discovery_server` unless WALK_IDENTITY names another. Runs until SIGINT or SIGTERM,
+// then removes the shared-memory files no live process uses (as walk_launch does after a run).
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -13,6 +14,7 @@
 #include "walk_runtime/command_line.hpp"
 #include "walk_runtime/participant.hpp"
 #include "walk_runtime/security.hpp"
+#include "walk_runtime/shm_hygiene.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
@@ -75,5 +77,9 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   std::fflush(stdout);
   while (stop_requested == 0) pause();
   factory->delete_participant(server);
+  // The server maps every client's shared-memory port, so the clients' launcher could not remove them
+  // after its run; the server, usually the last to stop, removes what no other process uses now.
+  const auto removed = walk::runtime::remove_stale_shm("/dev/shm", walk::runtime::ShmUsers::kOthers);
+  if (!removed.empty()) std::printf("walk_discovery_server: removed %zu stale shared-memory files\n", removed.size());
   return 0;
 }
