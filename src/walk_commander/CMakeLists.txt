@@ -5,6 +5,7 @@ walk_package_setup()
 find_package(walk_kinematics REQUIRED)
 find_package(walk_control REQUIRED)
 find_package(walk_runtime REQUIRED)
+find_package(walk_controllers REQUIRED)
 find_package(Eigen3 REQUIRED)
 
 # Pure core: no DDS.
@@ -12,7 +13,7 @@ walk_add_library(walk_commander src/joint_commander.cpp src/gait_target.cpp src/
   DEPS walk_kinematics::walk_kinematics walk_control::walk_control Eigen3::Eigen)
 # The process: messages in, joint command out.
 walk_add_executable(walk_commander_node src/node/commander_main.cpp src/node/correction_collector.cpp
-  src/node/commander_messages.cpp DEPS walk_commander walk_runtime::walk_runtime)
+  src/node/commander_messages.cpp DEPS walk_commander walk_controllers::walk_controllers)
 set_target_properties(walk_commander_node PROPERTIES OUTPUT_NAME walk_commander)
 walk_add_gtest(walk_commander_test test/joint_commander_test.cpp test/gait_target_test.cpp test/safe_stop_test.cpp test/measured_target_test.cpp DEPS walk_commander)
 walk_add_gtest(walk_correction_collector_test test/correction_collector_test.cpp src/node/correction_collector.cpp

@@ -7,6 +7,7 @@
   <license>MIT</license>
   <depend>walk_cmake</depend>
   <depend>walk_runtime</depend>
+  <depend>walk_controllers</depend>
   <depend>walk_kinematics</depend>
   <depend>walk_control</depend>
   <export><build_type>cmake</build_type></export>

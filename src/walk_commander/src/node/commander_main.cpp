@@ -18,6 +18,7 @@
 #include "walk_commander/measured_target.hpp"
 #include "walk_commander/safe_stop.hpp"
 #include "walk_control/touchdown_hold.hpp"
+#include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
 #include "walk_runtime/node_main.hpp"
@@ -165,7 +166,7 @@ class CommanderLoop {
     const msg::GaitReference* reference = reference_by_tick_.find(tick);
     if (reference != nullptr && joins_mid_walk(*reference)) begin_mid_walk_stop(*pending_);
     if (!safe_stop_.engaged() && reference == nullptr && plan_lost()) {
-      safe_stop_.begin(last_target_, walk_commander::measured_foot_forces(*pending_));
+      safe_stop_.begin(last_target_, walk_controllers::measured_fz(*pending_));
       announce_safe_stop(
           tick, planner_gone_ ? "no plan (the planner is gone)" : "no plan (no reference within reference_deadline_s)");
     }
@@ -209,8 +210,8 @@ class CommanderLoop {
       const auto corrected = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
       const auto target = walk_commander::with_ankles_moved(
           corrected,
-          touchdown_hold_.update(walk_commander::ankle_xy(corrected), walk_commander::planned_contact(reference),
-                                 walk_commander::measured_foot_forces(sensor)));
+          touchdown_hold_.update(walk_commander::ankle_xy(corrected), walk_controllers::planned_contact(reference),
+                                 walk_controllers::measured_fz(sensor)));
       const auto out = commander_.compute(target, dt_s);
       if (out.status == walk_commander::CommandStatus::kNotReset) return;
       last_target_ = target;
@@ -246,7 +247,7 @@ class CommanderLoop {
     // The start-up blend from the measured joints runs out before the stop moves (the target starts
     // where the joints are, but the IK places the pelvis upright: the blend spreads that change).
     safe_stop_.begin(walk_commander::measured_target(model_, q, walk_commander::level_heading(pelvis)),
-                     walk_commander::measured_foot_forces(sensor), settings_.core.blend_time_s);
+                     walk_controllers::measured_fz(sensor), settings_.core.blend_time_s);
     announce_safe_stop(sensor.stamp().tick(), "started mid-walk (a running plan is not taken over)");
   }
 
@@ -265,7 +266,7 @@ class CommanderLoop {
     if (node_.active()) {
       const double dt_s = has_last_ ? sensor.stamp().time_s() - last_.stamp().time_s() : 0.0;
       const auto phase = safe_stop_.phase();
-      const auto out = commander_.compute(safe_stop_.step(dt_s, walk_commander::measured_foot_forces(sensor)), dt_s);
+      const auto out = commander_.compute(safe_stop_.step(dt_s, walk_controllers::measured_fz(sensor)), dt_s);
       if (out.status != walk_commander::CommandStatus::kOk) report_fault(sensor, out);
       if (!has_last_ && out.status == walk_commander::CommandStatus::kRejected) return;  // the driver holds
       if (out.status != walk_commander::CommandStatus::kRejected)

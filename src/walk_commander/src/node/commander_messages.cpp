@@ -42,17 +42,6 @@ void to_message(const walk_control::Correction& correction, walk::msg::Correctio
   out.com_offset().z(correction.com_offset_m.z());
 }
 
-walk_control::PlannedContact planned_contact(const walk::msg::GaitReference& reference) {
-  walk_control::SupportState support;
-  if (reference.support() == walk::msg::SUPPORT_RIGHT) support.support = walk_control::Support::kRightFoot;
-  if (reference.support() == walk::msg::SUPPORT_LEFT) support.support = walk_control::Support::kLeftFoot;
-  return walk_control::planned_contact(support, reference.phase_progress());
-}
-
-FootForcesN measured_foot_forces(const walk::msg::SensorState& sensor) {
-  return {sensor.feet()[0].ankle_wrench().force().z(), sensor.feet()[1].ankle_wrench().force().z()};
-}
-
 Eigen::Matrix3d measured_pelvis_rotation(const walk::msg::SensorState& sensor) {
   const auto& o = sensor.imu().orientation();
   return Eigen::Quaterniond(o.w(), o.x(), o.y(), o.z()).normalized().toRotationMatrix();
