@@ -6,6 +6,7 @@
 # decays), take it back by blending in, and the robot must walk on. The bump layer runs the paper's
 # symmetric law here (max_lower 0.02): its correction stays large through stance, so the drop of a
 # layer with a large correction is what is tested (the default lift-only law is brief at touchdown).
+# A parameter without the live flag is refused while the ankle layer runs and set while it is disabled.
 # Its leak is slowed to kr 0.2 /s (paper 1): in real time, under load, a second or two pass between
 # seeing the correction large and the stop landing, and the check needs it still large at the drop.
 source "$(dirname "$0")/lib.sh"
@@ -21,6 +22,9 @@ all_up() {
   [ "$(walkctl list | sed '/^$/q' | grep -cE '^(sim|planner|commander|force_layer|bump_layer|ankle_orientation|zmp_admittance|recorder) ')" -eq 8 ]
 }
 check "all eight nodes come up" eventually all_up $UP_TIMEOUT_S
+# A row without the live flag is refused while its layer runs, and taken while it is disabled (below).
+check "a non-live parameter is refused while the layer is active" \
+  contains "$(walkctl set ankle_orientation max_angle 0.24 2>&1)" "not live-tunable"
 
 # Wait until the bump layer's correction is large (at least 5 mm), then stop its process at once.
 big_bump() {
@@ -35,6 +39,8 @@ big_bump() {
 check "the bump layer's correction grows above 5 mm" eventually big_bump 20
 check "stop the bump layer through the launcher" contains "$(walkctl stop bump_layer)" "stopping bump_layer"
 check "disable the ankle orientation layer live" contains "$(walkctl disable ankle_orientation)" "state inactive"
+check "a non-live parameter is set while the layer is inactive" \
+  contains "$(walkctl set ankle_orientation max_angle 0.24)" "set max_angle"
 sleep 1
 check "start the bump layer again" contains "$(walkctl start bump_layer)" "started bump_layer"
 check "enable the ankle orientation layer again" contains "$(walkctl enable ankle_orientation)" "state active"

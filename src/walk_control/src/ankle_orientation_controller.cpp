@@ -63,8 +63,8 @@ void AnkleOrientationController::apply_params() {
   }
 }
 
-ErrorMessage AnkleOrientationController::set_param(std::string_view name, double value) {
-  if (auto error = set_param_in(params_, AnkleOrientationParams::describe(), name, value, Edit::kLive)) {
+ErrorMessage AnkleOrientationController::set_param(std::string_view name, double value, Edit edit) {
+  if (auto error = set_param_in(params_, AnkleOrientationParams::describe(), name, value, edit)) {
     return error;
   }
   apply_params();

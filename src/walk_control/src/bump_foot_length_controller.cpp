@@ -37,8 +37,8 @@ void BumpFootLengthController::apply_params() {
   }
 }
 
-ErrorMessage BumpFootLengthController::set_param(std::string_view name, double value) {
-  if (auto error = set_param_in(params_, BumpFootLengthParams::describe(), name, value, Edit::kLive)) {
+ErrorMessage BumpFootLengthController::set_param(std::string_view name, double value, Edit edit) {
+  if (auto error = set_param_in(params_, BumpFootLengthParams::describe(), name, value, edit)) {
     return error;
   }
   apply_params();

@@ -35,8 +35,8 @@ void FootForceController::apply_params() {
   integrator_.set_output_range({-params_.max_dz_m, params_.max_dz_m});
 }
 
-ErrorMessage FootForceController::set_param(std::string_view name, double value) {
-  if (auto error = set_param_in(params_, FootForceParams::describe(), name, value, Edit::kLive)) return error;
+ErrorMessage FootForceController::set_param(std::string_view name, double value, Edit edit) {
+  if (auto error = set_param_in(params_, FootForceParams::describe(), name, value, edit)) return error;
   apply_params();
   return std::nullopt;
 }

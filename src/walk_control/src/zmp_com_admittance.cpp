@@ -37,8 +37,8 @@ void ZmpComAdmittance::apply_params() {
   offset_y_.set_output_range({-params_.offset_y_max_m, params_.offset_y_max_m});
 }
 
-ErrorMessage ZmpComAdmittance::set_param(std::string_view name, double value) {
-  if (auto error = set_param_in(params_, ZmpComParams::describe(), name, value, Edit::kLive)) return error;
+ErrorMessage ZmpComAdmittance::set_param(std::string_view name, double value, Edit edit) {
+  if (auto error = set_param_in(params_, ZmpComParams::describe(), name, value, edit)) return error;
   apply_params();
   return std::nullopt;
 }

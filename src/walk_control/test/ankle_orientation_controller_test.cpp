@@ -210,5 +210,19 @@ TEST(AnkleOrientationController, LiveEditsAreRangeChecked) {
   EXPECT_TRUE(c.set_param("max_angle", 0.1).has_value());
 }
 
+TEST(AnkleOrientationController, AtRestEveryRowIsSettableAndTheClampApplies) {
+  AnkleOrientationController c;
+  ASSERT_FALSE(c.set_param("max_angle", 0.1, Edit::kConfigure).has_value());
+  EXPECT_DOUBLE_EQ(c.params().max_angle_rad, 0.1);
+  EXPECT_TRUE(c.set_param("max_angle", 0.5, Edit::kConfigure).has_value());  // still range-checked
+  AnkleOrientationInput in;
+  in.bump[kR].plane_valid = true;
+  in.bump[kR].pitch_rad = 0.3;
+  in.bump[kR].corners_in_travel = 4;
+  AnkleOrientationOutput out;
+  for (int k = 0; k < 2000; ++k) out = c.update(in, kDt);
+  EXPECT_DOUBLE_EQ(out.d_pitch_rad[kR], 0.1);  // the new clamp, not the default 0.25
+}
+
 }  // namespace
 }  // namespace walk_control

@@ -111,7 +111,9 @@ class AnkleOrientationController {
   AnkleOrientationOutput update(const AnkleOrientationInput& input, double dt_s);
   void reset();
 
-  ErrorMessage set_param(std::string_view name, double value);
+  /// A live edit (the default) refuses rows without the live flag; Edit::kConfigure, for a layer that is
+  /// not running, takes every row.
+  ErrorMessage set_param(std::string_view name, double value, Edit edit = Edit::kLive);
   const AnkleOrientationParams& params() const { return params_; }
 
  private:

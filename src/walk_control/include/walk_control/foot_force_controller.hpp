@@ -46,7 +46,9 @@ class FootForceController {
   void reset() { integrator_.reset(); }
 
   /// Live edit (applied immediately; call at the top of a tick). Refuses non-live rows.
-  ErrorMessage set_param(std::string_view name, double value);
+  /// A live edit (the default) refuses rows without the live flag; Edit::kConfigure, for a layer that is
+  /// not running, takes every row.
+  ErrorMessage set_param(std::string_view name, double value, Edit edit = Edit::kLive);
   const FootForceParams& params() const { return params_; }
 
  private:

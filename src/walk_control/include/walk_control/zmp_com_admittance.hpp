@@ -57,7 +57,9 @@ class ZmpComAdmittance {
   ZmpComOutput update(const ZmpComInput& input, double dt_s);
   void reset();
 
-  ErrorMessage set_param(std::string_view name, double value);
+  /// A live edit (the default) refuses rows without the live flag; Edit::kConfigure, for a layer that is
+  /// not running, takes every row.
+  ErrorMessage set_param(std::string_view name, double value, Edit edit = Edit::kLive);
   const ZmpComParams& params() const { return params_; }
 
  private:

@@ -1,7 +1,9 @@
 #pragma once
 // A controller's Params rows (walk_control::ParamTable: name, unit, range, live flag) are both its config
 // schema and its live parameters: read each from the config (range-checked), then expose each over
-// DDS, routed through the controller's own set_param so its validation is the one that applies.
+// DDS, routed through the controller's own set_param so its validation is the one that applies. The
+// node's table has already refused a row without the live flag while the layer is active, so what reaches
+// the controller is an edit of a layer at rest or a live row: it is applied as a configure-time edit.
 #include "walk_config/config_reader.hpp"
 #include "walk_runtime/parameters.hpp"
 
@@ -25,7 +27,7 @@ void declare_params(walk::runtime::ParameterTable& table, Controller& controller
         {spec.name, spec.unit, spec.min, spec.max, spec.live_tunable, spec.description},
         [&controller, spec] { return controller.params().*(spec.field); },
         [&controller, spec](double value) {
-          const auto error = controller.set_param(spec.name, value);
+          const auto error = controller.set_param(spec.name, value, walk_control::Edit::kConfigure);
           return error ? *error : std::string();
         });
   }
