@@ -5,6 +5,7 @@ walk_package_setup()
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+include(cmake/fastddsgen.cmake)
 
 # fastddsgen output is generated here at build time and never committed.
 set(GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -14,14 +15,7 @@ set(GEN_HEADERS)
 set(IDL_TEXT_SOURCES)
 foreach(name IN LISTS IDL_NAMES)
   set(idl ${CMAKE_CURRENT_SOURCE_DIR}/idl/${name}.idl)
-  add_custom_command(
-    OUTPUT ${GEN}/${name}.cxx ${GEN}/${name}PubSubTypes.cxx ${GEN}/${name}.h ${GEN}/${name}PubSubTypes.h
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN}
-    COMMAND ${FASTDDSGEN} -replace -d ${GEN} ${idl}
-    DEPENDS ${idl}
-    COMMENT "fastddsgen ${name}.idl")
-  list(APPEND GEN_SOURCES ${GEN}/${name}.cxx ${GEN}/${name}PubSubTypes.cxx)
-  list(APPEND GEN_HEADERS ${GEN}/${name}.h ${GEN}/${name}PubSubTypes.h)
+  walk_fastddsgen(${name} ${idl} ${GEN})
   # The IDL text, embedded so that the recorder can write it as each type's MCAP schema.
   set(text_cpp ${CMAKE_CURRENT_BINARY_DIR}/${name}_idl_text.cpp)
   add_custom_command(

@@ -101,12 +101,7 @@ def inject(fault, rng, known_pids):
         return "not running", 0.0
 
 
-def rows(csv_dir, topic):
-    path = os.path.join(csv_dir, topic.replace("/", ".") + ".csv")
-    if not os.path.exists(path):
-        return []
-    with open(path) as f:
-        return list(csv.DictReader(f))
+rows = walk_metrics.rows  # a topic's CSV rows from walk_export's folder, [] when it has none
 
 
 def largest_gap_s(times, t0, t1):

@@ -22,6 +22,7 @@ find_package(fastrtps REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+include(${ROOT}/interfaces/cmake/fastddsgen.cmake)
 
 # Instrumented code under test; the fuzzer's main is linked into each target only.
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -31,14 +32,7 @@ add_link_options(${SANITIZE})
 set(GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(GEN_SOURCES)
 foreach(name walk_msgs foxglove_msgs)
-  set(idl ${ROOT}/interfaces/idl/${name}.idl)
-  add_custom_command(
-    OUTPUT ${GEN}/${name}.cxx ${GEN}/${name}PubSubTypes.cxx ${GEN}/${name}.h ${GEN}/${name}PubSubTypes.h
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN}
-    COMMAND ${FASTDDSGEN} -replace -d ${GEN} ${idl}
-    DEPENDS ${idl}
-    COMMENT "fastddsgen ${name}.idl")
-  list(APPEND GEN_SOURCES ${GEN}/${name}.cxx ${GEN}/${name}PubSubTypes.cxx)
+  walk_fastddsgen(${name} ${ROOT}/interfaces/idl/${name}.idl ${GEN})
 endforeach()
 set_source_files_properties(${GEN_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")
 

@@ -3,11 +3,7 @@
 # compression matches the terrain geometry (ideal ramp + ground, computed by the probe from the
 # ground-truth foot pose alone) within 1 mm, including readings in travel over the incline.
 source "$(dirname "$0")/sim_lib.sh"
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-csv="$dir/wedge.csv"
-run_launch "$dir/launch.log" tests/system/sim_wedge.launch.yaml --duration 120 --set probe.csv="$csv"
-cat "$csv.summary"
+run_probe wedge tests/system/sim_wedge.launch.yaml 120
 # KEEP_LAST 1 control-loop QoS: at 1 kHz lockstep (several thousand ticks per wall second) a reader
 # that does not gate the sim misses some ticks; half of them is plenty for the check.
 check "probe saw the touchdown from its start" test "$(summary_value "$csv" first_tick)" -le 10

@@ -10,6 +10,15 @@ run_launch() {
   walk_launch "$@" >"$log" 2>&1
   grep -q "sim exited with code 0" "$log" || { cat "$log" >&2; fail "the sim did not finish with exit code 0"; }
 }
+# run_probe NAME LAUNCH DURATION_S: runs LAUNCH to its end with its probe writing $csv = $dir/NAME.csv
+# ($dir: a temporary folder, removed at exit) and prints the probe's summary.
+run_probe() {
+  dir=$(mktemp -d)
+  trap 'rm -rf "$dir"' EXIT
+  csv="$dir/$1.csv"
+  run_launch "$dir/launch.log" "$2" --duration "$3" --set probe.csv="$csv"
+  cat "$csv.summary"
+}
 # csv_awk FILE PROGRAM: awk over a probe CSV with c["column"] giving the field index of a column.
 csv_awk() {
   awk -F, -v W="$SIM_WEIGHT_N" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } '"$2" "$1"

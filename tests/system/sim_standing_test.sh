@@ -3,11 +3,7 @@
 # the pelvis stays in its height band (ground truth) and the two measured ankle F/T vertical forces
 # sum to the weight within 2 %. Also reports the lockstep real-time factor with the hold commander.
 source "$(dirname "$0")/sim_lib.sh"
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-csv="$dir/standing.csv"
-run_launch "$dir/launch.log" tests/system/sim_standing.launch.yaml --duration 240 --set probe.csv="$csv"
-cat "$csv.summary"
+run_probe standing tests/system/sim_standing.launch.yaml 240
 
 # The probe does not gate the lockstep sim and the control-loop QoS is KEEP_LAST 1: it may miss ticks
 # (1-10 % here, under load); the checks below hold on every tick it saw.
