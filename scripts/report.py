@@ -105,31 +105,30 @@ class Run:
         return column(rows, "stamp.time_s"), {f: column(rows, "feet[%d].%s" % (f, field)) for f in (0, 1)}
 
 
-def fig_forces(off, on, path):
+def fig_bump_pair(off, on, path, series, ylabel, title, level=None):
+    """One panel per foot: series(run, foot) with the bump layer off and on (level: a grey line)."""
     fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
     for foot, ax in enumerate(axes):
-        ax.plot(off.t, off.fz(foot), label="bump layer off", lw=0.8)
-        ax.plot(on.t, on.fz(foot), label="bump layer on", lw=0.8)
-        ax.set_ylabel("%s sole Fz [N]" % FEET[foot])
-        ax.axhline(WEIGHT_N, color="grey", lw=0.5, ls="--")
+        ax.plot(off.t, series(off, foot), label="bump layer off", lw=0.8)
+        ax.plot(on.t, series(on, foot), label="bump layer on", lw=0.8)
+        ax.set_ylabel(ylabel % FEET[foot])
+        if level is not None:
+            ax.axhline(level, color="grey", lw=0.5, ls="--")
         ax.legend(loc="upper right")
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle("Vertical sole forces (ankle F/T), 1 km/h (cf. paper Fig. 7)")
+    fig.suptitle(title)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def fig_forces(off, on, path):
+    fig_bump_pair(off, on, path, lambda run, foot: run.fz(foot), "%s sole Fz [N]",
+                  "Vertical sole forces (ankle F/T), 1 km/h (cf. paper Fig. 7)", level=WEIGHT_N)
 
 
 def fig_distance(off, on, path):
-    fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
-    for foot, ax in enumerate(axes):
-        ax.plot(off.t, off.bump_distance(foot), label="bump layer off", lw=0.8)
-        ax.plot(on.t, on.bump_distance(foot), label="bump layer on", lw=0.8)
-        ax.set_ylabel("%s foot to ground [m]" % FEET[foot])
-        ax.legend(loc="upper right")
-    axes[-1].set_xlabel("time [s]")
-    fig.suptitle("Foot distance from the ground, bump sensors (cf. paper Fig. 8)")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    fig_bump_pair(off, on, path, lambda run, foot: run.bump_distance(foot), "%s foot to ground [m]",
+                  "Foot distance from the ground, bump sensors (cf. paper Fig. 8)")
 
 
 def fig_ankle(run, path):

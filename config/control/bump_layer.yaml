@@ -17,3 +17,8 @@ min_corners_for_plane: 3
 # On, 3 seeds: final feet 11-19 mm (off: up to 24) but touchdown ratio 0.58-0.63 (off: 0.54-0.56), and
 # 0 of courses 1-10 (off: 1) (docs/decisions.md, "Bump layer: lift-only by default").
 level_height: false
+# p_m = the nearest corner in travel instead of eq. (4)'s mean: where the sole first meets what is under
+# it (a sole on a board's edge reads the board, not the floor beside it). On: flat touchdowns 0.49 / 1.18
+# x weight (off: 0.68 / 0.92; layer off 1.30 / 1.51), feet 15 / 23 mm; courses 1-30: 2 (off: 3)
+# (docs/decisions.md, "Which layer the courses need, and the nearest corner").
+nearest_corner: false

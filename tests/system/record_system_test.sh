@@ -14,13 +14,17 @@ work=$(mktemp -d)
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; wait "$p" 2>/dev/null; done; }
 trap cleanup EXIT
+# launch_recorded NAME FILE: walk_launch FILE in the background, recording into $work/NAME.mcap; $launcher
+# and $pids follow it, $log (shown by fail()) is its output.
+launch_recorded() {
+  log="$work/$1_launch.log"
+  walk_launch "$2" --duration 120 --set recorder.output="$work/$1.mcap" >"$log" 2>&1 &
+  launcher=$!
+  pids=($launcher)
+}
 
 # --- (a) + (b): record the echo pair ---------------------------------------------------------------
-walk_launch tests/system/record_echo.launch.yaml --duration 120 --set recorder.output="$work/echo.mcap" \
-  >"$work/echo_launch.log" 2>&1 &
-launcher=$!
-pids=($launcher)
-log="$work/echo_launch.log"  # shown by fail()
+launch_recorded echo tests/system/record_echo.launch.yaml
 check "recorder, source and relay come up active" eventually "nodes_active recorder source relay" $UP_TIMEOUT_S
 sleep 3
 check "the source is stopped through the launcher" contains "$(walkctl stop source)" "stopping source"
@@ -57,11 +61,7 @@ check "replayed payloads equal the recorded ones, per topic and in order" compar
   "$work/echo.mcap" "$work/replay.mcap" --ignore-status-of recorder2
 
 # --- (d): SIGKILL, then recovery by the next recorder ------------------------------------------------
-walk_launch tests/system/record_kill.launch.yaml --duration 120 --set recorder.output="$work/killed.mcap" \
-  >"$work/kill_launch.log" 2>&1 &
-launcher=$!
-pids=($launcher)
-log="$work/kill_launch.log"  # shown by fail()
+launch_recorded killed tests/system/record_kill.launch.yaml
 check "recorder and source come up" eventually "nodes_active recorder source" $UP_TIMEOUT_S
 sleep 3
 recorder_pid=$(walkctl list | awk '/^recorder +running/ {print $3}')
@@ -83,7 +83,7 @@ check "the successor records the source" eventually \
 kill -INT $launcher
 wait $launcher
 pids=()
-cat "$work/kill_launch.log"
+cat "$work/killed_launch.log"
 check "no .tmp is left" test ! -e "$work/killed.mcap.tmp" -a ! -e "$work/killed-1.mcap.tmp"
 check "the recovered file passes the official reader" verify_recording "$work/killed.mcap" --min walk/sensor/state=100
 check "the successor's file passes too" verify_recording "$work/killed-1.mcap" --min walk/sensor/state=50

@@ -29,6 +29,8 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     // true: eq. (4) with the sole's own tilt (IMU + encoders) taken out of each corner's distance
     // (BumpGeometry::level_height_m); false: the paper's mean over the corners in travel.
     level_height_ = cfg.flag_or("level_height", false);
+    // true: the nearest corner in travel instead of the mean (where the sole first meets what is under it).
+    nearest_corner_ = cfg.flag_or("nearest_corner", false);
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
@@ -41,6 +43,9 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     input.support_state = walk_controllers::support_state(reference);
     input.bump = bumps_.estimate(sensor, *geometry_, dt_s);  // eq. 4 over the trusted corners
     if (level_height_) take_out_sole_tilt(sensor, input);
+    if (nearest_corner_) {
+      for (auto& bump : input.bump) bump.mean_height_m = bump.min_distance_m;
+    }
     for (std::size_t f = 0; f < 2; ++f) {
       input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - sole_depth_m_;
     }
@@ -76,6 +81,7 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
   std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
   double sole_depth_m_ = 0.0;
   bool level_height_ = false;
+  bool nearest_corner_ = false;
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
   walk_controllers::BumpScreening bumps_;

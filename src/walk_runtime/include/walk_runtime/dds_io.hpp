@@ -138,24 +138,14 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
     matched_ = status.current_count;
-    const EndpointKey writer = endpoint_key(status.last_publication_handle);
-    std::lock_guard<std::mutex> lock(writers_mutex_);
-    if (status.current_count_change > 0) presence_.on_matched(writer);
-    if (status.current_count_change < 0) {
-      presence_.on_unmatched(writer);
-      binding_.release(writer);
-    }
+    track_writer(status.last_publication_handle, status.current_count_change, &WriterPresence::on_matched,
+                 &WriterPresence::on_unmatched);
   }
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
     dds_alive_count_ = status.alive_count;
-    const EndpointKey writer = endpoint_key(status.last_publication_handle);
-    std::lock_guard<std::mutex> lock(writers_mutex_);
-    if (status.alive_count_change > 0) presence_.on_alive(writer);
-    if (status.alive_count_change < 0) {
-      presence_.on_lost(writer);
-      binding_.release(writer);
-    }
+    track_writer(status.last_publication_handle, status.alive_count_change, &WriterPresence::on_alive,
+                 &WriterPresence::on_lost);
   }
   void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
                                     const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
@@ -163,6 +153,18 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
+  // A writer matched or came alive (change > 0), or was unmatched or lost (change < 0, which also frees
+  // its binding so that a restarted writer can take over at once).
+  void track_writer(const eprosima::fastdds::dds::InstanceHandle_t& handle, int change,
+                    void (WriterPresence::*up)(const EndpointKey&), void (WriterPresence::*down)(const EndpointKey&)) {
+    const EndpointKey writer = endpoint_key(handle);
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (change > 0) (presence_.*up)(writer);
+    if (change < 0) {
+      (presence_.*down)(writer);
+      binding_.release(writer);
+    }
+  }
   bool from_bound_writer(const eprosima::fastdds::dds::SampleInfo& info) {
     if (!one_writer_per_instance_) return true;
     std::lock_guard<std::mutex> lock(writers_mutex_);
