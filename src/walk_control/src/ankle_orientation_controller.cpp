@@ -34,6 +34,8 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
        "above this load a foot follows the ground's measured tilt (0: the paper's law always)"},
       {"stance_deadband", "rad", &AnkleOrientationParams::stance_deadband_rad, 0.0, 0.1, true,
        "stance law: a ground tilt below this is level, larger ones are reduced by it"},
+      {"hold_above", "N", &AnkleOrientationParams::hold_above_n, 0.0, 5000.0, true,
+       "above this load a foot keeps its correction (0: off)"},
       {"balance_gain", "rad/(s m)", &AnkleOrientationParams::balance_gain, 0.0, 200.0, true,
        "balance law: stance ankle admittance toward the righting CoP (0: off)"},
       {"balance_dcm_gain", "1", &AnkleOrientationParams::balance_dcm_gain, 0.0, 5.0, true,
@@ -121,7 +123,14 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
     double pitch_error = 0.0;
     double roll_error = 0.0;
     auto leak = LeakyIntegrator::Leak::kOn;
-    if (input.enabled && bump.plane_valid) {
+    const BumpEstimate& sole = input.bump[i];
+    const bool flat_on_ground = sole.corners_in_travel == 4 &&
+                                *std::max_element(sole.corner_distance_m.begin(), sole.corner_distance_m.end()) < 0.002;
+    const bool hold = params_.hold_above_n > 0.0 && input.fz_n[i] > params_.hold_above_n && !loaded && !flat_on_ground;
+    if (input.enabled && hold) {
+      leak = LeakyIntegrator::Leak::kHold;
+      out.active[i] = true;
+    } else if (input.enabled && bump.plane_valid) {
       pitch_error = bump.pitch_rad - kDesiredAngle_rad;
       roll_error = bump.roll_rad - kDesiredAngle_rad;
       // Only a plane within the travel everywhere is the ground; a sole turning about an edge (a corner

@@ -224,5 +224,26 @@ TEST(AnkleOrientationController, AtRestEveryRowIsSettableAndTheClampApplies) {
   EXPECT_DOUBLE_EQ(out.d_pitch_rad[kR], 0.1);  // the new clamp, not the default 0.25
 }
 
+// hold_above: a loaded sole that does not lie flat (a corner 5 mm up: it straddles something) keeps its
+// correction; one flat on the ground follows the paper's law (the leak takes the correction back).
+TEST(AnkleOrientationController, HoldAboveKeepsALoadedStraddlingSoleAndReleasesAFlatOne) {
+  AnkleOrientationParams p;
+  p.hold_above_n = 150.0;
+  AnkleOrientationController c(p);
+  AnkleOrientationInput swing = right_foot_on(test::reading_for_angles(0.01, 0.05, 0.0));
+  AnkleOrientationOutput out;
+  for (int k = 0; k < 40; ++k) out = c.update(swing, kDt);  // unloaded: the paper's law turns the foot
+  const double turned = out.d_pitch_rad[kR];
+  ASSERT_GT(std::abs(turned), 0.01);
+  AnkleOrientationInput straddling = swing;
+  straddling.fz_n[kR] = 300.0;
+  for (int k = 0; k < 100; ++k) out = c.update(straddling, kDt);
+  EXPECT_DOUBLE_EQ(out.d_pitch_rad[kR], turned);
+  AnkleOrientationInput flat = right_foot_on(test::flat_reading(0.0));
+  flat.fz_n[kR] = 300.0;
+  for (int k = 0; k < 100; ++k) out = c.update(flat, kDt);
+  EXPECT_LT(std::abs(out.d_pitch_rad[kR]), 0.1 * std::abs(turned));
+}
+
 }  // namespace
 }  // namespace walk_control

@@ -36,6 +36,11 @@ struct AnkleOrientationParams {
   /// kinematic sole tilt carries the link deflection the encoders do not see (about 0.5 deg under load
   /// here), and following it shortened every step (measured: feet 5 cm behind the plan after 10 steps).
   double stance_deadband_rad = 0.02;
+  /// Above this load (F/T Fz) a sole that does not lie flat on the ground (a corner more than 2 mm up)
+  /// keeps its correction, neither integrating nor leaking, when the stance law is off [N]. 0 = off.
+  /// Why: a loaded sole straddling an obstacle reads a plane that is not there, and turning toward it
+  /// turns the body (docs/decisions.md, "Which layer the courses need").
+  double hold_above_n = 0.0;
   /// Balance law in stance (needs stance_above_n > 0, which says what "loaded" is; replaces the stance law
   /// above when > 0; not in the paper, see the class comment): ankle admittance toward the CoP that rights
   /// the body [rad/s per m of CoP error]. 0 = off.
