@@ -29,5 +29,8 @@ refuses recorder "compression: expected one of" walk_record --set compression=bo
 refuses planner "walk_1kmh.yaml: gait.step_time_s: expected a number" walk_planner --config config/gait/walk_1kmh.yaml --set gait.step_time_s=-1
 refuses commander "commander.yaml: blend_time_s: expected a number" walk_commander --config config/control/commander.yaml --set blend_time_s=x
 refuses bump_layer "kp: expected a number in \\[" walk_bump_layer --config config/control/bump_layer.yaml --set kp=-5
+# Two options that cannot both hold: named together, with what is expected.
+refuses bump_layer "level_height and nearest_corner: expected at most one" walk_bump_layer \
+  --config config/control/bump_layer.yaml --set level_height=true --set nearest_corner=true
 echo "node config error test passed"
 rm -rf "$dir"

@@ -22,7 +22,6 @@ all_up() {
   [ "$(walkctl list | sed '/^$/q' | grep -cE '^(sim|planner|commander|force_layer|bump_layer|ankle_orientation|zmp_admittance|recorder) ')" -eq 8 ]
 }
 check "all eight nodes come up" eventually all_up $UP_TIMEOUT_S
-# A row without the live flag is refused while its layer runs, and taken while it is disabled (below).
 check "a non-live parameter is refused while the layer is active" \
   contains "$(walkctl set ankle_orientation max_angle 0.24 2>&1)" "not live-tunable"
 

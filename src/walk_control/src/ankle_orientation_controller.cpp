@@ -15,6 +15,13 @@ double without_deadband(double value, double deadband) {
   return std::copysign(std::max(0.0, std::abs(value) - deadband), value);
 }
 
+/// Every corner within 2 mm of the ground (above the sensor's noise): the sole lies flat on it.
+bool lies_flat(const BumpEstimate& bump) {
+  constexpr double kFlat_m = 0.002;
+  return bump.corners_in_travel == 4 &&
+         *std::max_element(bump.corner_distance_m.begin(), bump.corner_distance_m.end()) < kFlat_m;
+}
+
 /// Integrates a rate straight into the correction (no gain, no leak), within its clamp.
 void integrate(LeakyIntegrator& correction, double rate, double dt_s) {
   correction.reset(correction.output() + rate * dt_s);
@@ -35,7 +42,7 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
       {"stance_deadband", "rad", &AnkleOrientationParams::stance_deadband_rad, 0.0, 0.1, true,
        "stance law: a ground tilt below this is level, larger ones are reduced by it"},
       {"hold_above", "N", &AnkleOrientationParams::hold_above_n, 0.0, 5000.0, true,
-       "above this load a foot keeps its correction (0: off)"},
+       "above this load a sole that does not lie flat keeps its correction (0: off)"},
       {"balance_gain", "rad/(s m)", &AnkleOrientationParams::balance_gain, 0.0, 200.0, true,
        "balance law: stance ankle admittance toward the righting CoP (0: off)"},
       {"balance_dcm_gain", "1", &AnkleOrientationParams::balance_dcm_gain, 0.0, 5.0, true,
@@ -123,10 +130,7 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
     double pitch_error = 0.0;
     double roll_error = 0.0;
     auto leak = LeakyIntegrator::Leak::kOn;
-    const BumpEstimate& sole = input.bump[i];
-    const bool flat_on_ground = sole.corners_in_travel == 4 &&
-                                *std::max_element(sole.corner_distance_m.begin(), sole.corner_distance_m.end()) < 0.002;
-    const bool hold = params_.hold_above_n > 0.0 && input.fz_n[i] > params_.hold_above_n && !loaded && !flat_on_ground;
+    const bool hold = params_.hold_above_n > 0.0 && input.fz_n[i] > params_.hold_above_n && !loaded && !lies_flat(bump);
     if (input.enabled && hold) {
       leak = LeakyIntegrator::Leak::kHold;
       out.active[i] = true;

@@ -31,6 +31,10 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     level_height_ = cfg.flag_or("level_height", false);
     // true: the nearest corner in travel instead of the mean (where the sole first meets what is under it).
     nearest_corner_ = cfg.flag_or("nearest_corner", false);
+    if (level_height_ && nearest_corner_) {
+      throw walk::config::ConfigError(cfg.file() +
+                                      ": level_height and nearest_corner: expected at most one of them true");
+    }
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
