@@ -30,13 +30,10 @@ walk_add_library(walk_control
 foreach(t
     param_table leaky_integrator bump_geometry force_distribution foot_force_controller
     bump_foot_length_controller ankle_orientation_controller zmp_com_admittance zmp_estimator
-    correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors touchdown_hold param_doc)
+    correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors touchdown_hold)
   walk_add_gtest(${t}_test test/${t}_test.cpp DEPS walk_control)
 endforeach()
 
-# docs/parameters.md from the layers' ParamTable rows.
-walk_add_executable(walk_param_doc tools/param_doc_main.cpp DEPS walk_control)
-walk_add_man_page(walk_param_doc "prints the feedback layers' parameter tables as Markdown")
 
 walk_add_benchmark(control_bench bench/control_bench.cpp DEPS walk_control)
 if(TARGET control_bench)

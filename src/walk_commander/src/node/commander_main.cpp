@@ -14,10 +14,12 @@
 
 #include "commander_messages.hpp"
 #include "correction_collector.hpp"
+#include "walk_commander/commander_params.hpp"
 #include "walk_commander/joint_commander.hpp"
 #include "walk_commander/measured_target.hpp"
 #include "walk_commander/safe_stop.hpp"
 #include "walk_control/touchdown_hold.hpp"
+#include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
@@ -31,36 +33,22 @@ namespace {
 
 struct CommanderSettings {
   std::string urdf;
+  walk_commander::CommanderParams params;  // every number, with its range (commander_params.hpp)
   walk_commander::CommanderConfig core;
   walk_control::MixerConfig mixer;
   walk_commander::SafeStopConfig safe_stop;
   walk_control::TouchdownHoldConfig touchdown_hold;
-  double correction_deadline_s = 0.5;
-  double reference_deadline_s = 0.5;
-  double first_command_deadline_s = 10.0;
 };
 
 CommanderSettings load_settings(const config::ConfigReader& cfg) {
   CommanderSettings s;
   s.urdf = cfg.text_or("urdf", "config/robot/surena_v.urdf");
-  // Defaults are the structs' (one place for each); the config may override them within the ranges.
-  s.core.blend_time_s = cfg.number_or("blend_time_s", s.core.blend_time_s, 0.0, 10.0);
-  s.core.velocity_limit_scale = cfg.number_or("velocity_limit_scale", s.core.velocity_limit_scale, 0.05, 1.0);
-  s.core.pelvis_pitch_rad = cfg.number_or("pelvis_pitch_rad", s.core.pelvis_pitch_rad, -0.3, 0.3);
-  s.core.soft_reach_band_m = cfg.number_or("soft_reach_band_m", s.core.soft_reach_band_m, 0.0, 0.05);
+  s.params = walk_controllers::params_from_config<walk_commander::CommanderParams>(cfg);
   s.core.lift_yields_to_hip_limit = cfg.flag_or("lift_yields_to_hip_limit", s.core.lift_yields_to_hip_limit);
+  s.core = s.params.core(s.core);
   s.touchdown_hold.enabled = cfg.flag_or("touchdown_hold", s.touchdown_hold.enabled);
-  s.correction_deadline_s = cfg.number_or("correction_deadline_s", s.correction_deadline_s, 0.0005, 5.0);
-  s.reference_deadline_s = cfg.number_or("reference_deadline_s", s.reference_deadline_s, 0.005, 60.0);
-  s.safe_stop.lower_time_s = cfg.number_or("safe_stop_lower_time_s", s.safe_stop.lower_time_s, 0.05, 5.0);
-  s.safe_stop.shift_time_s = cfg.number_or("safe_stop_shift_time_s", s.safe_stop.shift_time_s, 0.05, 10.0);
-  s.safe_stop.contact_force_n = cfg.number_or("safe_stop_contact_force_n", s.safe_stop.contact_force_n, 1.0, 1000.0);
-  s.safe_stop.search_force_n = cfg.number_or("safe_stop_search_force_n", s.safe_stop.search_force_n, 1.0, 1000.0);
-  s.safe_stop.search_speed_m_per_s =
-      cfg.number_or("safe_stop_search_speed_m_per_s", s.safe_stop.search_speed_m_per_s, 0.001, 0.1);
-  s.safe_stop.search_depth_m = cfg.number_or("safe_stop_search_depth_m", s.safe_stop.search_depth_m, 0.0, 0.05);
-  s.first_command_deadline_s = cfg.number_or("first_command_deadline_s", s.first_command_deadline_s, 0.001, 600.0);
-  s.mixer.decay_time_constant_s = cfg.number_or("decay_time_constant_s", s.mixer.decay_time_constant_s, 0.005, 5.0);
+  s.safe_stop = s.params.safe_stop();
+  s.mixer = s.params.mixer(s.mixer);
   if (cfg.has_section("sum_limits")) {
     const auto limits = cfg.section("sum_limits");
     s.mixer.sum_limits.ankle_dz_m = limits.number("ankle_dz_m", 0.0, 0.2);
@@ -180,9 +168,9 @@ class CommanderLoop {
     // this makes tick 0 the same in every run), but not forever: a controller that runs and never
     // delivers is dropped first_command_deadline_s after the first sensor tick.
     const bool late =
-        has_last_
-            ? Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.correction_deadline_s)
-            : Clock::now() - first_sensor_time_ > std::chrono::duration<double>(settings_.first_command_deadline_s);
+        has_last_ ? Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.params.correction_deadline_s)
+                  : Clock::now() - first_sensor_time_ >
+                        std::chrono::duration<double>(settings_.params.first_command_deadline_s);
     if (!collector_.complete(tick) && !late) return;
     if (late) node_.count_missed_deadline();
     compute(*pending_, *reference);
@@ -227,7 +215,7 @@ class CommanderLoop {
   bool plan_lost() const {
     if (!has_last_ || !node_.active() || needs_reset_) return false;
     return planner_gone_ ||
-           Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.reference_deadline_s);
+           Clock::now() - tick_arrival_ > std::chrono::duration<double>(settings_.params.reference_deadline_s);
   }
 
   // The first reference this commander hears is already walking: it was restarted after a crash (or
@@ -355,7 +343,7 @@ int main(int argc, char** argv) {
         [&] { return static_cast<double>(loop.expected_controllers()); },
         [](double) { return std::string("read-only: counted from the controllers' status"); });
     node.configured();
-    const double idle_s = std::min(0.1, settings.correction_deadline_s / 4.0);
+    const double idle_s = std::min(0.1, settings.params.correction_deadline_s / 4.0);
     return node.spin([&] { loop.on_wake(); }, idle_s);
   });
 }

@@ -1,11 +1,30 @@
 #pragma once
-// The layers' parameter tables as the Markdown of docs/parameters.md, rendered from their ParamTable
-// rows (name, unit, default, range, live flag, description), so the doc cannot drift from the code.
+// Parameter tables as the Markdown of docs/parameters.md, rendered from ParamTable rows (name, unit,
+// default, range, live flag, description), so the doc cannot drift from the code. The whole file is put
+// together where every table is known (walk_commander/parameters_doc.hpp).
 #include <string>
 
 namespace walk_control {
 
-/// The whole of docs/parameters.md.
-std::string parameter_tables_markdown();
+namespace detail {
+std::string doc_number(double value);
+std::string doc_cell(const char* text);  // a '|' in the text would end the cell
+std::string doc_table_head(const char* process, const char* config_file, bool settable_over_dds);
+}  // namespace detail
+
+/// One process's table: its rows, where its config lives and whether `walkctl set` reaches it.
+template <typename Params>
+std::string parameter_table_markdown(const char* process, const char* config_file, bool settable_over_dds = true) {
+  std::string out = detail::doc_table_head(process, config_file, settable_over_dds);
+  for (const auto& spec : Params::describe()) {
+    out += std::string("| `") + spec.name + "` | " + spec.unit + " | " + detail::doc_number(spec.default_value()) +
+           " | [" + detail::doc_number(spec.min) + ", " + detail::doc_number(spec.max) + "] | " +
+           (spec.live_tunable ? "yes" : "no") + " | " + detail::doc_cell(spec.description) + " |\n";
+  }
+  return out + "\n";
+}
+
+/// The four feedback layers' tables.
+std::string layer_parameter_tables_markdown();
 
 }  // namespace walk_control

@@ -1,4 +1,4 @@
-#include "walk_control/param_doc.hpp"
+#include "walk_commander/parameters_doc.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,13 +12,14 @@ TEST(ParamDoc, DocsParametersMdIsTheGeneratedText) {
   ASSERT_TRUE(file) << "docs/parameters.md is missing: walk_param_doc > docs/parameters.md";
   std::stringstream text;
   text << file.rdbuf();
-  EXPECT_EQ(text.str(), walk_control::parameter_tables_markdown())
+  EXPECT_EQ(text.str(), walk_commander::parameters_markdown())
       << "docs/parameters.md is stale: walk_param_doc > docs/parameters.md";
 }
 
-TEST(ParamDoc, EveryLayerAndRowIsListed) {
-  const std::string doc = walk_control::parameter_tables_markdown();
+TEST(ParamDoc, EveryProcessAndRowIsListed) {
+  const std::string doc = walk_commander::parameters_markdown();
   for (const char* row : {"## force_layer", "## bump_layer", "## ankle_orientation", "## zmp_admittance",
+                          "## commander", "| `soft_reach_band_m` | m | 0.004 | [0, 0.05] | no |",
                           "| `kp_pitch` | 1/s | 22.12 |", "| `max_angle` | rad | 0.25 | [0, 0.4] | no |"}) {
     EXPECT_NE(doc.find(row), std::string::npos) << row;
   }

@@ -1,0 +1,39 @@
+#pragma once
+// The commander's numbers as one declared schema (walk_control::ParamTable rows: name, unit, range,
+// description), read from config/control/commander.yaml and rendered into docs/parameters.md. A default
+// is stated once: the core structs' own (CommanderConfig, SafeStopConfig, MixerConfig), or here for the
+// node's deadlines. None is live: the core takes them when the commander is configured. The two flags
+// (lift_yields_to_hip_limit, touchdown_hold) and the sum_limits section are read beside the table.
+#include "walk_commander/joint_commander.hpp"
+#include "walk_commander/safe_stop.hpp"
+#include "walk_control/correction_mixer.hpp"
+#include "walk_control/param_table.hpp"
+
+namespace walk_commander {
+
+struct CommanderParams {
+  double blend_time_s = CommanderConfig{}.blend_time_s;
+  double velocity_limit_scale = CommanderConfig{}.velocity_limit_scale;
+  double pelvis_pitch_rad = CommanderConfig{}.pelvis_pitch_rad;
+  double soft_reach_band_m = CommanderConfig{}.soft_reach_band_m;
+  double correction_deadline_s = 0.5;
+  double reference_deadline_s = 0.5;
+  double first_command_deadline_s = 10.0;
+  double decay_time_constant_s = walk_control::MixerConfig{}.decay_time_constant_s;
+  double safe_stop_lower_time_s = SafeStopConfig{}.lower_time_s;
+  double safe_stop_shift_time_s = SafeStopConfig{}.shift_time_s;
+  double safe_stop_contact_force_n = SafeStopConfig{}.contact_force_n;
+  double safe_stop_search_force_n = SafeStopConfig{}.search_force_n;
+  double safe_stop_search_speed_m_per_s = SafeStopConfig{}.search_speed_m_per_s;
+  double safe_stop_search_depth_m = SafeStopConfig{}.search_depth_m;
+
+  static const walk_control::ParamTable<CommanderParams>& describe();
+  walk_control::ErrorMessage validate() const { return walk_control::validate_in(*this, describe()); }
+
+  /// `base` (its flags) with these numbers.
+  CommanderConfig core(CommanderConfig base) const;
+  SafeStopConfig safe_stop() const;
+  walk_control::MixerConfig mixer(walk_control::MixerConfig base) const;
+};
+
+}  // namespace walk_commander
