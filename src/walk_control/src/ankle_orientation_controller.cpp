@@ -53,8 +53,8 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
   return table;
 }
 
-AnkleOrientationController::AnkleOrientationController(const AnkleOrientationParams& params) : params_(params) {
-  if (auto error = params_.validate()) throw std::invalid_argument("ankle orientation controller: " + *error);
+AnkleOrientationController::AnkleOrientationController(const AnkleOrientationParams& params)
+    : ParameterisedLaw(params, "ankle orientation controller") {
   for (std::size_t i = 0; i < kFootCount; ++i) {
     pitch_[i] = LeakyIntegrator({kKpMax, kKrMax}, {}, {});
     roll_[i] = LeakyIntegrator({kKpMax, kKrMax}, {}, {});
@@ -70,14 +70,6 @@ void AnkleOrientationController::apply_params() {
     pitch_[i].set_output_range(range);
     roll_[i].set_output_range(range);
   }
-}
-
-ErrorMessage AnkleOrientationController::set_param(std::string_view name, double value, Edit edit) {
-  if (auto error = set_param_in(params_, AnkleOrientationParams::describe(), name, value, edit)) {
-    return error;
-  }
-  apply_params();
-  return std::nullopt;
 }
 
 Eigen::Vector2d AnkleOrientationController::righting_cop(const AnkleOrientationInput& input) const {

@@ -22,8 +22,8 @@ const ParamTable<BumpFootLengthParams>& BumpFootLengthParams::describe() {
   return table;
 }
 
-BumpFootLengthController::BumpFootLengthController(const BumpFootLengthParams& params) : params_(params) {
-  if (auto error = params_.validate()) throw std::invalid_argument("bump foot length controller: " + *error);
+BumpFootLengthController::BumpFootLengthController(const BumpFootLengthParams& params)
+    : ParameterisedLaw(params, "bump foot length controller") {
   for (auto& integrator : integrators_) {
     integrator = LeakyIntegrator({kKpMax, kKrMax}, {}, {});
   }
@@ -35,14 +35,6 @@ void BumpFootLengthController::apply_params() {
     integrator.set_gains({params_.kp_per_s, params_.kr_per_s});
     integrator.set_output_range({-params_.max_lower_m, params_.max_lift_m});
   }
-}
-
-ErrorMessage BumpFootLengthController::set_param(std::string_view name, double value, Edit edit) {
-  if (auto error = set_param_in(params_, BumpFootLengthParams::describe(), name, value, edit)) {
-    return error;
-  }
-  apply_params();
-  return std::nullopt;
 }
 
 void BumpFootLengthController::reset() {

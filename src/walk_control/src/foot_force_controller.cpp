@@ -22,10 +22,9 @@ const ParamTable<FootForceParams>& FootForceParams::describe() {
 }
 
 FootForceController::FootForceController(const FootForceParams& params)
-    : params_(params),
+    : ParameterisedLaw(params, "foot force controller"),
       integrator_(LeakyIntegrator::GainMaxima{kKpMax, kKrMax}, LeakyIntegrator::Gains{},
                   LeakyIntegrator::OutputRange{}) {
-  if (auto error = params_.validate()) throw std::invalid_argument("foot force controller: " + *error);
   apply_params();
 }
 
@@ -33,12 +32,6 @@ void FootForceController::apply_params() {
   // Both calls succeed: the table's ranges are within the integrator's maxima.
   integrator_.set_gains({params_.kp_m_per_s_per_n, params_.kr_per_s});
   integrator_.set_output_range({-params_.max_dz_m, params_.max_dz_m});
-}
-
-ErrorMessage FootForceController::set_param(std::string_view name, double value, Edit edit) {
-  if (auto error = set_param_in(params_, FootForceParams::describe(), name, value, edit)) return error;
-  apply_params();
-  return std::nullopt;
 }
 
 FootForceOutput FootForceController::update(const FootForceInput& input, double dt_s) {

@@ -25,8 +25,9 @@ const ParamTable<ZmpComParams>& ZmpComParams::describe() {
 }
 
 ZmpComAdmittance::ZmpComAdmittance(const ZmpComParams& params)
-    : params_(params), offset_x_({1.0, kKrMax}, {}, {}), offset_y_({1.0, kKrMax}, {}, {}) {
-  if (auto error = params_.validate()) throw std::invalid_argument("ZMP-CoM admittance: " + *error);
+    : ParameterisedLaw(params, "ZMP-CoM admittance"),
+      offset_x_({1.0, kKrMax}, {}, {}),
+      offset_y_({1.0, kKrMax}, {}, {}) {
   apply_params();
 }
 
@@ -35,12 +36,6 @@ void ZmpComAdmittance::apply_params() {
   offset_y_.set_gains({1.0, params_.kr_per_s});
   offset_x_.set_output_range({params_.offset_x_min_m, params_.offset_x_max_m});
   offset_y_.set_output_range({-params_.offset_y_max_m, params_.offset_y_max_m});
-}
-
-ErrorMessage ZmpComAdmittance::set_param(std::string_view name, double value, Edit edit) {
-  if (auto error = set_param_in(params_, ZmpComParams::describe(), name, value, edit)) return error;
-  apply_params();
-  return std::nullopt;
 }
 
 void ZmpComAdmittance::reset() {

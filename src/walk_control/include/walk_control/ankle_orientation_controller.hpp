@@ -6,6 +6,7 @@
 #include "walk_control/bump_sensor_layout.hpp"
 #include "walk_control/foot.hpp"
 #include "walk_control/leaky_integrator.hpp"
+#include "walk_control/parameterised_law.hpp"
 #include "walk_control/sole_tilt.hpp"
 
 namespace walk_control {
@@ -109,26 +110,21 @@ struct AnkleOrientationOutput {
 ///   d(dpitch)/dt = +balance_gain * (cop_d.x - cop.x),   d(droll)/dt = -balance_gain * (cop_d.y - cop.y),
 /// (toe down moves the CoP forward, left edge down moves it left), errors within balance_deadband_m
 /// ignored. With cop_d at the ankle instead this is a pure yield, which leans the body (measured).
-class AnkleOrientationController {
+class AnkleOrientationController : public ParameterisedLaw<AnkleOrientationController, AnkleOrientationParams> {
  public:
   explicit AnkleOrientationController(const AnkleOrientationParams& params = AnkleOrientationParams{});
 
   AnkleOrientationOutput update(const AnkleOrientationInput& input, double dt_s);
   void reset();
 
-  /// A live edit (the default) refuses rows without the live flag; Edit::kConfigure, for a layer that is
-  /// not running, takes every row.
-  ErrorMessage set_param(std::string_view name, double value, Edit edit = Edit::kLive);
-  const AnkleOrientationParams& params() const { return params_; }
-
  private:
+  friend ParameterisedLaw;
   void apply_params();
   Eigen::Vector2d righting_cop(const AnkleOrientationInput& input) const;
   /// One step of the balance law for a loaded foot whose CoP is `cop`.
   void balance(std::size_t foot, const Eigen::Vector2d& cop, const Eigen::Vector2d& cop_d, double dt_s,
                AnkleOrientationOutput& out);
 
-  AnkleOrientationParams params_;
   PerFoot<LeakyIntegrator> pitch_;
   PerFoot<LeakyIntegrator> roll_;
 };

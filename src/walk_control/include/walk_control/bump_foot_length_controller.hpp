@@ -4,6 +4,7 @@
 #include "walk_control/bump_sensor_layout.hpp"
 #include "walk_control/foot.hpp"
 #include "walk_control/leaky_integrator.hpp"
+#include "walk_control/parameterised_law.hpp"
 
 namespace walk_control {
 
@@ -49,23 +50,18 @@ struct BumpFootLengthOutput {
 /// time constant 1/(kp + kr) (67 ms at the defaults).
 /// Acts only in single support, only on the swing foot while it descends, only while the measured mean
 /// distance is valid (a corner inside the 2 cm travel); otherwise e = 0 and du decays with kr.
-class BumpFootLengthController {
+class BumpFootLengthController : public ParameterisedLaw<BumpFootLengthController, BumpFootLengthParams> {
  public:
   explicit BumpFootLengthController(const BumpFootLengthParams& params = BumpFootLengthParams{});
 
   BumpFootLengthOutput update(const BumpFootLengthInput& input, double dt_s);
   void reset();
 
-  /// A live edit (the default) refuses rows without the live flag; Edit::kConfigure, for a layer that is
-  /// not running, takes every row.
-  ErrorMessage set_param(std::string_view name, double value, Edit edit = Edit::kLive);
-  const BumpFootLengthParams& params() const { return params_; }
-
  private:
+  friend ParameterisedLaw;
   void apply_params();
   bool acts_on(Foot foot, const BumpFootLengthInput& input) const;
 
-  BumpFootLengthParams params_;
   PerFoot<LeakyIntegrator> integrators_;
 };
 

@@ -3,6 +3,7 @@
 #include "walk_control/foot.hpp"
 #include "walk_control/leaky_integrator.hpp"
 #include "walk_control/param_table.hpp"
+#include "walk_control/parameterised_law.hpp"
 
 namespace walk_control {
 
@@ -37,7 +38,7 @@ struct FootForceOutput {
 ///   z_L += -0.5 dz,   z_R += +0.5 dz.
 /// A right foot heavier than desired gives e > 0, dz grows, the right ankle rises and sheds load.
 /// Disabled: keeps integrating with e = 0 so dz decays as exp(-kr t) (no jump).
-class FootForceController {
+class FootForceController : public ParameterisedLaw<FootForceController, FootForceParams> {
  public:
   /// Throws std::invalid_argument if params are out of their declared ranges.
   explicit FootForceController(const FootForceParams& params = FootForceParams{});
@@ -45,16 +46,10 @@ class FootForceController {
   FootForceOutput update(const FootForceInput& input, double dt_s);
   void reset() { integrator_.reset(); }
 
-  /// Live edit (applied immediately; call at the top of a tick). Refuses non-live rows.
-  /// A live edit (the default) refuses rows without the live flag; Edit::kConfigure, for a layer that is
-  /// not running, takes every row.
-  ErrorMessage set_param(std::string_view name, double value, Edit edit = Edit::kLive);
-  const FootForceParams& params() const { return params_; }
-
  private:
+  friend ParameterisedLaw;
   void apply_params();
 
-  FootForceParams params_;
   LeakyIntegrator integrator_;
 };
 

@@ -4,6 +4,7 @@
 
 #include "walk_control/foot.hpp"
 #include "walk_control/leaky_integrator.hpp"
+#include "walk_control/parameterised_law.hpp"
 
 namespace walk_control {
 
@@ -50,22 +51,17 @@ struct ZmpComOutput {
 ///   d(offset)/dt = u - kr*offset   (kr = 0 is the paper's pure integral),   x_mod = x_d + offset.
 /// A measured ZMP ahead of plan (e_zmp < 0) moves the CoM forward. An invalid measurement contributes
 /// e = 0 for its term; disabled, both errors are 0 and the offset decays with kr.
-class ZmpComAdmittance {
+class ZmpComAdmittance : public ParameterisedLaw<ZmpComAdmittance, ZmpComParams> {
  public:
   explicit ZmpComAdmittance(const ZmpComParams& params = ZmpComParams{});
 
   ZmpComOutput update(const ZmpComInput& input, double dt_s);
   void reset();
 
-  /// A live edit (the default) refuses rows without the live flag; Edit::kConfigure, for a layer that is
-  /// not running, takes every row.
-  ErrorMessage set_param(std::string_view name, double value, Edit edit = Edit::kLive);
-  const ZmpComParams& params() const { return params_; }
-
  private:
+  friend ParameterisedLaw;
   void apply_params();
 
-  ZmpComParams params_;
   // Each integrates the velocity command u directly (integrator gain 1), with the leak kr.
   LeakyIntegrator offset_x_;
   LeakyIntegrator offset_y_;
