@@ -66,9 +66,7 @@ add_library(walk_sim_node STATIC
   src/node/sim_config_yaml.cpp
   src/node/initial_pose.cpp
   src/node/sim_messages.cpp
-  src/node/sim_driver.cpp
-  src/node/lockstep_gate.cpp
-  src/node/dds_tick_sink.cpp
+  src/node/mujoco_backend.cpp
   src/node/fault_parameters.cpp)
 target_include_directories(walk_sim_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/node)
 target_link_libraries(walk_sim_node PUBLIC walk_sim walk_runtime::walk_runtime walk_kinematics::walk_kinematics)
@@ -95,7 +93,7 @@ walk_add_executable(walk_sim_probe test/sim_probe_main.cpp test/bump_geometry.cp
 set(WALK_SIM_NODE_TEST_DEPS walk_sim_node mujoco::mujoco)
 walk_add_gtest(walk_sim_config_yaml_test test/sim_config_yaml_test.cpp DEPS ${WALK_SIM_NODE_TEST_DEPS})
 walk_add_gtest(walk_sim_initial_pose_test test/initial_pose_test.cpp DEPS ${WALK_SIM_NODE_TEST_DEPS})
-walk_add_gtest(walk_sim_driver_test test/sim_driver_test.cpp test/lockstep_gate_test.cpp DEPS ${WALK_SIM_NODE_TEST_DEPS})
+walk_add_gtest(walk_sim_driver_test test/sim_driver_test.cpp DEPS ${WALK_SIM_NODE_TEST_DEPS})
 walk_add_gtest(walk_sim_messages_test test/sim_messages_test.cpp test/bump_geometry_test.cpp test/bump_geometry.cpp
   DEPS ${WALK_SIM_NODE_TEST_DEPS})
 

@@ -1,15 +1,20 @@
-// The tick protocol without processes: SimDriver on a real Simulation, a recording sink, a fake clock.
+// The tick protocol without processes: walk_runtime's TickDriver over the MuJoCo back-end on a real
+// Simulation, a recording sink, a fake clock.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "mujoco_backend.hpp"
 #include "node_test_support.hpp"
-#include "sim_driver.hpp"
 
 namespace walk_sim::node {
 namespace {
+
+using walk::runtime::TickDriver;
+using walk::runtime::TickSink;
+using Clock = walk::runtime::DriverClock;
 
 struct RecordingSink : TickSink {
   std::vector<walk::msg::SensorState> sensors;
@@ -27,7 +32,7 @@ struct RecordingSink : TickSink {
   void dropped(const char*) override { ++dropped_count; }
   void late() override { ++late_count; }
   void holding_measured() override { ++holds; }
-  void diverged(std::uint64_t) override { ++diverged_count; }
+  void failed(std::uint64_t, const std::string&) override { ++diverged_count; }
 };
 
 class Driver : public ::testing::Test {
@@ -40,7 +45,8 @@ class Driver : public ::testing::Test {
         std::make_unique<walk_kinematics::RobotModel>(walk_kinematics::RobotModel::load_urdf_file(config.urdf_path));
     pose = standing_pose(config.stance, *model);
     sim = std::make_unique<Simulation>(config.urdf_path, config.sim);
-    driver = std::make_unique<SimDriver>(config, *sim, pose, joint_ranges(*model), Vec3{0, 0, -0.055}, sink);
+    backend = std::make_unique<MujocoBackend>(config, *sim, pose, Vec3{0, 0, -0.055}, "sim");
+    driver = std::make_unique<TickDriver>(driver_process_config(config).ticks, *backend, joint_ranges(*model), sink);
     driver->start(now);
   }
   walk::msg::JointCommand command(std::uint64_t tick) const {
@@ -63,7 +69,8 @@ class Driver : public ::testing::Test {
   JointArray pose{};
   std::unique_ptr<Simulation> sim;
   RecordingSink sink;
-  std::unique_ptr<SimDriver> driver;
+  std::unique_ptr<MujocoBackend> backend;
+  std::unique_ptr<TickDriver> driver;
   Clock::time_point now = Clock::time_point{} + std::chrono::hours(1);
 };
 

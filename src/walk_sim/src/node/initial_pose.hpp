@@ -10,10 +10,7 @@ namespace walk_sim::node {
 
 using JointArray = std::array<double, kJointCount>;
 
-struct JointRanges {
-  JointArray lower_rad{};
-  JointArray upper_rad{};
-};
+using JointRanges = walk::runtime::JointRanges;
 
 JointRanges joint_ranges(const walk_kinematics::RobotModel& model);
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "walk_config/config_reader.hpp"
+#include "walk_runtime/tick_driver.hpp"
 #include "walk_sim/sim_config.hpp"
 #include "walk_sim/terrain.hpp"
 
@@ -13,10 +14,7 @@ namespace walk_sim::node {
 /// Physics runs at this fixed rate; a control tick is 1000 / control_rate_hz physics steps.
 inline constexpr int kPhysicsRateHz = 1000;
 
-enum class Timing {
-  kLockstep,  ///< step only when the commander's command for the current tick arrived
-  kRealtime,  ///< wall-clock paced, newest command applied each tick (as hardware would)
-};
+using Timing = walk::runtime::Timing;
 
 /// Symmetric slightly bent stance, soles flat: hip pitch + knee + ankle pitch = 0 per leg, the feet
 /// `feet_y_separation_m` apart (ankle centres), found by the leg IK (initial_pose.cpp).

@@ -1,5 +1,5 @@
 #pragma once
-// When a lockstep simulator may publish tick 0 and when it may step: the roll call (every launched
+// When a lockstep driver may publish tick 0 and when it may step: the roll call (every launched
 // process configured, the commander expecting every controller) before tick 0, and the recorder's
 // back-pressure after it (never more than `window` ticks ahead of walk/record/progress), so that a
 // run is the same from its first tick and its recording complete at any speed. No DDS here: the
@@ -10,7 +10,7 @@
 
 #include "walk_runtime/roll_call.hpp"
 
-namespace walk_sim::node {
+namespace walk::runtime {
 
 class LockstepGate {
  public:
@@ -23,7 +23,7 @@ class LockstepGate {
 
   LockstepGate(std::string self, Settings settings, Clock::time_point created);
 
-  walk::runtime::RollCall& roll() { return roll_; }
+  RollCall& roll() { return roll_; }
   void on_progress(std::uint64_t tick);
 
   // Tick 0 may go out: the roll call is complete, or it timed out (then `why` says what was missing).
@@ -34,10 +34,10 @@ class LockstepGate {
   bool recorded(std::uint64_t tick, int recorder_writers) const;
 
  private:
-  walk::runtime::RollCall roll_;
+  RollCall roll_;
   Settings settings_;
   Clock::time_point created_;
   std::int64_t progress_ = -1;  // the recorder's newest complete tick; -1 before its first report
 };
 
-}  // namespace walk_sim::node
+}  // namespace walk::runtime

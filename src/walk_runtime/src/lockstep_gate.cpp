@@ -1,8 +1,8 @@
-#include "lockstep_gate.hpp"
+#include "walk_runtime/lockstep_gate.hpp"
 
 #include <algorithm>
 
-namespace walk_sim::node {
+namespace walk::runtime {
 
 LockstepGate::LockstepGate(std::string self, Settings settings, Clock::time_point created)
     : roll_(std::move(self)), settings_(settings), created_(created) {}
@@ -33,4 +33,4 @@ bool LockstepGate::recorded(std::uint64_t tick, int recorder_writers) const {
   return recorder_writers == 0 || progress_ >= static_cast<std::int64_t>(tick);
 }
 
-}  // namespace walk_sim::node
+}  // namespace walk::runtime

@@ -1,9 +1,9 @@
 // The lockstep start and the recorder's back-pressure, without processes.
-#include "lockstep_gate.hpp"
+#include "walk_runtime/lockstep_gate.hpp"
 
 #include <gtest/gtest.h>
 
-namespace walk_sim::node {
+namespace walk::runtime {
 namespace {
 
 using Clock = LockstepGate::Clock;
@@ -62,4 +62,4 @@ TEST(LockstepGate, StaysWithinTheWindowOfAnAliveRecorder) {
 }
 
 }  // namespace
-}  // namespace walk_sim::node
+}  // namespace walk::runtime

@@ -1,0 +1,79 @@
+#pragma once
+// The DDS shell every sensor driver shares (walk_sim's MuJoCo, walk_replay's recording, a hardware
+// driver): it publishes the back-end's readings on walk/sensor/state and walk/sim/ground_truth, feeds
+// walk/commander/joint_command to the TickDriver (tick_driver.hpp), holds a lockstep run to the roll call
+// and the recorder's progress (lockstep_gate.hpp), and reports to the node (counters, messages, the
+// error state). The process around it declares its back-end's own parameters and calls run().
+#include <string>
+
+#include "walk_runtime/dds_io.hpp"
+#include "walk_runtime/inbox.hpp"
+#include "walk_runtime/lockstep_gate.hpp"
+#include "walk_runtime/node.hpp"
+#include "walk_runtime/tick_driver.hpp"
+
+namespace walk::runtime {
+
+struct DriverProcessConfig {
+  TickDriverConfig ticks;
+  /// Hold tick 0 (re-publishing it) until this many walk/sensor/state readers matched (0: do not wait).
+  int start_after_readers = 0;
+  LockstepGate::Settings lockstep;
+};
+
+class DriverProcess {
+ public:
+  DriverProcess(NodeRuntime& node, const DriverProcessConfig& config, DriverBackend& backend,
+                const JointRanges& ranges);
+
+  /// Spins until stopped or the driver finished, lets the recorder catch up, prints the real-time factor.
+  int run();
+
+ private:
+  class Sink : public TickSink {
+   public:
+    explicit Sink(NodeRuntime& node);
+    void publish(const msg::SensorState& sensor, const msg::GroundTruth& truth) override;
+    void republish(const msg::SensorState& sensor) override;
+    void rejected(const char* reason) override;
+    void dropped(const char* reason) override;
+    void late() override;
+    void holding_measured() override;
+    void failed(std::uint64_t tick, const std::string& why) override;
+    int sensor_readers() const { return sensor_writer_.matched(); }
+    /// Before the process exits: lets the readers acknowledge the last ticks.
+    void flush();
+
+   private:
+    NodeRuntime& node_;
+    unsigned long dropped_ = 0;
+    Writer<msg::SensorState> sensor_writer_;
+    Writer<msg::GroundTruth> truth_writer_;
+  };
+
+  void wake() { node_.loop().notify(); }
+  bool lockstep() const { return config_.ticks.timing == Timing::kLockstep; }
+  int recorders() const { return progress_reader_.present_writers(); }
+  void take_gate_inputs();
+  bool start_if_ready();
+  void on_wake();
+  void wait_for_recording();
+
+  NodeRuntime& node_;
+  const DriverProcessConfig config_;
+  Sink sink_;
+  TickDriver driver_;
+  Inbox<msg::JointCommand> commands_;
+  Reader<msg::JointCommand> command_reader_;
+  LockstepGate gate_;
+  Inbox<msg::NodeStatus, 64> statuses_;
+  Inbox<msg::LauncherStatus, 8> tables_;
+  Inbox<msg::RecordProgress, 64> progress_;
+  Reader<msg::NodeStatus> status_reader_;
+  Reader<msg::LauncherStatus> table_reader_;
+  Reader<msg::RecordProgress> progress_reader_;
+  bool started_ = false;
+  bool readers_ready_ = false;
+};
+
+}  // namespace walk::runtime

@@ -1,0 +1,118 @@
+#include "walk_runtime/driver_process.hpp"
+
+#include <cstdio>
+#include <thread>
+
+namespace walk::runtime {
+
+DriverProcess::Sink::Sink(NodeRuntime& node)
+    : node_(node), sensor_writer_(node.dds(), topics::kSensorState), truth_writer_(node.dds(), topics::kGroundTruth) {}
+
+void DriverProcess::Sink::publish(const msg::SensorState& sensor, const msg::GroundTruth& truth) {
+  sensor_writer_.write(sensor);
+  truth_writer_.write(truth);
+  node_.record_tick(sensor.stamp().tick());
+}
+
+void DriverProcess::Sink::republish(const msg::SensorState& sensor) { sensor_writer_.write(sensor); }
+
+void DriverProcess::Sink::rejected(const char* reason) {
+  node_.count_rejected_input();
+  node_.set_message(reason);
+  std::fprintf(stderr, "[%s] rejected a command: %s\n", node_.name().c_str(), reason);
+}
+
+// Counted every time, printed the first time and every 1000th: a flood must not flood the log too.
+void DriverProcess::Sink::dropped(const char* reason) {
+  node_.count_dropped_input();
+  if (dropped_++ % 1000 == 0) std::fprintf(stderr, "[%s] dropped a command: %s\n", node_.name().c_str(), reason);
+}
+
+void DriverProcess::Sink::late() { node_.count_missed_deadline(); }
+
+void DriverProcess::Sink::holding_measured() {
+  node_.count_missed_deadline();
+  node_.set_message("no command: holding the measured joint positions");
+  std::fprintf(stderr, "[%s] no new command: holding the measured joint positions\n", node_.name().c_str());
+}
+
+void DriverProcess::Sink::failed(std::uint64_t tick, const std::string& why) {
+  node_.fail(why + " at tick " + std::to_string(tick));
+}
+
+void DriverProcess::Sink::flush() {
+  sensor_writer_.wait_for_acks(1.0);
+  truth_writer_.wait_for_acks(1.0);
+}
+
+DriverProcess::DriverProcess(NodeRuntime& node, const DriverProcessConfig& config, DriverBackend& backend,
+                             const JointRanges& ranges)
+    : node_(node),
+      config_(config),
+      sink_(node),
+      driver_(config.ticks, backend, ranges, sink_),
+      // One commander: a second writer of joint commands is dropped and counted (docs/topics.md, Receivers).
+      command_reader_(
+          node.dds(), topics::kJointCommand, [this](const msg::JointCommand& c) { commands_.push(c), wake(); }, {},
+          History::kWithHistory, Writers::kOnePerInstance),
+      // Lockstep: the roll call before tick 0 and the recorder's back-pressure (lockstep_gate.hpp).
+      gate_(node.name(), config.lockstep, DriverClock::now()),
+      status_reader_(node.dds(), topics::kNodeStatus, [this](const msg::NodeStatus& s) { statuses_.push(s), wake(); }),
+      table_reader_(node.dds(), topics::kLauncherStatus,
+                    [this](const msg::LauncherStatus& t) { tables_.push(t), wake(); }),
+      progress_reader_(node.dds(), topics::kRecordProgress,
+                       [this](const msg::RecordProgress& p) { progress_.push(p), wake(); }),
+      readers_ready_(config.start_after_readers == 0) {
+  node.add_dropped_inputs([this] { return command_reader_.dropped_samples() + commands_.dropped(); });
+}
+
+int DriverProcess::run() {
+  const double idle_s = config_.ticks.timing == Timing::kRealtime ? 0.25 * config_.ticks.tick_period_s() : 0.01;
+  const int code = node_.spin([this] { on_wake(); }, idle_s);
+  wait_for_recording();
+  sink_.flush();
+  const double wall_s = driver_.wall_time_since_first_command_s(DriverClock::now());
+  const double driven_s = static_cast<double>(driver_.ticks_since_first_command()) * config_.ticks.tick_period_s();
+  std::fprintf(stderr, "[%s] %.3f s driven in %.3f s wall since the first command: real-time factor %.2f\n",
+               node_.name().c_str(), driven_s, wall_s, wall_s > 0.0 ? driven_s / wall_s : 0.0);
+  return node_.state() == NodeState::STATE_ERROR ? 1 : code;
+}
+
+void DriverProcess::take_gate_inputs() {
+  statuses_.drain([this](const msg::NodeStatus& s) { gate_.roll().on_status(s); });
+  tables_.drain([this](const msg::LauncherStatus& t) { gate_.roll().on_launcher(t); });
+  progress_.drain([this](const msg::RecordProgress& p) { gate_.on_progress(p.stamp().tick()); });
+}
+
+// Tick 0 goes out once the lockstep roll call is complete (or timed out, said why), at once otherwise.
+bool DriverProcess::start_if_ready() {
+  std::string why;
+  if (lockstep() && !gate_.may_start(DriverClock::now(), recorders(), why)) return false;
+  if (!why.empty()) std::fprintf(stderr, "[%s] lockstep start: %s\n", node_.name().c_str(), why.c_str());
+  if (progress_reader_.dds_alive_count() != recorders())  // the race writer_presence.hpp works around
+    std::fprintf(stderr, "[%s] walk/record/progress: %d present writers, %d alive by DDS's count\n",
+                 node_.name().c_str(), recorders(), progress_reader_.dds_alive_count());
+  driver_.start(DriverClock::now());
+  return true;
+}
+
+void DriverProcess::on_wake() {
+  take_gate_inputs();
+  if (!started_ && !(started_ = start_if_ready())) return;
+  commands_.drain([this](const msg::JointCommand& c) { driver_.on_command(c); });
+  readers_ready_ = readers_ready_ || sink_.sensor_readers() >= config_.start_after_readers;
+  const bool may_step = !lockstep() || gate_.may_step(driver_.tick(), recorders());
+  driver_.update(DriverClock::now(), node_.active() && readers_ready_, may_step);
+  if (driver_.finished()) node_.loop().request_stop();
+}
+
+// Lockstep: the recording holds the last tick before the driver leaves (at most 5 s).
+void DriverProcess::wait_for_recording() {
+  const auto until = DriverClock::now() + std::chrono::seconds(5);
+  while (lockstep() && started_ && !gate_.recorded(driver_.tick(), recorders()) && DriverClock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    take_gate_inputs();
+  }
+}
+
+}  // namespace walk::runtime
