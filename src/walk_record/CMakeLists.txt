@@ -66,10 +66,12 @@ walk_add_library(walk_record_node
   src/node/raw_topic_writer.cpp
   src/node/player.cpp
   src/node/csv_export.cpp
+  src/node/replay_backend.cpp
   DEPS walk_mcap walk_runtime::walk_runtime walk_fields::walk_fields)
 walk_add_executable(walk_record src/node/recorder_main.cpp DEPS walk_record_node)
 walk_add_executable(walk_play src/node/play_main.cpp DEPS walk_record_node)
 walk_add_executable(walk_export src/node/export_main.cpp DEPS walk_record_node)
+walk_add_executable(walk_replay src/node/replay_main.cpp DEPS walk_record_node)
 
 walk_add_gtest(walk_record_node_test
   test/node/raw_type_test.cpp
@@ -77,6 +79,7 @@ walk_add_gtest(walk_record_node_test
   test/node/record_queue_test.cpp
   test/node/recording_files_test.cpp
   test/node/csv_export_test.cpp
+  test/node/replay_backend_test.cpp
   test/node/node_test_support.cpp
   DEPS walk_record_node)
 # Real DDS in one process (domains 36 and 37): its own binary, so that a DDS hiccup is told apart.
@@ -92,4 +95,5 @@ walk_add_executable(walk_record_bench bench/record_bench_main.cpp DEPS walk_reco
 walk_add_man_page(walk_record "the DDS topic recorder (MCAP)")
 walk_add_man_page(walk_play "re-publishes an MCAP recording on its DDS topics")
 walk_add_man_page(walk_export "writes one CSV per topic of an MCAP recording")
+walk_add_man_page(walk_replay "a sensor driver that replays a recording, for the controllers to run again on it")
 walk_export_package(DEPENDENCIES walk_runtime walk_fields)

@@ -6,7 +6,7 @@
 source "$(dirname "$0")/lib.sh"
 man_dir="$(dirname "$(command -v walkctl)")/../share/man/man1"
 programs=(walk_sim walk_planner walk_force_layer walk_bump_layer walk_ankle_orientation walk_zmp_admittance
-          walk_commander walk_record walk_play walk_export walk_launch walkctl walk_loop_bench walk_param_doc)
+          walk_commander walk_record walk_play walk_export walk_launch walkctl walk_loop_bench walk_param_doc walk_replay)
 command -v walk_viewer >/dev/null && programs+=(walk_viewer)
 for p in "${programs[@]}"; do
   help=$("$p" --help 2>&1); rc=$?
@@ -54,8 +54,13 @@ def count(path):
 print(count(sys.argv[1]))
 PY
 }
+# config/launch/replay.yaml needs a recording to replay: a tenth of a second of the full stack.
+walk_launch config/launch/walk_full.yaml --set recorder.output="$tmp/run.mcap" --set sim.max_sim_time_s=0.1 \
+  --inactive state_publisher --duration 120 >"$tmp/run.log" 2>&1 || { cat "$tmp/run.log"; fail "no recording to replay"; }
 for file in config/launch/*.yaml; do
-  out=$(WALK_DOMAIN_ID=999 walk_launch --check "$file" 2>&1); rc=$?
+  args=()
+  [ "$file" = config/launch/replay.yaml ] && args=(--arg recording="$tmp/run.mcap")
+  out=$(WALK_DOMAIN_ID=999 walk_launch --check "$file" "${args[@]}" 2>&1); rc=$?
   check "walk_launch --check $file exits 0 without DDS" eval '[ $rc -eq 0 ] || { echo "$out"; false; }'
   check "walk_launch --check $file: one ok line per process (its own and its includes')" \
     test "$(grep -c '^ok: ' <<<"$out")" -eq "$(process_count "$file")"

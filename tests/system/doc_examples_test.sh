@@ -6,7 +6,8 @@
 #
 # Order: examples that need no stack, in doc order; then the README's walk_full launch in the
 # background (real time, so the walk lasts while the examples run), and every walkctl / walk_record
-# example against it; then walk_export / walk_play on the recording the walk_record example made.
+# example against it; then walk_export / walk_play / the replay on the recording the walk_record example
+# made.
 source "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d)
 log=$tmp/launch.log
@@ -125,7 +126,7 @@ run() {
 phase() {
   case $1 in
     walkctl* | walk_record* | "source install/share/bash-completion/"*) echo 2 ;;
-    walk_export* | walk_play*) echo 3 ;;
+    walk_export* | walk_play* | "walk_launch config/launch/replay.yaml"*) echo 3 ;;
     *) echo 1 ;;
   esac
 }

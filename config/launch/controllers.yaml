@@ -1,0 +1,29 @@
+# The controllers' side of the stack: the planner, the four feedback layers and the commander, without a
+# sensor driver. Included by config/launch/robot_host.yaml (with the simulator) and
+# config/launch/replay.yaml (with a recording's replay, walk_replay).
+args: {correction_deadline_s: 0.003}
+processes:
+  - name: planner
+    executable: walk_planner
+    config: config/gait/walk_1kmh.yaml
+  - name: force_layer
+    executable: walk_force_layer
+    config: config/control/force_layer.yaml
+    restart: on_failure
+  - name: bump_layer
+    executable: walk_bump_layer
+    config: config/control/bump_layer.yaml
+    restart: on_failure
+  - name: ankle_orientation
+    executable: walk_ankle_orientation
+    config: config/control/ankle_orientation.yaml
+    restart: on_failure
+  - name: zmp_admittance
+    executable: walk_zmp_admittance
+    config: config/control/zmp_admittance.yaml
+    restart: on_failure
+  - name: commander
+    executable: walk_commander
+    config: config/control/commander.yaml
+    set: {correction_deadline_s: $(var correction_deadline_s)}
+    restart: on_failure  # a restarted commander holds the robot in double support (safe stop), it does not rejoin the walk
