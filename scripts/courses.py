@@ -38,9 +38,11 @@ def walk(scenario, inactive, run_dir, sim_time_s, domain, overrides=()):
     cmd = ["walk_launch", "config/launch/walk_full.yaml", "--duration", "600",
            "--set", "sim.scenario=" + scenario, "--set", "sim.max_sim_time_s=%g" % sim_time_s,
            "--set", "recorder.output=" + mcap, "--set", "recorder.overwrite=true"]
-    # The frame trees are for looking at a run in Foxglove; a campaign only judges, so they stay off.
-    for name in list(inactive) + ["state_publisher"]:
+    for name in inactive:
         cmd += ["--inactive", name]
+    # The frame trees are for looking at a run in Foxglove; a campaign only judges, so their publisher is not
+    # started (an inactive one would still take every tick: docs/timing.md).
+    cmd += ["--skip", "state_publisher"]
     for override in overrides:
         cmd += ["--set", override]
     env = dict(os.environ, WALK_DOMAIN_ID=str(domain))

@@ -56,7 +56,7 @@ PY
 }
 # config/launch/replay.yaml needs a recording to replay: a tenth of a second of the full stack.
 walk_launch config/launch/walk_full.yaml --set recorder.output="$tmp/run.mcap" --set sim.max_sim_time_s=0.1 \
-  --inactive state_publisher --duration 120 >"$tmp/run.log" 2>&1 || { cat "$tmp/run.log"; fail "no recording to replay"; }
+  --skip state_publisher --duration 120 >"$tmp/run.log" 2>&1 || { cat "$tmp/run.log"; fail "no recording to replay"; }
 for file in config/launch/*.yaml; do
   args=()
   [ "$file" = config/launch/replay.yaml ] && args=(--arg recording="$tmp/run.mcap")

@@ -9,7 +9,7 @@ require_conformance_tools
 dir=$(mktemp -d)
 ticks=1000  # 5 s at 200 Hz: the lowering, then the first steps with every layer acting
 walk_launch config/launch/walk_full.yaml --set recorder.output="$dir/run.mcap" --set recorder.overwrite=true \
-  --set sim.max_sim_time_s=5 --inactive state_publisher --duration 600 >"$dir/run.log" 2>&1
+  --set sim.max_sim_time_s=5 --skip state_publisher --duration 600 >"$dir/run.log" 2>&1
 log="$dir/run.log"  # shown by fail()
 check "the recorded run ended by the simulator reaching its end time" grep -q "sim exited with code 0" "$log"
 for variant in same changed; do

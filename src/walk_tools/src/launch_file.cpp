@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <filesystem>
@@ -307,6 +308,14 @@ void start_inactive(LaunchSpec& spec, const std::string& name) {
     }
   }
   throw config::ConfigError(spec.file + ": --inactive " + name + ": no process named '" + name + "'");
+}
+
+void skip_process(LaunchSpec& spec, const std::string& name) {
+  const auto it = std::find_if(spec.processes.begin(), spec.processes.end(),
+                               [&](const ProcessSpec& process) { return process.name == name; });
+  if (it == spec.processes.end())
+    throw config::ConfigError(spec.file + ": --skip " + name + ": no process named '" + name + "'");
+  spec.processes.erase(it);
 }
 
 std::vector<std::string> child_environment(const ProcessSpec& spec, char** inherited) {

@@ -1,7 +1,7 @@
-// walk_launch FILE.yaml [--set key=value]... [--arg NAME=VALUE]... [--duration S] [--inactive NAME]... [--check]
-// Starts the processes of a launch file, restarts them by policy, starts/stops single ones on request
-// over DDS (walkctl start/stop NAME), and on Ctrl-C or the end of the run stops them all as ROS 2 launch
-// does: SIGINT, then SIGTERM, then SIGKILL. --check only checks every process's configuration.
+// walk_launch FILE.yaml [--set key=value]... [--arg NAME=VALUE]... [--duration S] [--inactive NAME]... [--skip NAME]...
+// [--check] Starts the processes of a launch file, restarts them by policy, starts/stops single ones on request over
+// DDS (walkctl start/stop NAME), and on Ctrl-C or the end of the run stops them all as ROS 2 launch does: SIGINT, then
+// SIGTERM, then SIGKILL. --check only checks every process's configuration.
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -26,6 +26,7 @@ struct LaunchArgs {
   std::vector<config::Override> overrides;
   tools::LaunchArgs launch_args;      // --arg NAME=VALUE: the values of the files' args
   std::vector<std::string> inactive;  // processes to start with --inactive (configured, not enabled)
+  std::vector<std::string> skipped;   // processes not to start at all
   bool check = false;                 // --check: check each process's configuration, start nothing
 };
 
@@ -77,6 +78,9 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
                "start nothing, join no DDS domain: run each process with --check-config, which reads and checks "
                "its config and --set overrides; one line per process, exit 0 all valid, 2 any refused");
   app.add_option("--inactive", args.inactive, "start this process configured but not enabled; repeatable")
+      ->type_name("NAME")
+      ->default_str("");
+  app.add_option("--skip", args.skipped, "do not start this process at all (it hears nothing); repeatable")
       ->type_name("NAME")
       ->default_str("");
   if (const auto code = runtime::parse_command_line(app, argc, argv)) {
@@ -144,6 +148,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   tools::LaunchSpec spec;
   try {
     spec = tools::load_launch_file(args->file, args->overrides, args->launch_args);
+    for (const auto& name : args->skipped) tools::skip_process(spec, name);
     for (const auto& name : args->inactive) tools::start_inactive(spec, name);
   } catch (const std::exception& e) {
     return runtime::command_line_error("walk_launch", e.what());

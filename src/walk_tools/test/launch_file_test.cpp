@@ -77,6 +77,20 @@ TEST(LaunchFile, StartInactiveAddsTheFlagOrNamesTheUnknownProcess) {
   EXPECT_THROW(tools::start_inactive(spec, "nobody"), config::ConfigError);
 }
 
+TEST(LaunchFile, SkipLeavesTheProcessOutOrNamesTheUnknownProcess) {
+  auto spec = tools::load_launch_file(write_file("good.yaml", kGood));
+  const std::size_t before = spec.processes.size();
+  tools::skip_process(spec, "bump");
+  ASSERT_EQ(spec.processes.size(), before - 1);
+  for (const auto& process : spec.processes) EXPECT_NE(process.name, "bump");
+  try {
+    tools::skip_process(spec, "bump");  // gone already
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--skip bump: no process named 'bump'"), std::string::npos) << e.what();
+  }
+}
+
 namespace {
 
 // A fresh directory per test, for launch files that include each other by relative path.

@@ -75,6 +75,11 @@ std::pair<std::string, std::string> parse_launch_arg(const std::string& item);
 // later with `walkctl enable`. Throws config::ConfigError naming the launch file for an unknown name.
 void start_inactive(LaunchSpec& spec, const std::string& name);
 
+// Leaves process `name` out of this launch: not started at all. An inactive process still hears every
+// topic it reads; one a run does not need costs nothing when skipped (docs/timing.md: the inactive state
+// publisher took 7.8 % of the CPU at 1 kHz). Throws config::ConfigError for an unknown name.
+void skip_process(LaunchSpec& spec, const std::string& name);
+
 // argv for a process: executable, --name, --config, each --set, then args.
 std::vector<std::string> command_line(const ProcessSpec& spec);
 
