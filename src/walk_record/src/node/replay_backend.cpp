@@ -92,10 +92,9 @@ void ReplayBackend::read(const walk::msg::TickStamp& stamp, walk::msg::SensorSta
                          walk::msg::GroundTruth& truth) {
   sensor = ticks_.sensor[next_];
   sensor.stamp(stamp);
-  if (!ticks_.truth.empty()) {
-    truth = ticks_.truth[next_];
-    truth.stamp(stamp);
-  }
+  // A recording without ground truth still gets it stamped with the tick: empty, but never a stale tick.
+  if (!ticks_.truth.empty()) truth = ticks_.truth[next_];
+  truth.stamp(stamp);
 }
 
 }  // namespace walk_record::node

@@ -28,6 +28,7 @@ TEST(ReplayBackend, ServesTheRecordedTicksInOrderWithTheDriversStampThenEnds) {
     if (k > 0) ASSERT_EQ(backend.step(why), walk::runtime::DriverBackend::StepResult::kOk);
     backend.read(walk::runtime::tick_stamp(k, 200), sensor, truth);
     EXPECT_EQ(sensor.stamp().tick(), k) << "the n-th recorded tick is replayed as tick n";
+    EXPECT_EQ(truth.stamp().tick(), k) << "no recorded ground truth: an empty one, stamped";
     EXPECT_DOUBLE_EQ(sensor.joint_position()[0], 0.1 * static_cast<double>(k));
   }
   EXPECT_EQ(backend.step(why), walk::runtime::DriverBackend::StepResult::kEnded);

@@ -3,7 +3,8 @@
 // walk/sensor/state (and walk/sim/ground_truth, when recorded) served tick by tick, so the planner, the
 // layers and the commander run again on recorded data in closed timing (lockstep: each tick waits for
 // its command, as in the run). The n-th recorded tick is replayed as tick n (the recording must hold
-// every tick from its first on, once: a re-published tick is kept once). The targets move nothing: they
+// every tick from its first on, once: a re-published tick is kept once; without recorded ground truth the
+// ground-truth topic carries empty samples stamped with the tick). The targets move nothing: they
 // are counted, and the commands themselves are on walk/commander/joint_command for a recorder.
 #include <string>
 #include <vector>
