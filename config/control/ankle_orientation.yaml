@@ -10,11 +10,11 @@ max_angle: 0.25         # rad
 # (F/T Fz) a foot follows the ground under it (IMU + kinematics + corners) without the leak. 0 = off,
 # the paper's law in every phase. Try it live: walkctl set ankle_orientation stance_above 150
 stance_above: 0.0       # N
-# Hold (not in the paper; off: docs/decisions.md, "Which layer the courses need"): above this load a sole
-# that does not lie flat on the ground (a corner over 2 mm up: it straddles something) keeps its
-# correction, neither integrating the corners nor leaking; a flat one follows the paper's law. 150:
-# courses 1-30 7 crossed (3 off), courses 31-60 1 (1), two wedges falls at 8.2 s (9.3 s), flat unchanged.
-hold_above: 0.0         # N
+# Hold (not in the paper; on since 2026-12-22: docs/decisions.md, "The hold and the heading keeper"): above
+# this load a sole that does not lie flat on the ground (a corner over 2 mm up: it straddles something)
+# keeps its correction, neither integrating the corners nor leaking; a flat one follows the paper's law.
+# With the commander's heading keeper, courses 1-90: 16 crossed (0 = the paper's law: 4); flat unchanged.
+hold_above: 150.0       # N
 # Stance law only: a ground tilt below this is level, larger ones are reduced by it (the kinematic sole
 # tilt carries about 0.5 deg of link deflection the encoders cannot see).
 stance_deadband: 0.02   # rad

@@ -8,6 +8,12 @@ max_lift: 0.04              # m
 # on the compliant robot (compliance_scale 1, 3 seeds) it raised the mean touchdown peak to 1.27 x weight
 # against 1.22 with the layer off and left the feet 5 cm short; lift-only gives 0.64-0.68 (docs/decisions.md).
 max_lower: 0.0              # m
+# Whole swing (beyond the paper, off): 1 = the law also acts in the rising half of the swing, so a swing
+# foot that sags below its plan (the stance hip's deflection, about 15-20 mm at mid-swing) or meets a
+# raised floor is lifted before it scuffs. Uneven floor (8 mm strips, seeds 1-10): 10 of 10 walks kept
+# (0: 7 of 10); but obstacle courses 1-60: 3 crossed (0: 13).
+# docs/decisions.md, "The hold and the heading keeper". Live: walkctl set bump_layer whole_swing 1
+whole_swing: 0
 # Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001

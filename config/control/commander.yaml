@@ -13,6 +13,9 @@ touchdown_hold: true          # a swing foot whose F/T carries 80 N before its p
                               # it met the ground (x, y) until its next swing (walk_control/touchdown_hold.hpp;
                               # docs/decisions.md, "Early touchdown"); the ZMP layer's key of the same name
                               # must agree
+heading_keeper: true          # a stance foot that spins turns the swing foot's target back by the spin, so it
+                              # lands on the plan's foothold and heading (walk_commander/heading_keeper.hpp;
+                              # docs/decisions.md, "The hold and the heading keeper"); false: the plan as is
 correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
                               # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
 first_command_deadline_s: 10  # the first command waits for every running controller (lockstep roll

@@ -9,14 +9,13 @@ find_package(walk_controllers REQUIRED)
 find_package(Eigen3 REQUIRED)
 
 # Pure core: no DDS.
-walk_add_library(walk_commander src/joint_commander.cpp src/gait_target.cpp src/safe_stop.cpp src/measured_target.cpp src/commander_params.cpp
-  src/parameters_doc.cpp
+walk_add_library(walk_commander src/joint_commander.cpp src/gait_target.cpp src/safe_stop.cpp src/measured_target.cpp src/commander_params.cpp src/heading_keeper.cpp
   DEPS walk_kinematics::walk_kinematics walk_control::walk_control Eigen3::Eigen)
 # The process: messages in, joint command out.
 walk_add_executable(walk_commander_node src/node/commander_main.cpp src/node/correction_collector.cpp
   src/node/commander_messages.cpp DEPS walk_commander walk_controllers::walk_controllers)
 set_target_properties(walk_commander_node PROPERTIES OUTPUT_NAME walk_commander)
-walk_add_gtest(walk_commander_test test/joint_commander_test.cpp test/gait_target_test.cpp test/safe_stop_test.cpp test/measured_target_test.cpp test/param_doc_test.cpp DEPS walk_commander)
+walk_add_gtest(walk_commander_test test/joint_commander_test.cpp test/gait_target_test.cpp test/safe_stop_test.cpp test/measured_target_test.cpp test/heading_keeper_test.cpp DEPS walk_commander)
 walk_add_gtest(walk_correction_collector_test test/correction_collector_test.cpp src/node/correction_collector.cpp
   src/node/commander_messages.cpp
   DEPS walk_commander walk_runtime::walk_runtime)
@@ -25,8 +24,13 @@ walk_add_benchmark(walk_commander_bench bench/commander_bench.cpp DEPS walk_comm
 if(TARGET walk_commander_bench)
   target_compile_definitions(walk_commander_bench PRIVATE WALK_BENCH_URDF="${WALK_SOURCE_ROOT}/config/robot/surena_v.urdf")
 endif()
-# docs/parameters.md from the layers' and the commander's ParamTable rows.
-walk_add_executable(walk_param_doc tools/param_doc_main.cpp DEPS walk_commander)
-walk_add_man_page(walk_param_doc "prints the layers' and the commander's parameter tables as Markdown")
+# docs/parameters.md from the layers', the commander's and the planner's ParamTable rows (the one place that
+# sees every table; the planner is linked for its table only).
+find_package(walk_planner REQUIRED)
+walk_add_executable(walk_param_doc tools/param_doc_main.cpp src/parameters_doc.cpp
+  DEPS walk_commander walk_planner::walk_planner)
+walk_add_gtest(walk_param_doc_test test/param_doc_test.cpp src/parameters_doc.cpp
+  DEPS walk_commander walk_planner::walk_planner)
+walk_add_man_page(walk_param_doc "prints the processes' parameter tables as Markdown")
 walk_add_man_page(walk_commander_node "the IK / joint commander process of the walking stack")
 walk_export_package(DEPENDENCIES walk_kinematics walk_control Eigen3)

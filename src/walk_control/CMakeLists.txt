@@ -5,9 +5,9 @@ find_package(walk_cmake REQUIRED)
 walk_package_setup()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(walk_kinematics REQUIRED)
+find_package(walk_config REQUIRED)
 
 walk_add_library(walk_control
-  src/param_table.cpp
   src/leaky_integrator.cpp
   src/bump_geometry.cpp
   src/force_distribution.cpp
@@ -25,7 +25,7 @@ walk_add_library(walk_control
   src/imu_drift_monitor.cpp
   src/touchdown_hold.cpp
   src/param_doc.cpp
-  DEPS Eigen3::Eigen walk_kinematics::walk_kinematics)
+  DEPS Eigen3::Eigen walk_kinematics::walk_kinematics walk_config::walk_config)
 
 foreach(t
     param_table leaky_integrator bump_geometry force_distribution foot_force_controller
@@ -41,4 +41,4 @@ if(TARGET control_bench)
   target_compile_definitions(control_bench PRIVATE WALK_SOURCE_ROOT="${WALK_SOURCE_ROOT}")
 endif()
 
-walk_export_package(DEPENDENCIES Eigen3 walk_kinematics)
+walk_export_package(DEPENDENCIES Eigen3 walk_kinematics walk_config)

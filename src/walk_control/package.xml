@@ -9,6 +9,7 @@
   <depend>walk_cmake</depend>
   <depend>eigen</depend>
   <depend>walk_kinematics</depend>
+  <depend>walk_config</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

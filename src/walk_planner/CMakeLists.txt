@@ -5,6 +5,7 @@ find_package(walk_cmake REQUIRED)
 walk_package_setup()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(walk_kinematics REQUIRED)
+find_package(walk_config REQUIRED)
 
 walk_add_library(walk_planner
   src/gait_config.cpp
@@ -17,7 +18,7 @@ walk_add_library(walk_planner
   src/force_split.cpp
   src/walking_pattern.cpp
   src/heel_strike.cpp
-  DEPS Eigen3::Eigen walk_kinematics::walk_kinematics)
+  DEPS Eigen3::Eigen walk_kinematics::walk_kinematics walk_config::walk_config)
 
 walk_add_gtest(walk_planner_test
   test/gait_config_test.cpp
@@ -46,4 +47,4 @@ walk_add_gtest(walk_planner_messages_test test/planner_messages_test.cpp src/nod
 target_include_directories(walk_planner_messages_test PRIVATE src/node)
 
 walk_add_man_page(walk_planner_node "the DCM walking-pattern planner process")
-walk_export_package(DEPENDENCIES Eigen3 walk_kinematics)
+walk_export_package(DEPENDENCIES Eigen3 walk_kinematics walk_config)

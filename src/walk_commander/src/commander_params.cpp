@@ -31,6 +31,12 @@ const walk_control::ParamTable<CommanderParams>& CommanderParams::describe() {
        "safe stop: how fast it feels for the ground"},
       {"safe_stop_search_depth_m", "m", &P::safe_stop_search_depth_m, 0.0, 0.05, false,
        "safe stop: at most this far below the other foot"},
+      {"heading_fade_time_s", "s", &P::heading_fade_time_s, 0.02, 5.0, false,
+       "heading keeper: a landed foot's correction fades in its stance with this time constant"},
+      {"heading_ramp_fraction", "1", &P::heading_ramp_fraction, 0.05, 1.0, false,
+       "heading keeper: the swing foot takes the stance foot's spin out over this much of the swing"},
+      {"heading_max_correction_rad", "rad", &P::heading_max_correction_rad, 0.0, 0.5, false,
+       "heading keeper: at most this much spin is taken out (a swing hip's yaw range is 0.28-0.4 rad)"},
   };
   return table;
 }
@@ -56,6 +62,13 @@ SafeStopConfig CommanderParams::safe_stop() const {
 
 walk_control::MixerConfig CommanderParams::mixer(walk_control::MixerConfig base) const {
   base.decay_time_constant_s = decay_time_constant_s;
+  return base;
+}
+
+HeadingKeeperConfig CommanderParams::heading_keeper(HeadingKeeperConfig base) const {
+  base.fade_time_s = heading_fade_time_s;
+  base.ramp_fraction = heading_ramp_fraction;
+  base.max_correction_rad = heading_max_correction_rad;
   return base;
 }
 

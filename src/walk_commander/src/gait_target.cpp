@@ -11,7 +11,11 @@ Eigen::Isometry3d AnkleTarget::pose() const {
   return pose;
 }
 
-double AnkleTarget::yaw_rad() const { return std::atan2(rotation_in_world(1, 0), rotation_in_world(0, 0)); }
+double heading_rad(const Eigen::Matrix3d& rotation_in_world) {
+  return std::atan2(rotation_in_world(1, 0), rotation_in_world(0, 0));
+}
+
+double AnkleTarget::yaw_rad() const { return heading_rad(rotation_in_world); }
 
 GaitTarget apply_correction(const GaitTarget& planned, const walk_control::Correction& correction) {
   GaitTarget out = planned;

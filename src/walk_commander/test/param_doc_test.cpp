@@ -18,9 +18,10 @@ TEST(ParamDoc, DocsParametersMdIsTheGeneratedText) {
 
 TEST(ParamDoc, EveryProcessAndRowIsListed) {
   const std::string doc = walk_commander::parameters_markdown();
-  for (const char* row : {"## force_layer", "## bump_layer", "## ankle_orientation", "## zmp_admittance",
-                          "## commander", "| `soft_reach_band_m` | m | 0.004 | [0, 0.05] | no |",
-                          "| `kp_pitch` | 1/s | 22.12 |", "| `max_angle` | rad | 0.25 | [0, 0.4] | no |"}) {
+  for (const char* row :
+       {"## force_layer", "## bump_layer", "## ankle_orientation", "## zmp_admittance", "## commander", "## planner",
+        "| `step_time_s` | s | 0.9 | [0.2, 5] | no |", "| `soft_reach_band_m` | m | 0.004 | [0, 0.05] | no |",
+        "| `kp_pitch` | 1/s | 22.12 |", "| `max_angle` | rad | 0.25 | [0, 0.4] | no |"}) {
     EXPECT_NE(doc.find(row), std::string::npos) << row;
   }
 }

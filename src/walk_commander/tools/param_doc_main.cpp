@@ -1,5 +1,5 @@
-// walk_param_doc: prints docs/parameters.md, the layers' and the commander's parameter tables, from their
-// ParamTable rows.
+// walk_param_doc: prints docs/parameters.md, the layers', the commander's and the planner's parameter tables,
+// from their ParamTable rows.
 #include <cstdio>
 #include <string_view>
 
@@ -10,8 +10,9 @@ int main(int argc, char** argv) {
   if (option == "--help" || option == "-h") {
     std::puts(
         "Usage: walk_param_doc [--help] [--version] > docs/parameters.md\n"
-        "Prints the feedback layers' and the commander's parameter tables (name, unit, default, range, live\n"
-        "flag, meaning) as Markdown, from the same ParamTable rows the processes validate their parameters with.\n\n"
+        "Prints the feedback layers', the commander's and the planner's parameter tables (name, unit, default,\n"
+        "range, live flag, meaning) as Markdown, from the same ParamTable rows the processes validate their\n"
+        "parameters with.\n\n"
         "Options:\n  -h, --help   this text\n  --version    the version");
     return 0;
   }

@@ -106,12 +106,7 @@ void BM_MixerFourSources(benchmark::State& state) {
 BENCHMARK(BM_MixerFourSources);
 
 void BM_JointCommandLimiter(benchmark::State& state) {
-  JointLimits limits;
-  limits.position_min_rad.fill(-1.0);
-  limits.position_max_rad.fill(1.0);
-  limits.velocity_max_rad_per_s.fill(5.0);
-  JointCommandLimiter limiter(limits);
-  limiter.reset(JointVector{});
+  JointCommandLimiter limiter = test::wide_limiter();
   JointVector target;
   target.fill(0.3);
   for (auto _ : state) {
@@ -131,12 +126,7 @@ void BM_FullTick(benchmark::State& state) {
   ZmpComAdmittance admittance;
   CorrectionMixer mixer;
   for (const char* n : {"force", "bump", "ankle", "zmp"}) mixer.add_source(n);
-  JointLimits limits;
-  limits.position_min_rad.fill(-1.0);
-  limits.position_max_rad.fill(1.0);
-  limits.velocity_max_rad_per_s.fill(5.0);
-  JointCommandLimiter limiter(limits);
-  limiter.reset(JointVector{});
+  JointCommandLimiter limiter = test::wide_limiter();
   const auto feet = standing_feet();
   int k = 0;
   for (auto _ : state) {

@@ -18,6 +18,9 @@ const ParamTable<BumpFootLengthParams>& BumpFootLengthParams::describe() {
       {"kr", "1/s", &BumpFootLengthParams::kr_per_s, 0.0, kKrMax, true, "return-to-neutral rate (paper: 1)"},
       {"max_lift", "m", &BumpFootLengthParams::max_lift_m, 0.0, 0.08, false, "clamp of du upward"},
       {"max_lower", "m", &BumpFootLengthParams::max_lower_m, 0.0, 0.05, false, "clamp of du downward"},
+      {"whole_swing", "1", &BumpFootLengthParams::whole_swing, 0.0, 1.0, true,
+       "1: act in the whole swing, the rising half too (a sagging swing foot is lifted before it scuffs); 0: the "
+       "paper's descending swing only"},
   };
   return table;
 }
@@ -43,7 +46,7 @@ void BumpFootLengthController::reset() {
 
 bool BumpFootLengthController::acts_on(Foot foot, const BumpFootLengthInput& input) const {
   return input.enabled && input.support_state.is_single_support() && input.support_state.swing_foot() == foot &&
-         input.support_state.swing_descending && input.bump[index(foot)].height_valid;
+         (input.support_state.swing_descending || params_.whole_swing > 0.5) && input.bump[index(foot)].height_valid;
 }
 
 BumpFootLengthOutput BumpFootLengthController::update(const BumpFootLengthInput& input, double dt_s) {

@@ -89,6 +89,28 @@ TEST(BumpFootLengthController, ActsOnlyOnTheDescendingSwingFootInSingleSupportIn
   expect_inactive_and_decaying(in, "disabled");
 }
 
+// Beyond the paper: a swing foot that sags below its plan on the way up (the stance hip's deflection) or
+// meets ground closer than planned is lifted in the rising half too; stance and double support stay out.
+TEST(BumpFootLengthController, WholeSwingAlsoLiftsTheRisingSwingFoot) {
+  BumpFootLengthParams params;
+  params.whole_swing = 1.0;
+  BumpFootLengthController c(params);
+  auto in = left_swing_descending(0.010, 0.004);
+  in.support_state.swing_descending = false;
+  BumpFootLengthOutput out;
+  for (int k = 0; k < 10; ++k) out = c.update(in, kDt);
+  EXPECT_TRUE(out.active[kL]);
+  EXPECT_GT(out.du_m[kL], 0.001);
+  in.support_state.support = Support::kDouble;
+  const double before = out.du_m[kL];
+  out = c.update(in, kDt);
+  EXPECT_FALSE(out.active[kL]) << "double support";
+  EXPECT_LT(out.du_m[kL], before);
+  EXPECT_FALSE(c.set_param("whole_swing", 0.0).has_value()) << "live";
+  in.support_state.support = Support::kRightFoot;
+  EXPECT_FALSE(c.update(in, kDt).active[kL]) << "the paper's law again: rising foot left alone";
+}
+
 TEST(BumpFootLengthController, LiftIsClamped) {
   BumpFootLengthController c;
   double du = 0.0;

@@ -41,12 +41,7 @@ TEST(NoAllocation, EveryPerTickUpdateIsAllocationFree) {
   CorrectionMixer mixer;
   const SourceId force_id = mixer.add_source("force");
   mixer.add_source("bump");
-  JointLimits limits;
-  limits.position_min_rad.fill(-1.0);
-  limits.position_max_rad.fill(1.0);
-  limits.velocity_max_rad_per_s.fill(5.0);
-  JointCommandLimiter limiter(limits);
-  limiter.reset(JointVector{});
+  JointCommandLimiter limiter = test::wide_limiter();
   const BumpReading reading = test::reading_for_angles(0.01, 0.02, -0.03);
   PerFoot<FootWrench> feet;
   feet[0].force_in_ankle_n.z() = 300.0;

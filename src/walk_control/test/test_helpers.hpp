@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "walk_control/bump_geometry.hpp"
+#include "walk_control/joint_command_limiter.hpp"
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_kinematics/project_robot.hpp"
 
@@ -47,5 +48,17 @@ inline BumpReading reading_for_angles(double h0_m, double pitch_rad, double roll
 }
 
 inline BumpReading flat_reading(double distance_m) { return reading_for_plane(distance_m, 0.0, 0.0); }
+
+/// A limiter of +-1 rad and 5 rad/s on every joint, started at zero (the benchmarks' and the allocation
+/// test's: wide enough never to clamp what they send).
+inline JointCommandLimiter wide_limiter() {
+  JointLimits limits;
+  limits.position_min_rad.fill(-1.0);
+  limits.position_max_rad.fill(1.0);
+  limits.velocity_max_rad_per_s.fill(5.0);
+  JointCommandLimiter limiter(limits);
+  limiter.reset(JointVector{});
+  return limiter;
+}
 
 }  // namespace walk_control::test

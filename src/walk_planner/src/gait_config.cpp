@@ -24,6 +24,35 @@ struct Rule {
 
 }  // namespace
 
+const walk::config::ParamTable<GaitConfig>& GaitConfig::describe() {
+  using C = GaitConfig;
+  static const walk::config::ParamTable<GaitConfig> table = {
+      {"step_length_m", "m", &C::step_length_m, 0.0, kMaxStepLength_m, false,
+       "forward distance from the stance ankle to the swing foot's touchdown"},
+      {"first_step_fraction", "1", &C::first_step_fraction, 0.01, 1.0, false,
+       "first step from standstill as a fraction of step_length_m (0.5 fell here)"},
+      {"step_width_m", "m", &C::step_width_m, 0.0, kMaxStepWidth_m, false,
+       "lateral distance between the ankles; at least the sole width (checked with the robot)"},
+      {"step_time_s", "s", &C::step_time_s, 0.2, 5.0, false, "one step: single support + double support"},
+      {"double_support_s", "s", &C::double_support_s, 0.01, 4.0, false,
+       "double support between two steps; less than step_time_s"},
+      {"com_height_m", "m", &C::com_height_m, 0.3, 1.2, false,
+       "whole-body CoM height while walking (sets the LIPM's omega)"},
+      {"initial_com_height_m", "m", &C::initial_com_height_m, 0.3, 1.2, false,
+       "CoM height at t = 0, lowered to com_height_m before walking"},
+      {"com_lowering_s", "s", &C::com_lowering_s, 0.0, 20.0, false, "duration of the CoM lowering, from t = 0"},
+      {"swing_height_m", "m", &C::swing_height_m, 0.0, kMaxSwingHeight_m, false,
+       "swing-foot apex above the ground at mid-swing"},
+      {"initial_transfer_s", "s", &C::initial_transfer_s, 0.05, 5.0, false,
+       "double support moving the DCM onto the first stance foot"},
+      {"final_transfer_s", "s", &C::final_transfer_s, 0.05, 5.0, false,
+       "double support bringing the DCM and CoM to rest between the feet"},
+      {"touchdown_toe_up_rad", "rad", &C::touchdown_toe_up_rad, 0.0, 0.2, false,
+       "heel strike: toe up at touchdown, rolled flat about the heel in double support; 0 = flat"},
+  };
+  return table;
+}
+
 GaitConfig with_robot(GaitConfig config, const walk_kinematics::RobotDescription& robot) {
   config.total_mass_kg = robot.total_mass_kg;
   config.ankle_height_m = robot.sole_depth_m;

@@ -28,6 +28,25 @@ TEST(PlannerMessages, GaitConfigFromYamlWithValidation) {
   EXPECT_THROW(gait_config_from(gait_yaml("{total_mass_kg: 43.75}"), robot), walk::config::ConfigError);
 }
 
+// Every row of the gait's schema is a key of the gait section, range-checked with the row's range, and
+// a key left out keeps the struct's default.
+TEST(PlannerMessages, EveryGaitRowIsReadWithItsRange) {
+  const auto& robot = test::surena();
+  for (const auto& row : GaitConfig::describe()) {
+    const GaitConfig defaults = gait_config_from(gait_yaml("{}"), robot);
+    EXPECT_EQ(defaults.*(row.field), row.default_value()) << row.name;
+    const std::string too_big = "{" + std::string(row.name) + ": " + std::to_string(row.max + 1.0) + "}";
+    try {
+      gait_config_from(gait_yaml(too_big), robot);
+      ADD_FAILURE() << row.name << " accepted " << too_big;
+    } catch (const walk::config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("gait.yaml: gait." + std::string(row.name)), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(gait_config_from(gait_yaml("{step_width_m: 0.1}"), robot), walk::config::ConfigError)
+      << "narrower than the sole (the robot's number)";
+}
+
 TEST(PlannerMessages, ReferenceCarriesFeetPhaseAndForcesInWireOrder) {
   GaitConfig config = test::surena_gait();
   config.com_height_m = 0.60;

@@ -5,6 +5,29 @@
 
 namespace walk::runtime {
 
+DriverProcessConfig read_driver_keys(const config::ConfigReader& root, int control_rate_hz) {
+  DriverProcessConfig c;
+  c.ticks.control_rate_hz = control_rate_hz;
+  c.ticks.timing = root.choice_or("timing", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? Timing::kLockstep
+                                                                                                : Timing::kRealtime;
+  c.ticks.republish_period_s = root.number_or("republish_period_s", c.ticks.republish_period_s, 0.005, 10.0);
+  c.start_after_readers = root.integer_or("start_after_readers", c.start_after_readers, 0, 64);
+  if (root.has("lockstep")) {
+    const config::ConfigReader ls = root.section("lockstep");
+    c.lockstep.roll_call_timeout_s = ls.number_or("roll_call_timeout_s", c.lockstep.roll_call_timeout_s, 0.0, 600.0);
+    c.lockstep.launcher_wait_s = ls.number_or("roll_call_launcher_wait_s", c.lockstep.launcher_wait_s, 0.0, 600.0);
+    c.lockstep.window_ticks = ls.integer_or("recorder_window_ticks", c.lockstep.window_ticks, 1, 24);
+    ls.finish();
+  }
+  if (root.has("realtime")) {
+    const config::ConfigReader rt = root.section("realtime");
+    c.ticks.hold_after_missed_ticks =
+        rt.integer_or("hold_after_missed_ticks", c.ticks.hold_after_missed_ticks, 1, 100000);
+    rt.finish();
+  }
+  return c;
+}
+
 DriverProcess::Sink::Sink(NodeRuntime& node)
     : node_(node), sensor_writer_(node.dds(), topics::kSensorState), truth_writer_(node.dds(), topics::kGroundTruth) {}
 

@@ -26,11 +26,11 @@ std::string error_of(const std::string& yaml) {
 
 TEST(SimConfigYaml, RepositoryConfigLoads) {
   const SimNodeConfig c = test::repo_sim_config();
-  EXPECT_EQ(c.control_rate_hz, 200);
+  EXPECT_EQ(c.control_rate_hz(), 200);
   EXPECT_EQ(c.steps_per_tick(), 5);
-  EXPECT_EQ(c.timing, Timing::kLockstep);
-  EXPECT_EQ(c.hold_after_missed_ticks, 20);
-  EXPECT_DOUBLE_EQ(c.republish_period_s, 2.0);
+  EXPECT_EQ(c.driver.ticks.timing, Timing::kLockstep);
+  EXPECT_EQ(c.driver.ticks.hold_after_missed_ticks, 20);
+  EXPECT_DOUBLE_EQ(c.driver.ticks.republish_period_s, 2.0);
   EXPECT_DOUBLE_EQ(c.stance.knee_rad, 0.55);
   EXPECT_DOUBLE_EQ(c.stance.feet_y_separation_m, 0.195);
   EXPECT_DOUBLE_EQ(c.sim.gains.kp_nm_per_rad[3], 20000.0);
@@ -68,7 +68,7 @@ TEST(SimConfigYaml, FaultsSection) {
 
 TEST(SimConfigYaml, EmptyConfigGivesDefaults) {
   const SimNodeConfig c = from_text("{}");
-  EXPECT_EQ(c.control_rate_hz, 200);
+  EXPECT_EQ(c.control_rate_hz(), 200);
   EXPECT_EQ(c.urdf_path, "config/robot/surena_v.urdf");
   EXPECT_TRUE(c.scenario_path.empty());
 }
@@ -92,13 +92,13 @@ TEST(SimConfigYaml, SnapshotsAndRealtimeKeys) {
   const SimNodeConfig c = from_text(
       "timing: realtime\nrealtime: {hold_after_missed_ticks: 7}\ncontrol_rate_hz: 1000\n"
       "snapshots: [{time_s: 2.5, file: /tmp/a.png}]\nmax_sim_time_s: 3");
-  EXPECT_EQ(c.timing, Timing::kRealtime);
-  EXPECT_EQ(c.hold_after_missed_ticks, 7);
+  EXPECT_EQ(c.driver.ticks.timing, Timing::kRealtime);
+  EXPECT_EQ(c.driver.ticks.hold_after_missed_ticks, 7);
   EXPECT_EQ(c.steps_per_tick(), 1);
   ASSERT_EQ(c.snapshots.size(), 1u);
   EXPECT_DOUBLE_EQ(c.snapshots[0].time_s, 2.5);
   EXPECT_EQ(c.snapshots[0].file, "/tmp/a.png");
-  EXPECT_DOUBLE_EQ(c.max_sim_time_s, 3.0);
+  EXPECT_DOUBLE_EQ(c.driver.ticks.max_time_s, 3.0);
 }
 
 /// Ankle of footstep i (1..10) of the 0.25 m walk from x = 0, left first.

@@ -39,14 +39,14 @@ class Driver : public ::testing::Test {
  protected:
   void make(Timing timing, double max_sim_time_s = 0.0) {
     config = test::repo_sim_config();
-    config.timing = timing;
-    config.max_sim_time_s = max_sim_time_s;
+    config.driver.ticks.timing = timing;
+    config.driver.ticks.max_time_s = max_sim_time_s;
     model =
         std::make_unique<walk_kinematics::RobotModel>(walk_kinematics::RobotModel::load_urdf_file(config.urdf_path));
     pose = standing_pose(config.stance, *model);
     sim = std::make_unique<Simulation>(config.urdf_path, config.sim);
     backend = std::make_unique<MujocoBackend>(config, *sim, pose, Vec3{0, 0, -0.055}, "sim");
-    driver = std::make_unique<TickDriver>(driver_process_config(config).ticks, *backend, joint_ranges(*model), sink);
+    driver = std::make_unique<TickDriver>(config.driver.ticks, *backend, joint_ranges(*model), sink);
     driver->start(now);
   }
   walk::msg::JointCommand command(std::uint64_t tick) const {
@@ -83,7 +83,8 @@ TEST_F(Driver, LockstepPublishesTickZeroThenStepsOnlyOnTheMatchingCommand) {
 
   driver->update(now, true);
   EXPECT_EQ(driver->tick(), 0u) << "no command, no step";
-  now += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.republish_period_s)) +
+  now += std::chrono::duration_cast<Clock::duration>(
+             std::chrono::duration<double>(config.driver.ticks.republish_period_s)) +
          std::chrono::milliseconds(1);
   driver->update(now, true);
   EXPECT_EQ(sink.republished, 1) << "re-published after republish_period_s";
@@ -161,8 +162,8 @@ TEST_F(Driver, InactivePausesLockstepAndKeepsRepublishing) {
   make(Timing::kLockstep);
   answer(10);
   driver->on_command(command(driver->tick()));
-  const auto period =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.republish_period_s));
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(config.driver.ticks.republish_period_s));
   for (int i = 0; i < 5; ++i) {
     now += period + std::chrono::milliseconds(1);
     driver->update(now, false);
@@ -217,7 +218,7 @@ TEST_F(Driver, RealtimePacesByTheClockAndHoldsWhenTheCommanderIsSilent) {
   EXPECT_EQ(sink.late_count, 0);
   driver->on_command(command(driver->tick() - 5));  // older than k-1: late
   EXPECT_EQ(sink.late_count, 1);
-  for (int i = 0; i < config.hold_after_missed_ticks + 10; ++i) {
+  for (int i = 0; i < config.driver.ticks.hold_after_missed_ticks + 10; ++i) {
     now += period;
     driver->update(now, true);
   }

@@ -4,16 +4,12 @@
 #include <cmath>
 
 #include "sim_messages.hpp"
+#include "walk_runtime/tick_driver.hpp"
 
 namespace walk_sim::node {
 namespace {
 
-TEST(SimMessages, StampIsTickOverRate) {
-  const auto stamp = tick_stamp(7, 200);
-  EXPECT_EQ(stamp.tick(), 7u);
-  EXPECT_EQ(stamp.time_s(), 7.0 / 200.0);
-  EXPECT_EQ(tick_stamp(123456789, 1000).time_s(), 123456.789);
-}
+using walk::runtime::tick_stamp;
 
 TEST(SimMessages, SensorFieldsCopiedInWireOrder) {
   SensorSample s;

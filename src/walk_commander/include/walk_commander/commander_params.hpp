@@ -4,6 +4,7 @@
 // is stated once: the core structs' own (CommanderConfig, SafeStopConfig, MixerConfig), or here for the
 // node's deadlines. None is live: the core takes them when the commander is configured. The two flags
 // (lift_yields_to_hip_limit, touchdown_hold) and the sum_limits section are read beside the table.
+#include "walk_commander/heading_keeper.hpp"
 #include "walk_commander/joint_commander.hpp"
 #include "walk_commander/safe_stop.hpp"
 #include "walk_control/correction_mixer.hpp"
@@ -26,6 +27,9 @@ struct CommanderParams {
   double safe_stop_search_force_n = SafeStopConfig{}.search_force_n;
   double safe_stop_search_speed_m_per_s = SafeStopConfig{}.search_speed_m_per_s;
   double safe_stop_search_depth_m = SafeStopConfig{}.search_depth_m;
+  double heading_fade_time_s = HeadingKeeperConfig{}.fade_time_s;
+  double heading_ramp_fraction = HeadingKeeperConfig{}.ramp_fraction;
+  double heading_max_correction_rad = HeadingKeeperConfig{}.max_correction_rad;
 
   static const walk_control::ParamTable<CommanderParams>& describe();
   walk_control::ErrorMessage validate() const { return walk_control::validate_in(*this, describe()); }
@@ -34,6 +38,8 @@ struct CommanderParams {
   CommanderConfig core(CommanderConfig base) const;
   SafeStopConfig safe_stop() const;
   walk_control::MixerConfig mixer(walk_control::MixerConfig base) const;
+  /// `base` (its on/off flag) with these numbers.
+  HeadingKeeperConfig heading_keeper(HeadingKeeperConfig base) const;
 };
 
 }  // namespace walk_commander

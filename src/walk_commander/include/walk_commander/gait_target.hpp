@@ -15,6 +15,9 @@
 
 namespace walk_commander {
 
+/// Heading of a frame's x axis in the world xy plane [rad] (exact for R = Rz(yaw) Ry(pitch) Rx(roll)).
+double heading_rad(const Eigen::Matrix3d& rotation_in_world);
+
 struct AnkleTarget {
   Eigen::Vector3d position_in_world = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation_in_world = Eigen::Matrix3d::Identity();

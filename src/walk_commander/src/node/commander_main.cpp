@@ -15,11 +15,13 @@
 #include "commander_messages.hpp"
 #include "correction_collector.hpp"
 #include "walk_commander/commander_params.hpp"
+#include "walk_commander/heading_keeper.hpp"
 #include "walk_commander/joint_commander.hpp"
 #include "walk_commander/measured_target.hpp"
 #include "walk_commander/safe_stop.hpp"
 #include "walk_control/touchdown_hold.hpp"
 #include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
@@ -38,6 +40,7 @@ struct CommanderSettings {
   walk_control::MixerConfig mixer;
   walk_commander::SafeStopConfig safe_stop;
   walk_control::TouchdownHoldConfig touchdown_hold;
+  walk_commander::HeadingKeeperConfig heading_keeper;
 };
 
 CommanderSettings load_settings(const config::ConfigReader& cfg) {
@@ -47,6 +50,8 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.core.lift_yields_to_hip_limit = cfg.flag_or("lift_yields_to_hip_limit", s.core.lift_yields_to_hip_limit);
   s.core = s.params.core(s.core);
   s.touchdown_hold.enabled = cfg.flag_or("touchdown_hold", s.touchdown_hold.enabled);
+  s.heading_keeper.enabled = cfg.flag_or("heading_keeper", s.heading_keeper.enabled);
+  s.heading_keeper = s.params.heading_keeper(s.heading_keeper);
   s.safe_stop = s.params.safe_stop();
   s.mixer = s.params.mixer(s.mixer);
   if (cfg.has_section("sum_limits")) {
@@ -69,6 +74,8 @@ class CommanderLoop {
         model_(model),
         commander_(model, settings.core),
         touchdown_hold_(settings.touchdown_hold),
+        heading_keeper_(settings.heading_keeper),
+        estimator_(model),
         safe_stop_(settings.safe_stop),
         collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand),
@@ -188,6 +195,7 @@ class CommanderLoop {
     if (needs_reset_) {
       commander_.reset(walk_commander::measured_joints(sensor));
       touchdown_hold_.reset();
+      heading_keeper_.reset();
       needs_reset_ = false;
     }
     const double dt_s = has_last_ ? sensor.stamp().time_s() - last_.stamp().time_s() : 0.0;
@@ -196,10 +204,11 @@ class CommanderLoop {
     msg::JointCommand command = has_last_ ? last_ : msg::JointCommand{};
     if (node_.active()) {
       const auto corrected = walk_commander::apply_correction(walk_commander::to_gait_target(reference), mixed.sum);
-      const auto target = walk_commander::with_ankles_moved(
+      const auto plan = walk_controllers::planned_contact(reference);
+      const auto held = walk_commander::with_ankles_moved(
           corrected,
-          touchdown_hold_.update(walk_commander::ankle_xy(corrected), walk_controllers::planned_contact(reference),
-                                 walk_controllers::measured_fz(sensor)));
+          touchdown_hold_.update(walk_commander::ankle_xy(corrected), plan, walk_controllers::measured_fz(sensor)));
+      const auto target = heading_keeper_.apply(held, plan, measured_foot_yaw(sensor, reference), dt_s);
       const auto out = commander_.compute(target, dt_s);
       if (out.status == walk_commander::CommandStatus::kNotReset) return;
       last_target_ = target;
@@ -289,6 +298,15 @@ class CommanderLoop {
     applied_writer_.write(applied_);
   }
 
+  // Each foot's heading in world from the IMU and the encoders (the heading keeper uses the stance foot's).
+  walk_control::PerFoot<double> measured_foot_yaw(const msg::SensorState& sensor, const msg::GaitReference& reference) {
+    if (!settings_.heading_keeper.enabled) return {0.0, 0.0};
+    const auto feet = estimator_.estimate(walk_controllers::kinematic_input(sensor, reference)).ankle_in_world;
+    walk_control::PerFoot<double> yaw{};
+    for (std::size_t f = 0; f < 2; ++f) yaw[f] = walk_commander::heading_rad(feet[f].linear());
+    return yaw;
+  }
+
   void publish(const msg::SensorState& sensor, msg::JointCommand command) {
     command.stamp(sensor.stamp());
     writer_.write(command);
@@ -302,6 +320,8 @@ class CommanderLoop {
   const walk_kinematics::RobotModel& model_;
   walk_commander::JointCommander commander_;
   walk_control::TouchdownHold touchdown_hold_;  // early touchdowns: the same in the ZMP layer's estimator
+  walk_commander::HeadingKeeper heading_keeper_;
+  walk_controllers::KinematicStateEstimator estimator_;  // the feet's measured headings
   walk_commander::SafeStop safe_stop_;
   walk_commander::GaitTarget last_target_;  // the last corrected target placed: where a safe stop starts
   std::string planner_name_;

@@ -19,6 +19,10 @@ struct BumpFootLengthParams {
   double kr_per_s = kPaperKr;
   double max_lift_m = 0.04;   ///< clamp of du upward (obstacles up to 2.5 cm)
   double max_lower_m = 0.02;  ///< clamp of du downward (ground lower than planned)
+  /// 1: the law acts in the whole swing, the rising half too (beyond the paper: a swing foot that sags
+  /// below its plan under the stance hip's deflection, or meets ground closer than planned, is lifted
+  /// before it scuffs); 0: the paper's descending swing only (the default; docs/decisions.md has both).
+  double whole_swing = 0.0;
 
   static const ParamTable<BumpFootLengthParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {
@@ -48,8 +52,9 @@ struct BumpFootLengthOutput {
 /// An obstacle closer than planned gives p_m < p_mod, e > 0, du > 0: the foot LIFTS. Because p_m is
 /// measured from the moved foot, the loop closes: on an obstacle of height o, du -> kp/(kp + kr) * o with
 /// time constant 1/(kp + kr) (67 ms at the defaults).
-/// Acts only in single support, only on the swing foot while it descends, only while the measured mean
-/// distance is valid (a corner inside the 2 cm travel); otherwise e = 0 and du decays with kr.
+/// Acts only in single support, only on the swing foot while it descends (in the whole swing with
+/// whole_swing 1), only while the measured mean distance is valid (a corner inside the 2 cm travel);
+/// otherwise e = 0 and du decays with kr.
 class BumpFootLengthController : public ParameterisedLaw<BumpFootLengthController, BumpFootLengthParams> {
  public:
   explicit BumpFootLengthController(const BumpFootLengthParams& params = BumpFootLengthParams{});

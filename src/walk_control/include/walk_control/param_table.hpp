@@ -1,89 +1,16 @@
 #pragma once
-// A declared parameter schema shared by every controller's Params struct: one row per parameter with its unit,
-// safe range (hard limits) and whether it may change while walking. The integrator exposes the rows as live
-// parameters over DDS; the controllers use the same rows to validate at configure time and on live edits.
-
-#include <cmath>
-#include <optional>
-#include <string>
-#include <string_view>
-#include <vector>
+// The laws' parameter schema is the one every process shares (walk_config/param_table.hpp); these are its
+// names as the laws use them.
+#include "walk_config/param_table.hpp"
 
 namespace walk_control {
 
-/// Empty on success, else a message naming the parameter and what was wrong.
-using ErrorMessage = std::optional<std::string>;
-
-template <typename Params>
-struct ParamSpec {
-  const char* name;
-  const char* unit;
-  double Params::*field;
-  double min;
-  double max;
-  bool live_tunable;  ///< false: configuration-time only (e.g. safety clamps)
-  const char* description;
-
-  /// The default is the Params struct's own initializer, so it cannot drift from the table.
-  double default_value() const { return Params{}.*field; }
-};
-
-template <typename Params>
-using ParamTable = std::vector<ParamSpec<Params>>;
-
-namespace detail {
-std::string out_of_range_message(std::string_view name, double value, double min, double max, std::string_view unit);
-std::string unknown_name_message(std::string_view name, const std::vector<std::string_view>& known);
-std::string not_live_message(std::string_view name);
-}  // namespace detail
-
-template <typename Params>
-const ParamSpec<Params>* find_param(const ParamTable<Params>& table, std::string_view name) {
-  for (const auto& spec : table) {
-    if (name == spec.name) return &spec;
-  }
-  return nullptr;
-}
-
-template <typename Params>
-ErrorMessage check_value(const ParamSpec<Params>& spec, double value) {
-  if (std::isfinite(value) && value >= spec.min && value <= spec.max) return std::nullopt;
-  return detail::out_of_range_message(spec.name, value, spec.min, spec.max, spec.unit);
-}
-
-enum class Edit { kConfigure, kLive };
-
-/// Sets `name` to `value` after checking name, range and (for live edits) the live flag; leaves params
-/// unchanged on error.
-template <typename Params>
-ErrorMessage set_param_in(Params& params, const ParamTable<Params>& table, std::string_view name, double value,
-                          Edit edit) {
-  const ParamSpec<Params>* spec = find_param(table, name);
-  if (spec == nullptr) {
-    std::vector<std::string_view> known;
-    for (const auto& row : table) known.emplace_back(row.name);
-    return detail::unknown_name_message(name, known);
-  }
-  if (edit == Edit::kLive && !spec->live_tunable) return detail::not_live_message(name);
-  if (auto error = check_value(*spec, value)) return error;
-  params.*(spec->field) = value;
-  return std::nullopt;
-}
-
-template <typename Params>
-std::optional<double> get_param_in(const Params& params, const ParamTable<Params>& table, std::string_view name) {
-  const ParamSpec<Params>* spec = find_param(table, name);
-  if (spec == nullptr) return std::nullopt;
-  return params.*(spec->field);
-}
-
-/// Checks every field against its row; the first violation is reported.
-template <typename Params>
-ErrorMessage validate_in(const Params& params, const ParamTable<Params>& table) {
-  for (const auto& spec : table) {
-    if (auto error = check_value(spec, params.*(spec.field))) return error;
-  }
-  return std::nullopt;
-}
+using walk::config::Edit;
+using walk::config::ErrorMessage;
+using walk::config::get_param_in;
+using walk::config::ParamSpec;
+using walk::config::ParamTable;
+using walk::config::set_param_in;
+using walk::config::validate_in;
 
 }  // namespace walk_control

@@ -4,7 +4,7 @@
 // DDS, routed through the controller's own set_param so its validation is the one that applies. The
 // node's table has already refused a row without the live flag while the layer is active, so what reaches
 // the controller is an edit of a layer at rest or a live row: it is applied as a configure-time edit.
-#include "walk_config/config_reader.hpp"
+#include "walk_config/param_table.hpp"
 #include "walk_runtime/parameters.hpp"
 
 namespace walk_controllers {
@@ -12,9 +12,7 @@ namespace walk_controllers {
 template <class Params>
 Params params_from_config(const walk::config::ConfigReader& cfg) {
   Params params;
-  for (const auto& spec : Params::describe()) {
-    params.*(spec.field) = cfg.number_or(spec.name, params.*(spec.field), spec.min, spec.max);
-  }
+  walk::config::read_params(cfg, Params::describe(), params);
   if (auto error = params.validate()) throw walk::config::ConfigError(cfg.file() + ": " + *error);
   return params;
 }

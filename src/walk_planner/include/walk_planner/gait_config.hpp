@@ -1,5 +1,6 @@
 #pragma once
 
+#include "walk_config/param_table.hpp"
 #include "walk_kinematics/foot.hpp"
 #include "walk_kinematics/robot_description.hpp"
 
@@ -37,6 +38,12 @@ struct GaitConfig {
   double heel_back_m = 0.0;            ///< ankle to the sole's heel [m], the heel strike's pivot (robot description)
   double sole_width_m = 0.0;           ///< feet closer than this would collide [m] (robot description)
   double gravity_mps2 = 9.81;          ///< gravitational acceleration [m/s^2]
+
+  /// The numbers the `gait:` section of a gait file (config/gait/*.yaml) sets, as schema rows (unit,
+  /// range, description; the default is the initializer above). Beside them the section takes
+  /// `num_steps` (an integer) and `first_swing` (left | right); the robot's numbers are not settings.
+  /// None is live: a new gait is a new planner (walk_launch restart planner).
+  static const walk::config::ParamTable<GaitConfig>& describe();
 };
 
 /// Hard limits that validate() enforces (also used by the live step-length command).

@@ -37,20 +37,9 @@ std::uint32_t phase_of(const GaitSample& s) {
 
 GaitConfig gait_config_from(const walk::config::ConfigReader& gait, const walk_kinematics::RobotDescription& robot) {
   GaitConfig c = with_robot(GaitConfig{}, robot);
-  c.step_length_m = gait.number_or("step_length_m", c.step_length_m, 0.0, kMaxStepLength_m);
-  c.first_step_fraction = gait.number_or("first_step_fraction", c.first_step_fraction, 0.01, 1.0);
-  c.step_width_m = gait.number_or("step_width_m", c.step_width_m, c.sole_width_m, kMaxStepWidth_m);
-  c.step_time_s = gait.number_or("step_time_s", c.step_time_s, 0.2, 5.0);
-  c.double_support_s = gait.number_or("double_support_s", c.double_support_s, 0.01, 4.0);
+  walk::config::read_params(gait, GaitConfig::describe(), c);
   c.num_steps = gait.integer_or("num_steps", c.num_steps, 1, kMaxSteps);
   c.first_swing = gait.choice_or("first_swing", "left", {"left", "right"}) == "left" ? Foot::kLeft : Foot::kRight;
-  c.com_height_m = gait.number_or("com_height_m", c.com_height_m, 0.3, 1.2);
-  c.initial_com_height_m = gait.number_or("initial_com_height_m", c.initial_com_height_m, 0.3, 1.2);
-  c.com_lowering_s = gait.number_or("com_lowering_s", c.com_lowering_s, 0.0, 20.0);
-  c.swing_height_m = gait.number_or("swing_height_m", c.swing_height_m, 0.0, kMaxSwingHeight_m);
-  c.initial_transfer_s = gait.number_or("initial_transfer_s", c.initial_transfer_s, 0.05, 5.0);
-  c.final_transfer_s = gait.number_or("final_transfer_s", c.final_transfer_s, 0.05, 5.0);
-  c.touchdown_toe_up_rad = gait.number_or("touchdown_toe_up_rad", c.touchdown_toe_up_rad, 0.0, 0.2);
   gait.finish();
   if (const auto error = validate(c)) {
     throw walk::config::ConfigError(gait.file() + ": gait: " + error->message());

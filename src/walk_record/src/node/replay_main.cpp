@@ -15,24 +15,6 @@ using namespace walk;
 
 namespace {
 
-runtime::DriverProcessConfig replay_config(const config::ConfigReader& cfg, int control_rate_hz) {
-  runtime::DriverProcessConfig c;
-  c.ticks.control_rate_hz = control_rate_hz;
-  c.ticks.timing = cfg.choice_or("timing", "lockstep", {"lockstep", "realtime"}) == "lockstep"
-                       ? runtime::Timing::kLockstep
-                       : runtime::Timing::kRealtime;
-  c.ticks.republish_period_s = cfg.number_or("republish_period_s", c.ticks.republish_period_s, 0.005, 10.0);
-  c.start_after_readers = cfg.integer_or("start_after_readers", 0, 0, 64);
-  if (cfg.has_section("lockstep")) {
-    const config::ConfigReader ls = cfg.section("lockstep");
-    c.lockstep.roll_call_timeout_s = ls.number_or("roll_call_timeout_s", c.lockstep.roll_call_timeout_s, 0.0, 600.0);
-    c.lockstep.launcher_wait_s = ls.number_or("roll_call_launcher_wait_s", c.lockstep.launcher_wait_s, 0.0, 600.0);
-    c.lockstep.window_ticks = ls.integer_or("recorder_window_ticks", c.lockstep.window_ticks, 1, 24);
-    ls.finish();
-  }
-  return c;
-}
-
 // The recorded stream moves no joint: every finite target passes (NaN and inf are still refused).
 runtime::JointRanges any_finite_target() {
   runtime::JointRanges ranges;
@@ -53,7 +35,7 @@ int main(int argc, char** argv) {
     } catch (const std::runtime_error& e) {
       throw config::ConfigError(cfg.file() + ": recording: " + e.what());
     }
-    const runtime::DriverProcessConfig config = replay_config(cfg, ticks.control_rate_hz);
+    const runtime::DriverProcessConfig config = runtime::read_driver_keys(cfg, ticks.control_rate_hz);
     cfg.finish();
     std::fprintf(stderr, "[%s] %s: %zu ticks at %d Hz%s\n", node.name().c_str(), recording.c_str(), ticks.sensor.size(),
                  ticks.control_rate_hz, ticks.truth.empty() ? " (no ground truth)" : "");

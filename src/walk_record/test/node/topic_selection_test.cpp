@@ -5,19 +5,20 @@
 using namespace walk_record::node;
 
 TEST(Wildcard, MatchesLikeAShellGlobAcrossSlashes) {
-  EXPECT_TRUE(wildcard_match("walk/sensor/state", "walk/sensor/state"));
-  EXPECT_FALSE(wildcard_match("walk/sensor/state", "walk/sensor/stat"));
-  EXPECT_FALSE(wildcard_match("walk/sensor/stat", "walk/sensor/state"));
-  EXPECT_TRUE(wildcard_match("*", ""));
-  EXPECT_TRUE(wildcard_match("*", "walk/node/status"));
-  EXPECT_TRUE(wildcard_match("walk/*", "walk/node/status"));
-  EXPECT_TRUE(wildcard_match("walk/*/status", "walk/node/status"));
-  EXPECT_TRUE(wildcard_match("walk/*/status", "walk/launcher/status"));
-  EXPECT_FALSE(wildcard_match("walk/*/status", "walk/node/reply"));
-  EXPECT_TRUE(wildcard_match("*state*", "walk/sensor/state"));
-  EXPECT_TRUE(wildcard_match("a*b*c", "aXXbYYbZc"));
-  EXPECT_FALSE(wildcard_match("a*b*c", "aXXbYYbZ"));
-  EXPECT_TRUE(wildcard_match("**a", "a"));
+  struct Case {
+    const char* pattern;
+    const char* topic;
+    bool matches;
+  };
+  for (const Case& c :
+       {Case{"walk/sensor/state", "walk/sensor/state", true}, Case{"walk/sensor/state", "walk/sensor/stat", false},
+        Case{"walk/sensor/stat", "walk/sensor/state", false}, Case{"*", "", true}, Case{"*", "walk/node/status", true},
+        Case{"walk/*", "walk/node/status", true}, Case{"walk/*/status", "walk/node/status", true},
+        Case{"walk/*/status", "walk/launcher/status", true}, Case{"walk/*/status", "walk/node/reply", false},
+        Case{"*state*", "walk/sensor/state", true}, Case{"a*b*c", "aXXbYYbZc", true}, Case{"a*b*c", "aXXbYYbZ", false},
+        Case{"**a", "a", true}}) {
+    EXPECT_EQ(wildcard_match(c.pattern, c.topic), c.matches) << c.pattern << " ~ " << c.topic;
+  }
 }
 
 TEST(TopicSelection, AllowThenBlock) {

@@ -6,6 +6,7 @@
 // error state). The process around it declares its back-end's own parameters and calls run().
 #include <string>
 
+#include "walk_config/config_reader.hpp"
 #include "walk_runtime/dds_io.hpp"
 #include "walk_runtime/inbox.hpp"
 #include "walk_runtime/lockstep_gate.hpp"
@@ -20,6 +21,13 @@ struct DriverProcessConfig {
   int start_after_readers = 0;
   LockstepGate::Settings lockstep;
 };
+
+/// The keys every driver's config shares (config/sim/sim.yaml, config/replay/replay.yaml): `timing`,
+/// `republish_period_s`, `start_after_readers`, `lockstep:` {roll_call_timeout_s,
+/// roll_call_launcher_wait_s, recorder_window_ticks} and `realtime:` {hold_after_missed_ticks}. The
+/// control rate and the end of the run are the back-end's (the simulator's config, the recording's
+/// stamps). Throws config::ConfigError naming the file and the key.
+DriverProcessConfig read_driver_keys(const config::ConfigReader& root, int control_rate_hz);
 
 class DriverProcess {
  public:

@@ -83,16 +83,4 @@ void MujocoBackend::take_due_snapshots(double time_s) {
   }
 }
 
-walk::runtime::DriverProcessConfig driver_process_config(const SimNodeConfig& config) {
-  walk::runtime::DriverProcessConfig out;
-  out.ticks.timing = config.timing;
-  out.ticks.control_rate_hz = config.control_rate_hz;
-  out.ticks.max_time_s = config.max_sim_time_s;
-  out.ticks.republish_period_s = config.republish_period_s;
-  out.ticks.hold_after_missed_ticks = config.hold_after_missed_ticks;
-  out.start_after_readers = config.start_after_readers;
-  out.lockstep = {config.roll_call_timeout_s, config.roll_call_launcher_wait_s, config.recorder_window_ticks};
-  return out;
-}
-
 }  // namespace walk_sim::node

@@ -41,7 +41,4 @@ class MujocoBackend : public walk::runtime::DriverBackend {
   GroundTruth truth_;
 };
 
-/// The tick driver's part of the simulator's config.
-walk::runtime::DriverProcessConfig driver_process_config(const SimNodeConfig& config);
-
 }  // namespace walk_sim::node

@@ -207,26 +207,16 @@ Scenario load_scenario(const std::string& path) {
 SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   SimNodeConfig c;
   c.file = root.file();
-  c.control_rate_hz = root.integer_or("control_rate_hz", c.control_rate_hz, 1, kPhysicsRateHz);
-  if (kPhysicsRateHz % c.control_rate_hz != 0) {
+  const int control_rate_hz = root.integer_or("control_rate_hz", 200, 1, kPhysicsRateHz);
+  if (kPhysicsRateHz % control_rate_hz != 0) {
     throw ConfigError(root.file() + ": " + root.path_of("control_rate_hz") + ": expected a divisor of " +
                       std::to_string(kPhysicsRateHz) + " (physics steps per tick), got " +
-                      std::to_string(c.control_rate_hz));
+                      std::to_string(control_rate_hz));
   }
-  c.timing = root.choice_or("timing", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? Timing::kLockstep
-                                                                                          : Timing::kRealtime;
+  c.driver = walk::runtime::read_driver_keys(root, control_rate_hz);
+  c.driver.ticks.max_time_s = root.number_or("max_sim_time_s", 0.0, 0.0, 1e6);
   c.urdf_path = root.text_or("urdf", c.urdf_path);
   c.scenario_path = root.text_or("scenario", "");
-  c.max_sim_time_s = root.number_or("max_sim_time_s", 0.0, 0.0, 1e6);
-  c.republish_period_s = root.number_or("republish_period_s", c.republish_period_s, 0.005, 10.0);
-  c.start_after_readers = root.integer_or("start_after_readers", 0, 0, 64);
-  if (root.has("lockstep")) {
-    const ConfigReader ls = root.section("lockstep");
-    c.roll_call_timeout_s = ls.number_or("roll_call_timeout_s", c.roll_call_timeout_s, 0.0, 600.0);
-    c.roll_call_launcher_wait_s = ls.number_or("roll_call_launcher_wait_s", c.roll_call_launcher_wait_s, 0.0, 600.0);
-    c.recorder_window_ticks = ls.integer_or("recorder_window_ticks", c.recorder_window_ticks, 1, 24);
-    ls.finish();
-  }
   c.sim.noise_seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, 2147483647));
   c.sim.encoder_offset_rad = joint_array(root, "encoder_offset_rad", c.sim.encoder_offset_rad, -0.1, 0.1);
   const double ground_error = root.number_or("ground_height_error_m", 0.0, -0.05, 0.05);
@@ -241,11 +231,6 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
     unevenness.to_x_m = u.number_or("to_x_m", unevenness.to_x_m, -100.0, 100.0);
     unevenness.seed = static_cast<std::uint32_t>(u.integer_or("seed", 1, 0, 2147483647));
     u.finish();
-  }
-  if (root.has("realtime")) {
-    const ConfigReader rt = root.section("realtime");
-    c.hold_after_missed_ticks = rt.integer_or("hold_after_missed_ticks", c.hold_after_missed_ticks, 1, 100000);
-    rt.finish();
   }
   if (root.has("pd_gains")) read_gains(root.section("pd_gains"), c.sim.gains);
   if (root.has("joint_dynamics")) read_joint_dynamics(root.section("joint_dynamics"), c.sim.joints);

@@ -31,7 +31,7 @@ class SimProcess {
         model_(walk_kinematics::RobotModel::load_urdf_file(config.urdf_path)),
         sim_(config.urdf_path, config.sim),
         backend_(config, sim_, standing_pose(config.stance, model_), sole_in_foot(model_), node.name()),
-        driver_(node, driver_process_config(config), backend_, joint_ranges(model_)),
+        driver_(node, config.driver, backend_, joint_ranges(model_)),
         compliance_scale_(config.sim.compliance.scale),
         faults_(config.sim.faults) {
     declare_gain_parameters();

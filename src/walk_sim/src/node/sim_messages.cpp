@@ -48,13 +48,6 @@ Vec3 rotate(const QuatWxyz& q, const Vec3& v) {
 
 }  // namespace
 
-walk::msg::TickStamp tick_stamp(std::uint64_t tick, int control_rate_hz) {
-  walk::msg::TickStamp stamp;
-  stamp.tick(tick);
-  stamp.time_s(static_cast<double>(tick) / static_cast<double>(control_rate_hz));
-  return stamp;
-}
-
 void to_message(const SensorSample& sample, const walk::msg::TickStamp& stamp, walk::msg::SensorState& out) {
   out.stamp(stamp);
   out.joint_position(sample.joint_position_rad);

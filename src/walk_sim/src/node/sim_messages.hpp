@@ -8,10 +8,6 @@
 
 namespace walk_sim::node {
 
-/// The tick's stamp: tick k of the control loop, time k / control_rate_hz (not the physics time:
-/// both agree, but the division keeps the stamp exact and equal in every process).
-walk::msg::TickStamp tick_stamp(std::uint64_t tick, int control_rate_hz);
-
 void to_message(const SensorSample& sample, const walk::msg::TickStamp& stamp, walk::msg::SensorState& out);
 
 /// `sole_in_foot_m`: the sole centre in the ankle frame (0, 0, -0.055 for Surena V). The core's contact

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "walk_config/config_reader.hpp"
-#include "walk_runtime/tick_driver.hpp"
+#include "walk_runtime/driver_process.hpp"
 #include "walk_sim/sim_config.hpp"
 #include "walk_sim/terrain.hpp"
 
@@ -46,30 +46,19 @@ struct Snapshot {
 
 struct SimNodeConfig {
   std::string file;  ///< where this came from, for messages
-  int control_rate_hz = 200;
-  Timing timing = Timing::kLockstep;
+  /// The tick protocol's keys, shared with every driver (walk_runtime/driver_process.hpp): timing,
+  /// re-publishing, the lockstep roll call and recorder window, the real-time hold; plus the control
+  /// rate and `max_sim_time_s` (0 = run until stopped), which are the simulator's own.
+  walk::runtime::DriverProcessConfig driver;
   std::string urdf_path = "config/robot/surena_v.urdf";
   std::string scenario_path;  ///< empty: flat ground, robot at the origin
   SimConfig sim;              ///< gains, joints, contact, noise, seed, offsets, terrain (scenario)
   Placement placement;
   StancePose stance;
-  double max_sim_time_s = 0.0;  ///< 0 = run until stopped
-  double republish_period_s = 2.0;
-  int hold_after_missed_ticks = 20;
-  /// Hold tick 0 (re-publishing it) until this many walk/sensor/state readers matched, e.g. so a
-  /// recorder sees the run from its start. 0 = do not wait.
-  int start_after_readers = 0;
-  /// Lockstep roll call (walk_runtime/roll_call.hpp): tick 0 waits until the whole launch is up, at
-  /// most this long; without a launcher table after `roll_call_launcher_wait_s` it starts anyway.
-  double roll_call_timeout_s = 60.0;
-  double roll_call_launcher_wait_s = 3.0;
-  /// Lockstep: never step more than this many ticks ahead of the recorder's progress (its readers
-  /// keep kControlLoopHistoryDepth = 32 samples per writer; the rest is margin).
-  int recorder_window_ticks = 8;
   std::vector<Snapshot> snapshots;
 
-  int steps_per_tick() const { return kPhysicsRateHz / control_rate_hz; }
-  double tick_period_s() const { return 1.0 / control_rate_hz; }
+  int control_rate_hz() const { return driver.ticks.control_rate_hz; }
+  int steps_per_tick() const { return kPhysicsRateHz / control_rate_hz(); }
 };
 
 /// Reads every key of the sim config (finish() on every mapping: unknown keys are errors) and the

@@ -4,8 +4,8 @@
 // layers and the commander run again on recorded data in closed timing (lockstep: each tick waits for
 // its command, as in the run). The n-th recorded tick is replayed as tick n (the recording must hold
 // every tick from its first on, once: a re-published tick is kept once; without recorded ground truth the
-// ground-truth topic carries empty samples stamped with the tick). The targets move nothing: they
-// are counted, and the commands themselves are on walk/commander/joint_command for a recorder.
+// ground-truth topic carries empty samples stamped with the tick). The targets move nothing: the
+// commands themselves are on walk/commander/joint_command for a recorder.
 #include <string>
 #include <vector>
 
@@ -28,18 +28,16 @@ class ReplayBackend : public walk::runtime::DriverBackend {
   explicit ReplayBackend(RecordedTicks ticks) : ticks_(std::move(ticks)) {}
 
   void start() override { next_ = 0; }
-  void set_joint_targets(const walk::runtime::JointTargets&) override { ++targets_; }
+  void set_joint_targets(const walk::runtime::JointTargets&) override {}  // a recording moves no joint
   void hold_measured() override {}
   StepResult step(std::string& why) override;
   void read(const walk::msg::TickStamp& stamp, walk::msg::SensorState& sensor, walk::msg::GroundTruth& truth) override;
 
   std::size_t ticks() const { return ticks_.sensor.size(); }
-  std::uint64_t targets_taken() const { return targets_; }
 
  private:
   RecordedTicks ticks_;
   std::size_t next_ = 0;
-  std::uint64_t targets_ = 0;
 };
 
 }  // namespace walk_record::node

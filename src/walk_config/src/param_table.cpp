@@ -1,8 +1,8 @@
-#include "walk_control/param_table.hpp"
+#include "walk_config/param_table.hpp"
 
 #include <sstream>
 
-namespace walk_control::detail {
+namespace walk::config::detail {
 
 std::string out_of_range_message(std::string_view name, double value, double min, double max, std::string_view unit) {
   std::ostringstream out;
@@ -23,4 +23,4 @@ std::string not_live_message(std::string_view name) {
   return "parameter '" + std::string(name) + "' is not live-tunable; change it at configure time";
 }
 
-}  // namespace walk_control::detail
+}  // namespace walk::config::detail
