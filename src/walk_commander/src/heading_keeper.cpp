@@ -22,9 +22,19 @@ HeadingKeeper::Planar HeadingKeeper::mapping(const Eigen::Vector2d& from, const 
   return {t.x(), t.y(), yaw_rad};
 }
 
-HeadingKeeper::Planar HeadingKeeper::blend(const Planar& from, const Planar& to, double weight) {
-  return {from.x_m + weight * (to.x_m - from.x_m), from.y_m + weight * (to.y_m - from.y_m),
-          from.yaw_rad + weight * (to.yaw_rad - from.yaw_rad)};
+// Blended about `pivot`: the pivot's displacement and the yaw are interpolated, so the point that matters
+// (the foot's planned ankle) moves on a straight line between its two images. Interpolating the motions'
+// translations instead would blend about the world origin: off by w (1 - w) yaw^2 / 2 times the foot's
+// distance from it (1 cm at 0.2 rad and 2 m).
+HeadingKeeper::Planar HeadingKeeper::blend(const Planar& from, const Planar& to, double weight,
+                                           const Eigen::Vector2d& pivot) {
+  const auto displacement = [&pivot](const Planar& m) {
+    return Eigen::Vector2d(Eigen::Rotation2Dd(m.yaw_rad) * pivot + Eigen::Vector2d(m.x_m, m.y_m) - pivot);
+  };
+  const Eigen::Vector2d d = displacement(from) + weight * (displacement(to) - displacement(from));
+  const double yaw_rad = from.yaw_rad + weight * (to.yaw_rad - from.yaw_rad);
+  const Eigen::Vector2d t = pivot + d - Eigen::Rotation2Dd(yaw_rad) * pivot;
+  return {t.x(), t.y(), yaw_rad};
 }
 
 AnkleTarget HeadingKeeper::moved(const AnkleTarget& ankle, const Planar& motion) {
@@ -46,7 +56,7 @@ GaitTarget HeadingKeeper::apply(const GaitTarget& target, const walk_control::Pl
     const std::size_t swing = plan.in_air[0] ? 0 : 1;
     const std::size_t stance = 1 - swing;
     const double keep = std::exp(-std::max(dt_s, 0.0) / config_.fade_time_s);
-    feet_[stance] = blend({}, feet_[stance], keep);
+    feet_[stance] = blend({}, feet_[stance], keep, target.ankle[stance].position_in_world.head<2>());
     const AnkleTarget stance_target = moved(target.ankle[stance], feet_[stance]);
     if (std::isfinite(measured_yaw_rad[stance])) {
       spin_rad_ = std::clamp(wrapped(measured_yaw_rad[stance] - stance_target.yaw_rad()), -config_.max_correction_rad,
@@ -57,7 +67,8 @@ GaitTarget HeadingKeeper::apply(const GaitTarget& target, const walk_control::Pl
     // planned foothold (world) mapped by it lands there in the world.
     const Planar wanted = mapping(target.ankle[stance].position_in_world.head<2>(),
                                   stance_target.position_in_world.head<2>(), -spin_rad_);
-    feet_[swing] = blend(at_lift_off_[swing], wanted, smoothstep(plan.swing_progress / config_.ramp_fraction));
+    feet_[swing] = blend(at_lift_off_[swing], wanted, smoothstep(plan.swing_progress / config_.ramp_fraction),
+                         target.ankle[swing].position_in_world.head<2>());
   }
   for (std::size_t f = 0; f < 2; ++f) was_in_air_[f] = plan.in_air[f];
   GaitTarget out = target;

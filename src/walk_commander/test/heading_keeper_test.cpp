@@ -61,6 +61,21 @@ TEST(HeadingKeeper, TheSwingFootTakesTheStanceSpinOutOfItsTarget) {
   EXPECT_NEAR((first.ankle[kLeft].position_in_world - planned().ankle[kLeft].position_in_world).norm(), 0.0, 1e-12);
 }
 
+// Half way through the ramp, 2 m from the world origin with a 0.2 rad spin: the swing foot's target is
+// half way between the plan's and the corrected one (a blend about the origin would miss by 1 cm).
+TEST(HeadingKeeper, TheRampMovesTheFootOnAStraightLineFarFromTheOrigin) {
+  GaitTarget far = planned();
+  for (auto& ankle : far.ankle) ankle.position_in_world.x() += 2.0;
+  const double spin = 0.2;
+  HeadingKeeper keeper = enabled();
+  const GaitTarget half = keeper.apply(far, left_swing(0.25), {spin, 0.0}, kDt);  // smoothstep(0.5) = 0.5
+  const Eigen::Vector2d right = far.ankle[kRight].position_in_world.head<2>();
+  const Eigen::Vector2d left = far.ankle[kLeft].position_in_world.head<2>();
+  const Eigen::Vector2d corrected = right + Eigen::Rotation2Dd(-spin) * (left - right);
+  EXPECT_NEAR((half.ankle[kLeft].position_in_world.head<2>() - 0.5 * (left + corrected)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(half.ankle[kLeft].yaw_rad(), -0.5 * spin, 1e-9);
+}
+
 TEST(HeadingKeeper, HeldInDoubleSupportThenFadedInTheLandedFootsStance) {
   HeadingKeeper keeper = enabled();
   for (double progress = 0.0; progress <= 1.0; progress += 0.01)

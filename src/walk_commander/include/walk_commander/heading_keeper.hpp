@@ -49,7 +49,7 @@ class HeadingKeeper {
     double yaw_rad = 0.0;
   };
   static Planar mapping(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double yaw_rad);
-  static Planar blend(const Planar& from, const Planar& to, double weight);
+  static Planar blend(const Planar& from, const Planar& to, double weight, const Eigen::Vector2d& pivot);
   static AnkleTarget moved(const AnkleTarget& ankle, const Planar& motion);
 
   HeadingKeeperConfig config_;
