@@ -12,5 +12,6 @@
   <depend>walk_controllers</depend>
   <depend>walk_commander</depend>
   <depend>walk_record</depend>
+  <depend>walk_docs</depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -24,13 +24,5 @@ walk_add_benchmark(walk_commander_bench bench/commander_bench.cpp DEPS walk_comm
 if(TARGET walk_commander_bench)
   target_compile_definitions(walk_commander_bench PRIVATE WALK_BENCH_URDF="${WALK_SOURCE_ROOT}/config/robot/surena_v.urdf")
 endif()
-# docs/parameters.md from the layers', the commander's and the planner's ParamTable rows (the one place that
-# sees every table; the planner is linked for its table only).
-find_package(walk_planner REQUIRED)
-walk_add_executable(walk_param_doc tools/param_doc_main.cpp src/parameters_doc.cpp
-  DEPS walk_commander walk_planner::walk_planner)
-walk_add_gtest(walk_param_doc_test test/param_doc_test.cpp src/parameters_doc.cpp
-  DEPS walk_commander walk_planner::walk_planner)
-walk_add_man_page(walk_param_doc "prints the processes' parameter tables as Markdown")
 walk_add_man_page(walk_commander_node "the IK / joint commander process of the walking stack")
 walk_export_package(DEPENDENCIES walk_kinematics walk_control Eigen3)

@@ -10,6 +10,5 @@
   <depend>walk_controllers</depend>
   <depend>walk_kinematics</depend>
   <depend>walk_control</depend>
-  <depend>walk_planner</depend>
   <export><build_type>cmake</build_type></export>
 </package>

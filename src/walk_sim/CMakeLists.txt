@@ -7,6 +7,7 @@ walk_package_setup()
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(walk_kinematics REQUIRED)
+find_package(walk_config REQUIRED)
 find_package(mujoco REQUIRED)
 # Debian's libmujoco-dev 2.2.2 exports /usr/include/libqhull_r/ as an include directory, which
 # exists only with libqhull-dev installed; drop it (MuJoCo's public headers do not need it).
@@ -25,7 +26,8 @@ walk_add_library(walk_sim
   src/sensor_faults.cpp
   src/simulation.cpp
   src/ground_truth.cpp
-  DEPS urdfdom::urdfdom_model walk_kinematics::walk_kinematics)
+  src/sim_params.cpp
+  DEPS urdfdom::urdfdom_model walk_kinematics::walk_kinematics walk_config::walk_config)
 # Private: the public headers only forward-declare mjModel/mjData, so downstream packages do not
 # need to find MuJoCo themselves (and do not meet the include-path problem above).
 target_link_libraries(walk_sim PRIVATE mujoco::mujoco Eigen3::Eigen)
@@ -98,4 +100,4 @@ walk_add_gtest(walk_sim_messages_test test/sim_messages_test.cpp test/bump_geome
   DEPS ${WALK_SIM_NODE_TEST_DEPS})
 
 walk_add_man_page(walk_sim_process "the MuJoCo simulation, the default sensor driver")
-walk_export_package(DEPENDENCIES urdfdom walk_kinematics)
+walk_export_package(DEPENDENCIES urdfdom walk_kinematics walk_config)

@@ -11,6 +11,7 @@
   <depend>walk_cmake</depend>
   <depend>walk_runtime</depend>
   <depend>walk_kinematics</depend>
+  <depend>walk_config</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
   <depend>libmujoco-dev</depend>

@@ -1,7 +1,7 @@
 #pragma once
 // Parameter tables as the Markdown of docs/parameters.md, rendered from ParamTable rows (name, unit,
 // default, range, live flag, description), so the doc cannot drift from the code. The whole file is put
-// together where every table is known (walk_commander/parameters_doc.hpp).
+// together where every table is known (walk_docs/parameters_doc.hpp).
 #include <string>
 
 namespace walk_control {

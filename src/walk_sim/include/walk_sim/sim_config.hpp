@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "walk_config/param_table.hpp"
 #include "walk_sim/robot_names.hpp"
 #include "walk_sim/sensor_faults.hpp"
 #include "walk_sim/terrain.hpp"
@@ -79,6 +80,9 @@ struct SensorNoise {
   double imu_orientation_rad = 0.0;  ///< small rotation noise (rotation-vector components)
   double gyro_rad_s = 0.0;
   double accelerometer_m_s2 = 0.0;
+
+  /// The `noise:` section's rows (src/sim_params.cpp; docs/parameters.md).
+  static const walk::config::ParamTable<SensorNoise>& describe();
 };
 
 struct SimConfig {

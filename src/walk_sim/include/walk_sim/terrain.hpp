@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "walk_config/param_table.hpp"
+
 namespace walk_sim {
 
 /// A flat-topped block standing on the ground.
@@ -62,6 +64,9 @@ struct GroundUnevenness {
   double to_x_m = 3.0;
   double half_width_m = 0.5;
   std::uint32_t seed = 1;
+
+  /// The `ground_unevenness:` section's numbers (src/sim_params.cpp; `seed` is read beside them).
+  static const walk::config::ParamTable<GroundUnevenness>& describe();
 };
 
 struct Terrain {

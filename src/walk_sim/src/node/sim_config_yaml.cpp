@@ -61,16 +61,7 @@ void read_contact(const ConfigReader& cfg, ContactParams& contact) {
 }
 
 void read_noise(const ConfigReader& cfg, SensorNoise& noise) {
-  noise.joint_position_rad = cfg.number_or("joint_position_rad", noise.joint_position_rad, 0.0, 0.1);
-  noise.joint_velocity_rad_s = cfg.number_or("joint_velocity_rad_s", noise.joint_velocity_rad_s, 0.0, 10.0);
-  noise.force_n = cfg.number_or("force_n", noise.force_n, 0.0, 100.0);
-  noise.torque_nm = cfg.number_or("torque_nm", noise.torque_nm, 0.0, 10.0);
-  noise.bump_m = cfg.number_or("bump_m", noise.bump_m, 0.0, 0.01);
-  noise.bump_quantisation_m = cfg.number_or("bump_quantisation_m", noise.bump_quantisation_m, 0.0, 0.005);
-  noise.bump_dropout_probability = cfg.number_or("bump_dropout_probability", noise.bump_dropout_probability, 0.0, 1.0);
-  noise.imu_orientation_rad = cfg.number_or("imu_orientation_rad", noise.imu_orientation_rad, 0.0, 0.1);
-  noise.gyro_rad_s = cfg.number_or("gyro_rad_s", noise.gyro_rad_s, 0.0, 1.0);
-  noise.accelerometer_m_s2 = cfg.number_or("accelerometer_m_s2", noise.accelerometer_m_s2, 0.0, 10.0);
+  walk::config::read_params(cfg, SensorNoise::describe(), noise);
   cfg.finish();
 }
 
@@ -225,10 +216,7 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   GroundUnevenness unevenness;
   if (root.has("ground_unevenness")) {
     const ConfigReader u = root.section("ground_unevenness");
-    unevenness.max_m = u.number_or("max_m", 0.0, 0.0, 0.02);
-    unevenness.strip_m = u.number_or("strip_m", unevenness.strip_m, 0.02, 2.0);
-    unevenness.from_x_m = u.number_or("from_x_m", unevenness.from_x_m, -100.0, 100.0);
-    unevenness.to_x_m = u.number_or("to_x_m", unevenness.to_x_m, -100.0, 100.0);
+    walk::config::read_params(u, GroundUnevenness::describe(), unevenness);
     unevenness.seed = static_cast<std::uint32_t>(u.integer_or("seed", 1, 0, 2147483647));
     u.finish();
   }

@@ -1,0 +1,42 @@
+// The simulator's declared parameters where a config section is a flat struct of numbers (the ParamTable
+// rows every process shares: walk_config/param_table.hpp). sim_config_yaml.cpp reads the sections through
+// them and docs/parameters.md is rendered from them. None is live: the simulator's live parameters are
+// its PD and compliance scales (docs/architecture.md).
+#include "walk_sim/sim_config.hpp"
+
+namespace walk_sim {
+
+const walk::config::ParamTable<SensorNoise>& SensorNoise::describe() {
+  static const walk::config::ParamTable<SensorNoise> table{
+      {"joint_position_rad", "rad", &SensorNoise::joint_position_rad, 0.0, 0.1, false,
+       "encoder noise, standard deviation"},
+      {"joint_velocity_rad_s", "rad/s", &SensorNoise::joint_velocity_rad_s, 0.0, 10.0, false,
+       "joint velocity noise, standard deviation"},
+      {"force_n", "N", &SensorNoise::force_n, 0.0, 100.0, false, "F/T force noise, standard deviation"},
+      {"torque_nm", "N m", &SensorNoise::torque_nm, 0.0, 10.0, false, "F/T torque noise, standard deviation"},
+      {"bump_m", "m", &SensorNoise::bump_m, 0.0, 0.01, false, "bump plunger noise, standard deviation"},
+      {"bump_quantisation_m", "m", &SensorNoise::bump_quantisation_m, 0.0, 0.005, false,
+       "bump encoder step (one count of 2800 per metre); 0 = continuous"},
+      {"bump_dropout_probability", "1", &SensorNoise::bump_dropout_probability, 0.0, 1.0, false,
+       "chance per tick that a plunger reading is marked invalid"},
+      {"imu_orientation_rad", "rad", &SensorNoise::imu_orientation_rad, 0.0, 0.1, false,
+       "IMU orientation noise (rotation-vector components), standard deviation"},
+      {"gyro_rad_s", "rad/s", &SensorNoise::gyro_rad_s, 0.0, 1.0, false, "gyro noise, standard deviation"},
+      {"accelerometer_m_s2", "m/s^2", &SensorNoise::accelerometer_m_s2, 0.0, 10.0, false,
+       "accelerometer noise, standard deviation"},
+  };
+  return table;
+}
+
+const walk::config::ParamTable<GroundUnevenness>& GroundUnevenness::describe() {
+  static const walk::config::ParamTable<GroundUnevenness> table{
+      {"max_m", "m", &GroundUnevenness::max_m, 0.0, 0.02, false,
+       "each strip is raised by a seeded random height in [0, max_m]; 0 = flat"},
+      {"strip_m", "m", &GroundUnevenness::strip_m, 0.02, 2.0, false, "strip length along the path"},
+      {"from_x_m", "m", &GroundUnevenness::from_x_m, -100.0, 100.0, false, "first strip's start (world x)"},
+      {"to_x_m", "m", &GroundUnevenness::to_x_m, -100.0, 100.0, false, "last strip's end (world x)"},
+  };
+  return table;
+}
+
+}  // namespace walk_sim
