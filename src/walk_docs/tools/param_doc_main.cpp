@@ -10,9 +10,8 @@ int main(int argc, char** argv) {
     std::puts(
         "Usage: walk_param_doc [--help] [--version] > docs/parameters.md\n"
         "Prints the feedback layers', the commander's, the planner's and the simulator's parameter tables (name,\n"
-        "unit, default, range, live flag, meaning) as Markdown, from the same ParamTable rows the processes validate "
-        "their\n"
-        "parameters with.\n\n"
+        "unit, default, range, live flag, meaning) as Markdown, from the same ParamTable rows the processes\n"
+        "validate their parameters with.\n\n"
         "Options:\n  -h, --help   this text\n  --version    the version");
     return 0;
   }
