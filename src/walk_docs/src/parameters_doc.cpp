@@ -6,6 +6,36 @@
 #include "walk_sim/sim_config.hpp"
 
 namespace walk_docs {
+namespace {
+
+/// One section of config/sim/sim.yaml: its table, then what else the section takes.
+template <typename Params>
+std::string simulator_section(const std::string& title, const char* section, const char* also) {
+  return walk_control::parameter_table_markdown<Params>(("simulator: " + title).c_str(), "config/sim/sim.yaml", false) +
+         "The rows are the keys of the simulator config's `" + section + ":` section" + also + "\n\n";
+}
+
+std::string simulator_tables() {
+  return simulator_section<walk_sim::JointDynamics>(
+             "joint dynamics", "joint_dynamics",
+             ", which also takes the flags\n`limit_torque_to_urdf_effort` and `servo_tracks_velocity` (both true "
+             "by default).") +
+         simulator_section<walk_sim::Compliance>(
+             "compliance", "compliance",
+             ", which also takes the per-joint arrays\n`stiffness_nm_per_rad` and `damping_nms_per_rad` (12 values: "
+             "r_hip_yaw r_hip_roll r_hip_pitch r_knee\nr_ankle_pitch r_ankle_roll, then l_*).") +
+         simulator_section<walk_sim::ContactParams>(
+             "contact", "contact",
+             ", which also takes `solimp` (3 values in [0, 1]) and\n`noslip_iterations` (an integer, 0 to 100).") +
+         simulator_section<walk_sim::SensorNoise>("sensor noise", "noise",
+                                                  "; the draws are seeded by the config's `seed` key.") +
+         simulator_section<walk_sim::GroundUnevenness>(
+             "uneven floor", "ground_unevenness",
+             ", which also takes `seed` (an integer,\ndefault 1). The simulator's other sections (PD gains, faults, "
+             "initial pose) are documented in\nconfig/sim/sim.yaml.");
+}
+
+}  // namespace
 
 std::string parameters_markdown() {
   using walk_control::parameter_table_markdown;
@@ -22,13 +52,7 @@ std::string parameters_markdown() {
          parameter_table_markdown<walk_planner::GaitConfig>("planner", "config/gait/walk_1kmh.yaml", false) +
          "The planner's rows are the keys of the gait file's `gait:` section, which also takes `num_steps` (an\n"
          "integer, 1 to 1000, default 10) and `first_swing` (`left` or `right`, default `left`).\n\n" +
-         parameter_table_markdown<walk_sim::SensorNoise>("simulator: sensor noise", "config/sim/sim.yaml", false) +
-         "The rows are the keys of the simulator config's `noise:` section; the draws are seeded by its `seed` "
-         "key.\n\n" +
-         parameter_table_markdown<walk_sim::GroundUnevenness>("simulator: uneven floor", "config/sim/sim.yaml", false) +
-         "The rows are the keys of its `ground_unevenness:` section, which also takes `seed` (an integer, default\n"
-         "1). The simulator's other sections (PD gains, compliance, contact, faults, initial pose) are documented\n"
-         "in config/sim/sim.yaml.\n";
+         simulator_tables();
 }
 
 }  // namespace walk_docs

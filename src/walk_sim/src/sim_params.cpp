@@ -28,6 +28,39 @@ const walk::config::ParamTable<SensorNoise>& SensorNoise::describe() {
   return table;
 }
 
+const walk::config::ParamTable<JointDynamics>& JointDynamics::describe() {
+  static const walk::config::ParamTable<JointDynamics> table{
+      {"armature_kgm2", "kg m^2", &JointDynamics::armature_kgm2, 0.0, 10.0, false,
+       "reflected rotor inertia of a harmonic drive"},
+      {"damping_nms_per_rad", "N m s/rad", &JointDynamics::damping_nms_per_rad, 0.0, 1000.0, false,
+       "viscous friction of the gearbox"},
+  };
+  return table;
+}
+
+const walk::config::ParamTable<Compliance>& Compliance::describe() {
+  static const walk::config::ParamTable<Compliance> table{
+      {"armature_kgm2", "kg m^2", &Compliance::armature_kgm2, 0.0, 1.0, false,
+       "armature of each compliant hinge (keeps the stiff spring on the light foot stable at 1 kHz)"},
+      {"scale", "1", &Compliance::scale, 0.0, 5.0, false,
+       "divides every stiffness (1 = calibrated, 2 = the paper's 1-2 cm early touchdown; 0 = rigid); live as "
+       "`walkctl set sim compliance_scale X`"},
+  };
+  return table;
+}
+
+const walk::config::ParamTable<ContactParams>& ContactParams::describe() {
+  static const walk::config::ParamTable<ContactParams> table{
+      {"solref_timeconst_s", "s", &ContactParams::solref_timeconst_s, 0.002, 0.1, false,
+       "MuJoCo contact time constant (at least 2 physics steps)"},
+      {"solref_dampratio", "1", &ContactParams::solref_dampratio, 0.1, 10.0, false,
+       "MuJoCo contact damping ratio (1: critically damped, no bounce)"},
+      {"torsional_friction_m", "m", &ContactParams::torsional_friction_m, 0.0, 0.2, false,
+       "torsional friction of the sole's contact patch (yaw torque = this x normal force); 0 = none"},
+  };
+  return table;
+}
+
 const walk::config::ParamTable<GroundUnevenness>& GroundUnevenness::describe() {
   static const walk::config::ParamTable<GroundUnevenness> table{
       {"max_m", "m", &GroundUnevenness::max_m, 0.0, 0.02, false,

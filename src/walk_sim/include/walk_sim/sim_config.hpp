@@ -34,6 +34,9 @@ struct JointDynamics {
   /// command stream (two consecutive setpoints): the commander sends positions, as to real drives.
   /// false: the setpoint is applied at once with zero velocity target (the old model).
   bool servo_tracks_velocity = true;
+
+  /// The `joint_dynamics:` section's numbers (src/sim_params.cpp; the two flags are read beside them).
+  static const walk::config::ParamTable<JointDynamics>& describe();
 };
 
 /// Structural compliance: an elastic element between each drive's output and its link (harmonic-drive
@@ -46,6 +49,9 @@ struct Compliance {
   std::array<double, kJointCount> damping_nms_per_rad{0, 30, 40, 40, 20, 0, 0, 30, 40, 40, 20, 0};
   double armature_kgm2 = 0.01;  ///< keeps the stiff spring on the light foot stable at 1 kHz
   double scale = 1.0;
+
+  /// The `compliance:` section's numbers (src/sim_params.cpp; the per-joint arrays are read beside them).
+  static const walk::config::ParamTable<Compliance>& describe();
 };
 
 /// Name of the compliant hinge in series with actuated joint `joint` (MJCF; not a URDF joint).
@@ -64,6 +70,9 @@ struct ContactParams {
   /// normal force per contact). A point contact has none; a 0.25 x 0.17 m rubber patch resists about
   /// mu x its mean radius. 0 = condim 3 (no torsional friction).
   double torsional_friction_m = 0.0;
+
+  /// The `contact:` section's numbers (src/sim_params.cpp; `solimp` and `noslip_iterations` are read beside).
+  static const walk::config::ParamTable<ContactParams>& describe();
   // Friction comes from the terrain (Terrain::ground_friction, per obstacle): MuJoCo takes the
   // larger of the two geoms' friction, and the soles carry a negligible one.
 };

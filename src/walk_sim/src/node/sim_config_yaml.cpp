@@ -31,8 +31,7 @@ void read_gains(const ConfigReader& cfg, PdGains& gains) {
 }
 
 void read_joint_dynamics(const ConfigReader& cfg, JointDynamics& joints) {
-  joints.armature_kgm2 = cfg.number_or("armature_kgm2", joints.armature_kgm2, 0.0, 10.0);
-  joints.damping_nms_per_rad = cfg.number_or("damping_nms_per_rad", joints.damping_nms_per_rad, 0.0, 1000.0);
+  walk::config::read_params(cfg, JointDynamics::describe(), joints);
   joints.limit_torque_to_urdf_effort = cfg.flag_or("limit_torque_to_urdf_effort", joints.limit_torque_to_urdf_effort);
   joints.servo_tracks_velocity = cfg.flag_or("servo_tracks_velocity", joints.servo_tracks_velocity);
   cfg.finish();
@@ -41,14 +40,12 @@ void read_joint_dynamics(const ConfigReader& cfg, JointDynamics& joints) {
 void read_compliance(const ConfigReader& cfg, Compliance& c) {
   c.stiffness_nm_per_rad = joint_array(cfg, "stiffness_nm_per_rad", c.stiffness_nm_per_rad, 0.0, 1e7);
   c.damping_nms_per_rad = joint_array(cfg, "damping_nms_per_rad", c.damping_nms_per_rad, 0.0, 1e4);
-  c.armature_kgm2 = cfg.number_or("armature_kgm2", c.armature_kgm2, 0.0, 1.0);
-  c.scale = cfg.number_or("scale", c.scale, 0.0, 5.0);
+  walk::config::read_params(cfg, Compliance::describe(), c);
   cfg.finish();
 }
 
 void read_contact(const ConfigReader& cfg, ContactParams& contact) {
-  contact.solref_timeconst_s = cfg.number_or("solref_timeconst_s", contact.solref_timeconst_s, 0.002, 0.1);
-  contact.solref_dampratio = cfg.number_or("solref_dampratio", contact.solref_dampratio, 0.1, 10.0);
+  walk::config::read_params(cfg, ContactParams::describe(), contact);
   if (cfg.has("solimp")) {
     const auto v = cfg.numbers("solimp", 3, 0.0, 1.0);
     contact.solimp = {v[0], v[1], v[2]};
@@ -56,7 +53,6 @@ void read_contact(const ConfigReader& cfg, ContactParams& contact) {
     cfg.number_or("solimp", 0.0, 0.0, 1.0);
   }
   contact.noslip_iterations = cfg.integer_or("noslip_iterations", contact.noslip_iterations, 0, 100);
-  contact.torsional_friction_m = cfg.number_or("torsional_friction_m", contact.torsional_friction_m, 0.0, 0.2);
   cfg.finish();
 }
 
