@@ -14,6 +14,8 @@ stance_above: 0.0       # N
 # this load a sole that does not lie flat on the ground (a corner over 2 mm up: it straddles something)
 # keeps its correction, neither integrating the corners nor leaking; a flat one follows the paper's law.
 # With the commander's heading keeper, courses 1-90: 16 crossed (0 = the paper's law: 4); flat unchanged.
+# Since the keeper's blend fix (2026-12-24), courses 1-60, noise seeds 1-3: 31 of 180 crossed, 15 with the
+# ankle layer off (docs/decisions.md, "How the default stack falls").
 hold_above: 150.0       # N
 # Stance law only: a ground tilt below this is level, larger ones are reduced by it (the kinematic sole
 # tilt carries about 0.5 deg of link deflection the encoders cannot see).
