@@ -33,4 +33,5 @@ sum_limits:                   # saturation of the summed correction
   ankle_dz_m: 0.08
   d_pitch_rad: 0.35
   d_roll_rad: 0.35
+  ankle_dxy_m: 0.1            # per axis: a foothold moved (the ZMP layer's step adjuster)
   com_offset_m: [0.12, 0.08, 0.05]

@@ -24,13 +24,16 @@ walk_add_library(walk_control
   src/force_sensor_monitor.cpp
   src/imu_drift_monitor.cpp
   src/touchdown_hold.cpp
+  src/step_adjuster.cpp
+  src/dcm_observer.cpp
   src/param_doc.cpp
   DEPS Eigen3::Eigen walk_kinematics::walk_kinematics walk_config::walk_config)
 
 foreach(t
     param_table leaky_integrator bump_geometry force_distribution foot_force_controller
     bump_foot_length_controller ankle_orientation_controller zmp_com_admittance zmp_estimator
-    correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors touchdown_hold)
+    correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors touchdown_hold step_adjuster
+    dcm_observer)
   walk_add_gtest(${t}_test test/${t}_test.cpp DEPS walk_control)
 endforeach()
 

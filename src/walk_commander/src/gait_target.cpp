@@ -22,7 +22,7 @@ GaitTarget apply_correction(const GaitTarget& planned, const walk_control::Corre
   out.com_in_world += correction.com_offset_m;
   for (std::size_t foot = 0; foot < 2; ++foot) {
     const auto& c = correction.foot[foot];
-    out.ankle[foot].position_in_world.z() += c.ankle_dz_m;
+    out.ankle[foot].position_in_world += Eigen::Vector3d(c.ankle_dx_m, c.ankle_dy_m, c.ankle_dz_m);
     out.ankle[foot].correction_dz_m = planned.ankle[foot].correction_dz_m + c.ankle_dz_m;
     out.ankle[foot].rotation_in_world = planned.ankle[foot].rotation_in_world *
                                         Eigen::AngleAxisd(c.d_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix() *

@@ -13,14 +13,15 @@ SourceName::SourceName(std::string_view name) : length_(std::min(name.size(), kM
 CorrectionComponents to_components(const Correction& c) {
   const FootCorrection& r = c.foot[index(Foot::kRight)];
   const FootCorrection& l = c.foot[index(Foot::kLeft)];
-  return {r.ankle_dz_m, r.d_pitch_rad,      r.d_roll_rad,       l.ankle_dz_m,      l.d_pitch_rad,
-          l.d_roll_rad, c.com_offset_m.x(), c.com_offset_m.y(), c.com_offset_m.z()};
+  return {r.ankle_dz_m, r.d_pitch_rad,      r.d_roll_rad,       l.ankle_dz_m,       l.d_pitch_rad,
+          l.d_roll_rad, c.com_offset_m.x(), c.com_offset_m.y(), c.com_offset_m.z(), r.ankle_dx_m,
+          r.ankle_dy_m, l.ankle_dx_m,       l.ankle_dy_m};
 }
 
 Correction from_components(const CorrectionComponents& k) {
   Correction c;
-  c.foot[index(Foot::kRight)] = {k[0], k[1], k[2]};
-  c.foot[index(Foot::kLeft)] = {k[3], k[4], k[5]};
+  c.foot[index(Foot::kRight)] = {k[0], k[1], k[2], k[9], k[10]};
+  c.foot[index(Foot::kLeft)] = {k[3], k[4], k[5], k[11], k[12]};
   c.com_offset_m = Eigen::Vector3d(k[6], k[7], k[8]);
   return c;
 }
@@ -31,8 +32,8 @@ bool all_finite(const Correction& correction) {
 }
 
 CorrectionComponents CorrectionLimits::as_components() const {
-  return {ankle_dz_m, d_pitch_rad,      d_roll_rad,       ankle_dz_m,      d_pitch_rad,
-          d_roll_rad, com_offset_m.x(), com_offset_m.y(), com_offset_m.z()};
+  return {ankle_dz_m,       d_pitch_rad,      d_roll_rad,  ankle_dz_m,  d_pitch_rad, d_roll_rad, com_offset_m.x(),
+          com_offset_m.y(), com_offset_m.z(), ankle_dxy_m, ankle_dxy_m, ankle_dxy_m, ankle_dxy_m};
 }
 
 }  // namespace walk_control

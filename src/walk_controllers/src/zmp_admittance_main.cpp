@@ -1,10 +1,16 @@
 // walk_zmp_admittance: ZMP-CoM admittance (paper eqs. 13-15, Choi 2007). The measured ZMP comes from
 // both ankle F/T sensors, the measured CoM from the kinematic state estimator (encoders + IMU, anchored
 // at the support foot: where the plan put it, or where an early touchdown held it, as the commander
-// holds it); the output is a CoM offset, the integral of u = -kp e_zmp + kc e_com.
+// holds it, or where the step adjuster moved it); the output is a CoM offset, the integral of
+// u = -kp e_zmp + kc e_com, and, with step_gain > 0, the swing foot's foothold moved by the DCM error
+// (walk_control/step_adjuster.hpp; not in the paper).
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 
+#include "walk_control/dcm_observer.hpp"
+#include "walk_control/step_adjuster.hpp"
 #include "walk_control/touchdown_hold.hpp"
 #include "walk_control/zmp_com_admittance.hpp"
 #include "walk_control/zmp_estimator.hpp"
@@ -25,14 +31,21 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
     walk_control::ZmpEstimatorConfig zmp;
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
+    sole_depth_m_ = zmp.sole_depth_m;
     zmp_estimator_.emplace(zmp);
     touchdown_hold_ = walk_control::TouchdownHold({cfg.flag_or("touchdown_hold", true)});
     controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
+    step_adjuster_ =
+        walk_control::StepAdjuster(walk_controllers::params_from_config<walk_control::StepAdjusterParams>(cfg));
+    walk_controllers::declare_params(parameters, step_adjuster_);
+    dcm_observer_ = walk_control::DcmObserver(step_adjuster_.params().velocity_filter_s);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
     touchdown_hold_.reset();
+    step_adjuster_.reset();
+    dcm_observer_.reset();
     imu_.reset();
   }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
@@ -63,14 +76,17 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     out.com_offset().x(result.com_offset_xy_m.x());
     out.com_offset().y(result.com_offset_xy_m.y());
     out.com_offset().z(0.0);
+    adjust_steps(state, reference, dt_s, enabled, out);
     return walk_controllers::refusal(result.status, "ZMP-CoM admittance");
   }
   std::string sensor_faults() const override { return imu_.faults(); }
 
  private:
-  // A foot the commander holds where it touched down early is anchored there, not at its plan.
+  // A foot the step adjuster moved (last tick: the commander moves it by this layer's output) is anchored
+  // where it was moved to, and one the commander holds where it touched down early is anchored there.
   void hold_support_feet(walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,
                          const walk::msg::GaitReference& reference) {
+    for (std::size_t f = 0; f < 2; ++f) kinematic.planned_ankle_in_world[f].head<2>() += step_adjuster_.offset_m()[f];
     walk_control::PerFoot<Eigen::Vector2d> planned_xy;
     for (std::size_t f = 0; f < 2; ++f) planned_xy[f] = kinematic.planned_ankle_in_world[f].head<2>();
     const auto& offsets = touchdown_hold_.update(planned_xy, walk_controllers::planned_contact(reference),
@@ -78,6 +94,46 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     for (std::size_t f = 0; f < 2; ++f) kinematic.planned_ankle_in_world[f].head<2>() += offsets[f];
     show("held_right_x_m", offsets[0].x());
     show("held_left_x_m", offsets[1].x());
+  }
+
+  // The measured DCM against the plan's moves the swing foot's foothold (a correction of its x, y).
+  void adjust_steps(const walk_controllers::KinematicEstimate& state, const walk::msg::GaitReference& reference,
+                    double dt_s, bool enabled, walk::msg::Correction& out) {
+    const auto support = walk_controllers::support_state(reference).support;
+    const Eigen::Vector2d dcm = dcm_observer_.update(state.com_in_world.head<2>(), support,
+                                                     vec(reference.com_velocity()).head<2>(), omega(reference), dt_s);
+    walk_control::StepAdjusterInput input;
+    input.plan = walk_controllers::planned_contact(reference);
+    input.dcm_error_m = dcm - vec(reference.dcm()).head<2>();
+    input.enabled = enabled;
+    for (std::size_t f = 0; f < 2; ++f) {
+      const auto& q = reference.ankle_pose()[f].orientation();
+      input.planned_yaw_rad[f] =
+          std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+    }
+    const auto& offsets = step_adjuster_.update(input, dt_s);
+    for (std::size_t f = 0; f < 2; ++f) {
+      out.feet()[f].ankle_dx(offsets[f].x());
+      out.feet()[f].ankle_dy(offsets[f].y());
+    }
+    show("dcm_err_x_m", input.dcm_error_m.x());
+    show("dcm_err_y_m", input.dcm_error_m.y());
+    show("step_right_dx_m", offsets[0].x());
+    show("step_right_dy_m", offsets[0].y());
+    show("step_left_dx_m", offsets[1].x());
+    show("step_left_dy_m", offsets[1].y());
+  }
+
+  // sqrt(g / h), h the plan's CoM height over the supporting soles (the lower one in double support).
+  double omega(const walk::msg::GaitReference& reference) const {
+    const auto support = walk_controllers::support_state(reference).support;
+    const double right_z = reference.ankle_pose()[0].position().z();
+    const double left_z = reference.ankle_pose()[1].position().z();
+    const double ankle_z = support == walk_control::Support::kRightFoot  ? right_z
+                           : support == walk_control::Support::kLeftFoot ? left_z
+                                                                         : std::min(right_z, left_z);
+    const double height_m = std::max(reference.com().z() - (ankle_z - sole_depth_m_), 0.1);
+    return std::sqrt(walk_control::kGravityMps2 / height_m);
   }
 
   // Eq. (13)-(15): desired and measured ZMP and CoM (world xy), u and the offset.
@@ -102,6 +158,9 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   std::optional<walk_control::ZmpEstimator> zmp_estimator_;  // the robot's sole depth, set at configure
   walk_control::ZmpComAdmittance controller_;
   walk_control::TouchdownHold touchdown_hold_;  // the commander's, on the same reference and F/T
+  walk_control::StepAdjuster step_adjuster_;
+  walk_control::DcmObserver dcm_observer_;
+  double sole_depth_m_ = 0.0;
   walk_controllers::ImuScreening imu_;
 };
 

@@ -108,6 +108,8 @@ void flatten(FlatRow& row, const std::string& path, const msg::FootCorrection& m
   flatten(row, join(path, "ankle_dz"), m.ankle_dz());
   flatten(row, join(path, "ankle_dpitch"), m.ankle_dpitch());
   flatten(row, join(path, "ankle_droll"), m.ankle_droll());
+  flatten(row, join(path, "ankle_dx"), m.ankle_dx());
+  flatten(row, join(path, "ankle_dy"), m.ankle_dy());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::Correction& m) {
   flatten(row, join(path, "stamp"), m.stamp());

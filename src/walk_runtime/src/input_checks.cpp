@@ -11,6 +11,7 @@ constexpr double kBumpTravel_m = 0.02;
 // A correction beyond these is garbage, not a large correction: they are the largest sum limits the
 // commander's configuration accepts (walk_commander, sum_limits), and every layer saturates below them.
 constexpr double kMaxAnkleDz_m = 0.2;
+constexpr double kMaxAnkleDxy_m = 0.2;
 constexpr double kMaxAnkleAngle_rad = 0.6;
 constexpr double kMaxComOffset_m = 0.3;
 
@@ -71,7 +72,8 @@ std::string check_correction(const msg::Correction& c) {
   for (std::size_t f = 0; f < 2; ++f) {
     const auto& foot = c.feet()[f];
     if (!within(foot.ankle_dz(), kMaxAnkleDz_m) || !within(foot.ankle_dpitch(), kMaxAnkleAngle_rad) ||
-        !within(foot.ankle_droll(), kMaxAnkleAngle_rad)) {
+        !within(foot.ankle_droll(), kMaxAnkleAngle_rad) || !within(foot.ankle_dx(), kMaxAnkleDxy_m) ||
+        !within(foot.ankle_dy(), kMaxAnkleDxy_m)) {
       return "feet[" + std::to_string(f) + "]";
     }
   }

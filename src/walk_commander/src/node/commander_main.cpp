@@ -59,6 +59,7 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
     s.mixer.sum_limits.ankle_dz_m = limits.number("ankle_dz_m", 0.0, 0.2);
     s.mixer.sum_limits.d_pitch_rad = limits.number("d_pitch_rad", 0.0, 0.6);
     s.mixer.sum_limits.d_roll_rad = limits.number("d_roll_rad", 0.0, 0.6);
+    s.mixer.sum_limits.ankle_dxy_m = limits.number_or("ankle_dxy_m", s.mixer.sum_limits.ankle_dxy_m, 0.0, 0.2);
     const auto com = limits.numbers("com_offset_m", 3, 0.0, 0.3);
     s.mixer.sum_limits.com_offset_m = {com[0], com[1], com[2]};
     limits.finish();

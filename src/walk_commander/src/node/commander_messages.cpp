@@ -22,7 +22,7 @@ walk_control::Correction to_correction(const walk::msg::Correction& correction) 
   walk_control::Correction out;
   for (std::size_t foot = 0; foot < 2; ++foot) {
     const auto& f = correction.feet()[foot];
-    out.foot[foot] = {f.ankle_dz(), f.ankle_dpitch(), f.ankle_droll()};
+    out.foot[foot] = {f.ankle_dz(), f.ankle_dpitch(), f.ankle_droll(), f.ankle_dx(), f.ankle_dy()};
   }
   const auto& c = correction.com_offset();
   out.com_offset_m = {c.x(), c.y(), c.z()};
@@ -36,6 +36,8 @@ void to_message(const walk_control::Correction& correction, walk::msg::Correctio
     out.feet()[foot].ankle_dz(f.ankle_dz_m);
     out.feet()[foot].ankle_dpitch(f.d_pitch_rad);
     out.feet()[foot].ankle_droll(f.d_roll_rad);
+    out.feet()[foot].ankle_dx(f.ankle_dx_m);
+    out.feet()[foot].ankle_dy(f.ankle_dy_m);
   }
   out.com_offset().x(correction.com_offset_m.x());
   out.com_offset().y(correction.com_offset_m.y());

@@ -33,6 +33,8 @@ struct FootCorrection {
   double ankle_dz_m = 0.0;   ///< added to the planned ankle height (world z)
   double d_pitch_rad = 0.0;  ///< added to the planned ankle pitch
   double d_roll_rad = 0.0;   ///< added to the planned ankle roll
+  double ankle_dx_m = 0.0;   ///< added to the planned ankle position (world x): a foothold moved
+  double ankle_dy_m = 0.0;   ///< added to the planned ankle position (world y)
 };
 
 struct Correction {
@@ -41,9 +43,9 @@ struct Correction {
   SourceName source;
 };
 
-/// The nine numbers of a Correction, flat, for component-wise arithmetic
-/// (right dz, pitch, roll, left dz, pitch, roll, CoM x, y, z).
-inline constexpr std::size_t kCorrectionComponents = 9;
+/// The thirteen numbers of a Correction, flat, for component-wise arithmetic
+/// (right dz, pitch, roll, left dz, pitch, roll, CoM x, y, z, right dx, dy, left dx, dy).
+inline constexpr std::size_t kCorrectionComponents = 13;
 using CorrectionComponents = std::array<double, kCorrectionComponents>;
 
 CorrectionComponents to_components(const Correction& correction);
@@ -57,6 +59,7 @@ struct CorrectionLimits {
   double d_pitch_rad = 0.3;
   double d_roll_rad = 0.3;
   Eigen::Vector3d com_offset_m{0.1, 0.06, 0.05};
+  double ankle_dxy_m = 0.1;  ///< per axis
 
   CorrectionComponents as_components() const;
 };

@@ -12,16 +12,22 @@ std::string doc_cell(const char* text);  // a '|' in the text would end the cell
 std::string doc_table_head(const char* process, const char* config_file, bool settable_over_dds);
 }  // namespace detail
 
-/// One process's table: its rows, where its config lives and whether `walkctl set` reaches it.
-template <typename Params>
-std::string parameter_table_markdown(const char* process, const char* config_file, bool settable_over_dds = true) {
-  std::string out = detail::doc_table_head(process, config_file, settable_over_dds);
+/// The rows alone, for a second law of the same process (its table continues the process's).
+template <class Params>
+std::string parameter_rows_markdown() {
+  std::string out;
   for (const auto& spec : Params::describe()) {
     out += std::string("| `") + spec.name + "` | " + spec.unit + " | " + detail::doc_number(spec.default_value()) +
            " | [" + detail::doc_number(spec.min) + ", " + detail::doc_number(spec.max) + "] | " +
            (spec.live_tunable ? "yes" : "no") + " | " + detail::doc_cell(spec.description) + " |\n";
   }
   return out + "\n";
+}
+
+/// One process's table: its rows, where its config lives and whether `walkctl set` reaches it.
+template <typename Params>
+std::string parameter_table_markdown(const char* process, const char* config_file, bool settable_over_dds = true) {
+  return detail::doc_table_head(process, config_file, settable_over_dds) + parameter_rows_markdown<Params>();
 }
 
 /// The four feedback layers' tables.

@@ -1,0 +1,83 @@
+#include "walk_control/step_adjuster.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+namespace walk_control {
+namespace {
+
+double smoothstep(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * (3.0 - 2.0 * s);
+}
+
+double beyond(double value, double deadband) { return std::copysign(std::max(std::abs(value) - deadband, 0.0), value); }
+
+}  // namespace
+
+const ParamTable<StepAdjusterParams>& StepAdjusterParams::describe() {
+  using P = StepAdjusterParams;
+  static const ParamTable<P> table{
+      {"step_gain", "1", &P::gain, 0.0, 5.0, true,
+       "step adjuster: the swing foothold moves by this x the DCM error beyond the deadband (0: off)"},
+      {"step_deadband", "m", &P::deadband_m, 0.0, 0.1, true,
+       "step adjuster: DCM errors below this (per axis of the foot frame) move nothing"},
+      {"step_max_forward", "m", &P::max_forward_m, 0.0, 0.15, true, "step adjuster: at most this far forward"},
+      {"step_max_backward", "m", &P::max_backward_m, 0.0, 0.15, true, "step adjuster: at most this far backward"},
+      {"step_max_outward", "m", &P::max_outward_m, 0.0, 0.1, true,
+       "step adjuster: at most this far away from the stance foot"},
+      {"step_max_inward", "m", &P::max_inward_m, 0.0, 0.04, true,
+       "step adjuster: at most this far toward the stance foot (the soles are 4.5 cm apart)"},
+      {"step_ramp_fraction", "1", &P::ramp_fraction, 0.05, 1.0, true,
+       "step adjuster: the swing foot leaves its lift-off offset over this much of the swing"},
+      {"step_decay_time", "s", &P::decay_time_s, 0.01, 5.0, true,
+       "step adjuster: disabled, the offsets fade with this time constant"},
+      {"step_velocity_filter", "s", &P::velocity_filter_s, 0.0, 0.5, false,
+       "step adjuster: low-pass time constant of the measured CoM velocity"},
+  };
+  return table;
+}
+
+StepAdjuster::StepAdjuster(const StepAdjusterParams& params) : ParameterisedLaw(params, "step adjuster") {}
+
+Eigen::Vector2d StepAdjuster::wanted(std::size_t swing, double yaw_rad, const Eigen::Vector2d& dcm_error_m) const {
+  if (!dcm_error_m.allFinite()) return at_lift_off_m_[swing];
+  const Eigen::Rotation2Dd heading(yaw_rad);
+  const Eigen::Vector2d error_in_foot = heading.inverse() * dcm_error_m;
+  // y of the foot frame points left: outward is -y for the right foot, +y for the left.
+  const bool right = swing == index(Foot::kRight);
+  const double min_y = right ? -params_.max_outward_m : -params_.max_inward_m;
+  const double max_y = right ? params_.max_inward_m : params_.max_outward_m;
+  const Eigen::Vector2d offset_in_foot(
+      std::clamp(params_.gain * beyond(error_in_foot.x(), params_.deadband_m), -params_.max_backward_m,
+                 params_.max_forward_m),
+      std::clamp(params_.gain * beyond(error_in_foot.y(), params_.deadband_m), min_y, max_y));
+  return heading * offset_in_foot;
+}
+
+const PerFoot<Eigen::Vector2d>& StepAdjuster::update(const StepAdjusterInput& input, double dt_s) {
+  const auto& plan = input.plan;
+  if (!input.enabled) {
+    const double keep = std::exp(-std::max(dt_s, 0.0) / params_.decay_time_s);
+    for (auto& offset : offset_m_) offset *= keep;
+  } else if (plan.in_air[0] != plan.in_air[1]) {
+    const std::size_t swing = plan.in_air[0] ? 0 : 1;
+    if (!was_in_air_[swing]) at_lift_off_m_[swing] = offset_m_[swing];
+    const double weight = smoothstep(plan.swing_progress / params_.ramp_fraction);
+    offset_m_[swing] =
+        at_lift_off_m_[swing] +
+        weight * (wanted(swing, input.planned_yaw_rad[swing], input.dcm_error_m) - at_lift_off_m_[swing]);
+  }
+  was_in_air_ = plan.in_air;
+  return offset_m_;
+}
+
+void StepAdjuster::reset() {
+  offset_m_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  at_lift_off_m_ = offset_m_;
+  was_in_air_ = {};
+}
+
+}  // namespace walk_control
