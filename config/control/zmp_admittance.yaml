@@ -13,9 +13,11 @@ offset_y_max: 0.05       # m
 touchdown_hold: true     # anchor the kinematic estimator at a foot held where it touched down early, as the
                          # commander holds it (walk_control/touchdown_hold.hpp); must agree with commander.yaml
 # Step adjuster (not in the paper; walk_control/step_adjuster.hpp, docs/decisions.md "Step adjustment"): the
-# swing foot's foothold moves by step_gain x the measured DCM error beyond step_deadband. Off by default:
-# the kinematic DCM estimate is too noisy for it (+-4 cm within 0.1 s on flat ground), and at gain 1 it did
-# not cross more courses (deadband 3 cm: 0 of 30; 5 cm: 4 of 30, against 5 without).
+# swing foot's foothold moves by step_gain x the observed DCM error beyond step_deadband. Off by default: over
+# 120 lockstep course runs it crossed 24, the default 25 (the DCM estimate is smooth but biased by 2 cm).
+# joint_stiffness_nm_per_rad: [12 values, joint order of config/sim/sim.yaml] adds the loaded legs' deflection
+# to the encoders in this layer's estimator (absent: rigid; measured with the simulator's values: 2 of 30
+# courses crossed against 5, docs/decisions.md).
 step_gain: 0.0           # live: walkctl set zmp_admittance step_gain 1
 step_deadband: 0.03      # m
 step_max_forward: 0.05   # m
@@ -24,4 +26,4 @@ step_max_outward: 0.04   # m
 step_max_inward: 0.015   # m
 step_ramp_fraction: 0.5
 step_decay_time: 0.3     # s
-step_velocity_filter: 0.08  # s
+step_observer_rate: 10.0    # 1/s

@@ -1,21 +1,24 @@
 #include "walk_control/dcm_observer.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace walk_control {
 
-Eigen::Vector2d DcmObserver::update(const Eigen::Vector2d& com_m, Support support,
-                                    const Eigen::Vector2d& planned_velocity_mps, double omega_per_s, double dt_s) {
-  if (!last_ || last_->support != support || !(dt_s > 0.0)) {
-    velocity_mps_ = planned_velocity_mps;
-  } else {
-    const Eigen::Vector2d raw = (com_m - last_->com_m) / dt_s;
-    const double alpha = std::clamp(dt_s / (velocity_filter_s_ + dt_s), 0.0, 1.0);
-    velocity_mps_ += alpha * (raw - velocity_mps_);
+Eigen::Vector2d DcmObserver::update(const DcmObserverInput& input, double dt_s) {
+  const double omega2 = input.omega_per_s * input.omega_per_s;
+  if (!support_) {
+    com_m_ = input.com_m;
+    velocity_mps_ = input.planned_velocity_mps;
+  } else if (*support_ != input.support) {
+    com_m_ = input.com_m;  // the anchor moved: a new frame for the position, the same body velocity
+  } else if (dt_s > 0.0 && input.com_m.allFinite() && input.zmp_m.allFinite()) {
+    const Eigen::Vector2d acceleration = omega2 * (com_m_ - input.zmp_m);
+    com_m_ += velocity_mps_ * dt_s + 0.5 * acceleration * dt_s * dt_s;
+    velocity_mps_ += acceleration * dt_s;
+    const Eigen::Vector2d innovation = input.com_m - com_m_;
+    com_m_ += 2.0 * rate_per_s_ * dt_s * innovation;
+    velocity_mps_ += (rate_per_s_ * rate_per_s_ + omega2) * dt_s * innovation;
   }
-  last_ = Sample{com_m, support};
-  return com_m + velocity_mps_ / omega_per_s;
+  support_ = input.support;
+  return com_m_ + velocity_mps_ / input.omega_per_s;
 }
 
 }  // namespace walk_control

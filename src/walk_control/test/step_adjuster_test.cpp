@@ -18,7 +18,7 @@ StepAdjusterParams on() {
   return params;
 }
 
-StepAdjusterInput right_swing(double progress, Eigen::Vector2d error, double yaw_rad = 0.0) {
+StepAdjusterInput right_swing(double progress, const Eigen::Vector2d& error, double yaw_rad = 0.0) {
   StepAdjusterInput input;
   input.plan.in_air = {true, false};
   input.plan.swing_progress = progress;

@@ -73,6 +73,11 @@ KinematicInput kinematic_input(const walk::msg::SensorState& sensor) {
   KinematicInput kin;
   for (int j = 0; j < 12; ++j) kin.q_rad(j) = sensor.joint_position()[static_cast<std::size_t>(j)];
   kin.pelvis_orientation_in_world = imu_orientation(sensor);
+  for (std::size_t f = 0; f < 2; ++f) {
+    const auto& w = sensor.feet()[f].ankle_wrench();
+    kin.ankle_force_n[f] = {w.force().x(), w.force().y(), w.force().z()};
+    kin.ankle_moment_nm[f] = {w.torque().x(), w.torque().y(), w.torque().z()};
+  }
   return kin;
 }
 

@@ -28,7 +28,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
-    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
+    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_, joint_stiffness(cfg));
     walk_control::ZmpEstimatorConfig zmp;
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     sole_depth_m_ = zmp.sole_depth_m;
@@ -39,7 +39,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     step_adjuster_ =
         walk_control::StepAdjuster(walk_controllers::params_from_config<walk_control::StepAdjusterParams>(cfg));
     walk_controllers::declare_params(parameters, step_adjuster_);
-    dcm_observer_ = walk_control::DcmObserver(step_adjuster_.params().velocity_filter_s);
+    dcm_observer_ = walk_control::DcmObserver(step_adjuster_.params().observer_rate_per_s);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
@@ -76,12 +76,21 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     out.com_offset().x(result.com_offset_xy_m.x());
     out.com_offset().y(result.com_offset_xy_m.y());
     out.com_offset().z(0.0);
-    adjust_steps(state, reference, dt_s, enabled, out);
+    adjust_steps(state, zmp, reference, dt_s, enabled, out);
     return walk_controllers::refusal(result.status, "ZMP-CoM admittance");
   }
   std::string sensor_faults() const override { return imu_.faults(); }
 
  private:
+  // The legs' identified stiffness for the estimator's deflection (absent: rigid, none added).
+  static walk_kinematics::JointVector joint_stiffness(const walk::config::ConfigReader& cfg) {
+    walk_kinematics::JointVector k = walk_kinematics::JointVector::Zero();
+    if (!cfg.has("joint_stiffness_nm_per_rad")) return k;
+    const auto values = cfg.numbers("joint_stiffness_nm_per_rad", walk_kinematics::kJointCount, 0.0, 1e7);
+    for (int j = 0; j < walk_kinematics::kJointCount; ++j) k(j) = values[static_cast<std::size_t>(j)];
+    return k;
+  }
+
   // A foot the step adjuster moved (last tick: the commander moves it by this layer's output) is anchored
   // where it was moved to, and one the commander holds where it touched down early is anchored there.
   void hold_support_feet(walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,
@@ -97,11 +106,16 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   }
 
   // The measured DCM against the plan's moves the swing foot's foothold (a correction of its x, y).
-  void adjust_steps(const walk_controllers::KinematicEstimate& state, const walk::msg::GaitReference& reference,
-                    double dt_s, bool enabled, walk::msg::Correction& out) {
-    const auto support = walk_controllers::support_state(reference).support;
-    const Eigen::Vector2d dcm = dcm_observer_.update(state.com_in_world.head<2>(), support,
-                                                     vec(reference.com_velocity()).head<2>(), omega(reference), dt_s);
+  void adjust_steps(const walk_controllers::KinematicEstimate& state, const walk_control::ZmpEstimate& zmp,
+                    const walk::msg::GaitReference& reference, double dt_s, bool enabled, walk::msg::Correction& out) {
+    walk_control::DcmObserverInput observed;
+    observed.com_m = state.com_in_world.head<2>();
+    observed.support = walk_controllers::support_state(reference).support;
+    observed.zmp_m =
+        zmp.valid ? Eigen::Vector2d(zmp.zmp_in_world.head<2>()) : Eigen::Vector2d(vec(reference.zmp()).head<2>());
+    observed.planned_velocity_mps = vec(reference.com_velocity()).head<2>();
+    observed.omega_per_s = omega(reference);
+    const Eigen::Vector2d dcm = dcm_observer_.update(observed, dt_s);
     walk_control::StepAdjusterInput input;
     input.plan = walk_controllers::planned_contact(reference);
     input.dcm_error_m = dcm - vec(reference.dcm()).head<2>();

@@ -56,3 +56,36 @@ TEST(KinematicStateEstimator, AnchorsOnTheSupportFootWhenTheOtherIsOff) {
   EXPECT_LT((out.ankle_in_world[0].translation() - in.planned_ankle_in_world[0]).norm(), 1e-9);
   EXPECT_LT((out.ankle_in_world[1].translation() - Eigen::Vector3d(0.0, 0.0975, 0.055)).norm(), 1e-6);
 }
+
+// A loaded leg's joints deflect by J^T w / k. Checked for the right hip roll against the torque of the
+// ankle's load about the joint's own axis, tau = a . ((p_ankle - p_joint) x F), from the forward kinematics;
+// a rigid joint (k = 0) and the unloaded leg get nothing.
+TEST(KinematicStateEstimator, AddsTheLoadedLegsDeflectionToTheEncoders) {
+  const auto truth = stance(Eigen::Matrix3d::Identity(), 0.1);
+  ASSERT_EQ(truth.status, walk_kinematics::PlacementStatus::kOk);
+  walk_kinematics::JointVector stiffness = walk_kinematics::JointVector::Zero();
+  stiffness(1) = 1500.0;  // r_hip_roll
+  stiffness(7) = 1500.0;  // l_hip_roll
+  KinematicStateEstimator estimator(model(), stiffness);
+  KinematicInput in;
+  in.q_rad = truth.q;
+  in.support = walk_control::Support::kRightFoot;
+  in.planned_ankle_in_world = {Eigen::Vector3d(0.0, -0.0975, 0.055), Eigen::Vector3d(0.1, 0.0975, 0.055)};
+  in.ankle_force_n[0] = {5.0, -20.0, 430.0};  // ankle axes, the ground's push
+  in.ankle_moment_nm[0] = {1.0, -2.0, 0.0};
+  estimator.estimate(in);
+
+  walk_kinematics::ForwardKinematics fk(model());
+  fk.update(Eigen::Isometry3d::Identity(), truth.q);  // the pelvis frame as world
+  const int foot = model().foot_frame(walk_kinematics::Foot::kRight);
+  const Eigen::Isometry3d& hip = fk.world_pose(model().joint_child_frame(1));
+  const Eigen::Vector3d axis = hip.linear() * model().frame(model().joint_child_frame(1)).axis_in_joint;
+  const Eigen::Matrix3d ankle_rotation = fk.world_pose(foot).linear();
+  const Eigen::Vector3d force = ankle_rotation * in.ankle_force_n[0];
+  const Eigen::Vector3d moment = ankle_rotation * in.ankle_moment_nm[0];
+  const Eigen::Vector3d lever = fk.world_pose(foot).translation() - hip.translation();
+  const double tau = axis.dot(moment + lever.cross(force));
+  EXPECT_GT(std::abs(tau), 1.0);
+  EXPECT_NEAR(estimator.deflection_rad()(1), tau / 1500.0, 1e-9);
+  for (int j : {0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}) EXPECT_EQ(estimator.deflection_rad()(j), 0.0) << j;
+}

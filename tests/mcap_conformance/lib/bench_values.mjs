@@ -42,7 +42,7 @@ export function benchExpected(topic, m) {
     };
     case "walk/control/correction": {
       const source = Number(m.source.replace("bench_ctrl", ""));
-      const foot = (dz) => ({ ankle_dz: dz, ankle_dpitch: 0, ankle_droll: 0 });
+      const foot = (dz) => ({ ankle_dz: dz, ankle_dpitch: 0, ankle_droll: 0, ankle_dx: 0, ankle_dy: 0 });
       return {
         stamp: stamp(m.stamp.tick), source: `bench_ctrl${source}`,
         feet: [foot(1e-6 * Number(m.stamp.tick)), foot(0)], com_offset: vector(source),

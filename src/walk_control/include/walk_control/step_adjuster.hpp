@@ -22,11 +22,11 @@ struct StepAdjusterParams {
   double deadband_m = 0.03;     ///< per axis of the foot's frame: smaller errors move nothing
   double max_forward_m = 0.05;  ///< offset bounds in the swing foot's heading frame
   double max_backward_m = 0.05;
-  double max_outward_m = 0.04;      ///< away from the stance foot
-  double max_inward_m = 0.015;      ///< toward the stance foot (the soles are 4.5 cm apart)
-  double ramp_fraction = 0.5;       ///< of the swing, over which the foot leaves its lift-off offset
-  double decay_time_s = 0.3;        ///< disabled: the offsets fade with this time constant
-  double velocity_filter_s = 0.08;  ///< the measured DCM's CoM velocity low-pass (walk_control::DcmObserver)
+  double max_outward_m = 0.04;        ///< away from the stance foot
+  double max_inward_m = 0.015;        ///< toward the stance foot (the soles are 4.5 cm apart)
+  double ramp_fraction = 0.5;         ///< of the swing, over which the foot leaves its lift-off offset
+  double decay_time_s = 0.3;          ///< disabled: the offsets fade with this time constant
+  double observer_rate_per_s = 10.0;  ///< the DCM observer's error poles (walk_control::DcmObserver)
 
   static const ParamTable<StepAdjusterParams>& describe();
   ErrorMessage validate() const { return validate_in(*this, describe()); }
