@@ -16,6 +16,13 @@ touchdown_hold: true          # a swing foot whose F/T carries 80 N before its p
 heading_keeper: true          # a stance foot that spins turns the swing foot's target back by the spin, so it
                               # lands on the plan's foothold and heading (walk_commander/heading_keeper.hpp;
                               # docs/decisions.md, "The hold and the heading keeper"); false: the plan as is
+# deflection_stiffness_nm_per_rad: [0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0]
+#                             # (absent: off) the legs' identified joint stiffness, joint order of
+#                             # config/sim/sim.yaml: the stance leg's deflection J^T w / k (its ankle F/T) is
+#                             # added to the drives' targets so the links end where the IK put them. Give the
+#                             # ZMP layer the same as joint_stiffness_nm_per_rad. Off: it removes the early
+#                             # touchdowns the paper's bump layer answers (docs/decisions.md, "Deflection
+#                             # compensation"); tests/system/deflection_compensation_test.sh
 correction_deadline_s: 0.5    # wait for the live controllers' corrections this long after sensor tick k
                               # (lockstep: generous, only a dead controller is dropped; real time: ~0.003)
 first_command_deadline_s: 10  # the first command waits for every running controller (lockstep roll

@@ -8,6 +8,9 @@
 // reference_deadline_s): a safe stop (walk_commander/safe_stop.hpp) lowers the foot in the air and
 // holds the robot in double support, latched until the commander is re-enabled. A commander that starts
 // while the plan is already walking (restarted after a crash) does the same from the measured posture.
+// With deflection_stiffness_nm_per_rad (an option) the stance leg's drives are sent past the IK's angles by
+// the deflection its load causes, so the links end where the IK put them.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -41,6 +44,8 @@ struct CommanderSettings {
   walk_commander::SafeStopConfig safe_stop;
   walk_control::TouchdownHoldConfig touchdown_hold;
   walk_commander::HeadingKeeperConfig heading_keeper;
+  /// The legs' identified joint stiffness for the deflection compensation; all 0 (absent): off.
+  walk_kinematics::JointVector deflection_stiffness_nm_per_rad = walk_kinematics::JointVector::Zero();
 };
 
 CommanderSettings load_settings(const config::ConfigReader& cfg) {
@@ -54,6 +59,11 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.heading_keeper = s.params.heading_keeper(s.heading_keeper);
   s.safe_stop = s.params.safe_stop();
   s.mixer = s.params.mixer(s.mixer);
+  if (cfg.has("deflection_stiffness_nm_per_rad")) {
+    const auto k = cfg.numbers("deflection_stiffness_nm_per_rad", walk_kinematics::kJointCount, 0.0, 1e7);
+    for (int j = 0; j < walk_kinematics::kJointCount; ++j)
+      s.deflection_stiffness_nm_per_rad(j) = k[static_cast<std::size_t>(j)];
+  }
   if (cfg.has_section("sum_limits")) {
     const auto limits = cfg.section("sum_limits");
     s.mixer.sum_limits.ankle_dz_m = limits.number("ankle_dz_m", 0.0, 0.2);
@@ -77,6 +87,7 @@ class CommanderLoop {
         touchdown_hold_(settings.touchdown_hold),
         heading_keeper_(settings.heading_keeper),
         estimator_(model),
+        deflection_(model, settings.deflection_stiffness_nm_per_rad),
         safe_stop_(settings.safe_stop),
         collector_(settings.mixer),
         writer_(node.dds(), topics::kJointCommand),
@@ -214,11 +225,40 @@ class CommanderLoop {
       if (out.status == walk_commander::CommandStatus::kNotReset) return;
       last_target_ = target;
       if (out.status != walk_commander::CommandStatus::kOk) report_fault(sensor, out);
-      for (std::size_t j = 0; j < 12; ++j) command.position()[j] = out.q_rad[j];
+      const walk_control::JointVector q = compensated(out.q_rad, sensor, reference);
+      for (std::size_t j = 0; j < 12; ++j) command.position()[j] = q[j];
     } else if (!has_last_) {
       return;  // inactive from the start: nothing to hold yet
     }
     publish(sensor, command);
+  }
+
+  // Deflection compensation (off unless deflection_stiffness_nm_per_rad is set): each loaded leg's joints
+  // deflect by J^T w / k out of the encoders' view (the stance hip's roll by 1.5-2 deg, which rolls the
+  // pelvis and carries the swing foot 2 cm inward); the drives are sent that much further, within the
+  // URDF ranges, so the links end where the IK put them.
+  walk_control::JointVector compensated(const walk_control::JointVector& q_rad, const msg::SensorState& sensor,
+                                        const msg::GaitReference& reference) {
+    if ((settings_.deflection_stiffness_nm_per_rad.array() <= 0.0).all()) return q_rad;
+    // Only the stance leg of single support: with both feet down the F/T also reads the forces the legs
+    // push each other with, which the compensation itself changes (it diverged at start-up).
+    auto input = walk_controllers::kinematic_input(sensor, reference);
+    const auto support = walk_controllers::support_state(reference).support;
+    for (std::size_t f = 0; f < 2; ++f) {
+      const bool stance = (support == walk_control::Support::kRightFoot && f == 0) ||
+                          (support == walk_control::Support::kLeftFoot && f == 1);
+      if (!stance) input.ankle_force_n[f].setZero();
+    }
+    deflection_.estimate(input);
+    const double alpha = 0.005 / (0.05 + 0.005);  // 50 ms low-pass at 200 Hz: no step at a support change
+    compensation_rad_ += alpha * (deflection_.deflection_rad() - compensation_rad_);
+    walk_control::JointVector q = q_rad;
+    for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
+      const auto& limits = model_.joint_limits(j);
+      const auto i = static_cast<std::size_t>(j);
+      q[i] = std::clamp(q_rad[i] - compensation_rad_(j), limits.lower_rad, limits.upper_rad);
+    }
+    return q;
   }
 
   // Only while walking on a plan: before the first command the driver holds the robot anyway.
@@ -322,7 +362,9 @@ class CommanderLoop {
   walk_commander::JointCommander commander_;
   walk_control::TouchdownHold touchdown_hold_;  // early touchdowns: the same in the ZMP layer's estimator
   walk_commander::HeadingKeeper heading_keeper_;
-  walk_controllers::KinematicStateEstimator estimator_;  // the feet's measured headings
+  walk_controllers::KinematicStateEstimator estimator_;   // the feet's measured headings
+  walk_controllers::KinematicStateEstimator deflection_;  // the loaded legs' deflection
+  walk_kinematics::JointVector compensation_rad_ = walk_kinematics::JointVector::Zero();
   walk_commander::SafeStop safe_stop_;
   walk_commander::GaitTarget last_target_;  // the last corrected target placed: where a safe stop starts
   std::string planner_name_;
