@@ -14,8 +14,8 @@ Eigen::Vector2d DcmObserver::update(const DcmObserverInput& input, double dt_s) 
     com_m_ += velocity_mps_ * dt_s + 0.5 * acceleration * dt_s * dt_s;
     velocity_mps_ += acceleration * dt_s;
     const Eigen::Vector2d innovation = input.com_m - com_m_;
-    com_m_ += 2.0 * rate_per_s_ * dt_s * innovation;
-    velocity_mps_ += (rate_per_s_ * rate_per_s_ + omega2) * dt_s * innovation;
+    com_m_ += 2.0 * input.observer_rate_per_s * dt_s * innovation;
+    velocity_mps_ += (input.observer_rate_per_s * input.observer_rate_per_s + omega2) * dt_s * innovation;
   }
   support_ = input.support;
   return com_m_ + velocity_mps_ / input.omega_per_s;

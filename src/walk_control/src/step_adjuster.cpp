@@ -34,7 +34,7 @@ const ParamTable<StepAdjusterParams>& StepAdjusterParams::describe() {
        "step adjuster: the swing foot leaves its lift-off offset over this much of the swing"},
       {"step_decay_time", "s", &P::decay_time_s, 0.01, 5.0, true,
        "step adjuster: disabled, the offsets fade with this time constant"},
-      {"step_observer_rate", "1/s", &P::observer_rate_per_s, 1.0, 100.0, false,
+      {"step_observer_rate", "1/s", &P::observer_rate_per_s, 1.0, 100.0, true,
        "step adjuster: the DCM observer corrects toward the kinematic CoM at this rate"},
   };
   return table;

@@ -31,7 +31,7 @@ TEST(DcmObserver, TheFirstSampleTakesThePlansVelocity) {
 // with 5 mm of noise per sample the observed DCM stays within 1 cm of the true one (a finite difference
 // over one tick would err by 0.005 * sqrt(2) / (0.005 * 3.8) = 37 cm).
 TEST(DcmObserver, ItFollowsALipmThroughNoisyKinematics) {
-  DcmObserver observer(10.0);
+  DcmObserver observer;
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.005);
   const double c0 = 0.01, v0 = -0.02;

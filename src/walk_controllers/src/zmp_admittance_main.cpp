@@ -39,7 +39,6 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     step_adjuster_ =
         walk_control::StepAdjuster(walk_controllers::params_from_config<walk_control::StepAdjusterParams>(cfg));
     walk_controllers::declare_params(parameters, step_adjuster_);
-    dcm_observer_ = walk_control::DcmObserver(step_adjuster_.params().observer_rate_per_s);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
@@ -115,6 +114,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
         zmp.valid ? Eigen::Vector2d(zmp.zmp_in_world.head<2>()) : Eigen::Vector2d(vec(reference.zmp()).head<2>());
     observed.planned_velocity_mps = vec(reference.com_velocity()).head<2>();
     observed.omega_per_s = omega(reference);
+    observed.observer_rate_per_s = step_adjuster_.params().observer_rate_per_s;
     const Eigen::Vector2d dcm = dcm_observer_.update(observed, dt_s);
     walk_control::StepAdjusterInput input;
     input.plan = walk_controllers::planned_contact(reference);

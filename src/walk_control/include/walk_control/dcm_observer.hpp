@@ -25,12 +25,11 @@ struct DcmObserverInput {
   Eigen::Vector2d zmp_m{Eigen::Vector2d::Zero()};                 ///< measured (or planned) ZMP (world xy)
   Eigen::Vector2d planned_velocity_mps{Eigen::Vector2d::Zero()};  ///< the first sample's velocity
   double omega_per_s = 3.8;                                       ///< sqrt(g / CoM height)
+  double observer_rate_per_s = 10.0;                              ///< the error poles, at -this
 };
 
 class DcmObserver {
  public:
-  explicit DcmObserver(double observer_rate_per_s = 10.0) : rate_per_s_(observer_rate_per_s) {}
-
   /// One tick: the observed DCM (world xy) [m].
   Eigen::Vector2d update(const DcmObserverInput& input, double dt_s);
   void reset() { support_.reset(); }
@@ -39,7 +38,6 @@ class DcmObserver {
   Eigen::Vector2d com_velocity_mps() const { return velocity_mps_; }
 
  private:
-  double rate_per_s_;
   std::optional<Support> support_;
   Eigen::Vector2d com_m_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity_mps_ = Eigen::Vector2d::Zero();
