@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "walk_control/smoothstep.hpp"
+
 namespace walk_commander {
 namespace {
 
 double wrapped(double angle_rad) { return std::atan2(std::sin(angle_rad), std::cos(angle_rad)); }
-
-double smoothstep(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * (3.0 - 2.0 * s);
-}
 
 }  // namespace
 
@@ -67,8 +64,9 @@ GaitTarget HeadingKeeper::apply(const GaitTarget& target, const walk_control::Pl
     // planned foothold (world) mapped by it lands there in the world.
     const Planar wanted = mapping(target.ankle[stance].position_in_world.head<2>(),
                                   stance_target.position_in_world.head<2>(), -spin_rad_);
-    feet_[swing] = blend(at_lift_off_[swing], wanted, smoothstep(plan.swing_progress / config_.ramp_fraction),
-                         target.ankle[swing].position_in_world.head<2>());
+    feet_[swing] =
+        blend(at_lift_off_[swing], wanted, walk_control::smoothstep(plan.swing_progress / config_.ramp_fraction),
+              target.ankle[swing].position_in_world.head<2>());
   }
   for (std::size_t f = 0; f < 2; ++f) was_in_air_[f] = plan.in_air[f];
   GaitTarget out = target;

@@ -5,13 +5,10 @@
 
 #include <Eigen/Geometry>
 
+#include "walk_control/smoothstep.hpp"
+
 namespace walk_control {
 namespace {
-
-double smoothstep(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * (3.0 - 2.0 * s);
-}
 
 double beyond(double value, double deadband) { return std::copysign(std::max(std::abs(value) - deadband, 0.0), value); }
 

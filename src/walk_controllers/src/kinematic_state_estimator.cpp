@@ -6,9 +6,9 @@ KinematicStateEstimator::KinematicStateEstimator(const walk_kinematics::RobotMod
                                                  const walk_kinematics::JointVector& joint_stiffness_nm_per_rad)
     : model_(model), fk_(model), stiffness_(joint_stiffness_nm_per_rad) {}
 
-walk_kinematics::JointVector KinematicStateEstimator::deflected(const KinematicInput& input) {
-  deflection_rad_.setZero();
-  if ((stiffness_.array() <= 0.0).all()) return input.q_rad;
+walk_kinematics::JointVector KinematicStateEstimator::deflection(const KinematicInput& input) const {
+  walk_kinematics::JointVector deflection_rad = walk_kinematics::JointVector::Zero();
+  if ((stiffness_.array() <= 0.0).all()) return deflection_rad;
   for (const auto leg : {walk_kinematics::Foot::kRight, walk_kinematics::Foot::kLeft}) {
     const std::size_t f = walk_kinematics::index(leg);
     if (!(input.ankle_force_n[f].z() > kLoadedAbove_n)) continue;  // also skips a NaN reading
@@ -22,15 +22,16 @@ walk_kinematics::JointVector KinematicStateEstimator::deflected(const KinematicI
         walk_kinematics::ankle_jacobian_in_pelvis(model_.leg_chain(leg), q).transpose() * wrench_in_pelvis;
     for (int j = 0; j < walk_kinematics::kLegJointCount; ++j) {
       const double k = stiffness_(first + j);
-      if (k > 0.0) deflection_rad_(first + j) = tau(j) / k;
+      if (k > 0.0) deflection_rad(first + j) = tau(j) / k;
     }
   }
-  return input.q_rad + deflection_rad_;
+  return deflection_rad;
 }
 
 KinematicEstimate KinematicStateEstimator::estimate(const KinematicInput& input_as_measured) {
   KinematicInput input = input_as_measured;
-  input.q_rad = deflected(input_as_measured);
+  deflection_rad_ = deflection(input_as_measured);
+  input.q_rad += deflection_rad_;
   // Pass 1: orientation only, pelvis at the origin, to find where the anchor feet are relative to it.
   Eigen::Isometry3d world_T_pelvis = Eigen::Isometry3d::Identity();
   world_T_pelvis.linear() = input.pelvis_orientation_in_world.normalized().toRotationMatrix();

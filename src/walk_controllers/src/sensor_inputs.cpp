@@ -60,6 +60,14 @@ std::string refusal(walk_control::UpdateStatus status, const char* layer) {
          (status == walk_control::UpdateStatus::kRejectedTimeStep ? ": bad time step" : ": bad input");
 }
 
+walk_kinematics::JointVector joint_stiffness_from(const walk::config::ConfigReader& cfg, const std::string& key) {
+  walk_kinematics::JointVector k = walk_kinematics::JointVector::Zero();
+  if (!cfg.has(key)) return k;
+  const auto values = cfg.numbers(key, walk_kinematics::kJointCount, 0.0, 1e7);
+  for (int j = 0; j < walk_kinematics::kJointCount; ++j) k(j) = values[static_cast<std::size_t>(j)];
+  return k;
+}
+
 walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg) {
   return walk_kinematics::RobotModel::load_urdf_file(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
 }

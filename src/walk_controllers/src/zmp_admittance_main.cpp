@@ -28,7 +28,8 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
-    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_, joint_stiffness(cfg));
+    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(
+        *model_, walk_controllers::joint_stiffness_from(cfg, "joint_stiffness_nm_per_rad"));
     walk_control::ZmpEstimatorConfig zmp;
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     sole_depth_m_ = zmp.sole_depth_m;
@@ -81,15 +82,6 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   std::string sensor_faults() const override { return imu_.faults(); }
 
  private:
-  // The legs' identified stiffness for the estimator's deflection (absent: rigid, none added).
-  static walk_kinematics::JointVector joint_stiffness(const walk::config::ConfigReader& cfg) {
-    walk_kinematics::JointVector k = walk_kinematics::JointVector::Zero();
-    if (!cfg.has("joint_stiffness_nm_per_rad")) return k;
-    const auto values = cfg.numbers("joint_stiffness_nm_per_rad", walk_kinematics::kJointCount, 0.0, 1e7);
-    for (int j = 0; j < walk_kinematics::kJointCount; ++j) k(j) = values[static_cast<std::size_t>(j)];
-    return k;
-  }
-
   // A foot the step adjuster moved (last tick: the commander moves it by this layer's output) is anchored
   // where it was moved to, and one the commander holds where it touched down early is anchored there.
   void hold_support_feet(walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,

@@ -59,11 +59,7 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.heading_keeper = s.params.heading_keeper(s.heading_keeper);
   s.safe_stop = s.params.safe_stop();
   s.mixer = s.params.mixer(s.mixer);
-  if (cfg.has("deflection_stiffness_nm_per_rad")) {
-    const auto k = cfg.numbers("deflection_stiffness_nm_per_rad", walk_kinematics::kJointCount, 0.0, 1e7);
-    for (int j = 0; j < walk_kinematics::kJointCount; ++j)
-      s.deflection_stiffness_nm_per_rad(j) = k[static_cast<std::size_t>(j)];
-  }
+  s.deflection_stiffness_nm_per_rad = walk_controllers::joint_stiffness_from(cfg, "deflection_stiffness_nm_per_rad");
   if (cfg.has_section("sum_limits")) {
     const auto limits = cfg.section("sum_limits");
     s.mixer.sum_limits.ankle_dz_m = limits.number("ankle_dz_m", 0.0, 0.2);
@@ -249,9 +245,8 @@ class CommanderLoop {
                           (support == walk_control::Support::kLeftFoot && f == 1);
       if (!stance) input.ankle_force_n[f].setZero();
     }
-    deflection_.estimate(input);
     const double alpha = 0.005 / (0.05 + 0.005);  // 50 ms low-pass at 200 Hz: no step at a support change
-    compensation_rad_ += alpha * (deflection_.deflection_rad() - compensation_rad_);
+    compensation_rad_ += alpha * (deflection_.deflection(input) - compensation_rad_);
     walk_control::JointVector q = q_rad;
     for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
       const auto& limits = model_.joint_limits(j);

@@ -39,13 +39,14 @@ class KinematicStateEstimator {
       const walk_kinematics::RobotModel& model,
       const walk_kinematics::JointVector& joint_stiffness_nm_per_rad = walk_kinematics::JointVector::Zero());
   KinematicEstimate estimate(const KinematicInput& input);
+  /// The loaded legs' deflection alone, without the kinematics: J^T w / k per joint [rad].
+  walk_kinematics::JointVector deflection(const KinematicInput& input) const;
   /// The deflection added to the encoder angles in the last estimate() [rad].
   const walk_kinematics::JointVector& deflection_rad() const { return deflection_rad_; }
 
  private:
   /// Above this F/T normal force a leg is loaded and its deflection is computed [N].
   static constexpr double kLoadedAbove_n = 30.0;
-  walk_kinematics::JointVector deflected(const KinematicInput& input);
 
   const walk_kinematics::RobotModel& model_;
   walk_kinematics::ForwardKinematics fk_;

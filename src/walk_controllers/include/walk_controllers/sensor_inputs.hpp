@@ -28,6 +28,8 @@ struct MeasuredCop {
   walk_control::PerFoot<bool> valid{};
 };
 MeasuredCop measured_cop(const walk::msg::SensorState& sensor, double sole_depth_m, double min_fz_n);
+// A per-joint stiffness list of a config (12 values in joint order, Nm/rad), all 0 when `key` is absent.
+walk_kinematics::JointVector joint_stiffness_from(const walk::config::ConfigReader& cfg, const std::string& key);
 // The robot model of a layer's config (`urdf`, default config/robot/surena_v.urdf).
 walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg);
 // The IMU's orientation of the pelvis in world.
