@@ -206,6 +206,20 @@ def run_summary(m):
         math.degrees(m["torso_pitch_rms_rad"]), math.degrees(m["torso_roll_rms_rad"]), errs)
 
 
+def bump_verdict(m_off, m_on):
+    """The paper's first claim against the bounds of issue 10, item 1, in words."""
+    if m_off["fell"] or m_on["fell"] or not m_on["final_feet_error_m"]:
+        return "the comparison does not hold: a walk fell or did not finish"
+    ratio = m_on["peak_touchdown_force_over_weight"] / m_off["peak_touchdown_force_over_weight"]
+    harder = m_on["peak_touchdown_force_over_weight_max"] > m_off["peak_touchdown_force_over_weight_max"]
+    feet = max(m_on["final_feet_error_m"])
+    holds = ratio <= 0.6 and not harder and feet <= 0.02
+    return ("the bump layer %s: mean touchdown peak %.2f of its value with the layer off (bound 0.6), "
+            "hardest touchdown %s the worst with it off, ankles %.1f mm from the plan at the end (bound 20 mm)"
+            % ("softens the touchdowns as the paper says" if holds else "misses a bound", ratio,
+               "above" if harder else "below", feet * 1e3))
+
+
 def main(run_dir):
     lines = ["# Experiments in simulation", "",
              "Paper: Abdolahnezhad et al., Surena V. Every run: the whole process architecture in lockstep",
@@ -223,6 +237,7 @@ def main(run_dir):
         m_off, m_on = write_metrics(run_dir, off.name), write_metrics(run_dir, on.name)
         lines += ["", "Ground truth (contact force in the 50 ms after first contact, over the weight %.0f N):" % WEIGHT_N,
                   "- bump off: " + run_summary(m_off), "- bump on: " + run_summary(m_on),
+                  "- " + bump_verdict(m_off, m_on),
                   "", "![sole forces](fig7_sole_forces.png)", "", "![foot distance](fig8_foot_distance.png)", ""]
     else:
         lines += ["## 1. Walking at 1 km/h: runs missing or empty (see the .log files)", ""]

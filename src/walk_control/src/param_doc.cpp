@@ -5,6 +5,7 @@
 #include "walk_control/ankle_orientation_controller.hpp"
 #include "walk_control/bump_foot_length_controller.hpp"
 #include "walk_control/foot_force_controller.hpp"
+#include "walk_control/foothold_keeper.hpp"
 #include "walk_control/step_adjuster.hpp"
 #include "walk_control/zmp_com_admittance.hpp"
 
@@ -42,7 +43,10 @@ std::string layer_parameter_tables_markdown() {
          parameter_table_markdown<ZmpComParams>("zmp_admittance", "config/control/zmp_admittance.yaml") +
          "The same process's step adjuster (`walk_control/step_adjuster.hpp`, off at `step_gain` 0):\n\n"
          "| name | unit | default | range | live | meaning |\n|---|---|---|---|---|---|\n" +
-         parameter_rows_markdown<StepAdjusterParams>();
+         parameter_rows_markdown<StepAdjusterParams>() +
+         "\nIts foothold keeper (`walk_control/foothold_keeper.hpp`, off at `keep_gain` 0):\n\n"
+         "| name | unit | default | range | live | meaning |\n|---|---|---|---|---|---|\n" +
+         parameter_rows_markdown<FootholdKeeperParams>();
 }
 
 }  // namespace walk_control

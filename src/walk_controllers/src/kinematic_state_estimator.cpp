@@ -1,14 +1,48 @@
 #include "walk_controllers/kinematic_state_estimator.hpp"
 
+#include "walk_control/dcm_observer.hpp"  // kGravityMps2
+
 namespace walk_controllers {
 
 KinematicStateEstimator::KinematicStateEstimator(const walk_kinematics::RobotModel& model,
                                                  const walk_kinematics::JointVector& joint_stiffness_nm_per_rad)
-    : model_(model), fk_(model), stiffness_(joint_stiffness_nm_per_rad) {}
+    : model_(model),
+      fk_(model),
+      frames_beyond_joint_(walk_kinematics::kJointCount),
+      stiffness_(joint_stiffness_nm_per_rad) {
+  for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
+    const int root = model.joint_child_frame(j);
+    for (int i = 0; i < model.frame_count(); ++i) {  // frames are parents-first: walk up to the root
+      int up = i;
+      while (up > root) up = model.frame(up).parent;
+      if (up == root) frames_beyond_joint_[static_cast<std::size_t>(j)].push_back(i);
+    }
+  }
+}
 
-walk_kinematics::JointVector KinematicStateEstimator::deflection(const KinematicInput& input) const {
+walk_kinematics::JointVector KinematicStateEstimator::weight_torque_nm(const KinematicInput& input) {
+  fk_.update(Eigen::Isometry3d::Identity(), input.q_rad);  // the pelvis frame as world
+  const Eigen::Vector3d gravity_in_pelvis = input.pelvis_orientation_in_world.normalized().conjugate() *
+                                            Eigen::Vector3d(0.0, 0.0, -walk_control::kGravityMps2);
+  walk_kinematics::JointVector tau = walk_kinematics::JointVector::Zero();
+  for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
+    const int joint_frame = model_.joint_child_frame(j);
+    const Eigen::Isometry3d& joint = fk_.world_pose(joint_frame);
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (const int i : frames_beyond_joint_[static_cast<std::size_t>(j)]) {
+      const auto& frame = model_.frame(i);
+      const Eigen::Vector3d com = fk_.world_pose(i) * frame.com_in_frame;
+      moment += (com - joint.translation()).cross(frame.mass_kg * gravity_in_pelvis);
+    }
+    tau(j) = (joint.linear() * model_.frame(joint_frame).axis_in_joint).dot(moment);
+  }
+  return tau;
+}
+
+walk_kinematics::JointVector KinematicStateEstimator::deflection(const KinematicInput& input) {
   walk_kinematics::JointVector deflection_rad = walk_kinematics::JointVector::Zero();
   if ((stiffness_.array() <= 0.0).all()) return deflection_rad;
+  walk_kinematics::JointVector tau_nm = weight_torque_nm(input);
   for (const auto leg : {walk_kinematics::Foot::kRight, walk_kinematics::Foot::kLeft}) {
     const std::size_t f = walk_kinematics::index(leg);
     if (!(input.ankle_force_n[f].z() > kLoadedAbove_n)) continue;  // also skips a NaN reading
@@ -18,12 +52,11 @@ walk_kinematics::JointVector KinematicStateEstimator::deflection(const Kinematic
     Eigen::Matrix<double, 6, 1> wrench_in_pelvis;
     wrench_in_pelvis << pelvis_T_ankle.linear() * input.ankle_force_n[f],
         pelvis_T_ankle.linear() * input.ankle_moment_nm[f];
-    const walk_kinematics::LegJointVector tau =
+    tau_nm.segment<walk_kinematics::kLegJointCount>(first) +=
         walk_kinematics::ankle_jacobian_in_pelvis(model_.leg_chain(leg), q).transpose() * wrench_in_pelvis;
-    for (int j = 0; j < walk_kinematics::kLegJointCount; ++j) {
-      const double k = stiffness_(first + j);
-      if (k > 0.0) deflection_rad(first + j) = tau(j) / k;
-    }
+  }
+  for (int j = 0; j < walk_kinematics::kJointCount; ++j) {
+    if (stiffness_(j) > 0.0) deflection_rad(j) = tau_nm(j) / stiffness_(j);
   }
   return deflection_rad;
 }

@@ -3,13 +3,15 @@
 // at the support foot: where the plan put it, or where an early touchdown held it, as the commander
 // holds it, or where the step adjuster moved it); the output is a CoM offset, the integral of
 // u = -kp e_zmp + kc e_com, and, with step_gain > 0, the swing foot's foothold moved by the DCM error
-// (walk_control/step_adjuster.hpp; not in the paper).
+// (walk_control/step_adjuster.hpp), with keep_gain > 0 the feet kept on their planned footholds against
+// the drift and the stance leg's deflection (walk_control/foothold_keeper.hpp; neither in the paper).
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
 
 #include "walk_control/dcm_observer.hpp"
+#include "walk_control/foothold_keeper.hpp"
 #include "walk_control/step_adjuster.hpp"
 #include "walk_control/touchdown_hold.hpp"
 #include "walk_control/zmp_com_admittance.hpp"
@@ -28,8 +30,12 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
+    const auto stiffness = walk_controllers::joint_stiffness_from(cfg, "joint_stiffness_nm_per_rad");
+    const bool com_deflection = cfg.flag_or("deflection_in_com_estimate", false);
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(
-        *model_, walk_controllers::joint_stiffness_from(cfg, "joint_stiffness_nm_per_rad"));
+        *model_, com_deflection ? stiffness : walk_kinematics::JointVector::Zero());
+    deflection_estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_, stiffness);
+    rigid_estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
     walk_control::ZmpEstimatorConfig zmp;
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     sole_depth_m_ = zmp.sole_depth_m;
@@ -40,11 +46,15 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     step_adjuster_ =
         walk_control::StepAdjuster(walk_controllers::params_from_config<walk_control::StepAdjusterParams>(cfg));
     walk_controllers::declare_params(parameters, step_adjuster_);
+    foothold_keeper_ =
+        walk_control::FootholdKeeper(walk_controllers::params_from_config<walk_control::FootholdKeeperParams>(cfg));
+    walk_controllers::declare_params(parameters, foothold_keeper_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
     touchdown_hold_.reset();
     step_adjuster_.reset();
+    foothold_keeper_.reset();
     dcm_observer_.reset();
     imu_.reset();
   }
@@ -53,6 +63,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     auto kinematic = walk_controllers::kinematic_input(sensor, reference);
     hold_support_feet(kinematic, sensor, reference);
     const auto state = estimator_->estimate(kinematic);
+    const Eigen::Vector2d shift = foothold_keeper_.reference_shift_m();  // last tick's, as the commander has it
     imu_.update(sensor, dt_s);  // the CoM estimate leans with the IMU: report a drifting one
 
     walk_control::PerFoot<walk_control::FootWrench> wrenches{};
@@ -64,19 +75,21 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     const auto zmp = zmp_estimator_->estimate(wrenches);
 
     walk_control::ZmpComInput input;
-    input.desired_zmp_xy = vec(reference.zmp()).head<2>();
+    input.desired_zmp_xy = vec(reference.zmp()).head<2>() + shift;
     input.measured_zmp_xy = zmp.zmp_in_world.head<2>();
     input.measured_zmp_valid = zmp.valid;
-    input.desired_com_xy = vec(reference.com()).head<2>();
+    input.desired_com_xy = vec(reference.com()).head<2>() + shift;
     input.measured_com_xy = state.com_in_world.head<2>();
     input.measured_com_valid = true;
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     show_law(input, result);
-    out.com_offset().x(result.com_offset_xy_m.x());
-    out.com_offset().y(result.com_offset_xy_m.y());
-    out.com_offset().z(0.0);
     adjust_steps(state, zmp, reference, dt_s, enabled, out);
+    keep_footholds(kinematic, sensor, reference, dt_s, enabled, out);
+    const Eigen::Vector2d com_offset = result.com_offset_xy_m + foothold_keeper_.reference_shift_m();
+    out.com_offset().x(com_offset.x());
+    out.com_offset().y(com_offset.y());
+    out.com_offset().z(0.0);
     return walk_controllers::refusal(result.status, "ZMP-CoM admittance");
   }
   std::string sensor_faults() const override { return imu_.faults(); }
@@ -86,7 +99,9 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   // where it was moved to, and one the commander holds where it touched down early is anchored there.
   void hold_support_feet(walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,
                          const walk::msg::GaitReference& reference) {
-    for (std::size_t f = 0; f < 2; ++f) kinematic.planned_ankle_in_world[f].head<2>() += step_adjuster_.offset_m()[f];
+    for (std::size_t f = 0; f < 2; ++f) {
+      kinematic.planned_ankle_in_world[f].head<2>() += step_adjuster_.offset_m()[f] + foothold_keeper_.offset_m()[f];
+    }
     walk_control::PerFoot<Eigen::Vector2d> planned_xy;
     for (std::size_t f = 0; f < 2; ++f) planned_xy[f] = kinematic.planned_ankle_in_world[f].head<2>();
     const auto& offsets = touchdown_hold_.update(planned_xy, walk_controllers::planned_contact(reference),
@@ -112,11 +127,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     input.plan = walk_controllers::planned_contact(reference);
     input.dcm_error_m = dcm - vec(reference.dcm()).head<2>();
     input.enabled = enabled;
-    for (std::size_t f = 0; f < 2; ++f) {
-      const auto& q = reference.ankle_pose()[f].orientation();
-      input.planned_yaw_rad[f] =
-          std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-    }
+    for (std::size_t f = 0; f < 2; ++f) input.planned_yaw_rad[f] = planned_yaw_rad(reference, f);
     const auto& offsets = step_adjuster_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) {
       out.feet()[f].ankle_dx(offsets[f].x());
@@ -128,6 +139,43 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     show("step_right_dy_m", offsets[0].y());
     show("step_left_dx_m", offsets[1].x());
     show("step_left_dy_m", offsets[1].y());
+  }
+
+  // The feet's measured places (deflection-aware kinematics with joint_stiffness_nm_per_rad, and rigid,
+  // both anchored at the support's target) against their targets: the foothold keeper's offsets, added
+  // to the step adjuster's.
+  void keep_footholds(const walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,
+                      const walk::msg::GaitReference& reference, double dt_s, bool enabled,
+                      walk::msg::Correction& out) {
+    const auto deflected = deflection_estimator_->estimate(kinematic);
+    const auto rigid = rigid_estimator_->estimate(kinematic);
+    walk_control::FootholdKeeperInput input;
+    input.plan = walk_controllers::planned_contact(reference);
+    input.force_z_n = walk_controllers::measured_fz(sensor);
+    for (std::size_t f = 0; f < 2; ++f) {
+      input.measured_ankle_xy_m[f] = deflected.ankle_in_world[f].translation().head<2>();
+      input.target_ankle_xy_m[f] = kinematic.planned_ankle_in_world[f].head<2>();
+      input.deflection_shift_m[f] = input.measured_ankle_xy_m[f] - rigid.ankle_in_world[f].translation().head<2>();
+    }
+    const double right_yaw = planned_yaw_rad(reference, 0), left_yaw = planned_yaw_rad(reference, 1);
+    input.heading_rad = std::atan2(std::sin(right_yaw) + std::sin(left_yaw), std::cos(right_yaw) + std::cos(left_yaw));
+    input.enabled = enabled;
+    const auto& offsets = foothold_keeper_.update(input, dt_s);
+    for (std::size_t f = 0; f < 2; ++f) {
+      out.feet()[f].ankle_dx(out.feet()[f].ankle_dx() + offsets[f].x());
+      out.feet()[f].ankle_dy(out.feet()[f].ankle_dy() + offsets[f].y());
+    }
+    show("drift_x_m", foothold_keeper_.drift_m().x());
+    show("drift_y_m", foothold_keeper_.drift_m().y());
+    show("keep_right_dx_m", offsets[0].x());
+    show("keep_right_dy_m", offsets[0].y());
+    show("keep_left_dx_m", offsets[1].x());
+    show("keep_left_dy_m", offsets[1].y());
+  }
+
+  static double planned_yaw_rad(const walk::msg::GaitReference& reference, std::size_t foot) {
+    const auto& q = reference.ankle_pose()[foot].orientation();
+    return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
   }
 
   // sqrt(g / h), h the plan's CoM height over the supporting soles (the lower one in double support).
@@ -161,10 +209,13 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
 
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
+  std::unique_ptr<walk_controllers::KinematicStateEstimator> deflection_estimator_;  // with the stiffness
+  std::unique_ptr<walk_controllers::KinematicStateEstimator> rigid_estimator_;       // the encoders alone
   std::optional<walk_control::ZmpEstimator> zmp_estimator_;  // the robot's sole depth, set at configure
   walk_control::ZmpComAdmittance controller_;
   walk_control::TouchdownHold touchdown_hold_;  // the commander's, on the same reference and F/T
   walk_control::StepAdjuster step_adjuster_;
+  walk_control::FootholdKeeper foothold_keeper_;
   walk_control::DcmObserver dcm_observer_;
   double sole_depth_m_ = 0.0;
   walk_controllers::ImuScreening imu_;

@@ -57,10 +57,25 @@ TEST(KinematicStateEstimator, AnchorsOnTheSupportFootWhenTheOtherIsOff) {
   EXPECT_LT((out.ankle_in_world[1].translation() - Eigen::Vector3d(0.0, 0.0975, 0.055)).norm(), 1e-6);
 }
 
-// A loaded leg's joints deflect by J^T w / k. Checked for the right hip roll against the torque of the
-// ankle's load about the joint's own axis, tau = a . ((p_ankle - p_joint) x F), from the forward kinematics;
-// a rigid joint (k = 0) and the unloaded leg get nothing.
-TEST(KinematicStateEstimator, AddsTheLoadedLegsDeflectionToTheEncoders) {
+// The torque of the links' weight about joint j, from the potential energy: tau = -dV/dq_j with
+// V = m g z_com (the pelvis held, upright), by central differences of the forward kinematics.
+double weight_torque_by_energy(const walk_kinematics::JointVector& q, int j) {
+  walk_kinematics::ForwardKinematics fk(model());
+  const double h = 1e-6;
+  auto potential = [&](double dq) {
+    walk_kinematics::JointVector moved = q;
+    moved(j) += dq;
+    fk.update(Eigen::Isometry3d::Identity(), moved);
+    return model().total_mass_kg() * 9.81 * fk.com_in_world().z();
+  };
+  return -(potential(h) - potential(-h)) / (2.0 * h);
+}
+
+// A leg's joints deflect by (J^T w + the links' weight) / k. Checked for the loaded right hip roll against
+// the torque of the ankle's load about the joint's own axis, tau = a . ((p_ankle - p_joint) x F), from the
+// forward kinematics, plus the weight's torque from the potential energy; the unloaded left hip roll gets
+// its weight's alone, and a rigid joint (k = 0) nothing.
+TEST(KinematicStateEstimator, AddsTheLegsDeflectionToTheEncoders) {
   const auto truth = stance(Eigen::Matrix3d::Identity(), 0.1);
   ASSERT_EQ(truth.status, walk_kinematics::PlacementStatus::kOk);
   walk_kinematics::JointVector stiffness = walk_kinematics::JointVector::Zero();
@@ -86,6 +101,10 @@ TEST(KinematicStateEstimator, AddsTheLoadedLegsDeflectionToTheEncoders) {
   const Eigen::Vector3d lever = fk.world_pose(foot).translation() - hip.translation();
   const double tau = axis.dot(moment + lever.cross(force));
   EXPECT_GT(std::abs(tau), 1.0);
-  EXPECT_NEAR(estimator.deflection_rad()(1), tau / 1500.0, 1e-9);
-  for (int j : {0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}) EXPECT_EQ(estimator.deflection_rad()(j), 0.0) << j;
+  const double right_weight = weight_torque_by_energy(truth.q, 1);
+  const double left_weight = weight_torque_by_energy(truth.q, 7);
+  EXPECT_GT(std::abs(left_weight), 0.1);  // the stance pose's legs are not plumb under their hips
+  EXPECT_NEAR(estimator.deflection_rad()(1), (tau + right_weight) / 1500.0, 1e-8);
+  EXPECT_NEAR(estimator.deflection_rad()(7), left_weight / 1500.0, 1e-8);
+  for (int j : {0, 2, 3, 4, 5, 6, 8, 9, 10, 11}) EXPECT_EQ(estimator.deflection_rad()(j), 0.0) << j;
 }

@@ -7,8 +7,11 @@
 // Deflection (optional: joint_stiffness non-zero): the legs' links and connections deflect under load out
 // of the encoders' view (the stance hip's roll by 1.5-2 deg), which put the kinematic CoM 2-4 cm off
 // sideways in single support (docs/decisions.md, "Step adjustment"). Given the joints' identified stiffness,
-// each loaded leg's joint torques from its ankle F/T, tau = J^T w (the ground's wrench at the ankle, the
-// leg's own weight neglected), add tau / k to the encoder angles before the kinematics.
+// each loaded leg's joint torques from its ankle F/T, tau = J^T w (the ground's wrench at the ankle), plus
+// the weight of the links beyond each joint (the hanging swing leg's hip deflects under it too), add
+// tau / k to the encoder angles before the kinematics. Inertial loads are neglected.
+#include <vector>
+
 #include <Eigen/Geometry>
 
 #include "walk_control/foot.hpp"
@@ -39,8 +42,8 @@ class KinematicStateEstimator {
       const walk_kinematics::RobotModel& model,
       const walk_kinematics::JointVector& joint_stiffness_nm_per_rad = walk_kinematics::JointVector::Zero());
   KinematicEstimate estimate(const KinematicInput& input);
-  /// The loaded legs' deflection alone, without the kinematics: J^T w / k per joint [rad].
-  walk_kinematics::JointVector deflection(const KinematicInput& input) const;
+  /// The legs' deflection alone, without the pose: (J^T w + the links' weight) / k per joint [rad].
+  walk_kinematics::JointVector deflection(const KinematicInput& input);
   /// The deflection added to the encoder angles in the last estimate() [rad].
   const walk_kinematics::JointVector& deflection_rad() const { return deflection_rad_; }
 
@@ -48,8 +51,12 @@ class KinematicStateEstimator {
   /// Above this F/T normal force a leg is loaded and its deflection is computed [N].
   static constexpr double kLoadedAbove_n = 30.0;
 
+  /// The torque of the links' weight beyond each joint about its axis [N m], at the encoder angles.
+  walk_kinematics::JointVector weight_torque_nm(const KinematicInput& input);
+
   const walk_kinematics::RobotModel& model_;
   walk_kinematics::ForwardKinematics fk_;
+  std::vector<std::vector<int>> frames_beyond_joint_;  ///< per actuated joint: its child frame's subtree
   walk_kinematics::JointVector stiffness_;
   walk_kinematics::JointVector deflection_rad_ = walk_kinematics::JointVector::Zero();
 };
