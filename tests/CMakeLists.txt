@@ -42,6 +42,8 @@ walk_system_test(replay replay_test.sh 68)
 walk_system_test(heading_keeper heading_keeper_test.sh 69)
 walk_system_test(step_adjuster step_adjuster_test.sh 52)
 walk_system_test(deflection_compensation deflection_compensation_test.sh 54)
+walk_system_test(bump_experiment bump_experiment_test.sh 61)
+set_tests_properties(bump_experiment PROPERTIES TIMEOUT 900)
 set_tests_properties(replay PROPERTIES SKIP_RETURN_CODE 77)
 # clang-tidy over every translation unit (.clang-tidy; about 13 minutes on 2 cores): a finding fails it.
 add_test(NAME lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/lint WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)

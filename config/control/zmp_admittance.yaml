@@ -15,10 +15,6 @@ touchdown_hold: true     # anchor the kinematic estimator at a foot held where i
 # Step adjuster (not in the paper; walk_control/step_adjuster.hpp, docs/decisions.md "Step adjustment"): the
 # swing foot's foothold moves by step_gain x the observed DCM error beyond step_deadband. Off by default: over
 # 120 lockstep course runs it crossed 24, the default 25 (the DCM estimate is smooth but biased by 2 cm).
-# joint_stiffness_nm_per_rad: [12 values, joint order of config/sim/sim.yaml], the legs' identified joint
-# stiffness (absent: rigid), for the foothold keeper below; with deflection_in_com_estimate: true the CoM
-# estimate adds the legs' deflection to the encoders too (measured: 2 of 30 courses crossed against 5,
-# docs/decisions.md "Step adjustment").
 step_gain: 0.0           # live: walkctl set zmp_admittance step_gain 1
 step_deadband: 0.03      # m
 step_max_forward: 0.05   # m
@@ -29,13 +25,22 @@ step_ramp_fraction: 0.5
 step_decay_time: 0.3     # s
 step_observer_rate: 10.0    # 1/s
 # Foothold keeper (not in the paper; walk_control/foothold_keeper.hpp, docs/decisions.md "Foothold keeping"):
-# the swing foot, the CoM and the ZMP references move against the drift measured between the loaded feet in
-# double support and against the stance leg's deflection. Needs joint_stiffness_nm_per_rad. Off by default.
-keep_gain: 0.0           # live: walkctl set zmp_admittance keep_gain 1
+# the landing error of each step, measured between the loaded feet in double support, is summed into a
+# drift that the swing foot, the CoM and the ZMP references are moved against, so that landing errors do
+# not add up step after step. On by default: with the bump layer on the ankles end within 2 cm of the
+# plan (5-17 mm over three noise seeds, against 22-30 mm without it); courses unchanged within noise.
+keep_gain: 1.0           # live: walkctl set zmp_admittance keep_gain 0 (off)
 keep_lateral_gain: 0.0   # of keep_gain, the share across the walking direction
 keep_max_offset: 0.05    # m
 keep_ramp_fraction: 0.5
 keep_loaded_above: 100.0  # N
 keep_decay_time: 0.3     # s
-keep_reference_time: 0.1     # s
-keep_shift_filter_time: 0.1  # s
+keep_reference_time: 0.1  # s
+# The legs' identified joint stiffness [N m / rad], joint order of config/sim/sim.yaml (here the simulated
+# robot's series compliance; on hardware, identified by loading each joint), for the keeper's kinematics:
+# it measures the feet's vector with the links' deflection (J^T w plus the links' weight, over k), which the
+# encoders do not see. Absent: rigid kinematics.
+joint_stiffness_nm_per_rad: [0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0]
+# deflection_in_com_estimate: true adds the same deflection to the CoM estimate of the ZMP-CoM law (off:
+# measured, 2 of 30 courses crossed against 5, and with the keeper 7 of 90 against 20; docs/decisions.md).
+deflection_in_com_estimate: false

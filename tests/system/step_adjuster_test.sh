@@ -11,7 +11,8 @@ trap 'rm -rf "$dir"' EXIT
 domain=${WALK_DOMAIN_ID:-52}
 run() {  # run NAME DOMAIN STEP_GAIN
   WALK_DOMAIN_ID=$2 python3 scripts/courses.py --courses 1 --first-seed 20 --configs all_on --keep --sim-time-s 6 \
-    --set zmp_admittance.step_gain="$3" --set zmp_admittance.step_deadband=0.01 --out "$dir/$1" >"$dir/$1.log" 2>&1
+    --set zmp_admittance.step_gain="$3" --set zmp_admittance.step_deadband=0.01 --set zmp_admittance.keep_gain=0 \
+    --out "$dir/$1" >"$dir/$1.log" 2>&1
 }
 run on "$domain" 1 &
 on=$!

@@ -13,7 +13,7 @@ const ParamTable<FootholdKeeperParams>& FootholdKeeperParams::describe() {
   using P = FootholdKeeperParams;
   static const ParamTable<P> table{
       {"keep_gain", "1", &P::gain, 0.0, 1.0, true,
-       "foothold keeper: share of the measured drift and stance deflection taken out of the swing foot (0: off)"},
+       "foothold keeper: share of the measured landing drift taken out of the swing foot, CoM and ZMP (0: off)"},
       {"keep_lateral_gain", "1", &P::lateral_gain, 0.0, 1.0, true,
        "foothold keeper: of keep_gain, the share across the walking direction"},
       {"keep_max_offset", "m", &P::max_offset_m, 0.0, 0.1, true,
@@ -26,8 +26,6 @@ const ParamTable<FootholdKeeperParams>& FootholdKeeperParams::describe() {
        "foothold keeper: disabled, the offsets and the drift fade with this time constant"},
       {"keep_reference_time", "s", &P::reference_time_s, 0.0, 1.0, true,
        "foothold keeper: low-pass time constant on the CoM and ZMP references' shift by the drift"},
-      {"keep_shift_filter_time", "s", &P::shift_filter_time_s, 0.0, 1.0, true,
-       "foothold keeper: low-pass time constant on the stance deflection's shift of the swing foot"},
   };
   return table;
 }
@@ -74,7 +72,7 @@ Eigen::Vector2d FootholdKeeper::median_landing_error() {
 void FootholdKeeper::place_swing_foot(const FootholdKeeperInput& input, std::size_t swing) {
   if (!was_in_air_[swing]) at_lift_off_m_[swing] = offset_m_[swing];
   if (input.force_z_n[swing] > params_.loaded_above_n) return;  // landed early: it stays where it is
-  Eigen::Vector2d wanted = against(drift_m_ + shift_m_[swing], input.heading_rad);
+  Eigen::Vector2d wanted = against(drift_m_, input.heading_rad);
   if (!wanted.allFinite()) wanted = at_lift_off_m_[swing];
   const double weight = smoothstep(input.plan.swing_progress / params_.ramp_fraction);
   offset_m_[swing] = at_lift_off_m_[swing] + weight * (clamped(wanted) - at_lift_off_m_[swing]);
@@ -82,10 +80,6 @@ void FootholdKeeper::place_swing_foot(const FootholdKeeperInput& input, std::siz
 
 const PerFoot<Eigen::Vector2d>& FootholdKeeper::update(const FootholdKeeperInput& input, double dt_s) {
   const auto& plan = input.plan;
-  const double alpha = dt_s / (std::max(params_.shift_filter_time_s, 0.0) + dt_s);
-  for (std::size_t f = 0; f < 2; ++f) {
-    if (input.deflection_shift_m[f].allFinite()) shift_m_[f] += alpha * (input.deflection_shift_m[f] - shift_m_[f]);
-  }
   if (!input.enabled) {
     const double keep = std::exp(-std::max(dt_s, 0.0) / params_.decay_time_s);
     for (auto& offset : offset_m_) offset *= keep;
@@ -111,7 +105,6 @@ void FootholdKeeper::reset() {
   offset_m_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   at_lift_off_m_ = offset_m_;
   was_in_air_ = {};
-  shift_m_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   drift_m_.setZero();
   reference_shift_m_.setZero();
   landing_samples_ = 0;

@@ -15,7 +15,6 @@ FootholdKeeperParams on() {
   FootholdKeeperParams params;
   params.gain = 1.0;
   params.lateral_gain = 1.0;
-  params.shift_filter_time_s = 0.0;
   params.reference_time_s = 0.0;
   return params;
 }
@@ -26,7 +25,6 @@ FootholdKeeperInput double_support(const Eigen::Vector2d& landing_error) {
   input.force_z_n = {300.0, 300.0};
   input.target_ankle_xy_m = {Eigen::Vector2d(0.0, -0.1), Eigen::Vector2d(0.25, 0.1)};
   input.measured_ankle_xy_m = {input.target_ankle_xy_m[kR], input.target_ankle_xy_m[kL] + landing_error};
-  input.deflection_shift_m = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   return input;
 }
 
@@ -47,7 +45,9 @@ void walk_one_step(FootholdKeeper& keeper, const Eigen::Vector2d& landing_error,
 }
 
 TEST(FootholdKeeper, GainZeroMovesNothing) {
-  FootholdKeeper keeper;
+  FootholdKeeperParams off;
+  off.gain = 0.0;
+  FootholdKeeper keeper(off);
   walk_one_step(keeper, {0.01, -0.02}, 1.0);
   EXPECT_EQ(keeper.offset_m()[kR], Eigen::Vector2d::Zero());
   EXPECT_EQ(keeper.reference_shift_m(), Eigen::Vector2d::Zero());
@@ -103,24 +103,6 @@ TEST(FootholdKeeper, TheSwingFootLeavesItsLiftOffOffsetGradually) {
   EXPECT_NEAR(keeper.offset_m()[kR].x(), -0.01, 1e-12);  // smoothstep(0.5) of the way
 }
 
-TEST(FootholdKeeper, TheStanceLegsDeflectionIsTakenOutOfTheSwingFoot) {
-  FootholdKeeper keeper(on());
-  auto input = single_support(kL, 0.8);
-  input.deflection_shift_m[kL] = {0.001, -0.018};
-  EXPECT_NEAR(keeper.update(input, kDt)[kL].y(), 0.018, 1e-12);
-}
-
-TEST(FootholdKeeper, TheDeflectionShiftIsLowPassed) {
-  auto params = on();
-  params.shift_filter_time_s = 0.1;
-  FootholdKeeper keeper(params);
-  auto input = single_support(kL, 0.8);
-  input.deflection_shift_m[kL] = {0.0, -0.02};
-  EXPECT_NEAR(keeper.update(input, kDt)[kL].y(), 0.02 * kDt / (0.1 + kDt), 1e-12);
-  for (int i = 0; i < 200; ++i) keeper.update(input, kDt);
-  EXPECT_NEAR(keeper.offset_m()[kL].y(), 0.02, 1e-5);  // 10 time constants
-}
-
 TEST(FootholdKeeper, TheReferenceShiftFollowsTheDriftSmoothly) {
   auto params = on();
   params.reference_time_s = 0.1;
@@ -133,12 +115,10 @@ TEST(FootholdKeeper, TheReferenceShiftFollowsTheDriftSmoothly) {
 
 TEST(FootholdKeeper, ALoadedSwingFootFreezes) {
   FootholdKeeper keeper(on());
-  auto input = single_support(kL, 0.8);
-  input.deflection_shift_m[kL] = {0.0, -0.01};
-  keeper.update(input, kDt);
-  input.deflection_shift_m[kL] = {0.0, -0.03};
-  input.force_z_n[kL] = 200.0;
-  EXPECT_NEAR(keeper.update(input, kDt)[kL].y(), 0.01, 1e-12);
+  walk_one_step(keeper, {0.02, 0.0}, 0.25);  // half way to -0.02
+  auto landed_early = single_support(kR, 1.0);
+  landed_early.force_z_n[kR] = 200.0;
+  EXPECT_NEAR(keeper.update(landed_early, kDt)[kR].x(), -0.01, 1e-12);
 }
 
 TEST(FootholdKeeper, TheDriftAddsUpOverStepsWithinItsBound) {

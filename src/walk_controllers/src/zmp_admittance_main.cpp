@@ -3,8 +3,8 @@
 // at the support foot: where the plan put it, or where an early touchdown held it, as the commander
 // holds it, or where the step adjuster moved it); the output is a CoM offset, the integral of
 // u = -kp e_zmp + kc e_com, and, with step_gain > 0, the swing foot's foothold moved by the DCM error
-// (walk_control/step_adjuster.hpp), with keep_gain > 0 the feet kept on their planned footholds against
-// the drift and the stance leg's deflection (walk_control/foothold_keeper.hpp; neither in the paper).
+// (walk_control/step_adjuster.hpp), and with keep_gain > 0 the feet kept on their planned footholds
+// against the landing errors that add up (walk_control/foothold_keeper.hpp; neither in the paper).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -35,7 +35,6 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(
         *model_, com_deflection ? stiffness : walk_kinematics::JointVector::Zero());
     deflection_estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_, stiffness);
-    rigid_estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
     walk_control::ZmpEstimatorConfig zmp;
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     sole_depth_m_ = zmp.sole_depth_m;
@@ -141,21 +140,19 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     show("step_left_dy_m", offsets[1].y());
   }
 
-  // The feet's measured places (deflection-aware kinematics with joint_stiffness_nm_per_rad, and rigid,
-  // both anchored at the support's target) against their targets: the foothold keeper's offsets, added
-  // to the step adjuster's.
+  // The feet's measured places (the kinematics with the deflection of joint_stiffness_nm_per_rad, anchored
+  // at the support's target) against their targets: the foothold keeper's offsets, added to the step
+  // adjuster's.
   void keep_footholds(const walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,
                       const walk::msg::GaitReference& reference, double dt_s, bool enabled,
                       walk::msg::Correction& out) {
     const auto deflected = deflection_estimator_->estimate(kinematic);
-    const auto rigid = rigid_estimator_->estimate(kinematic);
     walk_control::FootholdKeeperInput input;
     input.plan = walk_controllers::planned_contact(reference);
     input.force_z_n = walk_controllers::measured_fz(sensor);
     for (std::size_t f = 0; f < 2; ++f) {
       input.measured_ankle_xy_m[f] = deflected.ankle_in_world[f].translation().head<2>();
       input.target_ankle_xy_m[f] = kinematic.planned_ankle_in_world[f].head<2>();
-      input.deflection_shift_m[f] = input.measured_ankle_xy_m[f] - rigid.ankle_in_world[f].translation().head<2>();
     }
     const double right_yaw = planned_yaw_rad(reference, 0), left_yaw = planned_yaw_rad(reference, 1);
     input.heading_rad = std::atan2(std::sin(right_yaw) + std::sin(left_yaw), std::cos(right_yaw) + std::cos(left_yaw));
@@ -171,6 +168,8 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     show("keep_right_dy_m", offsets[0].y());
     show("keep_left_dx_m", offsets[1].x());
     show("keep_left_dy_m", offsets[1].y());
+    show("keep_com_x_m", foothold_keeper_.reference_shift_m().x());  // added to the law's offset
+    show("keep_com_y_m", foothold_keeper_.reference_shift_m().y());
   }
 
   static double planned_yaw_rad(const walk::msg::GaitReference& reference, std::size_t foot) {
@@ -209,8 +208,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
 
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
-  std::unique_ptr<walk_controllers::KinematicStateEstimator> deflection_estimator_;  // with the stiffness
-  std::unique_ptr<walk_controllers::KinematicStateEstimator> rigid_estimator_;       // the encoders alone
+  std::unique_ptr<walk_controllers::KinematicStateEstimator> deflection_estimator_;  // the foothold keeper's
   std::optional<walk_control::ZmpEstimator> zmp_estimator_;  // the robot's sole depth, set at configure
   walk_control::ZmpComAdmittance controller_;
   walk_control::TouchdownHold touchdown_hold_;  // the commander's, on the same reference and F/T

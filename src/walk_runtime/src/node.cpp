@@ -134,7 +134,7 @@ void NodeRuntime::publish_status() {
   status.faults(faults_);
   status.message(message_.substr(0, 95));
   for (const auto& entry : parameters_.entries()) {
-    if (status.parameters().size() >= 24) break;
+    if (status.parameters().size() >= kMaxStatusParameters) break;
     walk::msg::ParameterValue value;
     value.name(entry.spec.name.substr(0, 31));
     value.value(entry.get());

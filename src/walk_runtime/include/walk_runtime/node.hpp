@@ -11,6 +11,7 @@
 // configured() or spin() means the configuration passed: the process prints "[NAME] configuration OK"
 // and exits 0 there. A refused configuration throws before that, and exits 2 as in a normal start.
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -32,6 +33,9 @@ using walk::msg::NodeState;
 
 // The read-only parameter every node reports its dropped inputs in (a counter, not a config key).
 inline constexpr const char* kDroppedInputsParameter = "dropped_inputs";
+/// The bound of NodeStatus.parameters (walk_msgs.idl); the ZMP layer, with its step adjuster and foothold
+/// keeper, declares 25.
+inline constexpr std::size_t kMaxStatusParameters = 40;
 
 class NodeRuntime {
  public:
