@@ -45,7 +45,8 @@ Eigen::Vector2d FootholdKeeper::against(const Eigen::Vector2d& correction_m, dou
 }
 
 // Double support after a single support on last_stance_: the new foot's landing error is the measured
-// vector from the old foot to it minus the commanded one, averaged while both feet carry load.
+// vector from the old foot to it minus the commanded one, collected while both feet carry load (its
+// median joins the drift when the next single support starts).
 void FootholdKeeper::measure_landing(const FootholdKeeperInput& input) {
   if (last_stance_ < 0) return;
   const auto old_foot = static_cast<std::size_t>(last_stance_);
@@ -80,20 +81,23 @@ void FootholdKeeper::place_swing_foot(const FootholdKeeperInput& input, std::siz
 
 const PerFoot<Eigen::Vector2d>& FootholdKeeper::update(const FootholdKeeperInput& input, double dt_s) {
   const auto& plan = input.plan;
-  if (!input.enabled) {
-    const double keep = std::exp(-std::max(dt_s, 0.0) / params_.decay_time_s);
-    for (auto& offset : offset_m_) offset *= keep;
-    drift_m_ *= keep;
-  } else if (!plan.in_air[0] && !plan.in_air[1]) {
-    measure_landing(input);
+  if (!plan.in_air[0] && !plan.in_air[1]) {
+    if (input.enabled) measure_landing(input);
   } else {
+    // The stance is followed while disabled too, so that the first landing after an enable is measured
+    // from the foot that really stood.
     const int stance = plan.in_air[0] ? 1 : 0;
     if (stance != last_stance_) {
       if (last_stance_ >= 0 && landing_samples_ > 0) drift_m_ = clamped(drift_m_ + median_landing_error());
       landing_samples_ = 0;
       last_stance_ = stance;
     }
-    place_swing_foot(input, static_cast<std::size_t>(1 - stance));
+    if (input.enabled) place_swing_foot(input, static_cast<std::size_t>(1 - stance));
+  }
+  if (!input.enabled) {
+    const double keep = std::exp(-std::max(dt_s, 0.0) / params_.decay_time_s);
+    for (auto& offset : offset_m_) offset *= keep;
+    drift_m_ *= keep;
   }
   was_in_air_ = plan.in_air;
   const double beta = dt_s / (std::max(params_.reference_time_s, 0.0) + dt_s);

@@ -140,6 +140,19 @@ TEST(FootholdKeeper, AnUnloadedOrNanDoubleSupportMeasuresNothing) {
   EXPECT_EQ(keeper.drift_m(), Eigen::Vector2d::Zero());
 }
 
+TEST(FootholdKeeper, AfterADisabledStretchTheNextLandingIsMeasuredFromTheFootThatStood) {
+  FootholdKeeper keeper(on());
+  auto disabled = single_support(kL, 0.5);  // right stance
+  disabled.enabled = false;
+  keeper.update(disabled, kDt);
+  disabled = single_support(kR, 0.5);  // left stance, still disabled
+  disabled.enabled = false;
+  keeper.update(disabled, kDt);
+  for (int i = 0; i < 10; ++i) keeper.update(double_support({0.01, 0.0}), kDt);  // the right foot lands
+  keeper.update(single_support(kL, 0.5), kDt);
+  EXPECT_NEAR(keeper.drift_m().x(), -0.01, 1e-12);  // right relative to left: the left reads 1 cm ahead
+}
+
 TEST(FootholdKeeper, DisabledItFades) {
   FootholdKeeper keeper(on());
   walk_one_step(keeper, {0.02, 0.0}, 1.0);

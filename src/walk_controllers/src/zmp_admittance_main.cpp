@@ -1,8 +1,8 @@
 // walk_zmp_admittance: ZMP-CoM admittance (paper eqs. 13-15, Choi 2007). The measured ZMP comes from
 // both ankle F/T sensors, the measured CoM from the kinematic state estimator (encoders + IMU, anchored
 // at the support foot: where the plan put it, or where an early touchdown held it, as the commander
-// holds it, or where the step adjuster moved it); the output is a CoM offset, the integral of
-// u = -kp e_zmp + kc e_com, and, with step_gain > 0, the swing foot's foothold moved by the DCM error
+// holds it, or where the step adjuster or the foothold keeper moved it); the output is a CoM offset, the
+// integral of u = -kp e_zmp + kc e_com, and, with step_gain > 0, the swing foot's foothold moved by the DCM error
 // (walk_control/step_adjuster.hpp), and with keep_gain > 0 the feet kept on their planned footholds
 // against the landing errors that add up (walk_control/foothold_keeper.hpp; neither in the paper).
 #include <algorithm>
