@@ -26,6 +26,7 @@ walk_add_library(walk_control
   src/touchdown_hold.cpp
   src/step_adjuster.cpp
   src/foothold_keeper.cpp
+  src/swing_foot_offsets.cpp
   src/dcm_observer.cpp
   src/param_doc.cpp
   DEPS Eigen3::Eigen walk_kinematics::walk_kinematics walk_config::walk_config)
@@ -34,6 +35,7 @@ foreach(t
     param_table leaky_integrator bump_geometry force_distribution foot_force_controller
     bump_foot_length_controller ankle_orientation_controller zmp_com_admittance zmp_estimator
     correction_mixer joint_command_limiter sole_tilt no_allocation sensor_monitors touchdown_hold step_adjuster foothold_keeper
+    swing_foot_offsets
     dcm_observer)
   walk_add_gtest(${t}_test test/${t}_test.cpp DEPS walk_control)
 endforeach()

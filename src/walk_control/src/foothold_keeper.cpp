@@ -5,8 +5,6 @@
 
 #include <Eigen/Geometry>
 
-#include "walk_control/smoothstep.hpp"
-
 namespace walk_control {
 
 const ParamTable<FootholdKeeperParams>& FootholdKeeperParams::describe() {
@@ -71,12 +69,11 @@ Eigen::Vector2d FootholdKeeper::median_landing_error() {
 }
 
 void FootholdKeeper::place_swing_foot(const FootholdKeeperInput& input, std::size_t swing) {
-  if (!was_in_air_[swing]) at_lift_off_m_[swing] = offset_m_[swing];
+  offsets_.note_lift_off(swing);
   if (input.force_z_n[swing] > params_.loaded_above_n) return;  // landed early: it stays where it is
   Eigen::Vector2d wanted = against(drift_m_, input.heading_rad);
-  if (!wanted.allFinite()) wanted = at_lift_off_m_[swing];
-  const double weight = smoothstep(input.plan.swing_progress / params_.ramp_fraction);
-  offset_m_[swing] = at_lift_off_m_[swing] + weight * (clamped(wanted) - at_lift_off_m_[swing]);
+  if (!wanted.allFinite()) wanted = offsets_.at_lift_off_m(swing);
+  offsets_.move_swing_foot(swing, clamped(wanted), input.plan.swing_progress, params_.ramp_fraction);
 }
 
 const PerFoot<Eigen::Vector2d>& FootholdKeeper::update(const FootholdKeeperInput& input, double dt_s) {
@@ -96,19 +93,17 @@ const PerFoot<Eigen::Vector2d>& FootholdKeeper::update(const FootholdKeeperInput
   }
   if (!input.enabled) {
     const double keep = std::exp(-std::max(dt_s, 0.0) / params_.decay_time_s);
-    for (auto& offset : offset_m_) offset *= keep;
+    offsets_.scale(keep);
     drift_m_ *= keep;
   }
-  was_in_air_ = plan.in_air;
+  offsets_.end_tick(plan.in_air);
   const double beta = dt_s / (std::max(params_.reference_time_s, 0.0) + dt_s);
   reference_shift_m_ += beta * (against(drift_m_, input.heading_rad) - reference_shift_m_);
-  return offset_m_;
+  return offsets_.offset_m();
 }
 
 void FootholdKeeper::reset() {
-  offset_m_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  at_lift_off_m_ = offset_m_;
-  was_in_air_ = {};
+  offsets_.reset();
   drift_m_.setZero();
   reference_shift_m_.setZero();
   landing_samples_ = 0;

@@ -5,8 +5,6 @@
 
 #include <Eigen/Geometry>
 
-#include "walk_control/smoothstep.hpp"
-
 namespace walk_control {
 namespace {
 
@@ -40,7 +38,7 @@ const ParamTable<StepAdjusterParams>& StepAdjusterParams::describe() {
 StepAdjuster::StepAdjuster(const StepAdjusterParams& params) : ParameterisedLaw(params, "step adjuster") {}
 
 Eigen::Vector2d StepAdjuster::wanted(std::size_t swing, double yaw_rad, const Eigen::Vector2d& dcm_error_m) const {
-  if (!dcm_error_m.allFinite()) return at_lift_off_m_[swing];
+  if (!dcm_error_m.allFinite()) return offsets_.at_lift_off_m(swing);
   const Eigen::Rotation2Dd heading(yaw_rad);
   const Eigen::Vector2d error_in_foot = heading.inverse() * dcm_error_m;
   // y of the foot frame points left: outward is -y for the right foot, +y for the left.
@@ -57,24 +55,17 @@ Eigen::Vector2d StepAdjuster::wanted(std::size_t swing, double yaw_rad, const Ei
 const PerFoot<Eigen::Vector2d>& StepAdjuster::update(const StepAdjusterInput& input, double dt_s) {
   const auto& plan = input.plan;
   if (!input.enabled) {
-    const double keep = std::exp(-std::max(dt_s, 0.0) / params_.decay_time_s);
-    for (auto& offset : offset_m_) offset *= keep;
+    offsets_.scale(std::exp(-std::max(dt_s, 0.0) / params_.decay_time_s));
   } else if (plan.in_air[0] != plan.in_air[1]) {
     const std::size_t swing = plan.in_air[0] ? 0 : 1;
-    if (!was_in_air_[swing]) at_lift_off_m_[swing] = offset_m_[swing];
-    const double weight = smoothstep(plan.swing_progress / params_.ramp_fraction);
-    offset_m_[swing] =
-        at_lift_off_m_[swing] +
-        weight * (wanted(swing, input.planned_yaw_rad[swing], input.dcm_error_m) - at_lift_off_m_[swing]);
+    offsets_.note_lift_off(swing);
+    offsets_.move_swing_foot(swing, wanted(swing, input.planned_yaw_rad[swing], input.dcm_error_m), plan.swing_progress,
+                             params_.ramp_fraction);
   }
-  was_in_air_ = plan.in_air;
-  return offset_m_;
+  offsets_.end_tick(plan.in_air);
+  return offsets_.offset_m();
 }
 
-void StepAdjuster::reset() {
-  offset_m_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  at_lift_off_m_ = offset_m_;
-  was_in_air_ = {};
-}
+void StepAdjuster::reset() { offsets_.reset(); }
 
 }  // namespace walk_control

@@ -22,6 +22,7 @@
 
 #include "walk_control/foot.hpp"
 #include "walk_control/parameterised_law.hpp"
+#include "walk_control/swing_foot_offsets.hpp"
 #include "walk_control/touchdown_hold.hpp"
 
 namespace walk_control {
@@ -55,7 +56,7 @@ class FootholdKeeper : public ParameterisedLaw<FootholdKeeper, FootholdKeeperPar
   /// One tick: each foot's foothold offset (world xy) [m].
   const PerFoot<Eigen::Vector2d>& update(const FootholdKeeperInput& input, double dt_s);
   void reset();
-  const PerFoot<Eigen::Vector2d>& offset_m() const { return offset_m_; }
+  const PerFoot<Eigen::Vector2d>& offset_m() const { return offsets_.offset_m(); }
   /// The real world's shift from the commander's, as measured (world xy) [m].
   const Eigen::Vector2d& drift_m() const { return drift_m_; }
   /// What the CoM and ZMP references move by: -gain x the drift, low-passed over reference_time_s (the
@@ -72,9 +73,7 @@ class FootholdKeeper : public ParameterisedLaw<FootholdKeeper, FootholdKeeperPar
   /// -gain x the correction, its lateral part (in the heading frame) scaled by lateral_gain.
   Eigen::Vector2d against(const Eigen::Vector2d& correction_m, double heading_rad) const;
 
-  PerFoot<Eigen::Vector2d> offset_m_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  PerFoot<Eigen::Vector2d> at_lift_off_m_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  PerFoot<bool> was_in_air_{};
+  SwingFootOffsets offsets_;
   Eigen::Vector2d drift_m_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d reference_shift_m_ = Eigen::Vector2d::Zero();
   static constexpr std::size_t kMaxLandingSamples = 256;  ///< 0.26 s of double support at 1 kHz

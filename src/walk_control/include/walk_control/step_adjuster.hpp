@@ -13,6 +13,7 @@
 
 #include "walk_control/foot.hpp"
 #include "walk_control/parameterised_law.hpp"
+#include "walk_control/swing_foot_offsets.hpp"
 #include "walk_control/touchdown_hold.hpp"
 
 namespace walk_control {
@@ -46,7 +47,7 @@ class StepAdjuster : public ParameterisedLaw<StepAdjuster, StepAdjusterParams> {
   /// One tick: each foot's foothold offset (world xy) [m].
   const PerFoot<Eigen::Vector2d>& update(const StepAdjusterInput& input, double dt_s);
   void reset();
-  const PerFoot<Eigen::Vector2d>& offset_m() const { return offset_m_; }
+  const PerFoot<Eigen::Vector2d>& offset_m() const { return offsets_.offset_m(); }
 
  private:
   friend ParameterisedLaw;
@@ -54,9 +55,7 @@ class StepAdjuster : public ParameterisedLaw<StepAdjuster, StepAdjusterParams> {
   /// The offset the error asks of `swing`, whose heading is yaw_rad (world xy) [m].
   Eigen::Vector2d wanted(std::size_t swing, double yaw_rad, const Eigen::Vector2d& dcm_error_m) const;
 
-  PerFoot<Eigen::Vector2d> offset_m_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  PerFoot<Eigen::Vector2d> at_lift_off_m_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  PerFoot<bool> was_in_air_{};
+  SwingFootOffsets offsets_;
 };
 
 }  // namespace walk_control
