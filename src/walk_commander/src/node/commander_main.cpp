@@ -231,13 +231,14 @@ class CommanderLoop {
 
   // Deflection compensation (off unless deflection_stiffness_nm_per_rad is set): each loaded leg's joints
   // deflect by J^T w / k out of the encoders' view (the stance hip's roll by 1.5-2 deg, which rolls the
-  // pelvis and carries the swing foot 2 cm inward); the drives are sent that much further, within the
-  // URDF ranges, so the links end where the IK put them.
+  // pelvis and carries the swing foot 2 cm inward), and every leg's by its links' weight / k; the drives
+  // are sent that much further, within the URDF ranges, so the links end where the IK put them.
   walk_control::JointVector compensated(const walk_control::JointVector& q_rad, const msg::SensorState& sensor,
                                         const msg::GaitReference& reference) {
     if ((settings_.deflection_stiffness_nm_per_rad.array() <= 0.0).all()) return q_rad;
-    // Only the stance leg of single support: with both feet down the F/T also reads the forces the legs
-    // push each other with, which the compensation itself changes (it diverged at start-up).
+    // The ground's wrench on the stance leg of single support only: with both feet down the F/T also reads
+    // the forces the legs push each other with, which the compensation itself changes (it diverged at
+    // start-up).
     auto input = walk_controllers::kinematic_input(sensor, reference);
     const auto support = walk_controllers::support_state(reference).support;
     for (std::size_t f = 0; f < 2; ++f) {
