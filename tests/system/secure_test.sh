@@ -37,8 +37,14 @@ python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.02 || fail "secured 
 WALK_SECURITY_DIR="" open_loop plain
 check "export the unsecured recording" bash -c "walk_export '$dir/plain.mcap' '$dir/plain' >/dev/null"
 commands() { cut -d, -f3- "$1/walk.commander.joint_command.csv"; }
-check "secured and unsecured runs command the same joints, tick for tick" \
-  cmp -s <(commands "$dir/csv") <(commands "$dir/plain")
+same_commands() {  # on a difference: how many ticks each has, the first lines that differ, the plain run's log
+  cmp -s <(commands "$dir/csv") <(commands "$dir/plain") && return 0
+  echo "joint commands: secured $(commands "$dir/csv" | wc -l) lines, unsecured $(commands "$dir/plain" | wc -l)"
+  diff <(commands "$dir/csv") <(commands "$dir/plain") | head -4 | cut -c1-160
+  echo "--- unsecured run's log:"; tail -20 "$dir/plain.log"
+  return 1
+}
+check "secured and unsecured runs command the same joints, tick for tick" same_commands
 
 log="$dir/standing.log"
 walk_launch config/launch/walk_full.yaml --set sim.timing=realtime --set planner.auto_start_s=-1 \
