@@ -9,7 +9,8 @@
 #      commands: DDS refuses the writer;
 #    - a joint-command writer without a certificate is never matched by the simulator.
 # Known (docs/deployment.md, "Start-up"): now and then a secured start misses a participant match that
-# the lockstep roll call then names; step 1 starts again then (at most three times, each said), and the
+# the lockstep roll call then names; each walk of step 1 (secured, then the unsecured one it is compared
+# with, which must be complete too) starts again then (at most three times, each said), and the
 # checks of step 2 ask again with a new walkctl (a new participant, new handshakes).
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
@@ -22,11 +23,15 @@ open_loop() {  # open_loop NAME: one lockstep open-loop walk recorded to $dir/NA
   walk_launch config/launch/walk_open_loop.yaml --set recorder.output="$dir/$1.mcap" --set recorder.overwrite=true \
     --set sim.compliance.scale=0 --set sim.lockstep.roll_call_timeout_s=20 --duration 300 >"$dir/$1.log" 2>&1
 }
-for attempt in 1 2 3; do
-  open_loop walk
-  grep -q "roll call timed out" "$dir/walk.log" || break
-  echo "start $attempt: $(grep -o 'roll call timed out.*' "$dir/walk.log"): starting again"
-done
+walk_with_retries() {  # walk_with_retries NAME: open_loop NAME, again (at most three times) on a missed match
+  local attempt
+  for attempt in 1 2 3; do
+    open_loop "$1"
+    grep -q "roll call timed out" "$dir/$1.log" || break
+    echo "$1, start $attempt: $(grep -o 'roll call timed out.*' "$dir/$1.log"): starting again"
+  done
+}
+walk_with_retries walk
 log="$dir/walk.log"
 check "secured: the roll call completed (every match made)" bash -c "! grep -q 'roll call timed out' '$log'"
 check "secured: the walk ran to the simulator's end time" grep -q "sim exited with code 0" "$log"
@@ -34,7 +39,10 @@ check "secured: the recording is complete" grep -q "(0 dropped, 0 lost upstream)
 check "export the recording" bash -c "walk_export '$dir/walk.mcap' '$dir/csv' >/dev/null"
 python3 tests/system/check_walk.py "$dir/csv" --final-tol 0.02 || fail "secured walk checks (numbers above)"
 # Lockstep is deterministic: security must not change one joint command.
-WALK_SECURITY_DIR="" open_loop plain
+WALK_SECURITY_DIR="" walk_with_retries plain
+log="$dir/plain.log"
+check "unsecured: the walk ran to the simulator's end time, recorded completely" \
+  bash -c "grep -q 'sim exited with code 0' '$log' && grep -q '(0 dropped, 0 lost upstream)' '$log'"
 check "export the unsecured recording" bash -c "walk_export '$dir/plain.mcap' '$dir/plain' >/dev/null"
 commands() { cut -d, -f3- "$1/walk.commander.joint_command.csv"; }
 same_commands() {  # on a difference: how many ticks each has, the first lines that differ, the plain run's log
