@@ -6,20 +6,27 @@ kp_pitch: 22.12         # 1/s
 kp_roll: 13.272         # 1/s
 kr: 6.0                 # 1/s
 max_angle: 0.25         # rad
-# Stance law (not in the paper; off: docs/decisions.md has its measured effect): above this load
-# (F/T Fz) a foot follows the ground under it (IMU + kinematics + corners) without the leak. 0 = off,
-# the paper's law in every phase. Try it live: walkctl set ankle_orientation stance_above 150
-stance_above: 0.0       # N
+# Stance law (not in the paper; on since 2026-12-24: docs/decisions.md, "The stance law in single support"):
+# above this load (F/T Fz) a foot in single support follows the ground under it (IMU + kinematics with the
+# legs' deflection + corners) without the leak, so the body stays upright while a sole settles onto an
+# obstacle. Courses 1-30, noise seeds 1-3, and 31-60: see docs/decisions.md. 0 = off, the paper's law always.
+stance_above: 150.0     # N
+stance_single_only: 1   # 1: only while the other foot is unloaded (the landing is left to the hold
+                        # and the bump layer: in double support too, the bump experiment's ratio is 0.69)
+# The legs' identified joint stiffness [N m / rad] (as config/control/zmp_admittance.yaml): the stance
+# law's kinematic sole tilt adds the loaded leg's deflection, which the encoders cannot see.
+joint_stiffness_nm_per_rad: [0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0]
 # Hold (not in the paper; on since 2026-12-22: docs/decisions.md, "The hold and the heading keeper"): above
 # this load a sole that does not lie flat on the ground (a corner over 2 mm up: it straddles something)
 # keeps its correction, neither integrating the corners nor leaking; a flat one follows the paper's law.
+# With the stance law on, the hold acts in double support (the landing) and the stance law in single support.
 # With the commander's heading keeper, courses 1-90: 16 crossed (0 = the paper's law: 4); flat unchanged.
 # Since the keeper's blend fix (2026-12-24), courses 1-60, noise seeds 1-3: 31 of 180 crossed, 15 with the
 # ankle layer off (docs/decisions.md, "How the default stack falls").
 hold_above: 150.0       # N
-# Stance law only: a ground tilt below this is level, larger ones are reduced by it (the kinematic sole
-# tilt carries about 0.5 deg of link deflection the encoders cannot see).
-stance_deadband: 0.02   # rad
+# Stance law only: a ground tilt below this is level, larger ones are reduced by it. 0 since the sole tilt
+# includes the legs' deflection (0.02 before, when about 1.5 deg of unseen hip roll had to be ignored).
+stance_deadband: 0.0    # rad
 # Balance law (not in the paper; off: docs/decisions.md has its measured effect). With stance_above > 0,
 # a loaded foot stops integrating the corners and drives its F/T centre of pressure to where it rights
 # the body: cop_d = balance_dcm_gain * h * (tilt + tilt rate / omega), by an ankle admittance of

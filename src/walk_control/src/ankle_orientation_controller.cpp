@@ -41,6 +41,8 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
        "above this load a foot follows the ground's measured tilt (0: the paper's law always)"},
       {"stance_deadband", "rad", &AnkleOrientationParams::stance_deadband_rad, 0.0, 0.1, true,
        "stance law: a ground tilt below this is level, larger ones are reduced by it"},
+      {"stance_single_only", "1", &AnkleOrientationParams::stance_single_only, 0.0, 1.0, true,
+       "1: the stance law only in single support; 0: in double support too"},
       {"hold_above", "N", &AnkleOrientationParams::hold_above_n, 0.0, 5000.0, true,
        "above this load a sole that does not lie flat keeps its correction (0: off)"},
       {"balance_gain", "rad/(s m)", &AnkleOrientationParams::balance_gain, 0.0, 200.0, true,
@@ -113,7 +115,8 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
   out.status = input.enabled ? UpdateStatus::kOk : UpdateStatus::kDisabled;
   const Eigen::Vector2d cop_d = params_.balance_gain > 0.0 ? righting_cop(input) : Eigen::Vector2d::Zero();
   for (std::size_t i = 0; i < kFootCount; ++i) {
-    const bool loaded = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n;
+    const bool loaded = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n &&
+                        !(params_.stance_single_only > 0.5 && input.fz_n[1 - i] > params_.stance_above_n);
     if (input.enabled && loaded && params_.balance_gain > 0.0 && input.cop_valid[i]) {
       balance(i, input.cop_in_ankle_m[i], cop_d, dt_s, out);
       continue;

@@ -109,6 +109,23 @@ TEST(AnkleOrientationController, AStanceFootFollowsTheGroundUnderIt) {
   EXPECT_NEAR(roll, 0.0, 2e-3);
 }
 
+TEST(AnkleOrientationController, InSingleSupportOnlyTheStanceLawWaitsForTheOtherFootToLift) {
+  const double slope = 0.14;
+  AnkleOrientationParams p = with_stance_law();
+  p.stance_single_only = 1.0;
+  AnkleOrientationController c(p);
+  auto in = right_foot_on(test::reading_for_angles(0.0, 0.0, 0.0));  // lies on the slope: alpha 0
+  in.fz_n = {400.0, 400.0};                                          // double support
+  in.sole_tilt[kR] = {0.0, slope};
+  in.sole_tilt_valid = true;
+  double roll = 0.0;
+  for (int k = 0; k < 100; ++k) roll = c.update(in, kDt).d_roll_rad[kR];
+  EXPECT_EQ(roll, 0.0);  // the paper's law: alpha is 0, nothing to integrate
+  in.fz_n[kL] = 0.0;     // the left foot lifts
+  for (int k = 0; k < 400; ++k) roll = c.update(in, kDt).d_roll_rad[kR];
+  EXPECT_NEAR(roll, slope - p.stance_deadband_rad, 1e-6);
+}
+
 TEST(AnkleOrientationController, WithoutASoleTiltOrWhenDisabledAStanceFootKeepsThePaperLaw) {
   AnkleOrientationController c(with_stance_law());
   auto in = right_foot_on(test::reading_for_angles(0.01, 0.0, -0.05));

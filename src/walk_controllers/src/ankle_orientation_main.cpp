@@ -27,7 +27,9 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     const auto robot = walk_kinematics::describe_robot(*model_);
     sole_depth_m_ = robot.sole_depth_m;
     geometry_.emplace(walk_controllers::bump_geometry_from(cfg, robot));
-    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
+    // The stance law's sole tilt sees the loaded legs' deflection when their stiffness is given.
+    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(
+        *model_, walk_controllers::joint_stiffness_from(cfg, "joint_stiffness_nm_per_rad"));
   }
   // The balance law's inputs: F/T centres of pressure, the body's tilt and rates (IMU), the CoM height.
   void add_balance_inputs(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,

@@ -33,10 +33,13 @@ struct AnkleOrientationParams {
   /// Above this load (F/T Fz) a foot is in stance and follows the stance law below. 0 (the default) = the
   /// paper's law in every phase.
   double stance_above_n = 0.0;
-  /// In the stance law a ground tilt below this counts as level, and larger ones are reduced by it: the
-  /// kinematic sole tilt carries the link deflection the encoders do not see (about 0.5 deg under load
-  /// here), and following it shortened every step (measured: feet 5 cm behind the plan after 10 steps).
+  /// In the stance law a ground tilt below this counts as level, and larger ones are reduced by it. Without
+  /// the legs' deflection in the kinematics (no stiffness given) the sole tilt carries the unseen stance hip
+  /// roll (1.5-2 deg here), and following it shortened every step (feet 5 cm behind the plan after 10 steps).
   double stance_deadband_rad = 0.02;
+  /// 1 = the stance law only in single support (the other foot under stance_above_n): the landing of
+  /// double support is left to the hold and the bump layer. 0 = in double support too.
+  double stance_single_only = 0.0;
   /// Above this load (F/T Fz) a sole that does not lie flat on the ground (a corner more than 2 mm up)
   /// keeps its correction, neither integrating nor leaking, when the stance law is off [N]. 0 = off.
   /// Why: a loaded sole straddling an obstacle reads a plane that is not there, and turning toward it
@@ -99,7 +102,9 @@ struct AnkleOrientationOutput {
 ///   e = ground tilt - dtheta,   ground tilt = measured sole tilt (IMU + kinematics) turned by alpha_m,
 /// without the leak: dtheta converges to the ground under the foot, and back to 0 on flat ground. It needs
 /// three corners in travel (a sole turning about an edge gives only a bound); otherwise, or without a
-/// sole tilt, the stance foot keeps the paper's law.
+/// sole tilt, the stance foot keeps the paper's law. With stance_single_only it acts only while the other
+/// foot is unloaded: in double support the landing foot is left to the hold and the bump layer (acting
+/// there too made the bump experiment's touchdowns harder, docs/decisions.md).
 ///
 /// Balance law (balance_gain > 0; not in the paper: the capture-point form of Kajita et al. 2010's ankle
 /// torque control). In stance the corners say no more than the F/T: a sole on a ridge reads like a slope
