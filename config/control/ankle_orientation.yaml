@@ -11,8 +11,10 @@ max_angle: 0.25         # rad
 # legs' deflection + corners) without the leak, so the body stays upright while a sole settles onto an
 # obstacle. Courses 1-30, noise seeds 1-3, and 31-60: see docs/decisions.md. 0 = off, the paper's law always.
 stance_above: 150.0     # N
-stance_single_only: 1   # 1: only while the other foot is unloaded (the landing is left to the hold
-                        # and the bump layer: in double support too, the bump experiment's ratio is 0.69)
+# In double support the stance law acts only on a ground tilt beyond this (0.4: never, single support
+# only): the landing is left to the hold and the bump layer (on every landing the bump experiment's ratio
+# is 0.69, against 0.53).
+stance_double_above: 0.4  # rad
 # The legs' identified joint stiffness [N m / rad] (as config/control/zmp_admittance.yaml): the stance
 # law's kinematic sole tilt adds the loaded leg's deflection, which the encoders cannot see.
 joint_stiffness_nm_per_rad: [0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0]

@@ -41,8 +41,8 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
        "above this load a foot follows the ground's measured tilt (0: the paper's law always)"},
       {"stance_deadband", "rad", &AnkleOrientationParams::stance_deadband_rad, 0.0, 0.1, true,
        "stance law: a ground tilt below this is level, larger ones are reduced by it"},
-      {"stance_single_only", "1", &AnkleOrientationParams::stance_single_only, 0.0, 1.0, true,
-       "1: the stance law only in single support; 0: in double support too"},
+      {"stance_double_above", "rad", &AnkleOrientationParams::stance_double_above_rad, 0.0, 0.4, true,
+       "in double support the stance law only for a ground tilt beyond this (0.4: single support only)"},
       {"hold_above", "N", &AnkleOrientationParams::hold_above_n, 0.0, 5000.0, true,
        "above this load a sole that does not lie flat keeps its correction (0: off)"},
       {"balance_gain", "rad/(s m)", &AnkleOrientationParams::balance_gain, 0.0, 200.0, true,
@@ -115,28 +115,36 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
   out.status = input.enabled ? UpdateStatus::kOk : UpdateStatus::kDisabled;
   const Eigen::Vector2d cop_d = params_.balance_gain > 0.0 ? righting_cop(input) : Eigen::Vector2d::Zero();
   for (std::size_t i = 0; i < kFootCount; ++i) {
-    const bool loaded = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n &&
-                        !(params_.stance_single_only > 0.5 && input.fz_n[1 - i] > params_.stance_above_n);
+    const bool loaded = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n;
+    const bool double_support = input.fz_n[1 - i] > params_.stance_above_n;
+    const bool single_stance = loaded && !double_support;
     if (input.enabled && loaded && params_.balance_gain > 0.0 && input.cop_valid[i]) {
       balance(i, input.cop_in_ankle_m[i], cop_d, dt_s, out);
       continue;
     }
     const BumpEstimate& bump = input.bump[i];
+    // Only a plane within the travel everywhere is the ground; a sole turning about an edge (a corner
+    // out of travel) gives only a bound, and following it would turn the foot further.
+    const bool plane_exact = bump.plane_valid && bump.corners_in_travel >= 3;
+    SoleTilt ground{};
+    bool stance = loaded && plane_exact && input.sole_tilt_valid;
+    if (stance) {
+      ground = ground_under(input.sole_tilt[i], {bump.pitch_rad, bump.roll_rad});
+      const double tilt = std::max(std::abs(ground.pitch_rad), std::abs(ground.roll_rad));
+      stance = !double_support || tilt > params_.stance_double_above_rad;
+    }
     double pitch_error = 0.0;
     double roll_error = 0.0;
     auto leak = LeakyIntegrator::Leak::kOn;
-    const bool hold = params_.hold_above_n > 0.0 && input.fz_n[i] > params_.hold_above_n && !loaded && !lies_flat(bump);
+    const bool hold = params_.hold_above_n > 0.0 && input.fz_n[i] > params_.hold_above_n && !lies_flat(bump) &&
+                      !single_stance && !stance;
     if (input.enabled && hold) {
       leak = LeakyIntegrator::Leak::kHold;
       out.active[i] = true;
     } else if (input.enabled && bump.plane_valid) {
       pitch_error = bump.pitch_rad - kDesiredAngle_rad;
       roll_error = bump.roll_rad - kDesiredAngle_rad;
-      // Only a plane within the travel everywhere is the ground; a sole turning about an edge (a corner
-      // out of travel) gives only a bound, and following it would turn the foot further.
-      const bool plane_exact = bump.corners_in_travel >= 3;
-      if (loaded && plane_exact && input.sole_tilt_valid) {
-        const SoleTilt ground = ground_under(input.sole_tilt[i], {bump.pitch_rad, bump.roll_rad});
+      if (stance) {
         pitch_error = without_deadband(ground.pitch_rad, params_.stance_deadband_rad) - pitch_[i].output();
         roll_error = without_deadband(ground.roll_rad, params_.stance_deadband_rad) - roll_[i].output();
         leak = LeakyIntegrator::Leak::kHold;

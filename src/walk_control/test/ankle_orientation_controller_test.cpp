@@ -109,10 +109,10 @@ TEST(AnkleOrientationController, AStanceFootFollowsTheGroundUnderIt) {
   EXPECT_NEAR(roll, 0.0, 2e-3);
 }
 
-TEST(AnkleOrientationController, InSingleSupportOnlyTheStanceLawWaitsForTheOtherFootToLift) {
+TEST(AnkleOrientationController, InDoubleSupportTheStanceLawWaitsForATiltOrForTheOtherFootToLift) {
   const double slope = 0.14;
   AnkleOrientationParams p = with_stance_law();
-  p.stance_single_only = 1.0;
+  p.stance_double_above_rad = 0.2;
   AnkleOrientationController c(p);
   auto in = right_foot_on(test::reading_for_angles(0.0, 0.0, 0.0));  // lies on the slope: alpha 0
   in.fz_n = {400.0, 400.0};                                          // double support
@@ -120,10 +120,15 @@ TEST(AnkleOrientationController, InSingleSupportOnlyTheStanceLawWaitsForTheOther
   in.sole_tilt_valid = true;
   double roll = 0.0;
   for (int k = 0; k < 100; ++k) roll = c.update(in, kDt).d_roll_rad[kR];
-  EXPECT_EQ(roll, 0.0);  // the paper's law: alpha is 0, nothing to integrate
+  EXPECT_EQ(roll, 0.0);  // below the threshold: the paper's law, and alpha is 0
   in.fz_n[kL] = 0.0;     // the left foot lifts
   for (int k = 0; k < 400; ++k) roll = c.update(in, kDt).d_roll_rad[kR];
   EXPECT_NEAR(roll, slope - p.stance_deadband_rad, 1e-6);
+  // Both feet down again on a steeper slope, beyond the threshold: the law goes on.
+  in.fz_n[kL] = 400.0;
+  in.sole_tilt[kR] = {0.0, 0.25};
+  for (int k = 0; k < 400; ++k) roll = c.update(in, kDt).d_roll_rad[kR];
+  EXPECT_NEAR(roll, 0.25 - p.stance_deadband_rad, 1e-6);
 }
 
 TEST(AnkleOrientationController, WithoutASoleTiltOrWhenDisabledAStanceFootKeepsThePaperLaw) {

@@ -37,9 +37,10 @@ struct AnkleOrientationParams {
   /// the legs' deflection in the kinematics (no stiffness given) the sole tilt carries the unseen stance hip
   /// roll (1.5-2 deg here), and following it shortened every step (feet 5 cm behind the plan after 10 steps).
   double stance_deadband_rad = 0.02;
-  /// 1 = the stance law only in single support (the other foot under stance_above_n): the landing of
-  /// double support is left to the hold and the bump layer. 0 = in double support too.
-  double stance_single_only = 0.0;
+  /// In double support (the other foot over stance_above_n too) the stance law acts only on a ground tilt
+  /// beyond this: the landing on flat ground is left to the hold and the bump layer, a sole settling onto
+  /// an obstacle is not [rad]. 0 = always; 0.4 (the clamp's range) = single support only.
+  double stance_double_above_rad = 0.0;
   /// Above this load (F/T Fz) a sole that does not lie flat on the ground (a corner more than 2 mm up)
   /// keeps its correction, neither integrating nor leaking, when the stance law is off [N]. 0 = off.
   /// Why: a loaded sole straddling an obstacle reads a plane that is not there, and turning toward it
@@ -102,9 +103,9 @@ struct AnkleOrientationOutput {
 ///   e = ground tilt - dtheta,   ground tilt = measured sole tilt (IMU + kinematics) turned by alpha_m,
 /// without the leak: dtheta converges to the ground under the foot, and back to 0 on flat ground. It needs
 /// three corners in travel (a sole turning about an edge gives only a bound); otherwise, or without a
-/// sole tilt, the stance foot keeps the paper's law. With stance_single_only it acts only while the other
-/// foot is unloaded: in double support the landing foot is left to the hold and the bump layer (acting
-/// there too made the bump experiment's touchdowns harder, docs/decisions.md).
+/// sole tilt, the stance foot keeps the paper's law. In double support it acts only on a ground tilt beyond
+/// stance_double_above_rad: there the landing foot is left to the hold and the bump layer (acting on every
+/// landing made the bump experiment's touchdowns harder, docs/decisions.md).
 ///
 /// Balance law (balance_gain > 0; not in the paper: the capture-point form of Kajita et al. 2010's ankle
 /// torque control). In stance the corners say no more than the F/T: a sole on a ridge reads like a slope
