@@ -50,7 +50,7 @@ TEST(ConfigReader, WrongTypeAndMissingKeyAreNamed) {
             kGood + ": name: expected a number in [0, 1], got \"force_layer\"");
   EXPECT_EQ(error_of([&] { cfg.text("missing"); }), kGood + ": missing: missing (required key)");
   EXPECT_EQ(error_of([&] { cfg.numbers("limits", 2, 0, 1); }),
-            kGood + ": limits: expected a list of 2 numbers in [0, 1], got a list");
+            kGood + ": limits: expected a list of 2 numbers in [0, 1], got a list of 3");
   EXPECT_NE(error_of([&] {
               cfg.sections("obstacles")[0].choice("kind", {"wedge"});
             }).find("obstacles[0].kind: expected one of wedge"),
@@ -70,7 +70,7 @@ TEST(ConfigReader, UnknownKeysAreRejected) {
 TEST(ConfigReader, AKeyThatIsNotTextIsAnUnknownKey) {
   const ConfigReader cfg(YAML::Load("[a, b]: 1\nname: x\n"), "odd.yaml");
   cfg.text("name");
-  EXPECT_EQ(error_of([&] { cfg.finish(); }), "odd.yaml: unknown key(s): a list as a key");
+  EXPECT_EQ(error_of([&] { cfg.finish(); }), "odd.yaml: unknown key(s): a list of 2 as a key");
 }
 
 // Found by fuzzing: of two equal keys the first was read and the second silently ignored.
