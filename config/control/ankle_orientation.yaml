@@ -41,3 +41,7 @@ balance_deadband: 0.02  # m
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001
 min_corners_for_plane: 3
+# A roll bound from one side's two corners (not in the paper; off: docs/decisions.md, "The stance law in
+# single support"): with the left or right pair in travel and the other pair free, the least roll the
+# ground can have, when beyond this, guides the paper's law for a sole coming down. 0 = off.
+edge_bound_above_rad: 0.0

@@ -10,6 +10,9 @@ namespace {
 
 constexpr double kKpMax = 100.0;
 constexpr double kKrMax = 50.0;
+/// A bound plane (two corners in travel) guides a sole coming down; a loaded sole with two corners in
+/// travel pivots on an edge, and turning it toward the bound would turn it further [N].
+constexpr double kBoundOnlyBelow_n = 100.0;
 
 double without_deadband(double value, double deadband) {
   return std::copysign(std::max(0.0, std::abs(value) - deadband), value);
@@ -141,7 +144,7 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
     if (input.enabled && hold) {
       leak = LeakyIntegrator::Leak::kHold;
       out.active[i] = true;
-    } else if (input.enabled && bump.plane_valid) {
+    } else if (input.enabled && bump.plane_valid && !(bump.plane_is_bound && input.fz_n[i] > kBoundOnlyBelow_n)) {
       pitch_error = bump.pitch_rad - kDesiredAngle_rad;
       roll_error = bump.roll_rad - kDesiredAngle_rad;
       if (stance) {

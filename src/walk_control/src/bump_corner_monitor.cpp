@@ -116,6 +116,7 @@ BumpEstimate screened_estimate(const BumpGeometry& geometry, const CornerScreen&
   if (!screen.usable) {
     estimate.height_valid = false;
     estimate.plane_valid = false;
+    estimate.plane_is_bound = false;
   }
   return estimate;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -66,8 +67,31 @@ BumpEstimate BumpGeometry::estimate(const BumpReading& reading) const {
     out.mean_height_m = sum_m / out.corners_in_travel;
     out.min_distance_m = min_m;
   }
-  if (out.corners_in_travel >= config_.min_corners_for_plane) fit_plane(out);
+  if (out.corners_in_travel >= config_.min_corners_for_plane) {
+    fit_plane(out, false);
+  } else if (config_.edge_bound_above_rad > 0.0 && edge_pair_in_travel(reading, out)) {
+    fit_plane(out, true);
+    out.plane_valid = out.plane_valid && std::abs(out.roll_rad) > config_.edge_bound_above_rad;
+    out.plane_is_bound = out.plane_valid;
+  }
   return out;
+}
+
+bool BumpGeometry::edge_pair_in_travel(const BumpReading& reading, const BumpEstimate& estimate) const {
+  if (estimate.corners_in_travel != 2) return false;
+  std::array<std::size_t, 2> pair{};
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < kCornerCount; ++i) {
+    if (estimate.corner_in_travel[i]) {
+      pair[n++] = i;
+    } else if (!reading.valid[i] || !std::isfinite(reading.compression_m[i])) {
+      return false;  // a corner that says nothing is not a free one
+    }
+  }
+  const auto& a = config_.corner_in_ankle[pair[0]];
+  const auto& b = config_.corner_in_ankle[pair[1]];
+  constexpr double kSame_m = 1e-6;  // the left or the right pair (same y): a roll bound
+  return std::abs(a.y_m - b.y_m) < kSame_m;
 }
 
 double BumpGeometry::level_height_m(const BumpEstimate& estimate, SoleTilt sole) const {
@@ -82,13 +106,13 @@ double BumpGeometry::level_height_m(const BumpEstimate& estimate, SoleTilt sole)
   return sum_m / estimate.corners_in_travel;
 }
 
-void BumpGeometry::fit_plane(BumpEstimate& estimate) const {
+void BumpGeometry::fit_plane(BumpEstimate& estimate, bool all_corners) const {
   // Least squares on h_i = h0 + gx*x_i + gy*y_i through the corners in travel (normal equations, 3x3).
   // Any three corners of the rectangle are non-collinear, so the system is well conditioned.
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < kCornerCount; ++i) {
-    if (!estimate.corner_in_travel[i]) continue;
+    if (!all_corners && !estimate.corner_in_travel[i]) continue;
     const Eigen::Vector3d row(1.0, config_.corner_in_ankle[i].x_m, config_.corner_in_ankle[i].y_m);
     normal += row * row.transpose();
     rhs += row * estimate.corner_distance_m[i];

@@ -134,6 +134,40 @@ TEST(BumpGeometry, ThresholdAndMinimumCornersAreHonoured) {
   EXPECT_TRUE(three.plane_valid);
 }
 
+// A sole coming down on a board's edge: the left pair is on the board 8 mm down, the right pair free over
+// the floor. Without the bound there is no plane; with it, the least roll that explains the reading: the
+// ground 12 mm lower on the right across the 0.15 m between the pairs, rising to the left (roll > 0).
+TEST(BumpGeometry, AnEdgePairInTravelBoundsTheGroundTilt) {
+  BumpReading board;
+  for (std::size_t i = 0; i < bump_layout::kCornerCount; ++i)
+    board.compression_m[i] = test::surena().bump_corner_in_ankle[i].y_m > 0.0 ? bump_layout::kTravel_m - 0.008 : 0.0;
+  BumpGeometry::Config config = test::geometry_config();
+  ASSERT_EQ(BumpGeometry(config).estimate(board).corners_in_travel, 2);
+  EXPECT_FALSE(BumpGeometry(config).estimate(board).plane_valid);
+  config.edge_bound_above_rad = 0.1;  // beyond the 0.08 rad the reading gives: no bound
+  EXPECT_FALSE(BumpGeometry(config).estimate(board).plane_valid);
+  config.edge_bound_above_rad = 0.05;
+  const BumpEstimate e = BumpGeometry(config).estimate(board);
+  ASSERT_TRUE(e.plane_valid);
+  EXPECT_TRUE(e.plane_is_bound);
+  double spacing_m = 0.0;
+  for (const auto& c : test::surena().bump_corner_in_ankle) spacing_m = std::max(spacing_m, 2.0 * c.y_m);
+  EXPECT_NEAR(std::tan(e.roll_rad), (bump_layout::kTravel_m - 0.008) / spacing_m, 1e-9);
+  EXPECT_NEAR(e.pitch_rad, 0.0, 1e-12);
+  // Two diagonal corners, the heel or toe pair, or a free corner whose sensor failed, bound nothing.
+  BumpReading diagonal;
+  diagonal.compression_m = {0.01, 0.0, 0.01, 0.0};
+  EXPECT_FALSE(BumpGeometry(config).estimate(diagonal).plane_valid);
+  BumpReading toe;
+  for (std::size_t i = 0; i < bump_layout::kCornerCount; ++i)
+    toe.compression_m[i] = test::surena().bump_corner_in_ankle[i].x_m > 0.0 ? 0.01 : 0.0;
+  EXPECT_FALSE(BumpGeometry(config).estimate(toe).plane_valid);
+  BumpReading faulty = board;
+  for (std::size_t i = 0; i < bump_layout::kCornerCount; ++i)
+    if (faulty.compression_m[i] == 0.0) faulty.valid[i] = false;
+  EXPECT_FALSE(BumpGeometry(config).estimate(faulty).plane_valid);
+}
+
 TEST(BumpGeometry, RejectsBadConfiguration) {
   BumpGeometry::Config c = test::geometry_config();
   c.min_corners_for_plane = 2;

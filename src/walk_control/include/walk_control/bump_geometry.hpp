@@ -31,6 +31,8 @@ struct BumpEstimate {
   double pitch_rad = 0.0;
   double roll_rad = 0.0;
   bool plane_valid = false;
+  /// The plane is only a bound (BumpGeometryConfig::edge_bound_above_rad): two corners in travel.
+  bool plane_is_bound = false;
 };
 
 /// Tuning of BumpGeometry.
@@ -42,6 +44,14 @@ struct BumpGeometryConfig {
   double in_travel_threshold_m = 0.0;
   int min_corners_for_height = 1;
   int min_corners_for_plane = 3;  ///< 3 or 4
+  /// With one side's two corners (left or right) in travel and the other two valid but free, fit the plane
+  /// through all four, the free ones at the travel: the least roll the ground under the sole can have (a
+  /// step and a slope read alike). Without it a sole coming down on an edge sees no plane until the far
+  /// corners arrive, which is at contact. Marked plane_is_bound. (Not for the heel or toe pair: a flat
+  /// landing touches heel first, and a pitch bound then turns the toe down.) Only a bound beyond this roll
+  /// counts: a swing sole that meets flat ground 1-2 deg off (the stance hip's deflection) lands best on its
+  /// edge [rad]. 0 = no bound.
+  double edge_bound_above_rad = 0.0;
 };
 
 /// Estimator of the sole-to-ground height (paper eq. 4) and sole-ground angles (the quantity behind
@@ -68,7 +78,9 @@ class BumpGeometry {
   const Config& config() const { return config_; }
 
  private:
-  void fit_plane(BumpEstimate& estimate) const;
+  /// Through the corners in travel, or through all four (a bound: the free ones at the travel).
+  void fit_plane(BumpEstimate& estimate, bool all_corners) const;
+  bool edge_pair_in_travel(const BumpReading& reading, const BumpEstimate& estimate) const;
 
   Config config_;
 };
