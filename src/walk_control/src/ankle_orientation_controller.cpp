@@ -139,8 +139,10 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
     double pitch_error = 0.0;
     double roll_error = 0.0;
     auto leak = LeakyIntegrator::Leak::kOn;
+    // A loaded sole in single support is the stance law's; without a sole tilt (an IMU that drifts) it
+    // keeps the hold, as with the stance law off.
     const bool hold = params_.hold_above_n > 0.0 && input.fz_n[i] > params_.hold_above_n && !lies_flat(bump) &&
-                      !single_stance && !stance;
+                      !(single_stance && input.sole_tilt_valid) && !stance;
     if (input.enabled && hold) {
       leak = LeakyIntegrator::Leak::kHold;
       out.active[i] = true;

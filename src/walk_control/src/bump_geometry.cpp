@@ -40,6 +40,11 @@ BumpGeometry::BumpGeometry(Config config) : config_(config) {
     throw std::invalid_argument("bump geometry: min_corners_for_height must be 1..4, got " +
                                 std::to_string(config.min_corners_for_height));
   }
+  if (!(std::isfinite(config.edge_bound_above_rad) && config.edge_bound_above_rad >= 0.0 &&
+        config.edge_bound_above_rad <= 0.5)) {
+    throw std::invalid_argument("bump geometry: edge_bound_above_rad must be in [0, 0.5] rad, got " +
+                                std::to_string(config.edge_bound_above_rad));
+  }
   if (config.min_corners_for_plane < 3 || config.min_corners_for_plane > 4) {
     throw std::invalid_argument("bump geometry: min_corners_for_plane must be 3 or 4 (a plane needs 3 points), got " +
                                 std::to_string(config.min_corners_for_plane));
@@ -107,7 +112,8 @@ double BumpGeometry::level_height_m(const BumpEstimate& estimate, SoleTilt sole)
 }
 
 void BumpGeometry::fit_plane(BumpEstimate& estimate, bool all_corners) const {
-  // Least squares on h_i = h0 + gx*x_i + gy*y_i through the corners in travel (normal equations, 3x3).
+  // Least squares on h_i = h0 + gx*x_i + gy*y_i through the corners in travel, or all four for a bound
+  // (normal equations, 3x3).
   // Any three corners of the rectangle are non-collinear, so the system is well conditioned.
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();

@@ -131,6 +131,19 @@ TEST(AnkleOrientationController, InDoubleSupportTheStanceLawWaitsForATiltOrForTh
   EXPECT_NEAR(roll, 0.25 - p.stance_deadband_rad, 1e-6);
 }
 
+TEST(AnkleOrientationController, WithoutASoleTiltALoadedSoleOnAnEdgeKeepsTheHold) {
+  AnkleOrientationParams p = with_stance_law();
+  p.hold_above_n = 150.0;
+  AnkleOrientationController c(p);
+  auto in = right_foot_on(test::reading_for_angles(0.01, 0.0, -0.05));
+  for (int k = 0; k < 40; ++k) c.update(in, kDt);
+  in = right_foot_on(test::reading_for_angles(0.002, 0.0, 0.05));  // on an edge: corners 2 mm and more up
+  in.fz_n[kR] = 400.0;                                             // single support, and no sole tilt (the IMU drifts)
+  const double held = c.update(in, kDt).d_roll_rad[kR];
+  ASSERT_LT(held, -0.01);
+  for (int k = 0; k < 40; ++k) EXPECT_EQ(c.update(in, kDt).d_roll_rad[kR], held);
+}
+
 TEST(AnkleOrientationController, WithoutASoleTiltOrWhenDisabledAStanceFootKeepsThePaperLaw) {
   AnkleOrientationController c(with_stance_law());
   auto in = right_foot_on(test::reading_for_angles(0.01, 0.0, -0.05));

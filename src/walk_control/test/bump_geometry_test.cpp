@@ -179,6 +179,9 @@ TEST(BumpGeometry, RejectsBadConfiguration) {
   c.in_travel_threshold_m = 0.03;
   EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
   c = test::geometry_config();
+  c.edge_bound_above_rad = -0.1;
+  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
+  c = test::geometry_config();
   c.min_corners_for_height = 0;
   EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
   EXPECT_THROW(BumpGeometry{BumpGeometry::Config{}}, std::invalid_argument);  // no corners: the URDF's are needed

@@ -2,8 +2,8 @@
 // alpha_d = 0): the sole-to-ground pitch and roll measured by the four bump sensors of each foot turn
 // the ankle so the sole lies parallel to what it is about to stand on. With the stance law on
 // (stance_above > 0) a loaded foot follows the ground under it, its sole tilt measured by the IMU and the
-// forward kinematics of the encoders; with the balance law (balance_gain > 0 as well) it drives its F/T
-// centre of pressure to where it rights the body (IMU tilt and rate).
+// forward kinematics of the encoders plus the legs' deflection (joint_stiffness_nm_per_rad); with the balance law
+// (balance_gain > 0 as well) it drives its F/T centre of pressure to where it rights the body (IMU tilt and rate).
 #include <memory>
 #include <optional>
 
@@ -46,6 +46,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
     bumps_.reset();
+    imu_.reset();
   }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
@@ -54,7 +55,10 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     input.fz_n = walk_controllers::measured_fz(sensor);
     const auto& params = controller_.params();
     if (params.balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
-    if (params.stance_above_n > 0.0 && params.balance_gain <= 0.0) {  // the kinematics only for the stance law
+    imu_.update(sensor, dt_s);
+    // The kinematics only for the stance law, and only from an IMU that does not drift: a sole tilt that
+    // leans with it would lean the body (a loaded sole then keeps the hold).
+    if (params.stance_above_n > 0.0 && params.balance_gain <= 0.0 && !imu_.drifting()) {
       const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
       for (std::size_t f = 0; f < 2; ++f)
         input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
@@ -69,7 +73,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     show_law(input, result);
     return walk_controllers::refusal(result.status, "ankle orientation");
   }
-  std::string sensor_faults() const override { return bumps_.faults(); }
+  std::string sensor_faults() const override { return walk_controllers::join_faults(bumps_.faults(), imu_.faults()); }
 
  private:
   // Eq. (8)-(12) per foot: the measured sole-ground angles while the plane is valid, whether the law
@@ -91,6 +95,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
   std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
   double sole_depth_m_ = 0.0;
   walk_controllers::BumpScreening bumps_;
+  walk_controllers::ImuScreening imu_;
   walk_control::AnkleOrientationController controller_;
   std::unique_ptr<walk_kinematics::RobotModel> model_;
   std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;

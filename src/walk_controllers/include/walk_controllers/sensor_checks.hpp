@@ -48,6 +48,7 @@ class ImuScreening {
   void reset() { monitor_.reset(); }
   /// "imu drift (orientation vs gyro, not corrected)" while drifting.
   std::string faults() const;
+  bool drifting() const { return monitor_.drifting(); }
 
  private:
   walk_control::ImuDriftMonitor monitor_;
