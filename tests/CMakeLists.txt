@@ -44,6 +44,7 @@ walk_system_test(step_adjuster step_adjuster_test.sh 52)
 walk_system_test(deflection_compensation deflection_compensation_test.sh 54)
 walk_system_test(bump_experiment bump_experiment_test.sh 61)
 set_tests_properties(bump_experiment PROPERTIES TIMEOUT 900)
+set_tests_properties(secure PROPERTIES TIMEOUT 600)  # up to three starts of each walk (secure_test.sh)
 set_tests_properties(replay PROPERTIES SKIP_RETURN_CODE 77)
 # clang-tidy over every translation unit (.clang-tidy; about 13 minutes on 2 cores): a finding fails it.
 add_test(NAME lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/lint WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..)

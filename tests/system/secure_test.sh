@@ -21,14 +21,22 @@ unset WALK_IDENTITY
 
 open_loop() {  # open_loop NAME: one lockstep open-loop walk recorded to $dir/NAME.mcap, log $dir/NAME.log
   walk_launch config/launch/walk_open_loop.yaml --set recorder.output="$dir/$1.mcap" --set recorder.overwrite=true \
-    --set sim.compliance.scale=0 --set sim.lockstep.roll_call_timeout_s=20 --duration 300 >"$dir/$1.log" 2>&1
+    --set sim.compliance.scale=0 --set sim.lockstep.roll_call_timeout_s=20 --duration 60 >"$dir/$1.log" 2>&1
 }
+# A missed match the roll call names, or a walk that stalls after it (once in a clean-clone run of 2026-12-24:
+# the secured walk never reached its end; a walk takes about 10 s, so 60 s bound it).
 walk_with_retries() {  # walk_with_retries NAME: open_loop NAME, again (at most three times) on a missed match
   local attempt
   for attempt in 1 2 3; do
     open_loop "$1"
-    grep -q "roll call timed out" "$dir/$1.log" || break
-    echo "$1, start $attempt: $(grep -o 'roll call timed out.*' "$dir/$1.log"): starting again"
+    if grep -q "roll call timed out" "$dir/$1.log"; then
+      echo "$1, start $attempt: $(grep -o 'roll call timed out.*' "$dir/$1.log"): starting again"
+    elif ! grep -q "sim exited with code 0" "$dir/$1.log"; then
+      echo "$1, start $attempt: the walk did not reach its end in 60 s; its log ends:"; tail -5 "$dir/$1.log"
+      echo "starting again"
+    else
+      break
+    fi
   done
 }
 walk_with_retries walk
