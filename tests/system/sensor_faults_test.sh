@@ -4,10 +4,10 @@
 #  A: r_B dead, l_C stuck, spikes on both F/T;  B: r_A noisy, l_B dropping out, a left F/T bias, IMU drift.
 # Each set walks on flat ground (no fall, 10 steps) and on a wedge course (tests/system/sensor_faults_wedge.yaml:
 # the healthy stack itself falls there about 5 s after the wedge, so the faulted one must not fall earlier
-# than the healthy one by more than 1 s; set B there without its IMU drift and F/T bias, see below). Each layer must have
-# reported what it can see: the bump and ankle layers the corners, the force layer spikes and the bias, the
-# ZMP and ankle layers the IMU drift. With no fault, until the healthy robot falls, no layer reports one. Last, a live
-# fault: walkctl set sim fault_bump_stuck 2 (r_B) mid-walk.
+# than the healthy one by more than 1 s; set B there without its IMU drift and F/T bias, see below). Each
+# layer must have reported what it can see: the bump and ankle layers the corners, the force layer spikes
+# and the bias, the ZMP and ankle layers the IMU drift. With no fault, until the healthy robot falls, no
+# layer reports one. Last, a live fault: walkctl set sim fault_bump_stuck 2 (r_B) mid-walk.
 source "$(dirname "$0")/lib.sh"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
