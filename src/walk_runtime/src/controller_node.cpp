@@ -21,13 +21,12 @@ class ControllerLoop {
         telemetry_writer_(node.dds(), topics::kLayerTelemetry),
         // One sensor driver, one planner: a second writer is dropped and counted (docs/topics.md).
         sensor_reader_(
-            node.dds(), topics::kSensorState,
-            [this](const msg::SensorState& s) { sensors_.push(s), node_.loop().notify(); }, {}, History::kWithHistory,
-            Writers::kOnePerInstance),
+            node.dds(), topics::kSensorState, [this](const msg::SensorState& s) { sensors_.push(s), node_.wake(); }, {},
+            History::kWithHistory, Writers::kOnePerInstance),
         reference_reader_(
             node.dds(), topics::kGaitReference,
-            [this](const msg::GaitReference& r) { references_.push(r), node_.loop().notify(); }, {},
-            History::kWithHistory, Writers::kOnePerInstance) {
+            [this](const msg::GaitReference& r) { references_.push(r), node_.wake(); }, {}, History::kWithHistory,
+            Writers::kOnePerInstance) {
     node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples() + reference_reader_.dropped_samples(); });
     // No reset on (re)activation: a disabled layer keeps stepping with its error at zero, so its state
     // is the decayed correction; resetting it on enable would step the joint targets by what is left.

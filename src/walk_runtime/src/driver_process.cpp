@@ -90,8 +90,11 @@ DriverProcess::DriverProcess(NodeRuntime& node, const DriverProcessConfig& confi
 }
 
 int DriverProcess::run() {
-  const double idle_s = config_.ticks.timing == Timing::kRealtime ? 0.25 * config_.ticks.tick_period_s() : 0.01;
-  const int code = node_.spin([this] { on_wake(); }, idle_s);
+  // Real time: the loop sleeps until the next tick is due, woken earlier only by an input; lockstep
+  // steps on the command's arrival, and the idle wake-ups only serve the roll call and re-sends.
+  const int code = lockstep() ? node_.spin([this] { on_wake(); }, 0.01)
+                              : node_.spin([this] { on_wake(); }, config_.ticks.tick_period_s(),
+                                           [this] { return until_next_tick_s(); });
   wait_for_recording();
   sink_.flush();
   const double wall_s = driver_.wall_time_since_first_command_s(DriverClock::now());
@@ -127,6 +130,12 @@ void DriverProcess::on_wake() {
   const bool may_step = !lockstep() || gate_.may_step(driver_.tick(), recorders());
   driver_.update(DriverClock::now(), node_.active() && readers_ready_, may_step);
   if (driver_.finished()) node_.loop().request_stop();
+}
+
+// Real time, ticking: the time left to the next tick; otherwise (not started, paused) a tick period.
+double DriverProcess::until_next_tick_s() const {
+  if (!started_ || !node_.active() || !readers_ready_) return config_.ticks.tick_period_s();
+  return std::chrono::duration<double>(driver_.next_tick_time() - DriverClock::now()).count();
 }
 
 // Lockstep: the recording holds the last tick before the driver leaves (at most 5 s).

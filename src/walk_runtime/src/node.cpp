@@ -1,5 +1,6 @@
 #include "walk_runtime/node.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -20,9 +21,21 @@ const char* state_text(NodeState state) {
   return "?";
 }
 
+// The environment's choice of logic thread; a value it does not know ends the process (exit 2), as a
+// bad WALK_RT_PRIORITY does: a run asked for one is never quietly measured with the other.
+LogicThread logic_thread_or_exit(const std::string& node) {
+  try {
+    return logic_thread_from_env();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[%s] %s\n", node.c_str(), e.what());
+    std::exit(2);
+  }
+}
+
 }  // namespace
 
-NodeRuntime::NodeRuntime(NodeOptions options) : options_(std::move(options)) {
+NodeRuntime::NodeRuntime(NodeOptions options)
+    : options_(std::move(options)), logic_(loop_, logic_thread_or_exit(options_.name)) {
   // Under walk_launch stdout is a pipe, which stdio buffers fully: lines would arrive late, out of order
   // with stderr, or not at all when the process is killed.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -210,23 +223,37 @@ void NodeRuntime::handle_request(const walk::msg::Request& request) {
   }
 }
 
-int NodeRuntime::spin(const std::function<void()>& on_wake, double idle_period_s) {
+int NodeRuntime::spin(const std::function<void()>& on_wake, double idle_period_s,
+                      const std::function<double()>& next_wait_s) {
   if (options_.check_config) end_config_check();
-  while (loop_.wait(idle_period_s)) {
+  logic_.set_logic(on_wake);
+  double wait_s = idle_period_s;
+  const auto pass = [&] {
     requests_.drain([this](const walk::msg::Request& request) { handle_request(request); });
     on_wake();
-    const auto now = std::chrono::steady_clock::now();
-    if (now >= next_heartbeat_) {
-      const double window_s = std::chrono::duration<double>(now - window_start_).count();
-      rate_hz_ = window_s > 0.0 ? static_cast<double>(ticks_in_window_) / window_s : 0.0;
-      ticks_in_window_ = 0;
-      window_start_ = now;
-      next_heartbeat_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(kHeartbeatPeriod_s));
-      publish_status();
-    }
+    heartbeat_when_due();
+    wait_s = next_wait_s ? std::clamp(next_wait_s(), 0.0, idle_period_s) : idle_period_s;
+  };
+  try {
+    while (loop_.wait(wait_s)) logic_.run_pass(pass);
+  } catch (...) {
+    logic_.set_logic({});
+    throw;
   }
+  logic_.set_logic({});
   return 0;
+}
+
+void NodeRuntime::heartbeat_when_due() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_heartbeat_) return;
+  const double window_s = std::chrono::duration<double>(now - window_start_).count();
+  rate_hz_ = window_s > 0.0 ? static_cast<double>(ticks_in_window_) / window_s : 0.0;
+  ticks_in_window_ = 0;
+  window_start_ = now;
+  next_heartbeat_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(kHeartbeatPeriod_s));
+  publish_status();
 }
 
 }  // namespace walk::runtime

@@ -90,25 +90,21 @@ class CommanderLoop {
         applied_writer_(node.dds(), topics::kAppliedCorrection),
         // One writer per stream (per layer for the corrections): a second one is dropped and counted.
         sensor_reader_(
-            node.dds(), topics::kSensorState,
-            [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }, {}, kWithHistory,
-            kOneWriter),
+            node.dds(), topics::kSensorState, [this](const msg::SensorState& m) { sensors_.push(m), node_.wake(); }, {},
+            kWithHistory, kOneWriter),
         reference_reader_(
             node.dds(), topics::kGaitReference,
-            [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }, {}, kWithHistory,
-            kOneWriter),
+            [this](const msg::GaitReference& m) { references_.push(m), node_.wake(); }, {}, kWithHistory, kOneWriter),
         correction_reader_(
-            node.dds(), topics::kCorrection,
-            [this](const msg::Correction& m) { corrections_.push(m), node_.loop().notify(); }, {}, kWithHistory,
-            kOneWriter),
+            node.dds(), topics::kCorrection, [this](const msg::Correction& m) { corrections_.push(m), node_.wake(); },
+            {}, kWithHistory, kOneWriter),
         status_reader_(
-            node.dds(), topics::kNodeStatus,
-            [this](const msg::NodeStatus& m) { statuses_.push(m), node_.loop().notify(); },
+            node.dds(), topics::kNodeStatus, [this](const msg::NodeStatus& m) { statuses_.push(m), node_.wake(); },
             [this](const msg::NodeStatus& key) {
               msg::NodeStatus gone = key;
               gone.state(msg::NodeState::STATE_FINALIZED);
               statuses_.push(gone);
-              node_.loop().notify();
+              node_.wake();
             }) {
     node.on_activate([this] {
       needs_reset_ = true;

@@ -25,11 +25,10 @@ class PlannerLoop {
         writer_(node.dds(), topics::kGaitReference),
         // One sensor driver: a second writer's ticks are dropped and counted (docs/topics.md).
         sensor_reader_(
-            node.dds(), topics::kSensorState,
-            [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }, {},
+            node.dds(), topics::kSensorState, [this](const msg::SensorState& m) { sensors_.push(m), node_.wake(); }, {},
             runtime::History::kWithHistory, runtime::Writers::kOnePerInstance),
         command_reader_(node.dds(), topics::kWalkCommand,
-                        [this](const msg::WalkCommand& m) { commands_.push(m), node_.loop().notify(); }) {
+                        [this](const msg::WalkCommand& m) { commands_.push(m), node_.wake(); }) {
     node.on_deactivate([this] { stop_requested_ = true; });
     node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples(); });
   }

@@ -1,9 +1,9 @@
 #pragma once
 // Typed writer and reader over one topic, on the participant's QoS profiles. A Reader hands every
-// valid sample to a callback on the DDS listener thread: callbacks only copy into an Inbox and wake
-// the process's EventLoop, so all node logic runs on one thread. A control-loop reader may hear one
-// writer per instance only (Writers::kOnePerInstance, writer_binding.hpp): samples from any other
-// writer are dropped and counted before they reach the callback.
+// valid sample to a callback on the DDS listener thread: callbacks copy into an Inbox and wake the node
+// (NodeRuntime::wake), so one thread at a time runs the node's logic (logic_runner.hpp). A control-loop reader may hear
+// one writer per instance only (Writers::kOnePerInstance, writer_binding.hpp): samples from any other writer are
+// dropped and counted before they reach the callback.
 #include <atomic>
 #include <chrono>
 #include <cstdio>

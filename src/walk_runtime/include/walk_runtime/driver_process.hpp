@@ -59,12 +59,13 @@ class DriverProcess {
     Writer<msg::GroundTruth> truth_writer_;
   };
 
-  void wake() { node_.loop().notify(); }
+  void wake() { node_.wake(); }
   bool lockstep() const { return config_.ticks.timing == Timing::kLockstep; }
   int recorders() const { return progress_reader_.present_writers(); }
   void take_gate_inputs();
   bool start_if_ready();
   void on_wake();
+  double until_next_tick_s() const;
   void wait_for_recording();
 
   NodeRuntime& node_;

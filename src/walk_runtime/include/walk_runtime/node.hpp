@@ -23,6 +23,7 @@
 #include "walk_runtime/dds_io.hpp"
 #include "walk_runtime/event_loop.hpp"
 #include "walk_runtime/inbox.hpp"
+#include "walk_runtime/logic_runner.hpp"
 #include "walk_runtime/node_args.hpp"
 #include "walk_runtime/parameters.hpp"
 #include "walk_runtime/request_log.hpp"
@@ -48,6 +49,9 @@ class NodeRuntime {
   const std::string& name() const { return options_.name; }
   Participant& dds();  // under --check-config: exits 0 (see above)
   EventLoop& loop() { return loop_; }
+  // A listener queued an input: the logic runs next, on the loop thread or at once on this one
+  // (logic_runner.hpp, WALK_TICK_ON_ARRIVAL).
+  void wake() { logic_.input_arrived(); }
   ParameterTable& parameters() { return parameters_; }
 
   // The node's config file with its --set overrides, or an empty mapping named after the node.
@@ -81,9 +85,13 @@ class NodeRuntime {
   void set_message(const std::string& message) { message_ = message; }
 
   // Runs until SIGINT/SIGTERM or request_stop(): on every wake (data, request, or `idle_period_s`
-  // without either) it handles requests, calls `on_wake`, and sends the heartbeat when due. Returns the
-  // process exit code (0 on a signal-requested stop).
-  int spin(const std::function<void()>& on_wake, double idle_period_s = 0.1);
+  // without either) it handles requests, calls `on_wake`, and sends the heartbeat when due; with
+  // WALK_TICK_ON_ARRIVAL=1 an input's listener thread calls `on_wake` too (never two threads at once).
+  // `next_wait_s`, when given, is asked after every pass how long the loop may sleep before the next
+  // (a real-time driver's next tick, so that it wakes on time rather than polling); at most
+  // `idle_period_s`. Returns the process exit code (0 on a signal-requested stop).
+  int spin(const std::function<void()>& on_wake, double idle_period_s = 0.1,
+           const std::function<double()>& next_wait_s = {});
 
  private:
   void handle_request(const walk::msg::Request& request);
@@ -91,11 +99,13 @@ class NodeRuntime {
   void send_reply(const walk::msg::Request& request, bool ok, const std::string& message);
   void transition(NodeState next);
   void publish_status();
+  void heartbeat_when_due();
   std::string describe_parameters() const;
   [[noreturn]] void end_config_check() const;
 
   NodeOptions options_;
   EventLoop loop_;  // first: blocks signals before DDS starts its threads
+  LogicRunner logic_;
   std::unique_ptr<Participant> participant_;
   ParameterTable parameters_;
   std::unique_ptr<Writer<walk::msg::NodeStatus>> status_writer_;

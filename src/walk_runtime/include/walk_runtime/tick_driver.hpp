@@ -104,6 +104,8 @@ class TickDriver {
   double time_s() const { return static_cast<double>(tick_) * config_.tick_period_s(); }
   /// max_time_s reached (never when it is 0), or the back-end stopped (failed or ended).
   bool finished() const { return finished_; }
+  /// Realtime: when the next tick is due (the driver's loop sleeps until then).
+  Clock::time_point next_tick_time() const { return next_tick_time_; }
   /// Wall time since the first command was applied, for the real-time factor (0 before).
   double wall_time_since_first_command_s(Clock::time_point now) const;
   std::uint64_t ticks_since_first_command() const { return got_command_ ? tick_ - first_command_tick_ : 0; }

@@ -49,11 +49,11 @@ class StatePublisher {
         truth_writer_(node.dds(), topics::kGroundTruthTransforms),
         belief_writer_(node.dds(), topics::kEstimatedTransforms),
         sensor_reader_(node.dds(), topics::kSensorState,
-                       [this](const msg::SensorState& m) { sensors_.push(m), node_.loop().notify(); }),
+                       [this](const msg::SensorState& m) { sensors_.push(m), node_.wake(); }),
         reference_reader_(node.dds(), topics::kGaitReference,
-                          [this](const msg::GaitReference& m) { references_.push(m), node_.loop().notify(); }),
+                          [this](const msg::GaitReference& m) { references_.push(m), node_.wake(); }),
         truth_reader_(node.dds(), topics::kGroundTruth,
-                      [this](const msg::GroundTruth& m) { truths_.push(m), node_.loop().notify(); }) {}
+                      [this](const msg::GroundTruth& m) { truths_.push(m), node_.wake(); }) {}
 
   void on_wake() {
     references_.drain([this](const msg::GaitReference& r) { reference_by_tick_.put(r.stamp().tick(), r); });
