@@ -39,7 +39,10 @@ NodeRuntime::NodeRuntime(NodeOptions options)
   // Under walk_launch stdout is a pipe, which stdio buffers fully: lines would arrive late, out of order
   // with stderr, or not at all when the process is killed.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  if (options_.check_config) return;  // no DDS: the configuration is checked, then the process exits
+  if (options_.check_config) return;
+  if (logic_.thread() == LogicThread::kArrival)
+    std::fprintf(stderr, "[%s] logic on the listener threads (WALK_TICK_ON_ARRIVAL=1)\n",
+                 options_.name.c_str());  // no DDS: the configuration is checked, then the process exits
   participant_ = std::make_unique<Participant>(options_.name, domain_id_from_env(), ParticipantKind::kNode);
   status_writer_ = std::make_unique<Writer<walk::msg::NodeStatus>>(*participant_, topics::kNodeStatus);
   reply_writer_ = std::make_unique<Writer<walk::msg::Reply>>(*participant_, topics::kReply);

@@ -27,6 +27,7 @@ class LogicRunner {
  public:
   LogicRunner(EventLoop& loop, LogicThread thread) : loop_(loop), thread_(thread) {}
 
+  LogicThread thread() const { return thread_; }
   // The logic an arrival runs (NodeRuntime::spin's on_wake); none before spin() starts.
   void set_logic(std::function<void()> logic);
   // From a listener, after the sample is queued.
