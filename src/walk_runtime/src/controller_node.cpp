@@ -5,6 +5,7 @@
 #include "walk_runtime/fault_report.hpp"
 #include "walk_runtime/input_checks.hpp"
 #include "walk_runtime/node.hpp"
+#include "walk_runtime/node_input.hpp"
 #include "walk_runtime/node_main.hpp"
 #include "walk_runtime/tick_buffer.hpp"
 
@@ -20,14 +21,9 @@ class ControllerLoop {
         writer_(node.dds(), topics::kCorrection),
         telemetry_writer_(node.dds(), topics::kLayerTelemetry),
         // One sensor driver, one planner: a second writer is dropped and counted (docs/topics.md).
-        sensor_reader_(
-            node.dds(), topics::kSensorState, [this](const msg::SensorState& s) { sensors_.push(s), node_.wake(); }, {},
-            History::kWithHistory, Writers::kOnePerInstance),
-        reference_reader_(
-            node.dds(), topics::kGaitReference,
-            [this](const msg::GaitReference& r) { references_.push(r), node_.wake(); }, {}, History::kWithHistory,
-            Writers::kOnePerInstance) {
-    node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples() + reference_reader_.dropped_samples(); });
+        sensors_(node, topics::kSensorState, one_writer<msg::SensorState>()),
+        references_(node, topics::kGaitReference, one_writer<msg::GaitReference>()) {
+    node.add_dropped_inputs([this] { return sensors_.dropped() + references_.dropped(); });
     // No reset on (re)activation: a disabled layer keeps stepping with its error at zero, so its state
     // is the decayed correction; resetting it on enable would step the joint targets by what is left.
   }
@@ -108,12 +104,10 @@ class ControllerLoop {
   NodeRuntime& node_;
   ControllerAdapter& adapter_;
   std::string sensor_faults_;
-  Inbox<msg::SensorState> sensors_;
-  Inbox<msg::GaitReference> references_;
   Writer<msg::Correction> writer_;
   Writer<msg::LayerTelemetry> telemetry_writer_;
-  Reader<msg::SensorState> sensor_reader_;
-  Reader<msg::GaitReference> reference_reader_;
+  NodeInput<msg::SensorState> sensors_;
+  NodeInput<msg::GaitReference> references_;
   TickBuffer<msg::GaitReference, 16> reference_by_tick_;
   std::optional<msg::SensorState> pending_sensor_;
   msg::Correction last_;

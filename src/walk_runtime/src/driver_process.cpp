@@ -75,18 +75,14 @@ DriverProcess::DriverProcess(NodeRuntime& node, const DriverProcessConfig& confi
       sink_(node),
       driver_(config.ticks, backend, ranges, sink_),
       // One commander: a second writer of joint commands is dropped and counted (docs/topics.md, Receivers).
-      command_reader_(
-          node.dds(), topics::kJointCommand, [this](const msg::JointCommand& c) { commands_.push(c), wake(); }, {},
-          History::kWithHistory, Writers::kOnePerInstance),
+      commands_(node, topics::kJointCommand, one_writer<msg::JointCommand>()),
       // Lockstep: the roll call before tick 0 and the recorder's back-pressure (lockstep_gate.hpp).
       gate_(node.name(), config.lockstep, DriverClock::now()),
-      status_reader_(node.dds(), topics::kNodeStatus, [this](const msg::NodeStatus& s) { statuses_.push(s), wake(); }),
-      table_reader_(node.dds(), topics::kLauncherStatus,
-                    [this](const msg::LauncherStatus& t) { tables_.push(t), wake(); }),
-      progress_reader_(node.dds(), topics::kRecordProgress,
-                       [this](const msg::RecordProgress& p) { progress_.push(p), wake(); }),
+      statuses_(node, topics::kNodeStatus),
+      tables_(node, topics::kLauncherStatus),
+      progress_(node, topics::kRecordProgress),
       readers_ready_(config.start_after_readers == 0) {
-  node.add_dropped_inputs([this] { return command_reader_.dropped_samples() + commands_.dropped(); });
+  node.add_dropped_inputs([this] { return commands_.dropped(); });
 }
 
 int DriverProcess::run() {
@@ -115,9 +111,9 @@ bool DriverProcess::start_if_ready() {
   std::string why;
   if (lockstep() && !gate_.may_start(DriverClock::now(), recorders(), why)) return false;
   if (!why.empty()) std::fprintf(stderr, "[%s] lockstep start: %s\n", node_.name().c_str(), why.c_str());
-  if (progress_reader_.dds_alive_count() != recorders())  // the race writer_presence.hpp works around
+  if (progress_.reader().dds_alive_count() != recorders())  // the race writer_presence.hpp works around
     std::fprintf(stderr, "[%s] walk/record/progress: %d present writers, %d alive by DDS's count\n",
-                 node_.name().c_str(), recorders(), progress_reader_.dds_alive_count());
+                 node_.name().c_str(), recorders(), progress_.reader().dds_alive_count());
   driver_.start(DriverClock::now());
   return true;
 }

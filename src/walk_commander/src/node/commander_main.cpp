@@ -27,7 +27,7 @@
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/input_checks.hpp"
-#include "walk_runtime/node.hpp"
+#include "walk_runtime/node_input.hpp"
 #include "walk_runtime/node_main.hpp"
 #include "walk_runtime/tick_buffer.hpp"
 
@@ -89,31 +89,20 @@ class CommanderLoop {
         writer_(node.dds(), topics::kJointCommand),
         applied_writer_(node.dds(), topics::kAppliedCorrection),
         // One writer per stream (per layer for the corrections): a second one is dropped and counted.
-        sensor_reader_(
-            node.dds(), topics::kSensorState, [this](const msg::SensorState& m) { sensors_.push(m), node_.wake(); }, {},
-            kWithHistory, kOneWriter),
-        reference_reader_(
-            node.dds(), topics::kGaitReference,
-            [this](const msg::GaitReference& m) { references_.push(m), node_.wake(); }, {}, kWithHistory, kOneWriter),
-        correction_reader_(
-            node.dds(), topics::kCorrection, [this](const msg::Correction& m) { corrections_.push(m), node_.wake(); },
-            {}, kWithHistory, kOneWriter),
-        status_reader_(
-            node.dds(), topics::kNodeStatus, [this](const msg::NodeStatus& m) { statuses_.push(m), node_.wake(); },
-            [this](const msg::NodeStatus& key) {
-              msg::NodeStatus gone = key;
-              gone.state(msg::NodeState::STATE_FINALIZED);
-              statuses_.push(gone);
-              node_.wake();
-            }) {
+        sensors_(node, topics::kSensorState, runtime::one_writer<msg::SensorState>()),
+        references_(node, topics::kGaitReference, runtime::one_writer<msg::GaitReference>()),
+        corrections_(node, topics::kCorrection, runtime::one_writer<msg::Correction>()),
+        statuses_(node, topics::kNodeStatus,
+                  {runtime::History::kWithHistory, runtime::Writers::kAny, [](const msg::NodeStatus& key) {
+                     msg::NodeStatus gone = key;  // a node whose writers are all gone counts as finalized
+                     gone.state(msg::NodeState::STATE_FINALIZED);
+                     return gone;
+                   }}) {
     node.on_activate([this] {
       needs_reset_ = true;
       safe_stop_.reset();  // re-enabling is the operator's word that the plan may drive again
     });
-    node.add_dropped_inputs([this] {
-      return sensor_reader_.dropped_samples() + reference_reader_.dropped_samples() +
-             correction_reader_.dropped_samples() + sensors_.dropped() + references_.dropped() + corrections_.dropped();
-    });
+    node.add_dropped_inputs([this] { return sensors_.dropped() + references_.dropped() + corrections_.dropped(); });
   }
 
   void on_wake() {
@@ -127,9 +116,6 @@ class CommanderLoop {
   std::size_t expected_controllers() const { return collector_.expected_count(); }
 
  private:
-  static constexpr auto kWithHistory = runtime::History::kWithHistory;
-  static constexpr auto kOneWriter = runtime::Writers::kOnePerInstance;
-
   void count(walk_commander::Receipt receipt) {
     if (receipt == walk_commander::Receipt::kRejected) node_.count_rejected_input();
     if (receipt == walk_commander::Receipt::kDropped) node_.count_dropped_input();
@@ -362,17 +348,13 @@ class CommanderLoop {
   std::string planner_name_;
   bool planner_gone_ = false;
   walk_commander::CorrectionCollector collector_;
-  runtime::Inbox<msg::SensorState> sensors_;
-  runtime::Inbox<msg::GaitReference> references_;
-  runtime::Inbox<msg::Correction, 64> corrections_;
-  runtime::Inbox<msg::NodeStatus, 32> statuses_;
   runtime::Writer<msg::JointCommand> writer_;
   runtime::Writer<msg::Correction> applied_writer_;
   msg::Correction applied_;
-  runtime::Reader<msg::SensorState> sensor_reader_;
-  runtime::Reader<msg::GaitReference> reference_reader_;
-  runtime::Reader<msg::Correction> correction_reader_;
-  runtime::Reader<msg::NodeStatus> status_reader_;
+  runtime::NodeInput<msg::SensorState> sensors_;
+  runtime::NodeInput<msg::GaitReference> references_;
+  runtime::NodeInput<msg::Correction, 64> corrections_;
+  runtime::NodeInput<msg::NodeStatus, 32> statuses_;
   runtime::TickBuffer<msg::GaitReference, 16> reference_by_tick_;
   std::optional<msg::SensorState> pending_;
   Clock::time_point tick_arrival_;

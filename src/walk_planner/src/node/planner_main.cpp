@@ -9,7 +9,7 @@
 
 #include "planner_messages.hpp"
 #include "walk_planner/walking_pattern.hpp"
-#include "walk_runtime/node.hpp"
+#include "walk_runtime/node_input.hpp"
 #include "walk_runtime/node_main.hpp"
 
 using namespace walk;
@@ -24,13 +24,10 @@ class PlannerLoop {
         auto_start_s_(auto_start_s),
         writer_(node.dds(), topics::kGaitReference),
         // One sensor driver: a second writer's ticks are dropped and counted (docs/topics.md).
-        sensor_reader_(
-            node.dds(), topics::kSensorState, [this](const msg::SensorState& m) { sensors_.push(m), node_.wake(); }, {},
-            runtime::History::kWithHistory, runtime::Writers::kOnePerInstance),
-        command_reader_(node.dds(), topics::kWalkCommand,
-                        [this](const msg::WalkCommand& m) { commands_.push(m), node_.wake(); }) {
+        sensors_(node, topics::kSensorState, runtime::one_writer<msg::SensorState>()),
+        commands_(node, topics::kWalkCommand) {
     node.on_deactivate([this] { stop_requested_ = true; });
-    node.add_dropped_inputs([this] { return sensor_reader_.dropped_samples(); });
+    node.add_dropped_inputs([this] { return sensors_.dropped(); });
   }
 
   void on_wake() {
@@ -96,11 +93,9 @@ class PlannerLoop {
   runtime::NodeRuntime& node_;
   walk_planner::WalkingPattern pattern_;
   double auto_start_s_;
-  runtime::Inbox<msg::SensorState> sensors_;
-  runtime::Inbox<msg::WalkCommand> commands_;
   runtime::Writer<msg::GaitReference> writer_;
-  runtime::Reader<msg::SensorState> sensor_reader_;
-  runtime::Reader<msg::WalkCommand> command_reader_;
+  runtime::NodeInput<msg::SensorState> sensors_;
+  runtime::NodeInput<msg::WalkCommand> commands_;
   msg::GaitReference reference_;
   bool started_ = false;
   bool auto_started_ = false;

@@ -8,9 +8,8 @@
 
 #include "walk_config/config_reader.hpp"
 #include "walk_runtime/dds_io.hpp"
-#include "walk_runtime/inbox.hpp"
 #include "walk_runtime/lockstep_gate.hpp"
-#include "walk_runtime/node.hpp"
+#include "walk_runtime/node_input.hpp"
 #include "walk_runtime/tick_driver.hpp"
 
 namespace walk::runtime {
@@ -59,9 +58,8 @@ class DriverProcess {
     Writer<msg::GroundTruth> truth_writer_;
   };
 
-  void wake() { node_.wake(); }
   bool lockstep() const { return config_.ticks.timing == Timing::kLockstep; }
-  int recorders() const { return progress_reader_.present_writers(); }
+  int recorders() const { return progress_.reader().present_writers(); }
   void take_gate_inputs();
   bool start_if_ready();
   void on_wake();
@@ -72,15 +70,11 @@ class DriverProcess {
   const DriverProcessConfig config_;
   Sink sink_;
   TickDriver driver_;
-  Inbox<msg::JointCommand> commands_;
-  Reader<msg::JointCommand> command_reader_;
+  NodeInput<msg::JointCommand> commands_;
   LockstepGate gate_;
-  Inbox<msg::NodeStatus, 64> statuses_;
-  Inbox<msg::LauncherStatus, 8> tables_;
-  Inbox<msg::RecordProgress, 64> progress_;
-  Reader<msg::NodeStatus> status_reader_;
-  Reader<msg::LauncherStatus> table_reader_;
-  Reader<msg::RecordProgress> progress_reader_;
+  NodeInput<msg::NodeStatus, 64> statuses_;
+  NodeInput<msg::LauncherStatus, 8> tables_;
+  NodeInput<msg::RecordProgress, 64> progress_;
   bool started_ = false;
   bool readers_ready_ = false;
 };

@@ -10,7 +10,7 @@
 #include "transform_message.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
-#include "walk_runtime/node.hpp"
+#include "walk_runtime/node_input.hpp"
 #include "walk_runtime/node_main.hpp"
 #include "walk_runtime/tick_buffer.hpp"
 #include "walk_runtime/wall_clock.hpp"
@@ -48,12 +48,9 @@ class StatePublisher {
         belief_due_(1.0 / rate_hz),
         truth_writer_(node.dds(), topics::kGroundTruthTransforms),
         belief_writer_(node.dds(), topics::kEstimatedTransforms),
-        sensor_reader_(node.dds(), topics::kSensorState,
-                       [this](const msg::SensorState& m) { sensors_.push(m), node_.wake(); }),
-        reference_reader_(node.dds(), topics::kGaitReference,
-                          [this](const msg::GaitReference& m) { references_.push(m), node_.wake(); }),
-        truth_reader_(node.dds(), topics::kGroundTruth,
-                      [this](const msg::GroundTruth& m) { truths_.push(m), node_.wake(); }) {}
+        sensors_(node, topics::kSensorState),
+        references_(node, topics::kGaitReference),
+        truths_(node, topics::kGroundTruth) {}
 
   void on_wake() {
     references_.drain([this](const msg::GaitReference& r) { reference_by_tick_.put(r.stamp().tick(), r); });
@@ -100,15 +97,12 @@ class StatePublisher {
   Throttle truth_due_;
   Throttle belief_due_;
   foxglove::FrameTransforms message_;
-  runtime::Inbox<msg::SensorState> sensors_;
-  runtime::Inbox<msg::GaitReference> references_;
-  runtime::Inbox<msg::GroundTruth> truths_;
   runtime::TickBuffer<msg::GaitReference, 16> reference_by_tick_;
   runtime::Writer<foxglove::FrameTransforms> truth_writer_;
   runtime::Writer<foxglove::FrameTransforms> belief_writer_;
-  runtime::Reader<msg::SensorState> sensor_reader_;
-  runtime::Reader<msg::GaitReference> reference_reader_;
-  runtime::Reader<msg::GroundTruth> truth_reader_;
+  runtime::NodeInput<msg::SensorState> sensors_;
+  runtime::NodeInput<msg::GaitReference> references_;
+  runtime::NodeInput<msg::GroundTruth> truths_;
 };
 
 }  // namespace
