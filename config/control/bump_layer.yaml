@@ -21,7 +21,8 @@ min_corners_for_plane: 3
 # Eq. (4) with the sole's own tilt (IMU + encoders) taken out of each corner's distance, so a tilted swing
 # foot reads its sole and not its lowest corner (BumpGeometry::level_height_m). Off: the paper's plain mean.
 # On, 3 seeds: final feet 11-19 mm (off: up to 24) but touchdown ratio 0.58-0.63 (off: 0.54-0.56), and
-# 0 of courses 1-10 (off: 1) (docs/decisions.md, "Bump layer: lift-only by default").
+# 0 of courses 1-10 (off: 1) (docs/decisions.md, "Bump layer: lift-only by default"). Its sole tilt is the
+# rigid legs' unless joint_stiffness_nm_per_rad (12 values, as the ankle layer's) is given here too.
 level_height: false
 # p_m = the nearest corner in travel instead of eq. (4)'s mean: where the sole first meets what is under
 # it (a sole on a board's edge reads the board, not the floor beside it). On: flat touchdowns 0.49 / 1.18

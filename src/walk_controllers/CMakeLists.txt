@@ -6,7 +6,7 @@ find_package(walk_runtime REQUIRED)
 find_package(walk_control REQUIRED)
 find_package(walk_kinematics REQUIRED)
 
-walk_add_library(walk_controllers src/sensor_inputs.cpp src/sensor_checks.cpp src/kinematic_state_estimator.cpp
+walk_add_library(walk_controllers src/sensor_inputs.cpp src/sensor_checks.cpp src/kinematic_state_estimator.cpp src/bump_feet.cpp
   DEPS walk_runtime::walk_runtime walk_control::walk_control walk_kinematics::walk_kinematics)
 # One process per layer; each main is only its adapter.
 foreach(layer force_layer bump_layer ankle_orientation zmp_admittance)

@@ -4,14 +4,12 @@
 // (stance_above > 0) a loaded foot follows the ground under it, its sole tilt measured by the IMU and the
 // forward kinematics of the encoders plus the legs' deflection (joint_stiffness_nm_per_rad); with the balance law
 // (balance_gain > 0 as well) it drives its F/T centre of pressure to where it rights the body (IMU tilt and rate).
-#include <memory>
 #include <optional>
 
 #include "walk_control/ankle_orientation_controller.hpp"
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_controllers/bind_params.hpp"
-#include "walk_controllers/kinematic_state_estimator.hpp"
-#include "walk_controllers/sensor_checks.hpp"
+#include "walk_controllers/bump_feet.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -23,19 +21,14 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     controller_ = walk_control::AnkleOrientationController(
         walk_controllers::params_from_config<walk_control::AnkleOrientationParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
-    model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
-    const auto robot = walk_kinematics::describe_robot(*model_);
-    sole_depth_m_ = robot.sole_depth_m;
-    geometry_.emplace(walk_controllers::bump_geometry_from(cfg, robot));
     // The stance law's sole tilt sees the loaded legs' deflection when their stiffness is given.
-    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(
-        *model_, walk_controllers::joint_stiffness_from(cfg, "joint_stiffness_nm_per_rad"));
+    feet_.emplace(cfg);
   }
   // The balance law's inputs: F/T centres of pressure, the body's tilt and rates (IMU), the CoM height.
   void add_balance_inputs(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,
                           walk_control::AnkleOrientationInput& input) const {
     constexpr double kMinCopFz_n = 20.0;  // below this the CoP is mostly noise
-    const auto cop = walk_controllers::measured_cop(sensor, sole_depth_m_, kMinCopFz_n);
+    const auto cop = walk_controllers::measured_cop(sensor, feet_->sole_depth_m(), kMinCopFz_n);
     input.cop_in_ankle_m = cop.in_ankle_m;
     input.cop_valid = cop.valid;
     input.body_tilt = walk_control::tilt_of(walk_controllers::imu_orientation(sensor).toRotationMatrix());
@@ -45,13 +38,13 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
-    bumps_.reset();
+    feet_->reset();
     imu_.reset();
   }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::AnkleOrientationInput input;
-    input.bump = bumps_.estimate(sensor, *geometry_, dt_s);  // the plane through the trusted corners
+    input.bump = feet_->estimate(sensor, dt_s);  // the plane through the trusted corners
     input.fz_n = walk_controllers::measured_fz(sensor);
     const auto& params = controller_.params();
     if (params.balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
@@ -59,7 +52,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     // The kinematics only for the stance law, and only from an IMU that does not drift: a sole tilt that
     // leans with it would lean the body (a loaded sole then keeps the hold).
     if (params.stance_above_n > 0.0 && params.balance_gain <= 0.0 && !imu_.drifting()) {
-      const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
+      const auto soles = feet_->soles(sensor);
       for (std::size_t f = 0; f < 2; ++f)
         input.sole_tilt[f] = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
       input.sole_tilt_valid = true;
@@ -73,7 +66,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     show_law(input, result);
     return walk_controllers::refusal(result.status, "ankle orientation");
   }
-  std::string sensor_faults() const override { return walk_controllers::join_faults(bumps_.faults(), imu_.faults()); }
+  std::string sensor_faults() const override { return walk_controllers::join_faults(feet_->faults(), imu_.faults()); }
 
  private:
   // Eq. (8)-(12) per foot: the measured sole-ground angles while the plane is valid, whether the law
@@ -92,13 +85,9 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     }
   }
 
-  std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
-  double sole_depth_m_ = 0.0;
-  walk_controllers::BumpScreening bumps_;
+  std::optional<walk_controllers::BumpFeet> feet_;  // set at configure
   walk_controllers::ImuScreening imu_;
   walk_control::AnkleOrientationController controller_;
-  std::unique_ptr<walk_kinematics::RobotModel> model_;
-  std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
 };
 
 }  // namespace

@@ -3,14 +3,12 @@
 // i.e. an unseen obstacle is closer than planned). Single support, descending swing foot, inside the
 // 2 cm travel only. The commanded sole height is the planned one: the other layers' small ankle_dz are
 // not known here and close through the measurement (docs/decisions.md).
-#include <memory>
 #include <optional>
 
 #include "walk_control/bump_foot_length_controller.hpp"
 #include "walk_control/sole_tilt.hpp"
 #include "walk_controllers/bind_params.hpp"
-#include "walk_controllers/kinematic_state_estimator.hpp"
-#include "walk_controllers/sensor_checks.hpp"
+#include "walk_controllers/bump_feet.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -22,10 +20,7 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     controller_ = walk_control::BumpFootLengthController(
         walk_controllers::params_from_config<walk_control::BumpFootLengthParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
-    model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
-    const auto robot = walk_kinematics::describe_robot(*model_);
-    sole_depth_m_ = robot.sole_depth_m;
-    geometry_.emplace(walk_controllers::bump_geometry_from(cfg, robot));
+    feet_.emplace(cfg);
     // true: eq. (4) with the sole's own tilt (IMU + encoders) taken out of each corner's distance
     // (BumpGeometry::level_height_m); false: the paper's mean over the corners in travel.
     level_height_ = cfg.flag_or("level_height", false);
@@ -35,23 +30,22 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
       throw walk::config::ConfigError(cfg.file() +
                                       ": level_height and nearest_corner: expected at most one of them true");
     }
-    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
-    bumps_.reset();
+    feet_->reset();
   }
   std::string update(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference, double dt_s,
                      bool enabled, walk::msg::Correction& out) override {
     walk_control::BumpFootLengthInput input;
     input.support_state = walk_controllers::support_state(reference);
-    input.bump = bumps_.estimate(sensor, *geometry_, dt_s);  // eq. 4 over the trusted corners
+    input.bump = feet_->estimate(sensor, dt_s);  // eq. 4 over the trusted corners
     if (level_height_) take_out_sole_tilt(sensor, input);
     if (nearest_corner_) {
       for (auto& bump : input.bump) bump.mean_height_m = bump.min_distance_m;
     }
     for (std::size_t f = 0; f < 2; ++f) {
-      input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - sole_depth_m_;
+      input.commanded_sole_height_m[f] = reference.ankle_pose()[f].position().z() - feet_->sole_depth_m();
     }
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
@@ -59,14 +53,14 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     show_law(input, result);
     return walk_controllers::refusal(result.status, "bump layer");
   }
-  std::string sensor_faults() const override { return bumps_.faults(); }
+  std::string sensor_faults() const override { return feet_->faults(); }
 
  private:
   void take_out_sole_tilt(const walk::msg::SensorState& sensor, walk_control::BumpFootLengthInput& input) {
-    const auto soles = estimator_->estimate(walk_controllers::kinematic_input(sensor));
+    const auto soles = feet_->soles(sensor);
     for (std::size_t f = 0; f < 2; ++f) {
       const auto tilt = walk_control::tilt_of(soles.ankle_in_world[f].rotation());
-      input.bump[f].mean_height_m = geometry_->level_height_m(input.bump[f], tilt);
+      input.bump[f].mean_height_m = feet_->geometry().level_height_m(input.bump[f], tilt);
     }
   }
 
@@ -82,13 +76,9 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     show("du_left_m", result.du_m[1]);
   }
 
-  std::optional<walk_control::BumpGeometry> geometry_;  // the robot's corners, set at configure
-  double sole_depth_m_ = 0.0;
+  std::optional<walk_controllers::BumpFeet> feet_;  // set at configure
   bool level_height_ = false;
   bool nearest_corner_ = false;
-  std::unique_ptr<walk_kinematics::RobotModel> model_;
-  std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
-  walk_controllers::BumpScreening bumps_;
   walk_control::BumpFootLengthController controller_;
 };
 
