@@ -35,7 +35,7 @@ walk_executable_source(walk_fastdds_thread_id fastdds_thread_id src/fastdds_thre
 walk_executable_source(walk_realtime_start realtime_start src/realtime_start.cpp)
 walk_add_gtest(walk_runtime_test test/fastdds_thread_id_test.cpp test/parameters_test.cpp test/tick_buffer_test.cpp test/node_args_test.cpp
   test/dds_io_test.cpp test/shm_hygiene_test.cpp test/input_checks_test.cpp test/request_log_test.cpp test/roll_call_test.cpp test/participant_id_test.cpp test/command_line_test.cpp test/writer_binding_test.cpp test/writer_presence_test.cpp test/fault_report_test.cpp
-  test/security_test.cpp test/realtime_start_test.cpp test/lockstep_gate_test.cpp test/driver_keys_test.cpp test/logic_runner_test.cpp
+  test/security_test.cpp test/realtime_start_test.cpp test/lockstep_gate_test.cpp test/driver_keys_test.cpp test/logic_runner_test.cpp test/node_input_test.cpp
   DEPS walk_runtime walk_fastdds_thread_id walk_realtime_start)
 # The bare Fast DDS chain of the loop's shape: the transport's floor (scripts/loop_bench, docs/timing.md).
 walk_add_executable(walk_loop_bench bench/loop_bench_main.cpp DEPS walk_runtime)
