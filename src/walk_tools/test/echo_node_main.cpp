@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     auto next = std::chrono::steady_clock::now();
     const auto period =
         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
-    return node.spin(
+    const int code = node.spin(
         [&] {
           if (sensor_writer) {
             while (std::chrono::steady_clock::now() >= next) {
@@ -60,6 +60,11 @@ int main(int argc, char** argv) {
           });
         },
         role == "source" ? 0.5 / rate_hz : 0.1);
+    // As the real driver does (DriverProcess::Sink::flush): the readers acknowledge the last ticks before
+    // the writer goes, so a recording holds every tick the final status counts.
+    if (sensor_writer) sensor_writer->wait_for_acks(1.0);
+    if (correction_writer) correction_writer->wait_for_acks(1.0);
+    return code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk_echo_node: %s\n", e.what());
     return 2;
