@@ -37,6 +37,9 @@ compliance:                   # series elastic elements between each drive and i
   stiffness_nm_per_rad: [0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0]
   damping_nms_per_rad: [0, 30, 40, 40, 20, 0, 0, 30, 40, 40, 20, 0]
   armature_kgm2: 0.01
+  foot_axial_stiffness_n_per_m: 0.0  # each foot's axial spring below the ankle (F/T mount, sole rubber): the sole
+  foot_axial_damping_ns_per_m: 0.0   # nears the ankle under load by F / k, unseen by the encoders; 0 = rigid
+                                     # (an option: with 30000 the default stack falls, docs/decisions.md)
   scale: 1.0                  # stiffness / scale; live: walkctl set sim compliance_scale X; 0 = build rigid
 contact:                      # MuJoCo soft contact of the soles
   solref_timeconst_s: 0.004

@@ -177,6 +177,20 @@ void RobotTreeWriter::write_flex(std::ostringstream& out, const urdf::Joint& joi
         << num(c.stiffness_nm_per_rad[j] / c.scale) << "\" damping=\"" << num(c.damping_nms_per_rad[j])
         << "\" armature=\"" << num(c.armature_kgm2) << "\" springref=\"0\" limited=\"false\"/>\n";
   }
+  write_axial(out, joint, pad);
+}
+
+// In each foot's body, after its ankle roll: a slide along the ankle frame's z, so the sole sits closer to the ankle
+// under load.
+void RobotTreeWriter::write_axial(std::ostringstream& out, const urdf::Joint& joint, const std::string& pad) const {
+  const Compliance& c = options_.compliance;
+  if (c.scale <= 0.0 || c.foot_axial_stiffness_n_per_m <= 0.0) return;
+  if (joint.child_link_name != kFootLinks[0] && joint.child_link_name != kFootLinks[1]) return;
+  out << pad << "<joint name=\"" << axial_joint_name(joint.name.c_str())
+      << "\" type=\"slide\" pos=\"0 0 0\" axis=\"0 0 1\""
+      << " stiffness=\"" << num(c.foot_axial_stiffness_n_per_m / c.scale) << "\" damping=\""
+      << num(c.foot_axial_damping_ns_per_m) << "\" armature=\"" << num(c.foot_axial_armature_kg)
+      << "\" springref=\"0\" limited=\"false\"/>\n";
 }
 
 }  // namespace walk_sim

@@ -37,6 +37,7 @@ class RobotTreeWriter {
                    const std::string& pad) const;
   void write_hinge(std::ostringstream& out, const urdf::Joint& joint, const std::string& pad) const;
   void write_flex(std::ostringstream& out, const urdf::Joint& joint, const std::string& pad) const;
+  void write_axial(std::ostringstream& out, const urdf::Joint& joint, const std::string& pad) const;
 
   const urdf::ModelInterface& model_;
   const MjcfOptions& options_;

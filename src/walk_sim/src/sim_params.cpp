@@ -42,6 +42,12 @@ const walk::config::ParamTable<Compliance>& Compliance::describe() {
   static const walk::config::ParamTable<Compliance> table{
       {"armature_kgm2", "kg m^2", &Compliance::armature_kgm2, 0.0, 1.0, false,
        "armature of each compliant hinge (keeps the stiff spring on the light foot stable at 1 kHz)"},
+      {"foot_axial_stiffness_n_per_m", "N/m", &Compliance::foot_axial_stiffness_n_per_m, 0.0, 1e7, false,
+       "axial spring of each foot between ankle and sole (F/T mount, sole rubber); 0 = rigid"},
+      {"foot_axial_damping_ns_per_m", "N s/m", &Compliance::foot_axial_damping_ns_per_m, 0.0, 1e5, false,
+       "damping of the foot's axial spring"},
+      {"foot_axial_armature_kg", "kg", &Compliance::foot_axial_armature_kg, 0.0, 10.0, false,
+       "armature of the foot's axial slide (numerical stability of the stiff spring at 1 kHz)"},
       {"scale", "1", &Compliance::scale, 0.0, 5.0, false,
        "divides every stiffness (1 = calibrated, 2 = the paper's 1-2 cm early touchdown; 0 = rigid); live as "
        "`walkctl set sim compliance_scale X`"},

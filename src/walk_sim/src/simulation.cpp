@@ -66,6 +66,7 @@ Simulation::Simulation(const std::string& urdf_path, const SimConfig& config)
   }
   for (std::size_t j = 0; j < kJointCount; ++j) {
     flex_joint_[j] = mj_name2id(model_, mjOBJ_JOINT, flex_joint_name(kJointNames[j]).c_str());
+    axial_joint_[j] = mj_name2id(model_, mjOBJ_JOINT, axial_joint_name(kJointNames[j]).c_str());
   }
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(urdf_path);
   for (std::size_t j = 0; j < kJointCount; ++j) {
@@ -126,6 +127,7 @@ void Simulation::place(const Pose& base_in_world, const std::array<double, kJoin
     data_->ctrl[actuator_id_[j]] = joint_true_rad[j];
     setpoint_from_rad_[j] = setpoint_to_rad_[j] = joint_true_rad[j];
     if (flex_joint_[j] >= 0) data_->qpos[model_->jnt_qposadr[flex_joint_[j]]] = 0.0;
+    if (axial_joint_[j] >= 0) data_->qpos[model_->jnt_qposadr[axial_joint_[j]]] = 0.0;
   }
   ramp_pending_ = false;
   mj_forward(model_, data_);
@@ -169,6 +171,8 @@ void Simulation::set_compliance_scale(double scale) {
   if (!(scale > 0.0)) return;
   for (std::size_t j = 0; j < kJointCount; ++j) {
     if (flex_joint_[j] >= 0) model_->jnt_stiffness[flex_joint_[j]] = config_.compliance.stiffness_nm_per_rad[j] / scale;
+    if (axial_joint_[j] >= 0)
+      model_->jnt_stiffness[axial_joint_[j]] = config_.compliance.foot_axial_stiffness_n_per_m / scale;
   }
   config_.compliance.scale = scale;
 }

@@ -182,5 +182,40 @@ TEST(Standing, LinksDeflectUnderLoadWhereTheEncodersDoNotSee) {
       << "the servo holds the motor side where it is: the deflection is not in the reading";
 }
 
+/// Pelvis height and left knee encoder after 2 s of standing on bent knees, with the feet's axial spring.
+struct AxialStanding {
+  double pelvis_z_m, knee_encoder_rad, left_foot_fz_n;
+};
+AxialStanding standing_on_axial_springs(double stiffness_n_per_m, double live_scale = 1.0) {
+  SimConfig config;
+  config.compliance.stiffness_nm_per_rad.fill(0.0);  // the hinges rigid: only the feet's springs
+  config.compliance.foot_axial_stiffness_n_per_m = stiffness_n_per_m;
+  config.compliance.foot_axial_damping_ns_per_m = 500.0;
+  Simulation sim(test::urdf_path(), config);
+  sim.reset(test::bent_knee_pose(0.8));
+  if (live_scale != 1.0) sim.set_compliance_scale(live_scale);
+  EXPECT_EQ(sim.step(2000), StepStatus::kOk);
+  GroundTruth truth;
+  SensorSample sample;
+  sim.read_ground_truth(truth);
+  sim.read_sensors(sample);
+  for (std::size_t f = 0; f < kFootCount; ++f) {
+    EXPECT_NEAR(truth.sole_height_m[f], 0.0, 0.001) << "the sole stays flat on the floor";
+    EXPECT_NEAR(sample.bump_compression_m[f][0], 0.02, 1e-6);
+  }
+  return {truth.base_in_world.position_m[2], sample.joint_position_rad[9], sample.ankle_wrench[1].force_n[2]};
+}
+
+TEST(Standing, TheFeetsAxialSpringsLowerThePelvisUnseenByTheEncoders) {
+  const AxialStanding rigid = standing_on_axial_springs(0.0);
+  const AxialStanding sprung = standing_on_axial_springs(30000.0);
+  const AxialStanding softer = standing_on_axial_springs(30000.0, 2.0);  // live: stiffness / 2
+  const double expected_m = sprung.left_foot_fz_n / 30000.0;             // each foot carries half the weight
+  EXPECT_GT(expected_m, 0.006);
+  EXPECT_NEAR(rigid.pelvis_z_m - sprung.pelvis_z_m, expected_m, 0.0015);
+  EXPECT_NEAR(rigid.pelvis_z_m - softer.pelvis_z_m, 2.0 * expected_m, 0.003);
+  EXPECT_NEAR(sprung.knee_encoder_rad, rigid.knee_encoder_rad, 1e-3) << "the spring is below the last drive";
+}
+
 }  // namespace
 }  // namespace walk_sim

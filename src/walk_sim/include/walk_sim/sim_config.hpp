@@ -48,6 +48,12 @@ struct Compliance {
   std::array<double, kJointCount> stiffness_nm_per_rad{0, 1500, 8000, 8000, 6000, 0, 0, 1500, 8000, 8000, 6000, 0};
   std::array<double, kJointCount> damping_nms_per_rad{0, 30, 40, 40, 20, 0, 0, 30, 40, 40, 20, 0};
   double armature_kgm2 = 0.01;  ///< keeps the stiff spring on the light foot stable at 1 kHz
+  /// Axial spring of each foot between its ankle and its sole (the F/T mount, the sole's rubber and bolted
+  /// plates): a slide along the ankle frame's z, below the last drive, out of the encoders' view [N/m];
+  /// 0 = rigid. Divided by `scale` like the hinges.
+  double foot_axial_stiffness_n_per_m = 0.0;
+  double foot_axial_damping_ns_per_m = 0.0;
+  double foot_axial_armature_kg = 0.05;  ///< keeps the stiff slide on the light foot stable at 1 kHz
   double scale = 1.0;
 
   /// The `compliance:` section's numbers (src/sim_params.cpp; the per-joint arrays are read beside them).
@@ -56,6 +62,8 @@ struct Compliance {
 
 /// Name of the compliant hinge in series with actuated joint `joint` (MJCF; not a URDF joint).
 inline std::string flex_joint_name(const char* joint) { return std::string(joint) + "_flex"; }
+/// Name of the axial slide below actuated joint `joint` (an ankle roll; MJCF; not a URDF joint).
+inline std::string axial_joint_name(const char* joint) { return std::string(joint) + "_axial"; }
 
 /// Sole-ground contact, MuJoCo soft-constraint parameters.
 struct ContactParams {

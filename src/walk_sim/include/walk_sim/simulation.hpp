@@ -84,7 +84,8 @@ class Simulation {
   std::array<int, kJointCount> joint_qpos_adr_{};
   std::array<int, kJointCount> joint_dof_adr_{};
   std::array<int, kJointCount> actuator_id_{};
-  std::array<int, kJointCount> flex_joint_{};  // -1: rigid
+  std::array<int, kJointCount> flex_joint_{};   // -1: rigid
+  std::array<int, kJointCount> axial_joint_{};  // the foot's axial slide, on the ankle rolls' entries; -1: none
   // The drive's interpolator: from the previous to the new setpoint (motor side, encoder offset removed).
   std::array<double, kJointCount> setpoint_from_rad_{};
   std::array<double, kJointCount> setpoint_to_rad_{};
