@@ -231,7 +231,8 @@ int NodeRuntime::spin(const std::function<void()>& on_wake, double idle_period_s
   if (options_.check_config) end_config_check();
   logic_.set_logic(on_wake);
   double wait_s = idle_period_s;
-  const auto pass = [&] {
+  // Made once: a lambda of five references converted at every pass would allocate at every pass.
+  const std::function<void()> pass = [&] {
     requests_.drain([this](const walk::msg::Request& request) { handle_request(request); });
     on_wake();
     heartbeat_when_due();

@@ -11,6 +11,7 @@
 #include "walk_control/bump_geometry.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_checks.hpp"
+#include "walk_kinematics/robot_description.hpp"
 
 namespace walk_controllers {
 
@@ -32,6 +33,7 @@ class BumpFeet {
 
  private:
   std::unique_ptr<walk_kinematics::RobotModel> model_;  // the estimator keeps a reference: never moves
+  walk_kinematics::RobotDescription robot_;             // the model's numbers, read once
   double sole_depth_m_ = 0.0;
   walk_control::BumpGeometry geometry_;
   KinematicStateEstimator estimator_;
