@@ -37,6 +37,12 @@ const walk_control::ParamTable<CommanderParams>& CommanderParams::describe() {
        "heading keeper: the swing foot takes the stance foot's spin out over this much of the swing"},
       {"heading_max_correction_rad", "rad", &P::heading_max_correction_rad, 0.0, 0.5, false,
        "heading keeper: at most this much spin is taken out (a swing hip's yaw range is 0.28-0.4 rad)"},
+      {"lift_yields_to_hip_limit", &P::lift_yields_to_hip_limit, false,
+       "a lift the swing hip's flexion limit cannot reach is given up before the step's length"},
+      {"touchdown_hold", &P::touchdown_hold, false,
+       "a swing foot that touches down early stays where it met the ground (must agree with zmp_admittance's)"},
+      {"heading_keeper", &P::heading_keeper, false,
+       "the swing foot's target turned back by the stance foot's measured spin"},
   };
   return table;
 }
@@ -46,6 +52,7 @@ CommanderConfig CommanderParams::core(CommanderConfig base) const {
   base.velocity_limit_scale = velocity_limit_scale;
   base.pelvis_pitch_rad = pelvis_pitch_rad;
   base.soft_reach_band_m = soft_reach_band_m;
+  base.lift_yields_to_hip_limit = lift_yields_to_hip_limit;
   return base;
 }
 
@@ -65,10 +72,11 @@ walk_control::MixerConfig CommanderParams::mixer(walk_control::MixerConfig base)
   return base;
 }
 
-HeadingKeeperConfig CommanderParams::heading_keeper(HeadingKeeperConfig base) const {
+HeadingKeeperConfig CommanderParams::heading_keeper_config(HeadingKeeperConfig base) const {
   base.fade_time_s = heading_fade_time_s;
   base.ramp_fraction = heading_ramp_fraction;
   base.max_correction_rad = heading_max_correction_rad;
+  base.enabled = heading_keeper;
   return base;
 }
 

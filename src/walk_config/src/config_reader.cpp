@@ -105,11 +105,13 @@ int ConfigReader::integer_or(const std::string& key, int fallback, int min, int 
 
 bool ConfigReader::flag(const std::string& key) const {
   const YAML::Node value = get(key);
+  // 1 and 0 too: a flag parameter is a number over DDS, and `walkctl param dump` writes it so.
+  if (value.IsScalar() && (value.Scalar() == "1" || value.Scalar() == "0")) return value.Scalar() == "1";
   try {
     if (value.IsScalar()) return value.as<bool>();
   } catch (const YAML::Exception&) {
   }
-  fail(key, "true or false", value);
+  fail(key, "true or false (or 1 / 0)", value);
 }
 
 bool ConfigReader::flag_or(const std::string& key, bool fallback) const {

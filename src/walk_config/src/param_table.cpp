@@ -23,4 +23,17 @@ std::string not_live_message(std::string_view name) {
   return "parameter '" + std::string(name) + "' is not live-tunable; change it at configure time";
 }
 
+std::string not_a_flag_message(std::string_view name, double value) {
+  std::ostringstream out;
+  out << "parameter '" << name << "' = " << value << " is a flag: expected 1 (on) or 0 (off)";
+  return out.str();
+}
+
+std::string not_whole_message(std::string_view name, double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "parameter '" << name << "' = " << value << ": expected a whole number";
+  return out.str();
+}
+
 }  // namespace walk::config::detail

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "walk_config/config_reader.hpp"
 #include "walk_config/overrides.hpp"
 
@@ -55,6 +57,15 @@ TEST(ConfigReader, WrongTypeAndMissingKeyAreNamed) {
               cfg.sections("obstacles")[0].choice("kind", {"wedge"});
             }).find("obstacles[0].kind: expected one of wedge"),
             std::string::npos);
+}
+
+TEST(ConfigReader, AFlagIsTrueFalseOrOneZeroAndNothingElse) {
+  const ConfigReader cfg(YAML::Load("a: true\nb: 0\nc: 1\nd: 2\ne: 0.5"), "flags.yaml");
+  EXPECT_TRUE(cfg.flag("a"));
+  EXPECT_FALSE(cfg.flag("b"));
+  EXPECT_TRUE(cfg.flag("c"));
+  EXPECT_EQ(error_of([&] { cfg.flag("d"); }), "flags.yaml: d: expected true or false (or 1 / 0), got \"2\"");
+  EXPECT_NE(error_of([&] { cfg.flag("e"); }), "");
 }
 
 TEST(ConfigReader, UnknownKeysAreRejected) {

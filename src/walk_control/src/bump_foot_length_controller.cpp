@@ -21,6 +21,10 @@ const ParamTable<BumpFootLengthParams>& BumpFootLengthParams::describe() {
       {"whole_swing", "1", &BumpFootLengthParams::whole_swing, 0.0, 1.0, true,
        "1: act in the whole swing, the rising half too (a sagging swing foot is lifted before it scuffs); 0: the "
        "paper's descending swing only"},
+      {"level_height", &BumpFootLengthParams::level_height, false,
+       "p_m with the sole's own tilt (IMU + encoders) taken out of each corner's distance (not with nearest_corner)"},
+      {"nearest_corner", &BumpFootLengthParams::nearest_corner, false,
+       "p_m from the nearest corner in travel instead of the mean (not with level_height)"},
   };
   return table;
 }

@@ -11,6 +11,19 @@ namespace walk_control {
 
 using bump_layout::kCornerCount;
 
+const ParamTable<BumpGeometryConfig>& BumpGeometryConfig::describe() {
+  using C = BumpGeometryConfig;
+  static const ParamTable<C> table{
+      {"in_travel_threshold_m", "m", &C::in_travel_threshold_m, 0.0, 0.01, false,
+       "a corner is in travel when its compression exceeds this (0: any compression)"},
+      {"min_corners_for_plane", "1", &C::min_corners_for_plane, 3, 4, false,
+       "corners in travel a sole-ground plane needs (3 or 4)"},
+      {"edge_bound_above_rad", "rad", &C::edge_bound_above_rad, 0.0, 0.5, false,
+       "one side's pair in travel, the other free: the plane through all four bounds the roll beyond this (0: off)"},
+  };
+  return table;
+}
+
 namespace {
 
 /// A front-left, B front-right, C rear-right, D rear-left, edges along the ankle axes.

@@ -17,6 +17,8 @@ const ParamTable<FootForceParams>& FootForceParams::describe() {
        "force-difference gain (paper Table I: 0.00005)"},
       {"kr", "1/s", &FootForceParams::kr_per_s, 0.0, kKrMax, true, "return-to-neutral rate (paper: 1)"},
       {"max_dz", "m", &FootForceParams::max_dz_m, 0.0, 0.1, false, "clamp of |dz|"},
+      {"hold_ft_spikes", &FootForceParams::hold_ft_spikes, false,
+       "a Fz spike (the feet's sum against the accelerometer) is held at the last accepted value, not passed"},
   };
   return table;
 }

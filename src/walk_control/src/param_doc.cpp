@@ -18,6 +18,8 @@ std::string doc_number(double value) {
   return text;
 }
 
+std::string doc_flag(double value) { return value != 0.0 ? "on" : "off"; }
+
 std::string doc_cell(const char* text) {
   std::string out;
   for (const char* c = text; *c != '\0'; ++c) out += *c == '|' ? std::string("\\|") : std::string(1, *c);
@@ -36,10 +38,15 @@ std::string doc_table_head(const char* process, const char* config_file, bool se
 }  // namespace detail
 
 std::string layer_parameter_tables_markdown() {
+  const std::string geometry_head =
+      "Its bump corners' geometry (`walk_control/bump_geometry.hpp`; read when the process is configured, not "
+      "over DDS):\n\n| name | unit | default | range | live | meaning |\n|---|---|---|---|---|---|\n";
   return parameter_table_markdown<FootForceParams>("force_layer", "config/control/force_layer.yaml") +
          parameter_table_markdown<BumpFootLengthParams>("bump_layer", "config/control/bump_layer.yaml") +
+         geometry_head + parameter_rows_markdown<BumpGeometryConfig>() +
          parameter_table_markdown<AnkleOrientationParams>("ankle_orientation",
                                                           "config/control/ankle_orientation.yaml") +
+         geometry_head + parameter_rows_markdown<BumpGeometryConfig>() +
          parameter_table_markdown<ZmpComParams>("zmp_admittance", "config/control/zmp_admittance.yaml") +
          "The same process's step adjuster (`walk_control/step_adjuster.hpp`, off at `step_gain` 0):\n\n"
          "| name | unit | default | range | live | meaning |\n|---|---|---|---|---|---|\n" +

@@ -20,6 +20,10 @@ const ParamTable<ZmpComParams>& ZmpComParams::describe() {
       {"offset_x_min", "m", &ZmpComParams::offset_x_min_m, -0.15, 0.0, false, "lower clamp of the x offset"},
       {"offset_x_max", "m", &ZmpComParams::offset_x_max_m, 0.0, 0.15, false, "upper clamp of the x offset"},
       {"offset_y_max", "m", &ZmpComParams::offset_y_max_m, 0.0, 0.1, false, "clamp of |y offset|"},
+      {"deflection_in_com_estimate", &ZmpComParams::deflection_in_com_estimate, false,
+       "the measured CoM with the legs' deflection (joint_stiffness_nm_per_rad) added to the encoders"},
+      {"touchdown_hold", &ZmpComParams::touchdown_hold, false,
+       "anchor the estimate at a foot held where it touched down early (must agree with the commander's)"},
   };
   return table;
 }

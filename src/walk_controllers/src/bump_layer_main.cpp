@@ -21,12 +21,7 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
         walk_controllers::params_from_config<walk_control::BumpFootLengthParams>(cfg));
     walk_controllers::declare_params(parameters, controller_);
     feet_.emplace(cfg);
-    // true: eq. (4) with the sole's own tilt (IMU + encoders) taken out of each corner's distance
-    // (BumpGeometry::level_height_m); false: the paper's mean over the corners in travel.
-    level_height_ = cfg.flag_or("level_height", false);
-    // true: the nearest corner in travel instead of the mean (where the sole first meets what is under it).
-    nearest_corner_ = cfg.flag_or("nearest_corner", false);
-    if (level_height_ && nearest_corner_) {
+    if (controller_.params().level_height && controller_.params().nearest_corner) {
       throw walk::config::ConfigError(cfg.file() +
                                       ": level_height and nearest_corner: expected at most one of them true");
     }
@@ -40,8 +35,10 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
     walk_control::BumpFootLengthInput input;
     input.support_state = walk_controllers::support_state(reference);
     input.bump = feet_->estimate(sensor, dt_s);  // eq. 4 over the trusted corners
-    if (level_height_) take_out_sole_tilt(sensor, input);
-    if (nearest_corner_) {
+    // At most one of the two (checked at configure; set over DDS both, level_height counts).
+    if (controller_.params().level_height) {
+      take_out_sole_tilt(sensor, input);
+    } else if (controller_.params().nearest_corner) {
       for (auto& bump : input.bump) bump.mean_height_m = bump.min_distance_m;
     }
     for (std::size_t f = 0; f < 2; ++f) {
@@ -77,8 +74,6 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
   }
 
   std::optional<walk_controllers::BumpFeet> feet_;  // set at configure
-  bool level_height_ = false;
-  bool nearest_corner_ = false;
   walk_control::BumpFootLengthController controller_;
 };
 

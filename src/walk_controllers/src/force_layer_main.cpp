@@ -19,10 +19,6 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
     // description's, the mass the planner splits between the feet.
     const auto robot = walk_kinematics::describe_robot(walk_controllers::robot_model_from(cfg));
     forces_ = walk_controllers::ForceScreening(robot.total_mass_kg);
-    // Off by default: the check also fires while a healthy robot stumbles on an obstacle (the pelvis
-    // accelerometer is not the CoM's acceleration), and holding good readings then changes the paper's
-    // law. Spikes are detected and reported either way (docs/decisions.md, "Sensor faults").
-    hold_spikes_ = cfg.flag_or("hold_ft_spikes", false);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
@@ -33,7 +29,10 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
     walk_control::FootForceInput input;
     input.desired_fz_n = {reference.desired_force_z()[0], reference.desired_force_z()[1]};
     const auto screened = forces_.fz_n(sensor, reference, dt_s);  // a spike held at the last accepted value
-    input.measured_fz_n = hold_spikes_ ? screened : walk_controllers::measured_fz(sensor);
+    // hold_ft_spikes is off by default: the check also fires while a healthy robot stumbles on an obstacle
+    // (the pelvis accelerometer is not the CoM's acceleration), and holding good readings then changes the
+    // paper's law. Spikes are detected and reported either way.
+    input.measured_fz_n = controller_.params().hold_ft_spikes ? screened : walk_controllers::measured_fz(sensor);
     input.enabled = enabled;
     const auto result = controller_.update(input, dt_s);
     for (std::size_t f = 0; f < 2; ++f) out.feet()[f].ankle_dz(result.ankle_dz_m[f]);
@@ -50,7 +49,6 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
  private:
   walk_control::FootForceController controller_;
   walk_controllers::ForceScreening forces_;
-  bool hold_spikes_ = false;
 };
 
 }  // namespace

@@ -19,9 +19,7 @@ walk_control::BumpGeometry bump_geometry_from(const walk::config::ConfigReader& 
                                               const walk_kinematics::RobotDescription& robot) {
   walk_control::BumpGeometryConfig config;
   config.corner_in_ankle = robot.bump_corner_in_ankle;
-  config.in_travel_threshold_m = cfg.number_or("in_travel_threshold_m", 0.001, 0.0, 0.01);
-  config.min_corners_for_plane = cfg.integer_or("min_corners_for_plane", 3, 3, 4);
-  config.edge_bound_above_rad = cfg.number_or("edge_bound_above_rad", 0.0, 0.0, 0.5);
+  walk::config::read_params(cfg, walk_control::BumpGeometryConfig::describe(), config);
   return walk_control::BumpGeometry(config);
 }
 

@@ -31,16 +31,14 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
     model_ = std::make_unique<walk_kinematics::RobotModel>(walk_controllers::robot_model_from(cfg));
     const auto stiffness = walk_controllers::joint_stiffness_from(cfg, "joint_stiffness_nm_per_rad");
-    const bool com_deflection = cfg.flag_or("deflection_in_com_estimate", false);
-    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(
-        *model_, com_deflection ? stiffness : walk_kinematics::JointVector::Zero());
+    estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_);
     deflection_estimator_ = std::make_unique<walk_controllers::KinematicStateEstimator>(*model_, stiffness);
     walk_control::ZmpEstimatorConfig zmp;
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     sole_depth_m_ = zmp.sole_depth_m;
     zmp_estimator_.emplace(zmp);
-    touchdown_hold_ = walk_control::TouchdownHold({cfg.flag_or("touchdown_hold", true)});
     controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
+    touchdown_hold_ = walk_control::TouchdownHold({controller_.params().touchdown_hold});
     walk_controllers::declare_params(parameters, controller_);
     step_adjuster_ =
         walk_control::StepAdjuster(walk_controllers::params_from_config<walk_control::StepAdjusterParams>(cfg));
@@ -51,7 +49,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
-    touchdown_hold_.reset();
+    touchdown_hold_ = walk_control::TouchdownHold({controller_.params().touchdown_hold});  // as set now
     step_adjuster_.reset();
     foothold_keeper_.reset();
     dcm_observer_.reset();
@@ -61,7 +59,8 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
                      bool enabled, walk::msg::Correction& out) override {
     auto kinematic = walk_controllers::kinematic_input(sensor, reference);
     hold_support_feet(kinematic, sensor, reference);
-    const auto state = estimator_->estimate(kinematic);
+    const bool with_deflection = controller_.params().deflection_in_com_estimate;
+    const auto state = (with_deflection ? deflection_estimator_ : estimator_)->estimate(kinematic);
     const Eigen::Vector2d shift = foothold_keeper_.reference_shift_m();  // last tick's, as the commander has it
     imu_.update(sensor, dt_s);  // the CoM estimate leans with the IMU: report a drifting one
 
@@ -207,8 +206,8 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   }
 
   std::unique_ptr<walk_kinematics::RobotModel> model_;
-  std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;
-  std::unique_ptr<walk_controllers::KinematicStateEstimator> deflection_estimator_;  // the foothold keeper's
+  std::unique_ptr<walk_controllers::KinematicStateEstimator> estimator_;             // rigid
+  std::unique_ptr<walk_controllers::KinematicStateEstimator> deflection_estimator_;  // with the deflection
   std::optional<walk_control::ZmpEstimator> zmp_estimator_;  // the robot's sole depth, set at configure
   walk_control::ZmpComAdmittance controller_;
   walk_control::TouchdownHold touchdown_hold_;  // the commander's, on the same reference and F/T

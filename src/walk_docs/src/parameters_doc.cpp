@@ -16,17 +16,13 @@ std::string simulator_section(const std::string& title, const char* section, con
 }
 
 std::string simulator_tables() {
-  return simulator_section<walk_sim::JointDynamics>(
-             "joint dynamics", "joint_dynamics",
-             ", which also takes the flags\n`limit_torque_to_urdf_effort` and `servo_tracks_velocity` (both true "
-             "by default).") +
+  return simulator_section<walk_sim::JointDynamics>("joint dynamics", "joint_dynamics", ".") +
          simulator_section<walk_sim::Compliance>(
              "compliance", "compliance",
              ", which also takes the per-joint arrays\n`stiffness_nm_per_rad` and `damping_nms_per_rad` (12 values: "
              "r_hip_yaw r_hip_roll r_hip_pitch r_knee\nr_ankle_pitch r_ankle_roll, then l_*).") +
-         simulator_section<walk_sim::ContactParams>(
-             "contact", "contact",
-             ", which also takes `solimp` (3 values in [0, 1]) and\n`noslip_iterations` (an integer, 0 to 100).") +
+         simulator_section<walk_sim::ContactParams>("contact", "contact",
+                                                    ", which also takes `solimp` (3 values in [0, 1]).") +
          simulator_section<walk_sim::SensorNoise>("sensor noise", "noise",
                                                   "; the draws are seeded by the config's `seed` key.") +
          simulator_section<walk_sim::GroundUnevenness>(
@@ -50,8 +46,8 @@ std::string parameters_markdown() {
          parameter_table_markdown<walk_commander::CommanderParams>("commander", "config/control/commander.yaml",
                                                                    false) +
          parameter_table_markdown<walk_planner::GaitConfig>("planner", "config/gait/walk_1kmh.yaml", false) +
-         "The planner's rows are the keys of the gait file's `gait:` section, which also takes `num_steps` (an\n"
-         "integer, 1 to 1000, default 10) and `first_swing` (`left` or `right`, default `left`).\n\n" +
+         "The planner's rows are the keys of the gait file's `gait:` section, which also takes `first_swing`\n"
+         "(`left` or `right`, default `left`).\n\n" +
          simulator_tables();
 }
 

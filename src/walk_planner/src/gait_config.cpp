@@ -47,6 +47,7 @@ const walk::config::ParamTable<GaitConfig>& GaitConfig::describe() {
        "double support moving the DCM onto the first stance foot"},
       {"final_transfer_s", "s", &C::final_transfer_s, 0.05, 5.0, false,
        "double support bringing the DCM and CoM to rest between the feet"},
+      {"num_steps", "1", &C::num_steps, 1, kMaxSteps, false, "swings, including the final side-by-side step"},
       {"touchdown_toe_up_rad", "rad", &C::touchdown_toe_up_rad, 0.0, 0.2, false,
        "heel strike: toe up at touchdown, rolled flat about the heel in double support; 0 = flat"},
   };

@@ -34,7 +34,7 @@ TEST(PlannerMessages, EveryGaitRowIsReadWithItsRange) {
   const auto& robot = test::surena();
   for (const auto& row : GaitConfig::describe()) {
     const GaitConfig defaults = gait_config_from(gait_yaml("{}"), robot);
-    EXPECT_EQ(defaults.*(row.field), row.default_value()) << row.name;
+    EXPECT_EQ(row.get(defaults), row.default_value()) << row.name;
     const std::string too_big = "{" + std::string(row.name) + ": " + std::to_string(row.max + 1.0) + "}";
     try {
       gait_config_from(gait_yaml(too_big), robot);

@@ -34,6 +34,10 @@ const walk::config::ParamTable<JointDynamics>& JointDynamics::describe() {
        "reflected rotor inertia of a harmonic drive"},
       {"damping_nms_per_rad", "N m s/rad", &JointDynamics::damping_nms_per_rad, 0.0, 1000.0, false,
        "viscous friction of the gearbox"},
+      {"limit_torque_to_urdf_effort", &JointDynamics::limit_torque_to_urdf_effort, false,
+       "each drive's torque clamped to its URDF effort limit"},
+      {"servo_tracks_velocity", &JointDynamics::servo_tracks_velocity, false,
+       "the drive ramps to each setpoint over the tick and tracks the ramp's velocity (off: PD toward zero velocity)"},
   };
   return table;
 }
@@ -63,6 +67,8 @@ const walk::config::ParamTable<ContactParams>& ContactParams::describe() {
        "MuJoCo contact damping ratio (1: critically damped, no bounce)"},
       {"torsional_friction_m", "m", &ContactParams::torsional_friction_m, 0.0, 0.2, false,
        "torsional friction of the sole's contact patch (yaw torque = this x normal force); 0 = none"},
+      {"noslip_iterations", "1", &ContactParams::noslip_iterations, 0, 100, false,
+       "MuJoCo's noslip post-solver iterations (removes soft-friction creep); 0 = off"},
   };
   return table;
 }

@@ -2,13 +2,14 @@
 // The commander's numbers as one declared schema (walk_control::ParamTable rows: name, unit, range,
 // description), read from config/control/commander.yaml and rendered into docs/parameters.md. A default
 // is stated once: the core structs' own (CommanderConfig, SafeStopConfig, MixerConfig), or here for the
-// node's deadlines. None is live: the core takes them when the commander is configured. The two flags
-// (lift_yields_to_hip_limit, touchdown_hold) and the sum_limits section are read beside the table.
+// node's deadlines. None is live: the core takes them when the commander is configured. The sum_limits
+// section (per-axis clamps) is read beside the table.
 #include "walk_commander/heading_keeper.hpp"
 #include "walk_commander/joint_commander.hpp"
 #include "walk_commander/safe_stop.hpp"
 #include "walk_control/correction_mixer.hpp"
 #include "walk_control/param_table.hpp"
+#include "walk_control/touchdown_hold.hpp"
 
 namespace walk_commander {
 
@@ -30,16 +31,19 @@ struct CommanderParams {
   double heading_fade_time_s = HeadingKeeperConfig{}.fade_time_s;
   double heading_ramp_fraction = HeadingKeeperConfig{}.ramp_fraction;
   double heading_max_correction_rad = HeadingKeeperConfig{}.max_correction_rad;
+  bool lift_yields_to_hip_limit = CommanderConfig{}.lift_yields_to_hip_limit;
+  bool touchdown_hold = walk_control::TouchdownHoldConfig{}.enabled;
+  bool heading_keeper = HeadingKeeperConfig{}.enabled;
 
   static const walk_control::ParamTable<CommanderParams>& describe();
   walk_control::ErrorMessage validate() const { return walk_control::validate_in(*this, describe()); }
 
-  /// `base` (its flags) with these numbers.
+  /// `base` with these numbers and flags.
   CommanderConfig core(CommanderConfig base) const;
   SafeStopConfig safe_stop() const;
   walk_control::MixerConfig mixer(walk_control::MixerConfig base) const;
-  /// `base` (its on/off flag) with these numbers.
-  HeadingKeeperConfig heading_keeper(HeadingKeeperConfig base) const;
+  HeadingKeeperConfig heading_keeper_config(HeadingKeeperConfig base) const;
+  walk_control::TouchdownHoldConfig touchdown_hold_config() const { return {touchdown_hold}; }
 };
 
 }  // namespace walk_commander

@@ -52,11 +52,9 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   CommanderSettings s;
   s.urdf = cfg.text_or("urdf", "config/robot/surena_v.urdf");
   s.params = walk_controllers::params_from_config<walk_commander::CommanderParams>(cfg);
-  s.core.lift_yields_to_hip_limit = cfg.flag_or("lift_yields_to_hip_limit", s.core.lift_yields_to_hip_limit);
   s.core = s.params.core(s.core);
-  s.touchdown_hold.enabled = cfg.flag_or("touchdown_hold", s.touchdown_hold.enabled);
-  s.heading_keeper.enabled = cfg.flag_or("heading_keeper", s.heading_keeper.enabled);
-  s.heading_keeper = s.params.heading_keeper(s.heading_keeper);
+  s.touchdown_hold = s.params.touchdown_hold_config();
+  s.heading_keeper = s.params.heading_keeper_config(s.heading_keeper);
   s.safe_stop = s.params.safe_stop();
   s.mixer = s.params.mixer(s.mixer);
   s.deflection_stiffness_nm_per_rad = walk_controllers::joint_stiffness_from(cfg, "deflection_stiffness_nm_per_rad");

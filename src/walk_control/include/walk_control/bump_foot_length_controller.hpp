@@ -23,6 +23,11 @@ struct BumpFootLengthParams {
   /// below its plan under the stance hip's deflection, or meets ground closer than planned, is lifted
   /// before it scuffs); 0: the paper's descending swing only (the default; docs/decisions.md has both).
   double whole_swing = 0.0;
+  /// How the process (walk_bump_layer) forms eq. (4)'s p_m, at most one of the two: level_height takes the
+  /// sole's own tilt (IMU + encoders) out of each corner's distance (BumpGeometry::level_height_m);
+  /// nearest_corner takes the nearest corner in travel instead of the mean. Both off: the paper's mean.
+  bool level_height = false;
+  bool nearest_corner = false;
 
   static const ParamTable<BumpFootLengthParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {

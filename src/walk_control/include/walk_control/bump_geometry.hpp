@@ -52,6 +52,9 @@ struct BumpGeometryConfig {
   /// counts: a swing sole that meets flat ground 1-2 deg off (the stance hip's deflection) lands best on its
   /// edge [rad]. 0 = no bound.
   double edge_bound_above_rad = 0.0;
+
+  /// The rows a layer's config sets (in_travel_threshold_m, min_corners_for_plane, edge_bound_above_rad).
+  static const ParamTable<BumpGeometryConfig>& describe();
 };
 
 /// Estimator of the sole-to-ground height (paper eq. 4) and sole-ground angles (the quantity behind

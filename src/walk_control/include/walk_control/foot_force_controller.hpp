@@ -12,6 +12,9 @@ struct FootForceParams {
   double kp_m_per_s_per_n = 0.00005;
   double kr_per_s = 1.0;
   double max_dz_m = 0.04;  ///< clamp of dz (so each ankle moves at most max_dz/2)
+  /// The process's input screening (walk_force_layer), not the law's: a Fz spike is held at the last
+  /// accepted value. Off: spikes are reported but passed (docs/decisions.md, "Sensor faults").
+  bool hold_ft_spikes = false;
 
   static const ParamTable<FootForceParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {

@@ -4,10 +4,13 @@
 // together where every table is known (walk_docs/parameters_doc.hpp).
 #include <string>
 
+#include "walk_config/param_table.hpp"
+
 namespace walk_control {
 
 namespace detail {
 std::string doc_number(double value);
+std::string doc_flag(double value);      // "on" / "off"
 std::string doc_cell(const char* text);  // a '|' in the text would end the cell
 std::string doc_table_head(const char* process, const char* config_file, bool settable_over_dds);
 }  // namespace detail
@@ -17,8 +20,11 @@ template <class Params>
 std::string parameter_rows_markdown() {
   std::string out;
   for (const auto& spec : Params::describe()) {
-    out += std::string("| `") + spec.name + "` | " + spec.unit + " | " + detail::doc_number(spec.default_value()) +
-           " | [" + detail::doc_number(spec.min) + ", " + detail::doc_number(spec.max) + "] | " +
+    const bool flag = spec.type == walk::config::ParamType::kFlag;
+    const std::string value = flag ? detail::doc_flag(spec.default_value()) : detail::doc_number(spec.default_value());
+    const std::string range =
+        flag ? std::string("on, off") : "[" + detail::doc_number(spec.min) + ", " + detail::doc_number(spec.max) + "]";
+    out += std::string("| `") + spec.name + "` | " + spec.unit + " | " + value + " | " + range + " | " +
            (spec.live_tunable ? "yes" : "no") + " | " + detail::doc_cell(spec.description) + " |\n";
   }
   return out + "\n";

@@ -22,6 +22,11 @@ struct ZmpComParams {
   double offset_x_min_m = -0.07;
   double offset_x_max_m = 0.09;
   double offset_y_max_m = 0.05;  ///< symmetric: y in [-max, +max]
+  /// The process's estimation (walk_zmp_admittance), not the law's: the measured CoM with the legs'
+  /// deflection (joint_stiffness_nm_per_rad); and the support foot anchored where an early touchdown held
+  /// it, as the commander holds it (must agree with commander.yaml's touchdown_hold).
+  bool deflection_in_com_estimate = false;
+  bool touchdown_hold = true;
 
   static const ParamTable<ZmpComParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {

@@ -23,7 +23,7 @@ void declare_params(walk::runtime::ParameterTable& table, Controller& controller
   for (const auto& spec : Params::describe()) {
     table.declare(
         {spec.name, spec.unit, spec.min, spec.max, spec.live_tunable, spec.description},
-        [&controller, spec] { return controller.params().*(spec.field); },
+        [&controller, spec] { return spec.get(controller.params()); },
         [&controller, spec](double value) {
           const auto error = controller.set_param(spec.name, value, walk_control::Edit::kConfigure);
           return error ? *error : std::string();

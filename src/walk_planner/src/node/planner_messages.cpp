@@ -38,7 +38,6 @@ std::uint32_t phase_of(const GaitSample& s) {
 GaitConfig gait_config_from(const walk::config::ConfigReader& gait, const walk_kinematics::RobotDescription& robot) {
   GaitConfig c = with_robot(GaitConfig{}, robot);
   walk::config::read_params(gait, GaitConfig::describe(), c);
-  c.num_steps = gait.integer_or("num_steps", c.num_steps, 1, kMaxSteps);
   c.first_swing = gait.choice_or("first_swing", "left", {"left", "right"}) == "left" ? Foot::kLeft : Foot::kRight;
   gait.finish();
   if (const auto error = validate(c)) {

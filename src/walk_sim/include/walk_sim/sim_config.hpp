@@ -35,7 +35,7 @@ struct JointDynamics {
   /// false: the setpoint is applied at once with zero velocity target (the old model).
   bool servo_tracks_velocity = true;
 
-  /// The `joint_dynamics:` section's numbers (src/sim_params.cpp; the two flags are read beside them).
+  /// The `joint_dynamics:` section's rows (src/sim_params.cpp).
   static const walk::config::ParamTable<JointDynamics>& describe();
 };
 
@@ -79,7 +79,7 @@ struct ContactParams {
   /// mu x its mean radius. 0 = condim 3 (no torsional friction).
   double torsional_friction_m = 0.0;
 
-  /// The `contact:` section's numbers (src/sim_params.cpp; `solimp` and `noslip_iterations` are read beside).
+  /// The `contact:` section's rows (src/sim_params.cpp; `solimp` is read beside them).
   static const walk::config::ParamTable<ContactParams>& describe();
   // Friction comes from the terrain (Terrain::ground_friction, per obstacle): MuJoCo takes the
   // larger of the two geoms' friction, and the soles carry a negligible one.

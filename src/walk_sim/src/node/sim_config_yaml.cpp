@@ -32,8 +32,6 @@ void read_gains(const ConfigReader& cfg, PdGains& gains) {
 
 void read_joint_dynamics(const ConfigReader& cfg, JointDynamics& joints) {
   walk::config::read_params(cfg, JointDynamics::describe(), joints);
-  joints.limit_torque_to_urdf_effort = cfg.flag_or("limit_torque_to_urdf_effort", joints.limit_torque_to_urdf_effort);
-  joints.servo_tracks_velocity = cfg.flag_or("servo_tracks_velocity", joints.servo_tracks_velocity);
   cfg.finish();
 }
 
@@ -52,7 +50,6 @@ void read_contact(const ConfigReader& cfg, ContactParams& contact) {
   } else {
     cfg.number_or("solimp", 0.0, 0.0, 1.0);
   }
-  contact.noslip_iterations = cfg.integer_or("noslip_iterations", contact.noslip_iterations, 0, 100);
   cfg.finish();
 }
 
