@@ -27,32 +27,18 @@ template <typename Params>
 struct ParamSpec {
   ParamSpec(const char* row_name, const char* row_unit, double Params::*field, double row_min, double row_max,
             bool live, const char* meaning)
-      : name(row_name),
-        unit(row_unit),
-        min(row_min),
-        max(row_max),
-        live_tunable(live),
-        description(meaning),
-        number_(field) {}
+      : ParamSpec(row_name, row_unit, row_min, row_max, live, meaning, ParamType::kNumber) {
+    number_ = field;
+  }
   ParamSpec(const char* row_name, const char* row_unit, int Params::*field, int row_min, int row_max, bool live,
             const char* meaning)
-      : name(row_name),
-        unit(row_unit),
-        min(row_min),
-        max(row_max),
-        live_tunable(live),
-        description(meaning),
-        type(ParamType::kInteger),
-        integer_(field) {}
+      : ParamSpec(row_name, row_unit, row_min, row_max, live, meaning, ParamType::kInteger) {
+    integer_ = field;
+  }
   ParamSpec(const char* row_name, bool Params::*field, bool live, const char* meaning)
-      : name(row_name),
-        unit("on/off"),
-        min(0.0),
-        max(1.0),
-        live_tunable(live),
-        description(meaning),
-        type(ParamType::kFlag),
-        flag_(field) {}
+      : ParamSpec(row_name, "on/off", 0.0, 1.0, live, meaning, ParamType::kFlag) {
+    flag_ = field;
+  }
 
   const char* name;
   const char* unit;
@@ -89,6 +75,16 @@ struct ParamSpec {
   }
 
  private:
+  ParamSpec(const char* row_name, const char* row_unit, double row_min, double row_max, bool live, const char* meaning,
+            ParamType row_type)
+      : name(row_name),
+        unit(row_unit),
+        min(row_min),
+        max(row_max),
+        live_tunable(live),
+        description(meaning),
+        type(row_type) {}
+
   double Params::*number_ = nullptr;
   int Params::*integer_ = nullptr;
   bool Params::*flag_ = nullptr;
