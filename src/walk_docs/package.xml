@@ -10,6 +10,7 @@
   <depend>walk_commander</depend>
   <depend>walk_planner</depend>
   <depend>walk_sim</depend>
+  <depend>walk_runtime</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

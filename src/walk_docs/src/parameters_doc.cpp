@@ -3,6 +3,7 @@
 #include "walk_commander/commander_params.hpp"
 #include "walk_control/param_doc.hpp"
 #include "walk_planner/gait_config.hpp"
+#include "walk_runtime/driver_process.hpp"
 #include "walk_sim/sim_config.hpp"
 
 namespace walk_docs {
@@ -13,6 +14,17 @@ template <typename Params>
 std::string simulator_section(const std::string& title, const char* section, const char* also) {
   return walk_control::parameter_table_markdown<Params>(("simulator: " + title).c_str(), "config/sim/sim.yaml", false) +
          "The rows are the keys of the simulator config's `" + section + ":` section" + also + "\n\n";
+}
+
+/// The keys both drivers (the simulator, the replay) share, walk_runtime/driver_process.hpp.
+std::string driver_tables() {
+  using walk_control::parameter_rows_markdown;
+  const std::string head = "| name | unit | default | range | live | meaning |\n|---|---|---|---|---|---|\n";
+  return walk_control::parameter_table_markdown<walk::runtime::DriverKeys>(
+             "drivers (simulator, replay)", "config/sim/sim.yaml` and `config/replay/replay.yaml", false) +
+         "Beside `timing` (`lockstep` or `realtime`). Their `lockstep:` section:\n\n" + head +
+         parameter_rows_markdown<walk::runtime::DriverLockstepKeys>() + "Their `realtime:` section:\n\n" + head +
+         parameter_rows_markdown<walk::runtime::DriverRealtimeKeys>();
 }
 
 std::string simulator_tables() {
@@ -48,7 +60,7 @@ std::string parameters_markdown() {
          parameter_table_markdown<walk_planner::GaitConfig>("planner", "config/gait/walk_1kmh.yaml", false) +
          "The planner's rows are the keys of the gait file's `gait:` section, which also takes `first_swing`\n"
          "(`left` or `right`, default `left`).\n\n" +
-         simulator_tables();
+         driver_tables() + simulator_tables();
 }
 
 }  // namespace walk_docs

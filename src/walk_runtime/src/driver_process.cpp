@@ -5,26 +5,66 @@
 
 namespace walk::runtime {
 
+const config::ParamTable<DriverKeys>& DriverKeys::describe() {
+  static const config::ParamTable<DriverKeys> table{
+      {"republish_period_s", "s", &DriverKeys::republish_period_s, 0.005, 10.0, false,
+       "lockstep: the current tick is sent again this often while its command is awaited"},
+      {"start_after_readers", "1", &DriverKeys::start_after_readers, 0, 64, false,
+       "tick 0 is held (sent again) until this many sensor readers matched (0: do not wait)"},
+  };
+  return table;
+}
+
+const config::ParamTable<DriverLockstepKeys>& DriverLockstepKeys::describe() {
+  using K = DriverLockstepKeys;
+  static const config::ParamTable<K> table{
+      {"roll_call_timeout_s", "s", &K::roll_call_timeout_s, 0.0, 600.0, false,
+       "tick 0 waits at most this long for every launched node's roll call"},
+      {"roll_call_launcher_wait_s", "s", &K::roll_call_launcher_wait_s, 0.0, 600.0, false,
+       "this long for the launcher's list of the nodes it started"},
+      {"recorder_window_ticks", "1", &K::recorder_window_ticks, 1, 24, false,
+       "the simulator runs at most this many ticks ahead of what the recorder has"},
+  };
+  return table;
+}
+
+const config::ParamTable<DriverRealtimeKeys>& DriverRealtimeKeys::describe() {
+  static const config::ParamTable<DriverRealtimeKeys> table{
+      {"hold_after_missed_ticks", "1", &DriverRealtimeKeys::hold_after_missed_ticks, 1, 100000, false,
+       "real time: no new command for this many ticks holds the measured position"},
+  };
+  return table;
+}
+
+namespace {
+
+// The rows of `section` (absent: the defaults), every key of it read.
+template <typename Keys>
+Keys read_section(const config::ConfigReader& root, const char* section) {
+  Keys keys;
+  if (!root.has(section)) return keys;
+  const config::ConfigReader cfg = root.section(section);
+  config::read_params(cfg, Keys::describe(), keys);
+  cfg.finish();
+  return keys;
+}
+
+}  // namespace
+
 DriverProcessConfig read_driver_keys(const config::ConfigReader& root, int control_rate_hz) {
   DriverProcessConfig c;
   c.ticks.control_rate_hz = control_rate_hz;
   c.ticks.timing = root.choice_or("timing", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? Timing::kLockstep
                                                                                                 : Timing::kRealtime;
-  c.ticks.republish_period_s = root.number_or("republish_period_s", c.ticks.republish_period_s, 0.005, 10.0);
-  c.start_after_readers = root.integer_or("start_after_readers", c.start_after_readers, 0, 64);
-  if (root.has("lockstep")) {
-    const config::ConfigReader ls = root.section("lockstep");
-    c.lockstep.roll_call_timeout_s = ls.number_or("roll_call_timeout_s", c.lockstep.roll_call_timeout_s, 0.0, 600.0);
-    c.lockstep.launcher_wait_s = ls.number_or("roll_call_launcher_wait_s", c.lockstep.launcher_wait_s, 0.0, 600.0);
-    c.lockstep.window_ticks = ls.integer_or("recorder_window_ticks", c.lockstep.window_ticks, 1, 24);
-    ls.finish();
-  }
-  if (root.has("realtime")) {
-    const config::ConfigReader rt = root.section("realtime");
-    c.ticks.hold_after_missed_ticks =
-        rt.integer_or("hold_after_missed_ticks", c.ticks.hold_after_missed_ticks, 1, 100000);
-    rt.finish();
-  }
+  DriverKeys top;
+  config::read_params(root, DriverKeys::describe(), top);
+  c.ticks.republish_period_s = top.republish_period_s;
+  c.start_after_readers = top.start_after_readers;
+  const auto lockstep = read_section<DriverLockstepKeys>(root, "lockstep");
+  c.lockstep.roll_call_timeout_s = lockstep.roll_call_timeout_s;
+  c.lockstep.launcher_wait_s = lockstep.roll_call_launcher_wait_s;
+  c.lockstep.window_ticks = lockstep.recorder_window_ticks;
+  c.ticks.hold_after_missed_ticks = read_section<DriverRealtimeKeys>(root, "realtime").hold_after_missed_ticks;
   return c;
 }
 

@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "walk_config/config_reader.hpp"
@@ -27,18 +29,12 @@ template <typename Params>
 struct ParamSpec {
   ParamSpec(const char* row_name, const char* row_unit, double Params::*field, double row_min, double row_max,
             bool live, const char* meaning)
-      : ParamSpec(row_name, row_unit, row_min, row_max, live, meaning, ParamType::kNumber) {
-    number_ = field;
-  }
+      : ParamSpec(row_name, row_unit, row_min, row_max, live, meaning, ParamType::kNumber, field) {}
   ParamSpec(const char* row_name, const char* row_unit, int Params::*field, int row_min, int row_max, bool live,
             const char* meaning)
-      : ParamSpec(row_name, row_unit, row_min, row_max, live, meaning, ParamType::kInteger) {
-    integer_ = field;
-  }
+      : ParamSpec(row_name, row_unit, row_min, row_max, live, meaning, ParamType::kInteger, field) {}
   ParamSpec(const char* row_name, bool Params::*field, bool live, const char* meaning)
-      : ParamSpec(row_name, "on/off", 0.0, 1.0, live, meaning, ParamType::kFlag) {
-    flag_ = field;
-  }
+      : ParamSpec(row_name, "on/off", 0.0, 1.0, live, meaning, ParamType::kFlag, field) {}
 
   const char* name;
   const char* unit;
@@ -51,22 +47,29 @@ struct ParamSpec {
   /// The field's value as a number (a flag: 0 or 1).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
-  // GCC 12 sees the branches of the member pointers a row does not have as reads of uninitialised fields.
+  // GCC 12 takes the visit's alternatives a row does not hold for reads of uninitialised fields (and, on a
+  // struct smaller than a double, for reads past its end).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Warray-bounds"
 #endif
   double get(const Params& params) const {
-    if (number_ != nullptr) return params.*number_;
-    if (integer_ != nullptr) return params.*integer_;
-    return params.*flag_ ? 1.0 : 0.0;
+    return std::visit([&params](auto field) { return static_cast<double>(params.*field); }, field_);
   }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
   /// Stores a value already checked by check_value.
   void put(Params& params, double value) const {
-    if (number_ != nullptr) params.*number_ = value;
-    if (integer_ != nullptr) params.*integer_ = static_cast<int>(value);
-    if (flag_ != nullptr) params.*flag_ = value != 0.0;
+    std::visit(
+        [&params, value](auto field) {
+          using Value = std::remove_reference_t<decltype(params.*field)>;
+          if constexpr (std::is_same_v<Value, bool>) {
+            params.*field = value != 0.0;
+          } else {
+            params.*field = static_cast<Value>(value);
+          }
+        },
+        field_);
   }
   /// The default is the Params struct's own initializer, so it cannot drift from the table.
   double default_value() const {
@@ -75,19 +78,19 @@ struct ParamSpec {
   }
 
  private:
+  using Field = std::variant<double Params::*, int Params::*, bool Params::*>;
   ParamSpec(const char* row_name, const char* row_unit, double row_min, double row_max, bool live, const char* meaning,
-            ParamType row_type)
+            ParamType row_type, Field field)
       : name(row_name),
         unit(row_unit),
         min(row_min),
         max(row_max),
         live_tunable(live),
         description(meaning),
-        type(row_type) {}
+        type(row_type),
+        field_(field) {}
 
-  double Params::*number_ = nullptr;
-  int Params::*integer_ = nullptr;
-  bool Params::*flag_ = nullptr;
+  Field field_;
 };
 
 template <typename Params>

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "walk_config/config_reader.hpp"
+#include "walk_config/param_table.hpp"
 #include "walk_runtime/dds_io.hpp"
 #include "walk_runtime/lockstep_gate.hpp"
 #include "walk_runtime/node_input.hpp"
@@ -19,6 +20,24 @@ struct DriverProcessConfig {
   /// Hold tick 0 (re-publishing it) until this many walk/sensor/state readers matched (0: do not wait).
   int start_after_readers = 0;
   LockstepGate::Settings lockstep;
+};
+
+/// The rows of the keys every driver's config shares (rendered in docs/parameters.md): the top level's,
+/// then the `lockstep:` and `realtime:` sections'. Defaults: the driver's own structs'.
+struct DriverKeys {
+  double republish_period_s = TickDriverConfig{}.republish_period_s;
+  int start_after_readers = DriverProcessConfig{}.start_after_readers;
+  static const config::ParamTable<DriverKeys>& describe();
+};
+struct DriverLockstepKeys {
+  double roll_call_timeout_s = LockstepGate::Settings{}.roll_call_timeout_s;
+  double roll_call_launcher_wait_s = LockstepGate::Settings{}.launcher_wait_s;
+  int recorder_window_ticks = LockstepGate::Settings{}.window_ticks;
+  static const config::ParamTable<DriverLockstepKeys>& describe();
+};
+struct DriverRealtimeKeys {
+  int hold_after_missed_ticks = TickDriverConfig{}.hold_after_missed_ticks;
+  static const config::ParamTable<DriverRealtimeKeys>& describe();
 };
 
 /// The keys every driver's config shares (config/sim/sim.yaml, config/replay/replay.yaml): `timing`,
