@@ -2,9 +2,8 @@
 // The declared parameter schema every process shares (the layers, the commander, the planner, the
 // simulator): one row per field of a plain Params struct (a number, a whole number or an on/off flag), with
 // its unit, safe range (hard limits), whether it may change while walking and what it means; the default is
-// the struct's own initializer. The same rows read the config
-// (read_params), validate at configure time and on live edits, are exposed over DDS as the node's
-// parameters, and render docs/parameters.md (walk_param_doc).
+// the struct's own initializer. The same rows read the config (read_params), validate at configure time and
+// on live edits, are exposed over DDS as the node's parameters, and render docs/parameters.md (walk_param_doc).
 
 #include <cmath>
 #include <optional>
