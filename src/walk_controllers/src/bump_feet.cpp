@@ -15,7 +15,6 @@ std::unique_ptr<walk_kinematics::RobotModel> model_of(const walk::config::Config
 BumpFeet::BumpFeet(const walk::config::ConfigReader& cfg)
     : model_(model_of(cfg)),
       robot_(walk_kinematics::describe_robot(*model_)),
-      sole_depth_m_(robot_.sole_depth_m),
       geometry_(bump_geometry_from(cfg, robot_)),
       estimator_(*model_, joint_stiffness_from(cfg, "joint_stiffness_nm_per_rad")) {}
 

@@ -59,8 +59,9 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
                      bool enabled, walk::msg::Correction& out) override {
     auto kinematic = walk_controllers::kinematic_input(sensor, reference);
     hold_support_feet(kinematic, sensor, reference);
-    const bool with_deflection = controller_.params().deflection_in_com_estimate;
-    const auto state = (with_deflection ? deflection_estimator_ : estimator_)->estimate(kinematic);
+    // The deflection estimate is the foothold keeper's; the law's CoM takes it too when asked, else the rigid one.
+    const auto deflected = deflection_estimator_->estimate(kinematic);
+    const auto state = controller_.params().deflection_in_com_estimate ? deflected : estimator_->estimate(kinematic);
     const Eigen::Vector2d shift = foothold_keeper_.reference_shift_m();  // last tick's, as the commander has it
     imu_.update(sensor, dt_s);  // the CoM estimate leans with the IMU: report a drifting one
 
@@ -83,7 +84,7 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     const auto result = controller_.update(input, dt_s);
     show_law(input, result);
     adjust_steps(state, zmp, reference, dt_s, enabled, out);
-    keep_footholds(kinematic, sensor, reference, dt_s, enabled, out);
+    keep_footholds(kinematic, deflected, sensor, reference, dt_s, enabled, out);
     const Eigen::Vector2d com_offset = result.com_offset_xy_m + foothold_keeper_.reference_shift_m();
     out.com_offset().x(com_offset.x());
     out.com_offset().y(com_offset.y());
@@ -142,10 +143,10 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
   // The feet's measured places (the kinematics with the deflection of joint_stiffness_nm_per_rad, anchored
   // at the support's target) against their targets: the foothold keeper's offsets, added to the step
   // adjuster's.
-  void keep_footholds(const walk_controllers::KinematicInput& kinematic, const walk::msg::SensorState& sensor,
+  void keep_footholds(const walk_controllers::KinematicInput& kinematic,
+                      const walk_controllers::KinematicEstimate& deflected, const walk::msg::SensorState& sensor,
                       const walk::msg::GaitReference& reference, double dt_s, bool enabled,
                       walk::msg::Correction& out) {
-    const auto deflected = deflection_estimator_->estimate(kinematic);
     walk_control::FootholdKeeperInput input;
     input.plan = walk_controllers::planned_contact(reference);
     input.force_z_n = walk_controllers::measured_fz(sensor);

@@ -23,7 +23,7 @@ std::string driver_tables() {
   return walk_control::parameter_table_markdown<walk::runtime::DriverKeys>(
              "drivers (simulator, replay)", "config/sim/sim.yaml` and `config/replay/replay.yaml", false) +
          "Beside `timing` (`lockstep` or `realtime`). Their `lockstep:` section:\n\n" + head +
-         parameter_rows_markdown<walk::runtime::DriverLockstepKeys>() + "Their `realtime:` section:\n\n" + head +
+         parameter_rows_markdown(walk::runtime::lockstep_keys()) + "Their `realtime:` section:\n\n" + head +
          parameter_rows_markdown<walk::runtime::DriverRealtimeKeys>();
 }
 

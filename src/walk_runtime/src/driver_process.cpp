@@ -15,14 +15,14 @@ const config::ParamTable<DriverKeys>& DriverKeys::describe() {
   return table;
 }
 
-const config::ParamTable<DriverLockstepKeys>& DriverLockstepKeys::describe() {
-  using K = DriverLockstepKeys;
+const config::ParamTable<LockstepGate::Settings>& lockstep_keys() {
+  using K = LockstepGate::Settings;
   static const config::ParamTable<K> table{
       {"roll_call_timeout_s", "s", &K::roll_call_timeout_s, 0.0, 600.0, false,
        "tick 0 waits at most this long for every launched node's roll call"},
-      {"roll_call_launcher_wait_s", "s", &K::roll_call_launcher_wait_s, 0.0, 600.0, false,
+      {"roll_call_launcher_wait_s", "s", &K::launcher_wait_s, 0.0, 600.0, false,
        "this long for the launcher's list of the nodes it started"},
-      {"recorder_window_ticks", "1", &K::recorder_window_ticks, 1, 24, false,
+      {"recorder_window_ticks", "1", &K::window_ticks, 1, 24, false,
        "the simulator runs at most this many ticks ahead of what the recorder has"},
   };
   return table;
@@ -38,15 +38,14 @@ const config::ParamTable<DriverRealtimeKeys>& DriverRealtimeKeys::describe() {
 
 namespace {
 
-// The rows of `section` (absent: the defaults), every key of it read.
+// The rows of `section` into `keys` (absent: left as they are), every key of it read.
 template <typename Keys>
-Keys read_section(const config::ConfigReader& root, const char* section) {
-  Keys keys;
-  if (!root.has(section)) return keys;
+void read_section(const config::ConfigReader& root, const char* section, const config::ParamTable<Keys>& table,
+                  Keys& keys) {
+  if (!root.has(section)) return;
   const config::ConfigReader cfg = root.section(section);
-  config::read_params(cfg, Keys::describe(), keys);
+  config::read_params(cfg, table, keys);
   cfg.finish();
-  return keys;
 }
 
 }  // namespace
@@ -60,11 +59,10 @@ DriverProcessConfig read_driver_keys(const config::ConfigReader& root, int contr
   config::read_params(root, DriverKeys::describe(), top);
   c.ticks.republish_period_s = top.republish_period_s;
   c.start_after_readers = top.start_after_readers;
-  const auto lockstep = read_section<DriverLockstepKeys>(root, "lockstep");
-  c.lockstep.roll_call_timeout_s = lockstep.roll_call_timeout_s;
-  c.lockstep.launcher_wait_s = lockstep.roll_call_launcher_wait_s;
-  c.lockstep.window_ticks = lockstep.recorder_window_ticks;
-  c.ticks.hold_after_missed_ticks = read_section<DriverRealtimeKeys>(root, "realtime").hold_after_missed_ticks;
+  read_section(root, "lockstep", lockstep_keys(), c.lockstep);
+  DriverRealtimeKeys realtime;
+  read_section(root, "realtime", DriverRealtimeKeys::describe(), realtime);
+  c.ticks.hold_after_missed_ticks = realtime.hold_after_missed_ticks;
   return c;
 }
 

@@ -12,10 +12,13 @@
 namespace walk::runtime {
 namespace {
 
-constexpr int kDomain = 203;  // apart from the other DDS unit tests' domains
+// One domain per test, apart from the other DDS unit tests' domains: `ctest -j` runs the two at once, and the
+// second writer of one test would be heard by the other.
+constexpr int kQueueDomain = 203;
+constexpr int kTwoWritersDomain = 204;
 
-NodeOptions options_named(const char* name) {
-  setenv("WALK_DOMAIN_ID", std::to_string(kDomain).c_str(), 1);
+NodeOptions options_named(const char* name, int domain) {
+  setenv("WALK_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   NodeOptions options;
   options.name = name;
   return options;
@@ -34,7 +37,7 @@ int drain_until(NodeInput<T>& input, int want, double timeout_s = 5.0) {
 }
 
 TEST(NodeInput, ASampleWaitsInTheQueueForTheLogic) {
-  NodeRuntime node(options_named("node_input_test"));
+  NodeRuntime node(options_named("node_input_test", kQueueDomain));
   NodeInput<msg::SensorState> sensors(node, topics::kSensorState);
   Writer<msg::SensorState> writer(node.dds(), topics::kSensorState);
   ASSERT_TRUE(writer.wait_for_readers(1, 5.0));
@@ -52,9 +55,9 @@ TEST(NodeInput, ASampleWaitsInTheQueueForTheLogic) {
 }
 
 TEST(NodeInput, ASecondWriterOfAOneWriterStreamIsDroppedAndCounted) {
-  NodeRuntime node(options_named("node_input_test_two"));
+  NodeRuntime node(options_named("node_input_test_two", kTwoWritersDomain));
   NodeInput<msg::SensorState> sensors(node, topics::kSensorState, one_writer<msg::SensorState>());
-  Participant other("node_input_test_other", kDomain);
+  Participant other("node_input_test_other", kTwoWritersDomain);
   Writer<msg::SensorState> first(node.dds(), topics::kSensorState);
   Writer<msg::SensorState> second(other, topics::kSensorState);
   ASSERT_TRUE(first.wait_for_readers(1, 5.0));

@@ -17,9 +17,9 @@ std::string doc_table_head(const char* process, const char* config_file, bool se
 
 /// The rows alone, for a second law of the same process (its table continues the process's).
 template <class Params>
-std::string parameter_rows_markdown() {
+std::string parameter_rows_markdown(const walk::config::ParamTable<Params>& table) {
   std::string out;
-  for (const auto& spec : Params::describe()) {
+  for (const auto& spec : table) {
     const bool flag = spec.type == walk::config::ParamType::kFlag;
     const std::string value = flag ? detail::doc_flag(spec.default_value()) : detail::doc_number(spec.default_value());
     const std::string range =
@@ -28,6 +28,10 @@ std::string parameter_rows_markdown() {
            (spec.live_tunable ? "yes" : "no") + " | " + detail::doc_cell(spec.description) + " |\n";
   }
   return out + "\n";
+}
+template <class Params>
+std::string parameter_rows_markdown() {
+  return parameter_rows_markdown(Params::describe());
 }
 
 /// One process's table: its rows, where its config lives and whether `walkctl set` reaches it.

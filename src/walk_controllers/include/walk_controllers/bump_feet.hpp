@@ -19,7 +19,7 @@ class BumpFeet {
  public:
   explicit BumpFeet(const walk::config::ConfigReader& cfg);
 
-  double sole_depth_m() const { return sole_depth_m_; }
+  double sole_depth_m() const { return robot_.sole_depth_m; }
   const walk_control::BumpGeometry& geometry() const { return geometry_; }
   /// Each foot's corners, the untrusted ones left out (eq. 4).
   walk_control::PerFoot<walk_control::BumpEstimate> estimate(const walk::msg::SensorState& sensor, double dt_s) {
@@ -34,7 +34,6 @@ class BumpFeet {
  private:
   std::unique_ptr<walk_kinematics::RobotModel> model_;  // the estimator keeps a reference: never moves
   walk_kinematics::RobotDescription robot_;             // the model's numbers, read once
-  double sole_depth_m_ = 0.0;
   walk_control::BumpGeometry geometry_;
   KinematicStateEstimator estimator_;
   BumpScreening bumps_;

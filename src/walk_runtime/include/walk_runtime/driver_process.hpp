@@ -23,18 +23,14 @@ struct DriverProcessConfig {
 };
 
 /// The rows of the keys every driver's config shares (rendered in docs/parameters.md): the top level's,
-/// then the `lockstep:` and `realtime:` sections'. Defaults: the driver's own structs'.
+/// then the `lockstep:` and `realtime:` sections' (lockstep_keys below). Defaults: the driver's own structs'.
 struct DriverKeys {
   double republish_period_s = TickDriverConfig{}.republish_period_s;
   int start_after_readers = DriverProcessConfig{}.start_after_readers;
   static const config::ParamTable<DriverKeys>& describe();
 };
-struct DriverLockstepKeys {
-  double roll_call_timeout_s = LockstepGate::Settings{}.roll_call_timeout_s;
-  double roll_call_launcher_wait_s = LockstepGate::Settings{}.launcher_wait_s;
-  int recorder_window_ticks = LockstepGate::Settings{}.window_ticks;
-  static const config::ParamTable<DriverLockstepKeys>& describe();
-};
+/// The `lockstep:` section's rows, read straight into the gate's settings.
+const config::ParamTable<LockstepGate::Settings>& lockstep_keys();
 struct DriverRealtimeKeys {
   int hold_after_missed_ticks = TickDriverConfig{}.hold_after_missed_ticks;
   static const config::ParamTable<DriverRealtimeKeys>& describe();
