@@ -11,6 +11,7 @@
   <depend>walk_planner</depend>
   <depend>walk_sim</depend>
   <depend>walk_runtime</depend>
+  <depend>walk_record</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -3,6 +3,8 @@
 #include "walk_commander/commander_params.hpp"
 #include "walk_control/param_doc.hpp"
 #include "walk_planner/gait_config.hpp"
+#include "walk_planner/planner_keys.hpp"
+#include "walk_record/node/recorder.hpp"
 #include "walk_runtime/driver_process.hpp"
 #include "walk_sim/sim_config.hpp"
 
@@ -37,10 +39,20 @@ std::string simulator_tables() {
                                                     ", which also takes `solimp` (3 values in [0, 1]).") +
          simulator_section<walk_sim::SensorNoise>("sensor noise", "noise",
                                                   "; the draws are seeded by the config's `seed` key.") +
-         simulator_section<walk_sim::GroundUnevenness>(
-             "uneven floor", "ground_unevenness",
-             ", which also takes `seed` (an integer,\ndefault 1). The simulator's other sections (PD gains, faults, "
-             "initial pose) are documented in\nconfig/sim/sim.yaml.");
+         simulator_section<walk_sim::GroundUnevenness>("uneven floor", "ground_unevenness",
+                                                       ", which also takes `seed` (an integer, default 1).") +
+         walk_control::parameter_table_markdown<walk_sim::Terrain>("simulator: ground error", "config/sim/sim.yaml",
+                                                                   false) +
+         "The rows are top-level keys of the simulator config (the obstacles are in the scenario file named by\n"
+         "`scenario`).\n\n" +
+         simulator_section<walk_sim::SensorFaultConfig>(
+             "injected faults", "faults",
+             ", which also takes the corner lists `bump_dead`, `bump_stuck`,\n`bump_noisy`, `bump_dropping` (names "
+             "r_A .. l_D), the per-foot pairs `ft_spike_rate` and `ft_bias_n` [N],\n`imu_drift_rad_per_s` (3 "
+             "values) and `seed`.") +
+         simulator_section<walk_sim::StancePose>(
+             "initial pose", "initial_pose",
+             ". The PD gains (`pd_gains:`, per joint) are documented in\nconfig/sim/sim.yaml.");
 }
 
 }  // namespace
@@ -50,16 +62,23 @@ std::string parameters_markdown() {
   return "# Parameters\n\n"
          "Generated from each process's `ParamTable` (`walk_config/param_table.hpp`: the layers'\n"
          "`walk_control/*_controller.hpp`, `zmp_com_admittance.hpp`; the commander's\n"
-         "`walk_commander/commander_params.hpp`; the planner's `walk_planner/gait_config.hpp`; the simulator's\n"
-         "`walk_sim/src/sim_params.cpp`) by `walk_param_doc > docs/parameters.md`; the `param_doc` test fails when\n"
-         "this file is stale. The default is the Params struct's own; the config files may set other values within\n"
-         "the range.\n\n" +
+         "`walk_commander/commander_params.hpp`; the planner's `walk_planner/gait_config.hpp` and\n"
+         "`planner_keys.hpp`; the recorder's `walk_record/node/recorder.hpp`; the drivers'\n"
+         "`walk_runtime/driver_process.hpp`; the simulator's `walk_sim/src/sim_params.cpp`) by\n"
+         "`walk_param_doc > docs/parameters.md`; the `param_doc` test fails when this file is stale.\n"
+         "The default is the Params struct's own; the config files may set other values within the range.\n\n" +
          walk_control::layer_parameter_tables_markdown() +
          parameter_table_markdown<walk_commander::CommanderParams>("commander", "config/control/commander.yaml",
                                                                    false) +
          parameter_table_markdown<walk_planner::GaitConfig>("planner", "config/gait/walk_1kmh.yaml", false) +
          "The planner's rows are the keys of the gait file's `gait:` section, which also takes `first_swing`\n"
          "(`left` or `right`, default `left`).\n\n" +
+         parameter_table_markdown<walk_planner::PlannerKeys>("planner process", "config/gait/walk_1kmh.yaml", false) +
+         "Beside `urdf` (the robot description) and the `gait:` section.\n\n" +
+         parameter_table_markdown<walk_record::node::RecorderKeys>(
+             "recorder", "config/launch/walk_full.yaml`, the recorder's `set:", false) +
+         "Beside the text keys `output`, `topics` (`allow`, `block`), `compression` (`zstd`, `lz4`, `none`) and\n"
+         "`robot_description` (src/walk_record/src/node/recorder_main.cpp).\n\n" +
          driver_tables() + simulator_tables();
 }
 

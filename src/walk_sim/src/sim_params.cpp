@@ -84,4 +84,40 @@ const walk::config::ParamTable<GroundUnevenness>& GroundUnevenness::describe() {
   return table;
 }
 
+const walk::config::ParamTable<SensorFaultConfig>& SensorFaultConfig::describe() {
+  static const walk::config::ParamTable<SensorFaultConfig> table{
+      {"bump_noise_m", "m", &SensorFaultConfig::bump_noise_m, 0.0, 0.02, false,
+       "extra noise of a `bump_noisy` plunger, standard deviation (clamped to the travel)"},
+      {"bump_dropout_rate", "1", &SensorFaultConfig::bump_dropout_rate, 0.0, 1.0, false,
+       "chance per tick that a `bump_dropping` plunger's reading is flagged invalid"},
+      {"ft_spike_n", "N", &SensorFaultConfig::ft_spike_n, 0.0, 2000.0, false,
+       "size of an F/T spike (`ft_spike_rate`), random sign, one tick"},
+  };
+  return table;
+}
+
+const walk::config::ParamTable<StancePose>& StancePose::describe() {
+  static const walk::config::ParamTable<StancePose> table{
+      {"hip_pitch_rad", "rad", &StancePose::hip_pitch_rad, -0.53, 0.56, false, "both hips' pitch (URDF limits)"},
+      {"knee_rad", "rad", &StancePose::knee_rad, 0.0, 1.45, false, "both knees"},
+      {"ankle_pitch_rad", "rad", &StancePose::ankle_pitch_rad, -0.87, 0.69, false,
+       "both ankles' pitch; hip + knee + ankle pitch must be 0 (soles flat)"},
+      {"feet_y_separation_m", "m", &StancePose::feet_y_separation_m, 0.1, 0.4, false,
+       "ankle centres apart (0.195: legs vertical under the hips)"},
+  };
+  return table;
+}
+
+const walk::config::ParamTable<Terrain>& Terrain::describe() {
+  static const walk::config::ParamTable<Terrain> table{
+      {"ground_height_error_m", "m", &Terrain::ground_height_error_m, -0.05, 0.05, false,
+       "true floor height under the later steps (the plan assumes 0; the robot starts on z = 0)"},
+      {"ground_error_start_x_m", "m", &Terrain::ground_error_start_x_m, -100.0, 100.0, false,
+       "world x where the floor starts to leave z = 0"},
+      {"ground_error_ramp_m", "m", &Terrain::ground_error_ramp_m, 0.01, 100.0, false,
+       "the run over which it reaches ground_height_error_m"},
+  };
+  return table;
+}
+
 }  // namespace walk_sim

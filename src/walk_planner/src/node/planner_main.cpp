@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "planner_messages.hpp"
+#include "walk_planner/planner_keys.hpp"
 #include "walk_planner/walking_pattern.hpp"
 #include "walk_runtime/node_input.hpp"
 #include "walk_runtime/node_main.hpp"
@@ -111,11 +112,12 @@ class PlannerLoop {
 int main(int argc, char** argv) {
   return runtime::run_node(argc, argv, "planner", msg::NodeRole::ROLE_PLANNER, [](runtime::NodeRuntime& node) {
     const auto cfg = node.load_config();
-    const double auto_start_s = cfg.number_or("auto_start_s", -1.0, -1.0, 1e6);
+    walk_planner::PlannerKeys keys;
+    config::read_params(cfg, walk_planner::PlannerKeys::describe(), keys);
     const auto robot = walk_kinematics::load_robot_description(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
     const auto gait = walk_planner::gait_config_from(cfg.section("gait"), robot);
     cfg.finish();
-    PlannerLoop loop(node, gait, auto_start_s);
+    PlannerLoop loop(node, gait, keys.auto_start_s);
     node.configured();
     return node.spin([&] { loop.on_wake(); });
   });

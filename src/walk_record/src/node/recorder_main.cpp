@@ -40,7 +40,9 @@ RecorderOptions read_options(const config::ConfigReader& cfg, bool& overwrite) {
   RecorderOptions options;
   options.output_path =
       walk_record::node::expand_output_path(cfg.text_or("output", "runs/recording-{stamp}.mcap"), std::time(nullptr));
-  overwrite = cfg.flag_or("overwrite", false);
+  walk_record::node::RecorderKeys keys;
+  config::read_params(cfg, walk_record::node::RecorderKeys::describe(), keys);
+  overwrite = keys.overwrite;
   std::vector<std::string> allow, block;
   if (cfg.has("topics")) {
     const auto topics = cfg.section("topics");
@@ -50,8 +52,8 @@ RecorderOptions read_options(const config::ConfigReader& cfg, bool& overwrite) {
   }
   options.selection = walk_record::node::TopicSelection(allow, block);
   options.writer.compression = compression_named(cfg.choice_or("compression", "zstd", {"zstd", "lz4", "none"}));
-  options.writer.chunk_target_bytes = static_cast<std::size_t>(cfg.integer_or("chunk_kib", 1024, 1, 262144)) << 10;
-  options.queue_bytes = static_cast<std::size_t>(cfg.integer_or("queue_mib", 64, 1, 4096)) << 20;
+  options.writer.chunk_target_bytes = static_cast<std::size_t>(keys.chunk_kib) << 10;
+  options.queue_bytes = static_cast<std::size_t>(keys.queue_mib) << 20;
   options.robot_description_path = cfg.text_or("robot_description", "config/robot/surena_v.urdf");
   const auto& urdf = options.robot_description_path;
   std::error_code error;

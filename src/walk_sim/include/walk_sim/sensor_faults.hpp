@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "walk_config/param_table.hpp"
 #include "walk_sim/sensor_sample.hpp"
 
 namespace walk_sim {
@@ -31,6 +32,10 @@ struct SensorFaultConfig {
   std::uint64_t seed = 1;  ///< the faults' own generator: they never shift the normal noise's draws
 
   bool any() const;
+
+  /// The `faults:` section's numbers (src/sim_params.cpp); the corner lists, the per-foot pairs, the IMU
+  /// drift and `seed` are read beside them.
+  static const walk::config::ParamTable<SensorFaultConfig>& describe();
 };
 
 /// Corner sets as bit masks (the live parameters): bit 4 * foot + corner, r_A = 1 ... l_D = 128.

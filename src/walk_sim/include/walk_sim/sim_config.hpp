@@ -102,6 +102,18 @@ struct SensorNoise {
   static const walk::config::ParamTable<SensorNoise>& describe();
 };
 
+/// Symmetric slightly bent stance, soles flat: hip pitch + knee + ankle pitch = 0 per leg, the feet
+/// `feet_y_separation_m` apart (ankle centres), found by the leg IK (initial_pose.cpp).
+struct StancePose {
+  double hip_pitch_rad = -0.275;
+  double knee_rad = 0.55;
+  double ankle_pitch_rad = -0.275;
+  double feet_y_separation_m = 0.195;  ///< 0.195: legs vertical under the hips at +-0.0975
+
+  /// The `initial_pose:` section's rows (src/sim_params.cpp); the soles-flat sum is checked beside them.
+  static const walk::config::ParamTable<StancePose>& describe();
+};
+
 struct SimConfig {
   double timestep_s = 0.001;
   PdGains gains;

@@ -78,6 +78,10 @@ struct Terrain {
   std::vector<BoxObstacle> boxes;
   std::vector<WedgeObstacle> wedges;
   TerrainRandomisation randomisation;
+
+  /// The ground error's three keys, at the top level of config/sim/sim.yaml (src/sim_params.cpp); the
+  /// obstacles come from the scenario file.
+  static const walk::config::ParamTable<Terrain>& describe();
 };
 
 /// True height of the ground (the error's ramp plus the unevenness strip there; no obstacle) at world x.

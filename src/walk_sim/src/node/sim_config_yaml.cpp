@@ -84,10 +84,8 @@ void read_faults(const ConfigReader& cfg, SensorFaultConfig& faults) {
   faults.bump_stuck = read_corners(cfg, "bump_stuck");
   faults.bump_noisy = read_corners(cfg, "bump_noisy");
   faults.bump_dropping = read_corners(cfg, "bump_dropping");
-  faults.bump_noise_m = cfg.number_or("bump_noise_m", faults.bump_noise_m, 0.0, 0.02);
-  faults.bump_dropout_rate = cfg.number_or("bump_dropout_rate", faults.bump_dropout_rate, 0.0, 1.0);
+  walk::config::read_params(cfg, SensorFaultConfig::describe(), faults);
   faults.ft_spike_rate = per_foot(cfg, "ft_spike_rate", faults.ft_spike_rate, 0.0, 1.0);
-  faults.ft_spike_n = cfg.number_or("ft_spike_n", faults.ft_spike_n, 0.0, 2000.0);
   faults.ft_bias_n = per_foot(cfg, "ft_bias_n", faults.ft_bias_n, -500.0, 500.0);
   if (cfg.has("imu_drift_rad_per_s")) {
     const auto v = cfg.numbers("imu_drift_rad_per_s", 3, -0.5, 0.5);
@@ -97,10 +95,7 @@ void read_faults(const ConfigReader& cfg, SensorFaultConfig& faults) {
 }
 
 void read_stance(const ConfigReader& cfg, StancePose& stance) {
-  stance.hip_pitch_rad = cfg.number_or("hip_pitch_rad", stance.hip_pitch_rad, -0.53, 0.56);
-  stance.knee_rad = cfg.number_or("knee_rad", stance.knee_rad, 0.0, 1.45);
-  stance.ankle_pitch_rad = cfg.number_or("ankle_pitch_rad", stance.ankle_pitch_rad, -0.87, 0.69);
-  stance.feet_y_separation_m = cfg.number_or("feet_y_separation_m", stance.feet_y_separation_m, 0.1, 0.4);
+  walk::config::read_params(cfg, StancePose::describe(), stance);
   cfg.finish();
   const double sole_tilt = stance.hip_pitch_rad + stance.knee_rad + stance.ankle_pitch_rad;
   if (std::abs(sole_tilt) > 1e-6) {
@@ -203,9 +198,8 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   c.scenario_path = root.text_or("scenario", "");
   c.sim.noise_seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, 2147483647));
   c.sim.encoder_offset_rad = joint_array(root, "encoder_offset_rad", c.sim.encoder_offset_rad, -0.1, 0.1);
-  const double ground_error = root.number_or("ground_height_error_m", 0.0, -0.05, 0.05);
-  const double ground_error_start = root.number_or("ground_error_start_x_m", 0.2, -100.0, 100.0);
-  const double ground_error_ramp = root.number_or("ground_error_ramp_m", 0.5, 0.01, 100.0);
+  Terrain ground_error;  // the top-level keys; the scenario below brings the rest of the terrain
+  walk::config::read_params(root, Terrain::describe(), ground_error);
   GroundUnevenness unevenness;
   if (root.has("ground_unevenness")) {
     const ConfigReader u = root.section("ground_unevenness");
@@ -228,9 +222,9 @@ SimNodeConfig load_sim_node_config(const ConfigReader& root) {
     c.sim.terrain = scenario.terrain;
     c.placement = scenario.placement;
   }
-  c.sim.terrain.ground_height_error_m = ground_error;
-  c.sim.terrain.ground_error_start_x_m = ground_error_start;
-  c.sim.terrain.ground_error_ramp_m = ground_error_ramp;
+  c.sim.terrain.ground_height_error_m = ground_error.ground_height_error_m;
+  c.sim.terrain.ground_error_start_x_m = ground_error.ground_error_start_x_m;
+  c.sim.terrain.ground_error_ramp_m = ground_error.ground_error_ramp_m;
   c.sim.terrain.unevenness = unevenness;
   c.sim.timestep_s = 1.0 / kPhysicsRateHz;
   return c;

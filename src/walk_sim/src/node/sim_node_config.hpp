@@ -16,15 +16,6 @@ inline constexpr int kPhysicsRateHz = 1000;
 
 using Timing = walk::runtime::Timing;
 
-/// Symmetric slightly bent stance, soles flat: hip pitch + knee + ankle pitch = 0 per leg, the feet
-/// `feet_y_separation_m` apart (ankle centres), found by the leg IK (initial_pose.cpp).
-struct StancePose {
-  double hip_pitch_rad = -0.275;
-  double knee_rad = 0.55;
-  double ankle_pitch_rad = -0.275;
-  double feet_y_separation_m = 0.195;  ///< 0.195: legs vertical under the hips at +-0.0975
-};
-
 /// Where the robot starts in a scenario: base above (x, y); `drop_height_m` > 0 starts the soles that
 /// far above the terrain point under them (the robot falls onto it, e.g. a foot onto a wedge).
 struct Placement {

@@ -14,12 +14,33 @@
 #include <thread>
 #include <vector>
 
+#include "walk_config/param_table.hpp"
 #include "walk_record/mcap_writer.hpp"
 #include "walk_record/node/raw_topic_reader.hpp"
 #include "walk_record/node/record_queue.hpp"
 #include "walk_record/node/topic_selection.hpp"
 
 namespace walk_record::node {
+
+/// The recorder's number and flag keys (walk_record's main reads the text keys, `output`, `topics`,
+/// `compression` and `robot_description`, beside them); rendered in docs/parameters.md.
+struct RecorderKeys {
+  bool overwrite = false;  ///< false: an existing NAME.mcap makes the recording NAME-1.mcap, -2, ...
+  int chunk_kib = 1024;
+  int queue_mib = 64;
+
+  static const walk::config::ParamTable<RecorderKeys>& describe() {
+    static const walk::config::ParamTable<RecorderKeys> table{
+        {"overwrite", &RecorderKeys::overwrite, false,
+         "replace an existing output file (off: record to NAME-1.mcap, -2, ... instead)"},
+        {"chunk_kib", "KiB", &RecorderKeys::chunk_kib, 1, 262144, false,
+         "MCAP chunk size: bigger compresses better, a crash loses one chunk"},
+        {"queue_mib", "MiB", &RecorderKeys::queue_mib, 1, 4096, false,
+         "how far the file thread may fall behind the DDS readers before samples are dropped"},
+    };
+    return table;
+  }
+};
 
 struct RecorderOptions {
   std::string output_path;  // final name; written as output_path + ".tmp" until close()
