@@ -12,6 +12,7 @@
   <depend>walk_sim</depend>
   <depend>walk_runtime</depend>
   <depend>walk_record</depend>
+  <depend>walk_viz</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -9,6 +9,7 @@
   <depend>walk_cmake</depend>
   <depend>eigen</depend>
   <depend>walk_kinematics</depend>
+  <depend>walk_config</depend>
   <depend>walk_runtime</depend>
   <depend>walk_controllers</depend>
   <test_depend>gtest</test_depend>

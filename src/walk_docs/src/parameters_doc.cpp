@@ -7,6 +7,7 @@
 #include "walk_record/node/recorder.hpp"
 #include "walk_runtime/driver_process.hpp"
 #include "walk_sim/sim_config.hpp"
+#include "walk_viz/state_publisher_keys.hpp"
 
 namespace walk_docs {
 namespace {
@@ -30,7 +31,10 @@ std::string driver_tables() {
 }
 
 std::string simulator_tables() {
-  return simulator_section<walk_sim::JointDynamics>("joint dynamics", "joint_dynamics", ".") +
+  return walk_control::parameter_table_markdown<walk_sim::SimProcessKeys>("simulator", "config/sim/sim.yaml", false) +
+         "Top-level keys, beside the drivers' above, `urdf`, `scenario` (config/scenarios/*.yaml), "
+         "`encoder_offset_rad`\n(12 values), `pd_gains:` and `snapshots:` (documented in config/sim/sim.yaml).\n\n" +
+         simulator_section<walk_sim::JointDynamics>("joint dynamics", "joint_dynamics", ".") +
          simulator_section<walk_sim::Compliance>(
              "compliance", "compliance",
              ", which also takes the per-joint arrays\n`stiffness_nm_per_rad` and `damping_nms_per_rad` (12 values: "
@@ -50,9 +54,7 @@ std::string simulator_tables() {
              ", which also takes the corner lists `bump_dead`, `bump_stuck`,\n`bump_noisy`, `bump_dropping` (names "
              "r_A .. l_D), the per-foot pairs `ft_spike_rate` and `ft_bias_n` [N],\n`imu_drift_rad_per_s` (3 "
              "values) and `seed`.") +
-         simulator_section<walk_sim::StancePose>(
-             "initial pose", "initial_pose",
-             ". The PD gains (`pd_gains:`, per joint) are documented in\nconfig/sim/sim.yaml.");
+         simulator_section<walk_sim::StancePose>("initial pose", "initial_pose", ".");
 }
 
 }  // namespace
@@ -63,7 +65,8 @@ std::string parameters_markdown() {
          "Generated from each process's `ParamTable` (`walk_config/param_table.hpp`: the layers'\n"
          "`walk_control/*_controller.hpp`, `zmp_com_admittance.hpp`; the commander's\n"
          "`walk_commander/commander_params.hpp`; the planner's `walk_planner/gait_config.hpp` and\n"
-         "`planner_keys.hpp`; the recorder's `walk_record/node/recorder.hpp`; the drivers'\n"
+         "`planner_keys.hpp`; the recorder's `walk_record/node/recorder.hpp`; the state publisher's\n"
+         "`walk_viz/state_publisher_keys.hpp`; the drivers'\n"
          "`walk_runtime/driver_process.hpp`; the simulator's `walk_sim/src/sim_params.cpp`) by\n"
          "`walk_param_doc > docs/parameters.md`; the `param_doc` test fails when this file is stale.\n"
          "The default is the Params struct's own; the config files may set other values within the range.\n\n" +
@@ -79,7 +82,11 @@ std::string parameters_markdown() {
              "recorder", "config/launch/walk_full.yaml`, the recorder's `set:", false) +
          "Beside the text keys `output`, `topics` (`allow`, `block`), `compression` (`zstd`, `lz4`, `none`) and\n"
          "`robot_description` (src/walk_record/src/node/recorder_main.cpp).\n\n" +
-         driver_tables() + simulator_tables();
+         parameter_table_markdown<walk_viz::StatePublisherKeys>("state publisher",
+                                                                "config/launch/walk_full.yaml`, the "
+                                                                "state publisher's `set:",
+                                                                false) +
+         "Beside `urdf`.\n\n" + driver_tables() + simulator_tables();
 }
 
 }  // namespace walk_docs

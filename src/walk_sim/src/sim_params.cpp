@@ -84,6 +84,18 @@ const walk::config::ParamTable<GroundUnevenness>& GroundUnevenness::describe() {
   return table;
 }
 
+const walk::config::ParamTable<SimProcessKeys>& SimProcessKeys::describe() {
+  static const walk::config::ParamTable<SimProcessKeys> table{
+      {"control_rate_hz", "Hz", &SimProcessKeys::control_rate_hz, 1, 1000, false,
+       "control ticks per second; 1000 / rate must be a whole number (physics steps per tick)"},
+      {"max_sim_time_s", "s", &SimProcessKeys::max_sim_time_s, 0.0, 1e6, false,
+       "exit 0 once this sim time is published; 0 = run until stopped"},
+      {"seed", "1", &SimProcessKeys::seed, 0, 2147483647, false,
+       "seeds the sensor noise: the same seed and commands give bit-identical sensor streams"},
+  };
+  return table;
+}
+
 const walk::config::ParamTable<SensorFaultConfig>& SensorFaultConfig::describe() {
   static const walk::config::ParamTable<SensorFaultConfig> table{
       {"bump_noise_m", "m", &SensorFaultConfig::bump_noise_m, 0.0, 0.02, false,

@@ -114,6 +114,16 @@ struct StancePose {
   static const walk::config::ParamTable<StancePose>& describe();
 };
 
+/// The simulator config's own top-level numbers (beside the drivers' shared keys, walk_runtime/driver_process.hpp,
+/// and the text keys `timing`, `urdf`, `scenario`); src/sim_params.cpp, docs/parameters.md.
+struct SimProcessKeys {
+  int control_rate_hz = 200;  ///< a divisor of the 1 kHz physics rate (checked beside the row)
+  double max_sim_time_s = 0.0;
+  int seed = 1;
+
+  static const walk::config::ParamTable<SimProcessKeys>& describe();
+};
+
 struct SimConfig {
   double timestep_s = 0.001;
   PdGains gains;

@@ -186,17 +186,19 @@ Scenario load_scenario(const std::string& path) {
 SimNodeConfig load_sim_node_config(const ConfigReader& root) {
   SimNodeConfig c;
   c.file = root.file();
-  const int control_rate_hz = root.integer_or("control_rate_hz", 200, 1, kPhysicsRateHz);
+  SimProcessKeys keys;
+  walk::config::read_params(root, SimProcessKeys::describe(), keys);
+  const int control_rate_hz = keys.control_rate_hz;
   if (kPhysicsRateHz % control_rate_hz != 0) {
     throw ConfigError(root.file() + ": " + root.path_of("control_rate_hz") + ": expected a divisor of " +
                       std::to_string(kPhysicsRateHz) + " (physics steps per tick), got " +
                       std::to_string(control_rate_hz));
   }
   c.driver = walk::runtime::read_driver_keys(root, control_rate_hz);
-  c.driver.ticks.max_time_s = root.number_or("max_sim_time_s", 0.0, 0.0, 1e6);
+  c.driver.ticks.max_time_s = keys.max_sim_time_s;
   c.urdf_path = root.text_or("urdf", c.urdf_path);
   c.scenario_path = root.text_or("scenario", "");
-  c.sim.noise_seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, 2147483647));
+  c.sim.noise_seed = static_cast<std::uint64_t>(keys.seed);
   c.sim.encoder_offset_rad = joint_array(root, "encoder_offset_rad", c.sim.encoder_offset_rad, -0.1, 0.1);
   Terrain ground_error;  // the top-level keys; the scenario below brings the rest of the terrain
   walk::config::read_params(root, Terrain::describe(), ground_error);

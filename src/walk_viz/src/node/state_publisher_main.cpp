@@ -6,7 +6,7 @@
 //                         kinematic estimator's base (anchored at the planned support foot), frames
 //                         prefixed "estimated/".
 // Each at rate_hz (sensor time), not per tick: a viewer needs no more and the recording stays small.
-// Not part of the control loop: nothing waits for it. Config keys: urdf, rate_hz (default 50).
+// Not part of the control loop: nothing waits for it. Config keys: urdf, rate_hz (walk_viz/state_publisher_keys.hpp).
 #include "transform_message.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
@@ -14,6 +14,7 @@
 #include "walk_runtime/node_main.hpp"
 #include "walk_runtime/tick_buffer.hpp"
 #include "walk_runtime/wall_clock.hpp"
+#include "walk_viz/state_publisher_keys.hpp"
 
 using namespace walk;
 
@@ -111,9 +112,10 @@ int main(int argc, char** argv) {
   return runtime::run_node(argc, argv, "state_publisher", msg::NodeRole::ROLE_OTHER, [](runtime::NodeRuntime& node) {
     const auto cfg = node.load_config();
     const auto model = walk_controllers::robot_model_from(cfg);
-    const double rate_hz = cfg.number_or("rate_hz", 50.0, 1.0, 1000.0);
+    walk_viz::StatePublisherKeys keys;
+    config::read_params(cfg, walk_viz::StatePublisherKeys::describe(), keys);
     cfg.finish();
-    StatePublisher publisher(node, model, rate_hz);
+    StatePublisher publisher(node, model, keys.rate_hz);
     node.configured();
     return node.spin([&] { publisher.on_wake(); });
   });
