@@ -71,6 +71,11 @@ TEST(SimConfigYaml, EmptyConfigGivesDefaults) {
   EXPECT_EQ(c.control_rate_hz(), 200);
   EXPECT_EQ(c.urdf_path, "config/robot/surena_v.urdf");
   EXPECT_TRUE(c.scenario_path.empty());
+  EXPECT_EQ(c.sim.noise_seed, 1u);
+  EXPECT_DOUBLE_EQ(c.sim.terrain.ground_height_error_m, 0.0);
+  EXPECT_DOUBLE_EQ(c.sim.terrain.ground_error_start_x_m, 0.2);
+  EXPECT_DOUBLE_EQ(c.sim.terrain.ground_error_ramp_m, 0.5);
+  EXPECT_DOUBLE_EQ(c.stance.hip_pitch_rad, -0.275);
 }
 
 TEST(SimConfigYaml, ErrorsNameFileKeyAndExpectation) {
@@ -86,6 +91,14 @@ TEST(SimConfigYaml, ErrorsNameFileKeyAndExpectation) {
   EXPECT_NE(error_of("snapshots: [{time_s: 1}]").find("snapshots[0].file: missing"), std::string::npos);
   EXPECT_NE(error_of("scenario: /nonexistent.yaml").find("/nonexistent.yaml: cannot open"), std::string::npos);
   EXPECT_NE(error_of("typo_key: 1").find("unknown key(s): typo_key"), std::string::npos);
+  EXPECT_NE(error_of("initial_pose: {feet_y_separation_m: 0.5}")
+                .find("initial_pose.feet_y_separation_m: expected a number in [0.1, 0.4]"),
+            std::string::npos);
+  EXPECT_NE(error_of("ground_height_error_m: 0.1").find("ground_height_error_m: expected a number in [-0.05, 0.05]"),
+            std::string::npos);
+  EXPECT_NE(error_of("seed: 1.5").find("seed: expected an integer"), std::string::npos);
+  EXPECT_NE(error_of("faults: {ft_spike_n: -1}").find("faults.ft_spike_n: expected a number in [0, 2000]"),
+            std::string::npos);
 }
 
 TEST(SimConfigYaml, SnapshotsAndRealtimeKeys) {
