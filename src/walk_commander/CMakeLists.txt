@@ -15,7 +15,7 @@ walk_add_library(walk_commander src/joint_commander.cpp src/gait_target.cpp src/
 walk_add_executable(walk_commander_node src/node/commander_main.cpp src/node/correction_collector.cpp
   src/node/commander_messages.cpp DEPS walk_commander walk_controllers::walk_controllers)
 set_target_properties(walk_commander_node PROPERTIES OUTPUT_NAME walk_commander)
-walk_add_gtest(walk_commander_test test/joint_commander_test.cpp test/gait_target_test.cpp test/safe_stop_test.cpp test/measured_target_test.cpp test/heading_keeper_test.cpp DEPS walk_commander)
+walk_add_gtest(walk_commander_test test/joint_commander_test.cpp test/gait_target_test.cpp test/safe_stop_test.cpp test/measured_target_test.cpp test/heading_keeper_test.cpp test/commander_params_test.cpp DEPS walk_commander)
 walk_add_gtest(walk_correction_collector_test test/correction_collector_test.cpp src/node/correction_collector.cpp
   src/node/commander_messages.cpp
   DEPS walk_commander walk_runtime::walk_runtime)

@@ -47,6 +47,25 @@ const walk_control::ParamTable<CommanderParams>& CommanderParams::describe() {
   return table;
 }
 
+const walk_control::ParamTable<SumLimitKeys>& SumLimitKeys::describe() {
+  using K = SumLimitKeys;
+  static const walk_control::ParamTable<K> table{
+      {"ankle_dz_m", "m", &K::ankle_dz_m, 0.0, 0.2, false, "the layers' summed ankle height correction, per foot"},
+      {"d_pitch_rad", "rad", &K::d_pitch_rad, 0.0, 0.6, false, "the summed ankle pitch correction, per foot"},
+      {"d_roll_rad", "rad", &K::d_roll_rad, 0.0, 0.6, false, "the summed ankle roll correction, per foot"},
+      {"ankle_dxy_m", "m", &K::ankle_dxy_m, 0.0, 0.2, false, "a foothold moved (step adjuster), per axis"},
+  };
+  return table;
+}
+
+walk_control::CorrectionLimits SumLimitKeys::applied_to(walk_control::CorrectionLimits limits) const {
+  limits.ankle_dz_m = ankle_dz_m;
+  limits.d_pitch_rad = d_pitch_rad;
+  limits.d_roll_rad = d_roll_rad;
+  limits.ankle_dxy_m = ankle_dxy_m;
+  return limits;
+}
+
 CommanderConfig CommanderParams::core(CommanderConfig base) const {
   base.blend_time_s = blend_time_s;
   base.velocity_limit_scale = velocity_limit_scale;

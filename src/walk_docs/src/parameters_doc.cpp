@@ -73,6 +73,10 @@ std::string parameters_markdown() {
          walk_control::layer_parameter_tables_markdown() +
          parameter_table_markdown<walk_commander::CommanderParams>("commander", "config/control/commander.yaml",
                                                                    false) +
+         parameter_table_markdown<walk_commander::SumLimitKeys>("commander: sum_limits",
+                                                                "config/control/commander.yaml", false) +
+         "The rows are the keys of the commander config's `sum_limits:` section, which also takes `com_offset_m`\n"
+         "(3 values, x y z [m], default 0.12 0.08 0.05).\n\n" +
          parameter_table_markdown<walk_planner::GaitConfig>("planner", "config/gait/walk_1kmh.yaml", false) +
          "The planner's rows are the keys of the gait file's `gait:` section, which also takes `first_swing`\n"
          "(`left` or `right`, default `left`).\n\n" +

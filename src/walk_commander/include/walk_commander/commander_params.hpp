@@ -3,7 +3,7 @@
 // description), read from config/control/commander.yaml and rendered into docs/parameters.md. A default
 // is stated once: the core structs' own (CommanderConfig, SafeStopConfig, MixerConfig), or here for the
 // node's deadlines. None is live: the core takes them when the commander is configured. The sum_limits
-// section (per-axis clamps) is read beside the table.
+// section (per-axis clamps) has rows of its own (SumLimitKeys).
 #include "walk_commander/heading_keeper.hpp"
 #include "walk_commander/joint_commander.hpp"
 #include "walk_commander/safe_stop.hpp"
@@ -12,6 +12,19 @@
 #include "walk_control/touchdown_hold.hpp"
 
 namespace walk_commander {
+
+/// The `sum_limits:` section's scalar rows: the saturation of the summed correction (MixerConfig's defaults).
+/// `com_offset_m` (3 values: x, y, z) is read beside them.
+struct SumLimitKeys {
+  double ankle_dz_m = walk_control::MixerConfig{}.sum_limits.ankle_dz_m;
+  double d_pitch_rad = walk_control::MixerConfig{}.sum_limits.d_pitch_rad;
+  double d_roll_rad = walk_control::MixerConfig{}.sum_limits.d_roll_rad;
+  double ankle_dxy_m = walk_control::MixerConfig{}.sum_limits.ankle_dxy_m;
+
+  static const walk_control::ParamTable<SumLimitKeys>& describe();
+  /// `limits` with these four.
+  walk_control::CorrectionLimits applied_to(walk_control::CorrectionLimits limits) const;
+};
 
 struct CommanderParams {
   double blend_time_s = CommanderConfig{}.blend_time_s;

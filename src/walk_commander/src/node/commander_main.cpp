@@ -60,12 +60,13 @@ CommanderSettings load_settings(const config::ConfigReader& cfg) {
   s.deflection_stiffness_nm_per_rad = walk_controllers::joint_stiffness_from(cfg, "deflection_stiffness_nm_per_rad");
   if (cfg.has_section("sum_limits")) {
     const auto limits = cfg.section("sum_limits");
-    s.mixer.sum_limits.ankle_dz_m = limits.number("ankle_dz_m", 0.0, 0.2);
-    s.mixer.sum_limits.d_pitch_rad = limits.number("d_pitch_rad", 0.0, 0.6);
-    s.mixer.sum_limits.d_roll_rad = limits.number("d_roll_rad", 0.0, 0.6);
-    s.mixer.sum_limits.ankle_dxy_m = limits.number_or("ankle_dxy_m", s.mixer.sum_limits.ankle_dxy_m, 0.0, 0.2);
-    const auto com = limits.numbers("com_offset_m", 3, 0.0, 0.3);
-    s.mixer.sum_limits.com_offset_m = {com[0], com[1], com[2]};
+    walk_commander::SumLimitKeys keys;
+    config::read_params(limits, walk_commander::SumLimitKeys::describe(), keys);
+    s.mixer.sum_limits = keys.applied_to(s.mixer.sum_limits);
+    if (limits.has("com_offset_m")) {
+      const auto com = limits.numbers("com_offset_m", 3, 0.0, 0.3);
+      s.mixer.sum_limits.com_offset_m = {com[0], com[1], com[2]};
+    }
     limits.finish();
   }
   return s;
