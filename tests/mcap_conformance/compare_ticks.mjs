@@ -5,17 +5,21 @@
 // a re-sent copy of a tick is allowed only if it is byte-identical - and both files must agree on
 // every tick up to the last one both runs completed (--until-tick).
 //
-// usage: node compare_ticks.mjs A.mcap B.mcap --topics t1,t2 --until-tick N
+// usage: node compare_ticks.mjs A.mcap B.mcap --topics t1,t2 --until-tick N [--decoded]
+// --decoded compares every decoded field instead of the CDR bytes (each number to the last bit, in its
+// shortest round-trip form; -0 and 0 compare equal): CDR's alignment padding is not written by Fast CDR,
+// so it holds whatever the buffer held, which differs when writers share a process (walk_layer_container).
 // The last line reads "N passed, M failed".
 import { loadDecompressHandlers } from "@mcap/support";
 
 import { check, decoderFor, padded, readBoth, runChecks } from "./lib/checks.mjs";
 
 function parseArgs(argv) {
-  const args = { files: [], topics: [], untilTick: undefined };
+  const args = { files: [], topics: [], untilTick: undefined, decoded: false };
   for (let i = 0; i < argv.length; i += 1) {
     if (argv[i] === "--topics") args.topics = argv[++i].split(",");
     else if (argv[i] === "--until-tick") args.untilTick = BigInt(argv[++i]);
+    else if (argv[i] === "--decoded") args.decoded = true;
     else args.files.push(argv[i]);
   }
   if (args.files.length !== 2 || args.topics.length === 0 || args.untilTick === undefined) {
@@ -25,7 +29,9 @@ function parseArgs(argv) {
 }
 
 /** "topic [source]" -> Map(tick -> payload), checking that re-sent copies are identical. */
-async function streams(path, topics, handlers) {
+const exact = (_key, value) => (typeof value === "bigint" ? value.toString() : value);
+
+async function streams(path, topics, handlers, decodedOnly) {
   const { reader, messages } = await readBoth(path, handlers);
   const decoders = new Map();
   const out = new Map();
@@ -37,7 +43,7 @@ async function streams(path, topics, handlers) {
     const name = decoded.source ? `${channel.topic} [${decoded.source}]` : channel.topic;
     const byTick = out.get(name) ?? new Map();
     const tick = BigInt(decoded.stamp.tick);
-    const payload = padded(message.data);
+    const payload = decodedOnly ? Buffer.from(JSON.stringify(decoded, exact)) : padded(message.data);
     if (byTick.has(tick)) {
       resent += 1;
       check(Buffer.compare(byTick.get(tick), payload) === 0, `${path}: ${name} tick ${tick}: a re-sent copy is identical`);
@@ -58,8 +64,8 @@ function missingTicks(byTick, untilTick) {
 async function main() {
   const args = parseArgs(process.argv.slice(2));
   const handlers = await loadDecompressHandlers();
-  const a = await streams(args.files[0], args.topics, handlers);
-  const b = await streams(args.files[1], args.topics, handlers);
+  const a = await streams(args.files[0], args.topics, handlers, args.decoded);
+  const b = await streams(args.files[1], args.topics, handlers, args.decoded);
   for (const topic of args.topics) {
     check([...a.keys()].some((name) => name.startsWith(topic)), `${topic}: A has messages`);
   }

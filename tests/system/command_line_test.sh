@@ -6,7 +6,8 @@
 source "$(dirname "$0")/lib.sh"
 man_dir="$(dirname "$(command -v walkctl)")/../share/man/man1"
 programs=(walk_sim walk_planner walk_force_layer walk_bump_layer walk_ankle_orientation walk_zmp_admittance
-          walk_commander walk_record walk_play walk_export walk_launch walkctl walk_loop_bench walk_param_doc walk_replay)
+          walk_commander walk_record walk_play walk_export walk_launch walkctl walk_loop_bench walk_param_doc walk_replay
+          walk_layer_container)
 command -v walk_viewer >/dev/null && programs+=(walk_viewer)
 for p in "${programs[@]}"; do
   help=$("$p" --help 2>&1); rc=$?

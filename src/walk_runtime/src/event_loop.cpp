@@ -3,7 +3,9 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 namespace walk::runtime {
 namespace {
@@ -13,27 +15,58 @@ sigset_t stop_signals() {
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGUSR2);  // internal: wakes the signal thread at destruction
   return set;
 }
 
+// One sigwait thread per process, whatever the number of loops in it (a component container runs several
+// nodes): a stop signal stops every loop, including those made after it arrived.
+class SignalHub {
+ public:
+  static SignalHub& instance() {
+    static SignalHub* hub = new SignalHub();  // never destroyed: its thread waits until the process ends
+    return *hub;
+  }
+  void add(EventLoop* loop) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    loops_.push_back(loop);
+    if (signal_ != 0) loop->stop_by_signal(signal_);
+  }
+  void remove(EventLoop* loop) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    loops_.erase(std::remove(loops_.begin(), loops_.end(), loop), loops_.end());
+  }
+
+ private:
+  SignalHub() {
+    block_stop_signals();
+    std::thread([this] {
+      const sigset_t set = stop_signals();
+      int received = 0;
+      while (sigwait(&set, &received) != 0) {
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      signal_ = received;
+      for (EventLoop* loop : loops_) loop->stop_by_signal(received);
+    }).detach();
+  }
+  std::mutex mutex_;
+  std::vector<EventLoop*> loops_;
+  int signal_ = 0;
+};
+
 }  // namespace
 
-EventLoop::EventLoop() {
+void block_stop_signals() {
   const sigset_t set = stop_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  signal_thread_ = std::thread([this, set] {
-    int received = 0;
-    sigwait(&set, &received);
-    if (received != SIGUSR2) signal_ = received;
-    request_stop();
-  });
 }
 
-EventLoop::~EventLoop() {
-  pthread_kill(signal_thread_.native_handle(), SIGUSR2);
-  signal_thread_.join();
+EventLoop::EventLoop() {
+  block_stop_signals();
+  SignalHub::instance().add(this);
 }
+
+EventLoop::~EventLoop() { SignalHub::instance().remove(this); }
 
 void EventLoop::notify() {
   {
@@ -53,6 +86,11 @@ bool EventLoop::wait(double timeout_s) {
 void EventLoop::request_stop() {
   stop_ = true;
   notify();
+}
+
+void EventLoop::stop_by_signal(int signal) {
+  signal_ = signal;
+  request_stop();
 }
 
 }  // namespace walk::runtime

@@ -6,6 +6,8 @@
 #include <string>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 namespace walk::runtime {
 
@@ -18,6 +20,13 @@ void apply_transport_from_env(eprosima::fastdds::dds::DomainParticipantQos& qos)
   }
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+}
+
+void deliver_in_process_through_transport() {
+  eprosima::fastdds::dds::DomainParticipantFactory::get_instance();  // loads the XML profiles first
+  eprosima::fastrtps::LibrarySettingsAttributes settings;
+  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
 }
 
 }  // namespace walk::runtime

@@ -60,6 +60,7 @@ ProcessSpec load_process(const config::ConfigReader& item) {
   spec.autostart = item.flag_or("autostart", true);
   spec.required = item.flag_or("required", false);
   spec.identity = item.text_or("identity", spec.name);
+  spec.container = item.text_or("container", "");
   if (item.has("set")) {
     const auto set = item.section("set");  // marks the key read; its content is the process's to check
     (void)set;
@@ -343,6 +344,41 @@ std::vector<std::string> command_line(const ProcessSpec& spec) {
   }
   argv.insert(argv.end(), spec.args.begin(), spec.args.end());
   return argv;
+}
+
+bool is_layer_container(const ProcessSpec& spec) {
+  return std::filesystem::path(spec.executable).filename() == "walk_layer_container";
+}
+
+void gather_containers(LaunchSpec& spec) {
+  auto find = [&spec](const std::string& name) {
+    return std::find_if(spec.processes.begin(), spec.processes.end(),
+                        [&name](const ProcessSpec& p) { return p.name == name; });
+  };
+  for (const ProcessSpec& member : spec.processes) {
+    if (member.container.empty()) continue;
+    const auto host = find(member.container);
+    if (host == spec.processes.end() || !host->container.empty()) {
+      throw config::ConfigError(spec.file + ": processes." + member.name + ".container: expected the name of a " +
+                                "process of this launch that runs in no container, got " + member.container);
+    }
+    host->args.emplace_back("--");
+    for (const auto& word : command_line(member)) host->args.push_back(word);
+    host->members.push_back(member.name);
+  }
+  // An idle container (every layer in its own process) is not started.
+  const auto moved_or_idle = [](const ProcessSpec& p) {
+    return !p.container.empty() || (is_layer_container(p) && p.members.empty());
+  };
+  spec.processes.erase(std::remove_if(spec.processes.begin(), spec.processes.end(), moved_or_idle),
+                       spec.processes.end());
+}
+
+std::string container_of(const LaunchSpec& spec, const std::string& name) {
+  for (const ProcessSpec& p : spec.processes) {
+    if (std::find(p.members.begin(), p.members.end(), name) != p.members.end()) return p.name;
+  }
+  return "";
 }
 
 }  // namespace walk::tools

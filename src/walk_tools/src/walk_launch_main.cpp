@@ -2,6 +2,7 @@
 // [--check] Starts the processes of a launch file, restarts them by policy, starts/stops single ones on request over
 // DDS (walkctl start/stop NAME), and on Ctrl-C or the end of the run stops them all as ROS 2 launch does: SIGINT, then
 // SIGTERM, then SIGKILL. --check only checks every process's configuration.
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -91,16 +92,24 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
   return args;
 }
 
-msg::LauncherStatus to_message(const std::vector<tools::ProcessSupervisor::Status>& status) {
+// A container is listed as its nodes (each under the container's pid), so that roll calls and
+// `walkctl list` see the nodes the launch file names.
+msg::LauncherStatus to_message(const std::vector<tools::ProcessSupervisor::Status>& status,
+                               const tools::LaunchSpec& spec) {
   msg::LauncherStatus out;
   for (const auto& s : status) {
     msg::ProcessInfo info;
-    info.name(s.name);
     info.running(s.running);
     info.pid(s.pid);
     info.restarts(s.restarts);
     info.last_exit_code(s.last_exit_code);
-    out.processes().push_back(info);
+    const auto process = std::find_if(spec.processes.begin(), spec.processes.end(),
+                                      [&s](const tools::ProcessSpec& p) { return p.name == s.name; });
+    const bool container = process != spec.processes.end() && !process->members.empty();
+    for (const auto& name : container ? process->members : std::vector<std::string>{s.name}) {
+      info.name(name);
+      out.processes().push_back(info);
+    }
   }
   return out;
 }
@@ -109,6 +118,10 @@ msg::LauncherStatus to_message(const std::vector<tools::ProcessSupervisor::Statu
 int check_processes(const tools::LaunchSpec& spec) {
   int refused = 0;
   for (const auto& process : spec.processes) {
+    if (tools::is_layer_container(process)) {
+      std::printf("ok: %s (a container: its nodes are checked each as its own process)\n", process.name.c_str());
+      continue;
+    }
     const auto check = tools::check_config(process);
     if (check.ok) {
       std::printf("ok: %s (%s%s)\n", process.name.c_str(), process.executable.c_str(),
@@ -153,7 +166,12 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   } catch (const std::exception& e) {
     return runtime::command_line_error("walk_launch", e.what());
   }
-  if (args->check) return check_processes(spec);
+  if (args->check) return check_processes(spec);  // a container's nodes checked one by one, as processes
+  try {
+    tools::gather_containers(spec);
+  } catch (const std::exception& e) {
+    return runtime::command_line_error("walk_launch", e.what());
+  }
   report_stale(runtime::remove_stale_shm(), "before the run");
   // Secure mode: the launcher speaks as `launcher` unless told otherwise (its processes get their own).
   runtime::speak_as("launcher", runtime::GivenIdentity::kKeep);
@@ -171,7 +189,11 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       const bool is_start = request.kind() == msg::RequestKind::REQUEST_START_PROCESS;
       if (!is_start && request.kind() != msg::RequestKind::REQUEST_STOP_PROCESS) return false;
       const std::string name = request.parameter().to_string();
-      const std::string error = is_start ? supervisor.start(name) : supervisor.stop(name);
+      const std::string host = tools::container_of(spec, name);
+      const std::string error = !host.empty() ? name + " runs in the container " + host + ": start or stop " + host +
+                                                    " (all its nodes), " + "or walkctl enable/disable " + name
+                                : is_start ? supervisor.start(name)
+                                           : supervisor.stop(name);
       ok = error.empty();
       const bool pending = is_start && ok && supervisor.start_pending(name);
       message = !ok       ? error
@@ -188,7 +210,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
           supervisor.poll();
           const auto now = std::chrono::steady_clock::now();
           if (now - last_published > std::chrono::milliseconds(200)) {
-            status_writer.write(to_message(supervisor.status()));
+            status_writer.write(to_message(supervisor.status(), spec));
             last_published = now;
           }
           const double elapsed_s = std::chrono::duration<double>(now - started).count();
@@ -203,7 +225,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       supervisor.poll();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    status_writer.write(to_message(supervisor.status()));
+    status_writer.write(to_message(supervisor.status(), spec));
     // A required process ending the run (e.g. the simulator at max_sim_time_s) passes on its exit code.
     if (supervisor.required_exited()) exit_code = supervisor.required_exit_code();
   }

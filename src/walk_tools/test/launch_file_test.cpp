@@ -241,3 +241,50 @@ TEST(LaunchFile, SecureModeGivesEachProcessItsIdentity) {
             (std::vector<std::string>{"PATH=/bin", "WALK_SECURITY_DIR="}))
       << "secure mode off: no identity";
 }
+
+TEST(LaunchFile, ContainerMembersJoinItsCommandLineAndAnIdleOneIsDropped) {
+  constexpr const char* kContainers = R"(args: {box: layers}
+processes:
+  - name: force_layer
+    executable: walk_force_layer
+    config: config/control/force_layer.yaml
+    container: $(var box)
+  - name: bump_layer
+    executable: walk_bump_layer
+    set: {kp: 3}
+    args: [--inactive]
+    container: $(var box)
+  - name: layers
+    executable: walk_layer_container
+  - name: spare
+    executable: walk_layer_container
+  - name: commander
+    executable: walk_commander
+)";
+  auto spec = tools::load_launch_file(write_file("containers.yaml", kContainers));
+  tools::gather_containers(spec);
+  ASSERT_EQ(spec.processes.size(), 2u);  // the idle container and the two members are gone
+  const auto& layers = spec.processes[0];
+  EXPECT_EQ(layers.name, "layers");
+  EXPECT_EQ(layers.members, (std::vector<std::string>{"force_layer", "bump_layer"}));
+  EXPECT_EQ(tools::command_line(layers),
+            (std::vector<std::string>{"walk_layer_container", "--name", "layers", "--", "walk_force_layer", "--name",
+                                      "force_layer", "--config", "config/control/force_layer.yaml", "--",
+                                      "walk_bump_layer", "--name", "bump_layer", "--set", "kp=3", "--inactive"}));
+  EXPECT_EQ(tools::container_of(spec, "bump_layer"), "layers");
+  EXPECT_EQ(tools::container_of(spec, "commander"), "");
+
+  auto own = tools::load_launch_file(write_file("containers_own.yaml", kContainers), {}, {{"box", ""}});
+  tools::gather_containers(own);
+  EXPECT_EQ(own.processes.size(), 3u);  // force_layer, bump_layer and commander as processes of their own
+
+  auto wrong = tools::load_launch_file(write_file("containers_wrong.yaml", kContainers), {}, {{"box", "nowhere"}});
+  try {
+    tools::gather_containers(wrong);
+    FAIL() << "a container that is not a process was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("processes.force_layer.container: expected the name of a process"),
+              std::string::npos)
+        << e.what();
+  }
+}

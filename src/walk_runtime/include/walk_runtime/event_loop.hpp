@@ -1,13 +1,18 @@
 #pragma once
-// The one thread a process's logic runs on. Readers wake it; SIGINT/SIGTERM stop it. Signals are
-// blocked in every thread and received by a dedicated sigwait thread, so they never interrupt DDS or
-// the loop mid-tick. Construct the EventLoop before any DDS entity, so DDS threads inherit the mask.
+// The one thread a node's logic runs on. Readers wake it; SIGINT/SIGTERM stop it (every loop of the
+// process: a component container runs several). Signals are blocked in every thread and received by one
+// sigwait thread per process, so they never interrupt DDS or a loop mid-tick. Construct the EventLoop
+// before any DDS entity, so DDS threads inherit the mask; a process that starts threads before its loops
+// calls block_stop_signals() first.
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
 
 namespace walk::runtime {
+
+/// Blocks SIGINT and SIGTERM in the calling thread (and the threads it starts from then on).
+void block_stop_signals();
 
 class EventLoop {
  public:
@@ -22,6 +27,8 @@ class EventLoop {
   void request_stop();
   bool stopping() const { return stop_.load(); }
   int stop_signal() const { return signal_.load(); }
+  /// A stop signal arrived (called by the process's signal thread).
+  void stop_by_signal(int signal);
 
  private:
   std::mutex mutex_;
@@ -29,7 +36,6 @@ class EventLoop {
   bool pending_ = false;
   std::atomic<bool> stop_{false};
   std::atomic<int> signal_{0};
-  std::thread signal_thread_;
 };
 
 }  // namespace walk::runtime

@@ -12,4 +12,10 @@ namespace walk::runtime {
 // Applies WALK_TRANSPORT to `qos`; throws std::runtime_error for any other value.
 void apply_transport_from_env(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
+// Several nodes in one process (walk_layer_container) talk through the transport, as separate processes
+// do, not through Fast DDS 2.9's intra-process delivery: with it a layer's reliable readers and writers
+// deadlock against each other's (measured: all four layers stopped at tick 1329 of the flat walk and
+// ignored SIGINT; with this, the walk is bit-identical to separate processes). Call before any participant.
+void deliver_in_process_through_transport();
+
 }  // namespace walk::runtime

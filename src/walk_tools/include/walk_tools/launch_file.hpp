@@ -16,6 +16,7 @@
 //       autostart: true       # false: listed, started only by `walkctl start NAME`
 //       required: false       # true: the run ends when it exits for good
 //       identity: sim         # secure mode (WALK_SECURITY_DIR): the identity it speaks as; default its name
+//       container: layers     # run in that process (a walk_layer_container) instead of its own; "" = own
 //
 // Args (as ROS 2 launch's `arg` and `$(var NAME)`): `$(var NAME)` is replaced in every string value of
 // the file (not in keys, not in the defaults under args:) by the arg's value: from `--arg NAME=VALUE`,
@@ -26,6 +27,10 @@
 // and may declare more (with defaults, so it also runs alone); its duration_s and timeouts are checked
 // but the top file's hold. Two processes of one name, or a file that includes itself through any
 // chain, are errors naming the files.
+// Container (issue 12, as a ROS 2 component container): the processes naming a `container:` run as nodes
+// of that one process (walk_layer_container), each with its own name, config, overrides and --inactive;
+// the launcher lists them in its status under the container's pid, so roll calls and `walkctl list` see
+// them. Started, stopped and restarted with the container; a container no process names is not started.
 #include <map>
 #include <string>
 #include <vector>
@@ -47,7 +52,9 @@ struct ProcessSpec {
   unsigned restart_limit = 10;  // quick failures in a row before the launcher gives up; 0 = no limit
   bool autostart = true;
   bool required = false;
-  std::string identity;  // secure mode's identity (walk_runtime/security.hpp): WALK_IDENTITY of the process
+  std::string identity;              // secure mode's identity (walk_runtime/security.hpp): WALK_IDENTITY of the process
+  std::string container;             // the process it runs in as a node; empty: its own
+  std::vector<std::string> members;  // a container's nodes (gather_containers)
 };
 
 struct LaunchSpec {
@@ -82,6 +89,15 @@ void skip_process(LaunchSpec& spec, const std::string& name);
 
 // argv for a process: executable, --name, --config, each --set, then args.
 std::vector<std::string> command_line(const ProcessSpec& spec);
+
+/// Whether the process is a walk_layer_container (it takes no --config of its own: its nodes do).
+bool is_layer_container(const ProcessSpec& spec);
+/// Moves every process with a `container:` into that container: its command line joins the container's
+/// args after a `--`, its name the container's members. Removes containers without members. Throws
+/// config::ConfigError naming the launch file for a container that is not a process of the launch.
+void gather_containers(LaunchSpec& spec);
+/// The container `name` runs in, or "" when it is a process of its own (or unknown).
+std::string container_of(const LaunchSpec& spec, const std::string& name);
 
 // The environment for a process ("NAME=VALUE" each): `inherited`, and in secure mode (WALK_SECURITY_DIR
 // set and not empty) WALK_IDENTITY = the process's identity in place of any inherited one.

@@ -3,6 +3,7 @@
 // and raises the right by dz/2.
 #include "walk_control/foot_force_controller.hpp"
 #include "walk_controllers/bind_params.hpp"
+#include "walk_controllers/layers.hpp"
 #include "walk_controllers/sensor_checks.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
@@ -53,7 +54,8 @@ class ForceLayer : public walk::runtime::ControllerAdapter {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  ForceLayer layer;
-  return walk::runtime::run_controller_node(argc, argv, "force_layer", layer);
-}
+namespace walk_controllers {
+
+std::unique_ptr<walk::runtime::ControllerAdapter> make_force_layer() { return std::make_unique<ForceLayer>(); }
+
+}  // namespace walk_controllers

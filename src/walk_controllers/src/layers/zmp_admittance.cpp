@@ -18,6 +18,7 @@
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
+#include "walk_controllers/layers.hpp"
 #include "walk_controllers/sensor_checks.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
@@ -221,7 +222,8 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  ZmpAdmittance layer;
-  return walk::runtime::run_controller_node(argc, argv, "zmp_admittance", layer);
-}
+namespace walk_controllers {
+
+std::unique_ptr<walk::runtime::ControllerAdapter> make_zmp_admittance() { return std::make_unique<ZmpAdmittance>(); }
+
+}  // namespace walk_controllers

@@ -9,6 +9,7 @@
 #include "walk_control/sole_tilt.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/bump_feet.hpp"
+#include "walk_controllers/layers.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -79,7 +80,8 @@ class BumpLayer : public walk::runtime::ControllerAdapter {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  BumpLayer layer;
-  return walk::runtime::run_controller_node(argc, argv, "bump_layer", layer);
-}
+namespace walk_controllers {
+
+std::unique_ptr<walk::runtime::ControllerAdapter> make_bump_layer() { return std::make_unique<BumpLayer>(); }
+
+}  // namespace walk_controllers

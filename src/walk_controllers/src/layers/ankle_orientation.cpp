@@ -10,6 +10,7 @@
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/bump_feet.hpp"
+#include "walk_controllers/layers.hpp"
 #include "walk_controllers/sensor_inputs.hpp"
 #include "walk_runtime/controller_node.hpp"
 
@@ -92,7 +93,10 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  AnkleOrientation layer;
-  return walk::runtime::run_controller_node(argc, argv, "ankle_orientation", layer);
+namespace walk_controllers {
+
+std::unique_ptr<walk::runtime::ControllerAdapter> make_ankle_orientation() {
+  return std::make_unique<AnkleOrientation>();
 }
+
+}  // namespace walk_controllers
