@@ -6,6 +6,7 @@
 // walk_launch writes it from the launch file's `container:` key (walk_tools/launch_file.hpp). Exit: 2 if a layer
 // refused its configuration, else 1 if one failed, else 0.
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <thread>
@@ -53,26 +54,13 @@ std::optional<int> parse_own(Argv own, std::size_t layers) {
   walk::runtime::set_up_command_line(app);
   app.add_option("--name", name, "the container's name (its nodes have their own)")->type_name("NAME");
   std::vector<char*> args = c_argv(own);
-  if (const auto code = walk::runtime::parse_command_line(app, static_cast<int>(own.size()), args.data()))
-    return code;
+  if (const auto code = walk::runtime::parse_command_line(app, static_cast<int>(own.size()), args.data())) return code;
   if (layers == 0) return walk::runtime::command_line_error("walk_layer_container", "no layer given (after --)");
   return std::nullopt;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<Argv> parts = split_parts(argc, argv);
-  if (const auto code = parse_own(parts.front(), parts.size() - 1)) return *code;
-  std::vector<const walk_controllers::LayerKind*> kinds;
-  for (std::size_t i = 1; i < parts.size(); ++i) {
-    const auto* kind = parts[i].empty() ? nullptr : walk_controllers::find_layer(parts[i][0]);
-    if (kind == nullptr) {
-      return walk::runtime::command_line_error(
-          "walk_layer_container", "not a layer: '" + (parts[i].empty() ? std::string() : parts[i][0]) + "'");
-    }
-    kinds.push_back(kind);
-  }
+/// Runs each layer on its own thread until all have ended; the worst exit code.
+int run_layers(std::vector<Argv>& parts, const std::vector<const walk_controllers::LayerKind*>& kinds) {
   walk::runtime::block_stop_signals();  // before any thread: a stop signal reaches the process's signal thread
   walk::runtime::deliver_in_process_through_transport();
   std::vector<int> exit_codes(kinds.size(), 0);
@@ -88,4 +76,26 @@ int main(int argc, char** argv) {
   int code = 0;
   for (const int c : exit_codes) code = c == 2 || code == 2 ? 2 : std::max(code, c);
   return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::vector<Argv> parts = split_parts(argc, argv);
+    if (const auto code = parse_own(parts.front(), parts.size() - 1)) return *code;
+    std::vector<const walk_controllers::LayerKind*> kinds;
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+      const auto* kind = parts[i].empty() ? nullptr : walk_controllers::find_layer(parts[i][0]);
+      if (kind == nullptr) {
+        return walk::runtime::command_line_error(
+            "walk_layer_container", "not a layer: '" + (parts[i].empty() ? std::string() : parts[i][0]) + "'");
+      }
+      kinds.push_back(kind);
+    }
+    return run_layers(parts, kinds);
+  } catch (const std::exception& e) {  // a thread that cannot start, or the layers' own failure escaping
+    std::fprintf(stderr, "[walk_layer_container] %s\n", e.what());
+    return 1;
+  }
 }
