@@ -3,7 +3,8 @@
 # config/launch/replay.yaml (with a recording's replay, walk_replay).
 # layer_container: "" runs each layer as its own process (the default); --arg layer_container=layers runs
 # the four as nodes of one process, walk_layer_container (each still its own node: walkctl enable/disable
-# NAME; walkctl stop/start layers stops and starts all four; docs/timing.md, "Component container").
+# NAME and walkctl stop/start NAME one node; walkctl stop/start layers all four; docs/timing.md,
+# "Component container").
 args: {correction_deadline_s: 0.003, layer_container: ""}
 processes:
   - name: planner

@@ -4,7 +4,7 @@ find_package(walk_cmake REQUIRED)
 walk_package_setup()
 find_package(walk_runtime REQUIRED)
 find_package(walk_fields REQUIRED)
-walk_add_library(walk_tools src/launch_file.cpp src/process_supervisor.cpp src/tool_client.cpp src/node_directory.cpp
+walk_add_library(walk_tools src/launch_file.cpp src/process_supervisor.cpp src/tool_client.cpp src/container_forwarder.cpp src/node_directory.cpp
   src/topic_graph.cpp
   src/message_text.cpp src/rate_stats.cpp src/output_lines.cpp src/config_check.cpp
   DEPS walk_runtime::walk_runtime)

@@ -2,8 +2,8 @@
 # Issue 12, the component container: the four layers as nodes of one process (walk_layer_container,
 # chosen in the launch file: --arg layer_container=layers). A lockstep walk with it gives the same control
 # streams, tick for tick and bit for bit, as with a process per layer; in real time each layer is still
-# its own node (listed, disabled and enabled on its own) while the others act, a stop of one is refused
-# with the container's name, and the container ends on the launcher's SIGINT.
+# its own node (listed, disabled and enabled, stopped and started on its own) while the others act, and the
+# container ends on the launcher's SIGINT.
 source "$(dirname "$0")/record_lib.sh"
 require_conformance_tools
 dir=$(mktemp -d)
@@ -43,9 +43,17 @@ layers_up() {
 check "the four layers are listed as nodes" eventually layers_up $UP_TIMEOUT_S
 check "disable one layer of the container live" contains "$(walkctl disable bump_layer)" "state inactive"
 check "the others stay active" contains "$(walkctl list | grep '^force_layer ')" "active"
-check "stopping one layer is refused with its container's name" \
-  contains "$(walkctl stop bump_layer 2>&1)" "runs in the container layers"
 check "enable it again" contains "$(walkctl enable bump_layer)" "state active"
+node_listed() { walkctl list | sed '/^$/q' | grep -qE "^$1 +active"; }
+process_is() { walkctl list | sed '1,/^$/d' | grep -qE "^$1 +$2 "; }
+bump_stopped() { ! node_listed bump_layer && process_is bump_layer stopped; }
+bump_back() { node_listed bump_layer && process_is bump_layer running; }
+check "stop one layer of the container on its own" contains "$(walkctl stop bump_layer)" "stopping bump_layer in layers"
+check "its node ends and the launcher lists it stopped" eventually bump_stopped $UP_TIMEOUT_S
+check "the container's other nodes keep running" node_listed force_layer
+check "a second stop is refused" contains "$(walkctl stop bump_layer 2>&1)" "bump_layer is not running"
+check "start it again in the container" contains "$(walkctl start bump_layer)" "starting bump_layer in layers"
+check "it is back as an active node" eventually bump_back $UP_TIMEOUT_S
 wait $launcher
 trap - EXIT
 check "real time: the run ended by the simulator reaching its end time" grep -q "sim exited with code 0" "$log"

@@ -21,9 +21,9 @@ const LayerKind* find_layer(std::string_view name_or_executable) {
   return nullptr;
 }
 
-int run_layer(const LayerKind& kind, int argc, char** argv) {
+int run_layer(const LayerKind& kind, int argc, char** argv, walk::runtime::LoopStopper* stopper) {
   const auto adapter = kind.make();
-  return walk::runtime::run_controller_node(argc, argv, kind.name, *adapter);
+  return walk::runtime::run_controller_node(argc, argv, kind.name, *adapter, stopper);
 }
 
 }  // namespace walk_controllers

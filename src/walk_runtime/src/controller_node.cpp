@@ -116,6 +116,22 @@ class ControllerLoop {
   bool needs_reset_ = true;  // the core starts from the first valid tick's measurements
 };
 
+// Attached for the node's whole run, detached before its loop is gone (also when configuring throws).
+class StopperAttachment {
+ public:
+  StopperAttachment(LoopStopper* stopper, EventLoop& loop) : stopper_(stopper) {
+    if (stopper_ != nullptr) stopper_->attach(loop);
+  }
+  ~StopperAttachment() {
+    if (stopper_ != nullptr) stopper_->detach();
+  }
+  StopperAttachment(const StopperAttachment&) = delete;
+  StopperAttachment& operator=(const StopperAttachment&) = delete;
+
+ private:
+  LoopStopper* stopper_;
+};
+
 }  // namespace
 
 void ControllerAdapter::show(const char* name, double value) {
@@ -126,8 +142,10 @@ void ControllerAdapter::show(const char* name, double value) {
   telemetry_.values().push_back(shown);
 }
 
-int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter) {
+int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter,
+                        LoopStopper* stopper) {
   return run_node(argc, argv, default_name, msg::NodeRole::ROLE_CONTROLLER, [&](NodeRuntime& node) {
+    const StopperAttachment attachment(stopper, node.loop());
     const auto cfg = node.load_config();
     adapter.configure(cfg, node.parameters());
     cfg.finish();

@@ -93,4 +93,31 @@ void EventLoop::stop_by_signal(int signal) {
   request_stop();
 }
 
+void LoopStopper::attach(EventLoop& loop) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  loop_ = &loop;
+  if (requested_) loop.request_stop();
+}
+
+void LoopStopper::detach() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  loop_ = nullptr;
+}
+
+void LoopStopper::request_stop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  requested_ = true;
+  if (loop_ != nullptr) loop_->request_stop();
+}
+
+void LoopStopper::reset() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  requested_ = false;
+}
+
+bool LoopStopper::stop_requested() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return requested_;
+}
+
 }  // namespace walk::runtime

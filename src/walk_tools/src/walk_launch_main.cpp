@@ -14,6 +14,7 @@
 #include "walk_runtime/shm_hygiene.hpp"
 #include "walk_runtime/wall_clock.hpp"
 #include "walk_tools/config_check.hpp"
+#include "walk_tools/container_forwarder.hpp"
 #include "walk_tools/launch_file.hpp"
 #include "walk_tools/output_lines.hpp"
 #include "walk_tools/process_supervisor.hpp"
@@ -93,9 +94,9 @@ std::optional<LaunchArgs> parse_args(int argc, char** argv, int& exit_code) {
 }
 
 // A container is listed as its nodes (each under the container's pid), so that roll calls and
-// `walkctl list` see the nodes the launch file names.
+// `walkctl list` see the nodes the launch file names; a node stopped on its own is listed as not running.
 msg::LauncherStatus to_message(const std::vector<tools::ProcessSupervisor::Status>& status,
-                               const tools::LaunchSpec& spec) {
+                               const tools::LaunchSpec& spec, const tools::ContainerForwarder& forwarder) {
   msg::LauncherStatus out;
   for (const auto& s : status) {
     msg::ProcessInfo info;
@@ -108,6 +109,7 @@ msg::LauncherStatus to_message(const std::vector<tools::ProcessSupervisor::Statu
     const bool container = process != spec.processes.end() && !process->members.empty();
     for (const auto& name : container ? process->members : std::vector<std::string>{s.name}) {
       info.name(name);
+      info.running(s.running && !forwarder.stopped(name, s.pid));
       out.processes().push_back(info);
     }
   }
@@ -185,15 +187,19 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
                                           log_writer.write(to_log(process, line));
                                         });
     runtime::Writer<msg::LauncherStatus> status_writer(node.dds(), topics::kLauncherStatus);
+    tools::ContainerForwarder forwarder(node.dds(), spec);
     node.on_request([&](const msg::Request& request, bool& ok, std::string& message) {
       const bool is_start = request.kind() == msg::RequestKind::REQUEST_START_PROCESS;
       if (!is_start && request.kind() != msg::RequestKind::REQUEST_STOP_PROCESS) return false;
       const std::string name = request.parameter().to_string();
-      const std::string host = tools::container_of(spec, name);
-      const std::string error = !host.empty() ? name + " runs in the container " + host + ": start or stop " + host +
-                                                    " (all its nodes), " + "or walkctl enable/disable " + name
-                                : is_start ? supervisor.start(name)
-                                           : supervisor.stop(name);
+      if (!tools::container_of(spec, name).empty()) {
+        const std::string error = forwarder.forward(supervisor.status(), name, is_start);
+        ok = error.empty();
+        message =
+            !ok ? error : (is_start ? "starting " : "stopping ") + name + " in " + tools::container_of(spec, name);
+        return true;
+      }
+      const std::string error = is_start ? supervisor.start(name) : supervisor.stop(name);
       ok = error.empty();
       const bool pending = is_start && ok && supervisor.start_pending(name);
       message = !ok       ? error
@@ -210,7 +216,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
           supervisor.poll();
           const auto now = std::chrono::steady_clock::now();
           if (now - last_published > std::chrono::milliseconds(200)) {
-            status_writer.write(to_message(supervisor.status(), spec));
+            status_writer.write(to_message(supervisor.status(), spec, forwarder));
             last_published = now;
           }
           const double elapsed_s = std::chrono::duration<double>(now - started).count();
@@ -225,7 +231,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       supervisor.poll();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    status_writer.write(to_message(supervisor.status(), spec));
+    status_writer.write(to_message(supervisor.status(), spec, forwarder));
     // A required process ending the run (e.g. the simulator at max_sim_time_s) passes on its exit code.
     if (supervisor.required_exited()) exit_code = supervisor.required_exit_code();
   }

@@ -23,7 +23,8 @@ struct LayerKind {
 const std::vector<LayerKind>& layer_kinds();
 /// The layer whose name or executable (a path's last part) this is, or nullptr.
 const LayerKind* find_layer(std::string_view name_or_executable);
-/// Runs one layer as a node until it is stopped: `argv` as its own process would take it.
-int run_layer(const LayerKind& kind, int argc, char** argv);
+/// Runs one layer as a node until it is stopped (a signal, or `stopper` in a container): `argv` as its own
+/// process would take it.
+int run_layer(const LayerKind& kind, int argc, char** argv, walk::runtime::LoopStopper* stopper = nullptr);
 
 }  // namespace walk_controllers

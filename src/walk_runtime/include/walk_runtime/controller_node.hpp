@@ -14,6 +14,7 @@
 
 #include "walk_config/config_reader.hpp"
 #include "walk_interfaces/topics.hpp"
+#include "walk_runtime/event_loop.hpp"
 #include "walk_runtime/parameters.hpp"
 
 namespace walk::runtime {
@@ -48,7 +49,9 @@ class ControllerAdapter {
   msg::LayerTelemetry telemetry_;
 };
 
-// Runs a controller process until SIGINT/SIGTERM; returns the exit code (2 on bad arguments/config).
-int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter);
+// Runs a controller process until SIGINT/SIGTERM (or `stopper`'s request, for a node of a component
+// container); returns the exit code (2 on bad arguments/config, 0 on a requested stop).
+int run_controller_node(int argc, char** argv, const std::string& default_name, ControllerAdapter& adapter,
+                        LoopStopper* stopper = nullptr);
 
 }  // namespace walk::runtime

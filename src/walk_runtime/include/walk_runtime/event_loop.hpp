@@ -38,4 +38,21 @@ class EventLoop {
   std::atomic<int> signal_{0};
 };
 
+/// Stops one node's loop from another thread (a component container stopping one of its nodes): the
+/// node attaches its loop while it runs; a stop asked before the attach stops the loop as it attaches.
+class LoopStopper {
+ public:
+  void attach(EventLoop& loop);
+  void detach();
+  void request_stop();
+  /// Forgets an earlier request, for a new run of the node.
+  void reset();
+  bool stop_requested() const;
+
+ private:
+  mutable std::mutex mutex_;
+  EventLoop* loop_ = nullptr;
+  bool requested_ = false;
+};
+
 }  // namespace walk::runtime
