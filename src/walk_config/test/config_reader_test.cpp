@@ -6,6 +6,7 @@
 
 #include "walk_config/config_reader.hpp"
 #include "walk_config/overrides.hpp"
+#include "walk_config/robot_description_key.hpp"
 
 using walk::config::ConfigError;
 using walk::config::ConfigReader;
@@ -121,6 +122,15 @@ TEST(Overrides, MalformedItemsAreRejected) {
               ConfigReader::load(kGood, {walk::config::parse_override("name.sub=1")});
             }).find("name is not a mapping"),
             std::string::npos);
+}
+
+TEST(RobotDescriptionKey, TheDefaultUrdfUnlessTheConfigNamesOneAndTheKeyCountsAsRead) {
+  const ConfigReader none(YAML::Load("{}"), "none.yaml");
+  EXPECT_EQ(walk::config::robot_description_path(none), walk::config::kDefaultRobotDescriptionPath);
+  const ConfigReader named(YAML::Load("{urdf: robots/other.urdf, robot_description: robots/rec.urdf}"), "named.yaml");
+  EXPECT_EQ(walk::config::robot_description_path(named), "robots/other.urdf");
+  EXPECT_EQ(walk::config::robot_description_path(named, "robot_description"), "robots/rec.urdf");
+  EXPECT_NO_THROW(named.finish());  // both keys read: not refused as unknown
 }
 
 }  // namespace

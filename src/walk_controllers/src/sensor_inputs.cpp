@@ -1,4 +1,5 @@
 #include "walk_controllers/sensor_inputs.hpp"
+#include "walk_config/robot_description_key.hpp"
 
 #include "walk_control/zmp_estimator.hpp"
 
@@ -68,7 +69,7 @@ walk_kinematics::JointVector joint_stiffness_from(const walk::config::ConfigRead
 }
 
 walk_kinematics::RobotModel robot_model_from(const walk::config::ConfigReader& cfg) {
-  return walk_kinematics::RobotModel::load_urdf_file(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
+  return walk_kinematics::RobotModel::load_urdf_file(walk::config::robot_description_path(cfg));
 }
 
 Eigen::Quaterniond imu_orientation(const walk::msg::SensorState& sensor) {

@@ -22,6 +22,7 @@
 #include "walk_commander/joint_commander.hpp"
 #include "walk_commander/measured_target.hpp"
 #include "walk_commander/safe_stop.hpp"
+#include "walk_config/robot_description_key.hpp"
 #include "walk_control/touchdown_hold.hpp"
 #include "walk_controllers/bind_params.hpp"
 #include "walk_controllers/kinematic_state_estimator.hpp"
@@ -50,7 +51,7 @@ struct CommanderSettings {
 
 CommanderSettings load_settings(const config::ConfigReader& cfg) {
   CommanderSettings s;
-  s.urdf = cfg.text_or("urdf", "config/robot/surena_v.urdf");
+  s.urdf = walk::config::robot_description_path(cfg);
   s.params = walk_controllers::params_from_config<walk_commander::CommanderParams>(cfg);
   s.core = s.params.core(s.core);
   s.touchdown_hold = s.params.touchdown_hold_config();

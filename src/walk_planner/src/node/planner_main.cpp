@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "planner_messages.hpp"
+#include "walk_config/robot_description_key.hpp"
 #include "walk_planner/planner_keys.hpp"
 #include "walk_planner/walking_pattern.hpp"
 #include "walk_runtime/node_input.hpp"
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
     const auto cfg = node.load_config();
     walk_planner::PlannerKeys keys;
     config::read_params(cfg, walk_planner::PlannerKeys::describe(), keys);
-    const auto robot = walk_kinematics::load_robot_description(cfg.text_or("urdf", "config/robot/surena_v.urdf"));
+    const auto robot = walk_kinematics::load_robot_description(walk::config::robot_description_path(cfg));
     const auto gait = walk_planner::gait_config_from(cfg.section("gait"), robot);
     cfg.finish();
     PlannerLoop loop(node, gait, keys.auto_start_s);

@@ -18,6 +18,7 @@
 #include <memory>
 #include <sstream>
 
+#include "walk_config/robot_description_key.hpp"
 #include "walk_record/node/recorder.hpp"
 #include "walk_record/node/recording_files.hpp"
 #include "walk_runtime/node.hpp"
@@ -54,7 +55,7 @@ RecorderOptions read_options(const config::ConfigReader& cfg, bool& overwrite) {
   options.writer.compression = compression_named(cfg.choice_or("compression", "zstd", {"zstd", "lz4", "none"}));
   options.writer.chunk_target_bytes = static_cast<std::size_t>(keys.chunk_kib) << 10;
   options.queue_bytes = static_cast<std::size_t>(keys.queue_mib) << 20;
-  options.robot_description_path = cfg.text_or("robot_description", "config/robot/surena_v.urdf");
+  options.robot_description_path = walk::config::robot_description_path(cfg, "robot_description");
   const auto& urdf = options.robot_description_path;
   std::error_code error;
   if (!urdf.empty() && !(std::filesystem::is_regular_file(urdf) && std::filesystem::file_size(urdf, error) > 0 &&

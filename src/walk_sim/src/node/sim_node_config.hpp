@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "walk_config/config_reader.hpp"
+#include "walk_config/robot_description_key.hpp"
 #include "walk_runtime/driver_process.hpp"
 #include "walk_sim/sim_config.hpp"
 #include "walk_sim/terrain.hpp"
@@ -41,7 +42,7 @@ struct SimNodeConfig {
   /// re-publishing, the lockstep roll call and recorder window, the real-time hold; plus the control
   /// rate and `max_sim_time_s` (0 = run until stopped), which are the simulator's own.
   walk::runtime::DriverProcessConfig driver;
-  std::string urdf_path = "config/robot/surena_v.urdf";
+  std::string urdf_path = walk::config::kDefaultRobotDescriptionPath;
   std::string scenario_path;  ///< empty: flat ground, robot at the origin
   SimConfig sim;              ///< gains, joints, contact, noise, seed, offsets, terrain (scenario)
   Placement placement;
