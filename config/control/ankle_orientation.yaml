@@ -37,6 +37,13 @@ stance_deadband: 0.0    # rad
 balance_gain: 0.0       # rad/(s m)
 balance_dcm_gain: 1.5
 balance_deadband: 0.02  # m
+# Landing settle (not in the paper; docs/decisions.md, "A landing sole that settles in roll"): from touchdown
+# until the landing foot carries settle_below, while the other foot carries the body, its ankle roll yields
+# to its F/T centre of pressure beyond settle_deadband, so a sole landing across an edge or on an unmeasured
+# slope settles without turning the body. 0 = off.
+settle_gain: 0.0        # rad/(s m)
+settle_deadband: 0.03   # m
+settle_below: 200.0     # N
 # Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001

@@ -13,6 +13,8 @@ constexpr double kKrMax = 50.0;
 /// A bound plane (two corners in travel) guides a sole coming down; a loaded sole with two corners in
 /// travel pivots on an edge, and turning it toward the bound would turn it further [N].
 constexpr double kBoundOnlyBelow_n = 100.0;
+/// A foot under this F/T load is in the air (the swing leg's own inertia reads 20-26 N); over it, in contact [N].
+constexpr double kContact_n = 30.0;
 
 double without_deadband(double value, double deadband) {
   return std::copysign(std::max(0.0, std::abs(value) - deadband), value);
@@ -54,6 +56,12 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
        "balance law: desired CoP over the body's capture offset"},
       {"balance_deadband", "m", &AnkleOrientationParams::balance_deadband_m, 0.0, 0.1, true,
        "balance law: CoP errors below this are left alone"},
+      {"settle_gain", "rad/(s m)", &AnkleOrientationParams::settle_gain, 0.0, 200.0, true,
+       "landing settle: a landing foot's roll yields to its CoP at this rate per metre (0: off)"},
+      {"settle_deadband", "m", &AnkleOrientationParams::settle_deadband_m, 0.0, 0.085, true,
+       "landing settle: a CoP this close to the ankle's line is left alone"},
+      {"settle_below", "N", &AnkleOrientationParams::settle_below_n, 0.0, 5000.0, true,
+       "landing settle: acts from touchdown until the landing foot carries this"},
   };
   return table;
 }
@@ -109,7 +117,17 @@ void AnkleOrientationController::reset() {
   for (std::size_t i = 0; i < kFootCount; ++i) {
     pitch_[i].reset();
     roll_[i].reset();
+    landing_[i] = false;
   }
+}
+
+bool AnkleOrientationController::settling(std::size_t foot, const AnkleOrientationInput& input) {
+  const double fz = input.fz_n[foot];
+  if (fz < kContact_n) landing_[foot] = true;
+  if (fz > params_.settle_below_n) landing_[foot] = false;
+  const bool other_carries = input.fz_n[1 - foot] > std::max(params_.stance_above_n, kContact_n);
+  return params_.settle_gain > 0.0 && input.enabled && landing_[foot] && fz >= kContact_n && other_carries &&
+         input.cop_valid[foot] && std::isfinite(input.cop_in_ankle_m[foot].y());
 }
 
 AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientationInput& input, double dt_s) {
@@ -118,6 +136,7 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
   out.status = input.enabled ? UpdateStatus::kOk : UpdateStatus::kDisabled;
   const Eigen::Vector2d cop_d = params_.balance_gain > 0.0 ? righting_cop(input) : Eigen::Vector2d::Zero();
   for (std::size_t i = 0; i < kFootCount; ++i) {
+    const bool settle = settling(i, input);  // first: it tracks the touchdowns on every tick
     const bool loaded = params_.stance_above_n > 0.0 && input.fz_n[i] > params_.stance_above_n;
     const bool double_support = input.fz_n[1 - i] > params_.stance_above_n;
     const bool single_stance = loaded && !double_support;
@@ -162,8 +181,15 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
         out.status = UpdateStatus::kRejectedInput;
       }
     }
-    const bool stepped = pitch_[i].step(pitch_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk &&
-                         roll_[i].step(roll_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk;
+    bool stepped = pitch_[i].step(pitch_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk;
+    if (settle && stepped) {
+      // The loaded edge up: a CoP to the left (+y) turns the left edge up (roll +).
+      integrate(roll_[i],
+                params_.settle_gain * without_deadband(input.cop_in_ankle_m[i].y(), params_.settle_deadband_m), dt_s);
+      out.active[i] = true;
+    } else {
+      stepped = stepped && roll_[i].step(roll_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk;
+    }
     if (!stepped) {
       out.status = UpdateStatus::kRejectedTimeStep;
       out.active[i] = false;

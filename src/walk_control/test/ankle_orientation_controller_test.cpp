@@ -280,5 +280,59 @@ TEST(AnkleOrientationController, HoldAboveKeepsALoadedStraddlingSoleAndReleasesA
   EXPECT_LT(std::abs(out.d_pitch_rad[kR]), 0.1 * std::abs(turned));
 }
 
+AnkleOrientationParams with_settle() {
+  AnkleOrientationParams p;
+  p.settle_gain = 40.0;
+  return p;
+}
+
+// The right foot at `fz` with its CoP `cop_y` to the left of its ankle, the left foot carrying `other_fz`;
+// flat corners (the paper's law reads no tilt).
+AnkleOrientationInput right_landing(double fz, double cop_y, double other_fz = 400.0) {
+  auto in = right_foot_on(test::reading_for_angles(0.0, 0.0, 0.0));
+  in.fz_n[kR] = fz;
+  in.fz_n[kL] = other_fz;
+  in.cop_in_ankle_m[kR] = {0.0, cop_y};
+  in.cop_valid[kR] = true;
+  return in;
+}
+
+TEST(AnkleOrientationController, ALandingSoleYieldsInRollToItsCopWhileTheOtherFootCarriesTheBody) {
+  EXPECT_EQ(AnkleOrientationParams{}.settle_gain, 0.0);  // off by default
+  const AnkleOrientationParams p = with_settle();
+  AnkleOrientationController c(p);
+  c.update(right_landing(0.0, 0.0), kDt);  // in the air
+  // Touchdown on its left (inner) edge, 6 cm from the ankle: that edge turns up at gain x (6 - 3 cm).
+  const auto first = c.update(right_landing(80.0, 0.06), kDt);
+  EXPECT_NEAR(first.d_roll_rad[kR], p.settle_gain * (0.06 - p.settle_deadband_m) * kDt, 1e-12);
+  EXPECT_TRUE(first.active[kR]);
+  // Within the deadband nothing moves; on the other edge it turns back.
+  EXPECT_DOUBLE_EQ(c.update(right_landing(120.0, 0.02), kDt).d_roll_rad[kR], first.d_roll_rad[kR]);
+  EXPECT_LT(c.update(right_landing(150.0, -0.07), kDt).d_roll_rad[kR], first.d_roll_rad[kR]);
+  // Once the landing foot carries settle_below_n it is no longer landing: the CoP moves nothing (the
+  // paper's law on flat corners leaks the correction), even when its load drops again.
+  const double before = c.update(right_landing(150.0, 0.0), kDt).d_roll_rad[kR];
+  const double loaded = c.update(right_landing(250.0, 0.07), kDt).d_roll_rad[kR];
+  EXPECT_LT(std::abs(loaded), std::abs(before));
+  EXPECT_LT(std::abs(c.update(right_landing(100.0, 0.07), kDt).d_roll_rad[kR]), std::abs(loaded));
+}
+
+TEST(AnkleOrientationController, NoSettleWithoutTheOtherFootsLoadOrForAFootThatHasNotLanded) {
+  // The other foot in the air: the landing foot carries the body, turning it would turn the body.
+  AnkleOrientationController alone(with_settle());
+  alone.update(right_landing(0.0, 0.0, 0.0), kDt);
+  EXPECT_DOUBLE_EQ(alone.update(right_landing(80.0, 0.06, 10.0), kDt).d_roll_rad[kR], 0.0);
+  // A foot unloading for its swing (it carried the body before) is not landing.
+  AnkleOrientationController rear(with_settle());
+  rear.update(right_landing(400.0, 0.0), kDt);
+  EXPECT_DOUBLE_EQ(rear.update(right_landing(80.0, 0.06), kDt).d_roll_rad[kR], 0.0);
+  // Disabled: nothing either.
+  AnkleOrientationController off(with_settle());
+  off.update(right_landing(0.0, 0.0), kDt);
+  auto in = right_landing(80.0, 0.06);
+  in.enabled = false;
+  EXPECT_DOUBLE_EQ(off.update(in, kDt).d_roll_rad[kR], 0.0);
+}
+
 }  // namespace
 }  // namespace walk_control

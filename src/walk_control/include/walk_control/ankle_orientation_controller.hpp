@@ -54,6 +54,12 @@ struct AnkleOrientationParams {
   double balance_dcm_gain = 1.5;
   /// A CoP error below this is left alone [m] (the F/T CoP's noise and the sole's own rocking).
   double balance_deadband_m = 0.02;
+  /// Landing settle (not in the paper, see the class comment): from touchdown until the landing foot
+  /// carries settle_below_n, while the other foot carries the body, its ankle roll yields to its F/T centre
+  /// of pressure at this rate [rad/s per m of CoP offset from the ankle beyond settle_deadband_m]. 0 = off.
+  double settle_gain = 0.0;
+  double settle_deadband_m = 0.03;
+  double settle_below_n = 200.0;
 
   static const ParamTable<AnkleOrientationParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {
@@ -116,6 +122,15 @@ struct AnkleOrientationOutput {
 ///   d(dpitch)/dt = +balance_gain * (cop_d.x - cop.x),   d(droll)/dt = -balance_gain * (cop_d.y - cop.y),
 /// (toe down moves the CoP forward, left edge down moves it left), errors within balance_deadband_m
 /// ignored. With cop_d at the ankle instead this is a pure yield, which leans the body (measured).
+///
+/// Landing settle (settle_gain > 0; not in the paper). A sole that lands across an edge, or on a slope the
+/// corners could not measure before contact, settles about that edge under load, and a position-controlled
+/// ankle carries the settling rotation to the body (docs/decisions.md, "How the default stack falls"). While
+/// the other foot still carries the body, the landing foot's roll can turn without it: from touchdown (the
+/// foot's Fz over kContact_n after it was in the air) until its load passes settle_below_n, and only while
+/// the other foot is loaded (over stance_above_n), d(droll)/dt = settle_gain * (cop.y beyond the deadband),
+/// which turns the loaded edge up until the sole rests around its ankle. The correction it reaches is then
+/// the hold's and the stance law's, as any other.
 class AnkleOrientationController : public ParameterisedLaw<AnkleOrientationController, AnkleOrientationParams> {
  public:
   explicit AnkleOrientationController(const AnkleOrientationParams& params = AnkleOrientationParams{});
@@ -131,8 +146,12 @@ class AnkleOrientationController : public ParameterisedLaw<AnkleOrientationContr
   void balance(std::size_t foot, const Eigen::Vector2d& cop, const Eigen::Vector2d& cop_d, double dt_s,
                AnkleOrientationOutput& out);
 
+  /// Whether the landing settle acts on `foot` this tick; tracks touchdown (landing_).
+  bool settling(std::size_t foot, const AnkleOrientationInput& input);
+
   PerFoot<LeakyIntegrator> pitch_;
   PerFoot<LeakyIntegrator> roll_;
+  PerFoot<bool> landing_{};  ///< in the air since it last carried settle_below_n
 };
 
 }  // namespace walk_control

@@ -3,7 +3,8 @@
 // the ankle so the sole lies parallel to what it is about to stand on. With the stance law on
 // (stance_above > 0) a loaded foot follows the ground under it, its sole tilt measured by the IMU and the
 // forward kinematics of the encoders plus the legs' deflection (joint_stiffness_nm_per_rad); with the balance law
-// (balance_gain > 0 as well) it drives its F/T centre of pressure to where it rights the body (IMU tilt and rate).
+// (balance_gain > 0 as well) it drives its F/T centre of pressure to where it rights the body (IMU tilt and rate);
+// with the landing settle (settle_gain > 0) a landing foot's roll yields to its F/T centre of pressure.
 #include <optional>
 
 #include "walk_control/ankle_orientation_controller.hpp"
@@ -25,7 +26,8 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     // The stance law's sole tilt sees the loaded legs' deflection when their stiffness is given.
     feet_.emplace(cfg);
   }
-  // The balance law's inputs: F/T centres of pressure, the body's tilt and rates (IMU), the CoM height.
+  // The balance law's inputs (the landing settle's too: the CoP): F/T centres of pressure, the body's tilt
+  // and rates (IMU), the CoM height.
   void add_balance_inputs(const walk::msg::SensorState& sensor, const walk::msg::GaitReference& reference,
                           walk_control::AnkleOrientationInput& input) const {
     constexpr double kMinCopFz_n = 20.0;  // below this the CoP is mostly noise
@@ -48,7 +50,7 @@ class AnkleOrientation : public walk::runtime::ControllerAdapter {
     input.bump = feet_->estimate(sensor, dt_s);  // the plane through the trusted corners
     input.fz_n = walk_controllers::measured_fz(sensor);
     const auto& params = controller_.params();
-    if (params.balance_gain > 0.0) add_balance_inputs(sensor, reference, input);
+    if (params.balance_gain > 0.0 || params.settle_gain > 0.0) add_balance_inputs(sensor, reference, input);
     imu_.update(sensor, dt_s);
     // The kinematics only for the stance law, and only from an IMU that does not drift: a sole tilt that
     // leans with it would lean the body (a loaded sole then keeps the hold).
