@@ -44,6 +44,8 @@ balance_deadband: 0.02  # m
 settle_gain: 0.0        # rad/(s m)
 settle_deadband: 0.03   # m
 settle_below: 200.0     # N
+settle_gap: 0.0         # m; > 0: only while a corner is farther than this from the ground (a sole held off
+                        # by an edge), not for a sole landing within a degree of flat on flat ground
 # Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001

@@ -29,10 +29,11 @@ identities:
   recorder:            # reads everything; writes only its progress (the lockstep back-pressure)
     publish: [walk/record/progress]
     subscribe: ["walk/*"]
-  launcher:
-    publish: [walk/launcher/status, walk/log]
+  launcher:            # node requests only to a component container: walkctl start/stop of one of its nodes
+    publish: [walk/launcher/status, walk/log, walk/node/request]
     subscribe: [walk/node/status]
-  operator:            # walkctl, the viewer: the only identity that may send node requests and walk commands
+  operator:            # walkctl, the viewer: the only identity that may send node requests (but for the
+                       # launcher's to its containers) and walk commands
     publish: [walk/node/request, walk/planner/command]
     subscribe: ["walk/*"]
   discovery_server:    # walk_discovery_server, of two hosts (docs/deployment.md): no topic of its own

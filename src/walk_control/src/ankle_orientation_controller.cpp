@@ -62,6 +62,8 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
        "landing settle: a CoP this close to the ankle's line is left alone"},
       {"settle_below", "N", &AnkleOrientationParams::settle_below_n, 0.0, 5000.0, true,
        "landing settle: acts from touchdown until the landing foot carries this"},
+      {"settle_gap", "m", &AnkleOrientationParams::settle_gap_m, 0.0, 0.02, true,
+       "landing settle: only while a corner is farther than this from the ground"},
   };
   return table;
 }
@@ -126,8 +128,13 @@ bool AnkleOrientationController::settling(std::size_t foot, const AnkleOrientati
   if (fz < kContact_n) landing_[foot] = true;
   if (fz > params_.settle_below_n) landing_[foot] = false;
   const bool other_carries = input.fz_n[1 - foot] > std::max(params_.stance_above_n, kContact_n);
+  // Only a sole the ground holds off somewhere (a corner over settle_gap_m from it: an edge, a slope the
+  // corners saw late); one on flat ground lands within a degree of flat, and turning it slaps its edge down.
+  const auto& corners = input.bump[foot].corner_distance_m;
+  const bool held_off =
+      params_.settle_gap_m <= 0.0 || *std::max_element(corners.begin(), corners.end()) > params_.settle_gap_m;
   return params_.settle_gain > 0.0 && input.enabled && landing_[foot] && fz >= kContact_n && other_carries &&
-         input.cop_valid[foot] && std::isfinite(input.cop_in_ankle_m[foot].y());
+         held_off && input.cop_valid[foot] && std::isfinite(input.cop_in_ankle_m[foot].y());
 }
 
 AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientationInput& input, double dt_s) {

@@ -317,6 +317,19 @@ TEST(AnkleOrientationController, ALandingSoleYieldsInRollToItsCopWhileTheOtherFo
   EXPECT_LT(std::abs(c.update(right_landing(100.0, 0.07), kDt).d_roll_rad[kR]), std::abs(loaded));
 }
 
+TEST(AnkleOrientationController, WithASettleGapOnlyASoleTheGroundHoldsOffSettles) {
+  AnkleOrientationParams p = with_settle();
+  p.settle_gap_m = 0.003;
+  AnkleOrientationController flat(p);
+  flat.update(right_landing(0.0, 0.0), kDt);
+  EXPECT_DOUBLE_EQ(flat.update(right_landing(80.0, 0.06), kDt).d_roll_rad[kR], 0.0);  // every corner down
+  AnkleOrientationController edge(p);
+  edge.update(right_landing(0.0, 0.0), kDt);
+  auto on_edge = right_landing(80.0, 0.06);
+  on_edge.bump[kR] = test::geometry().estimate(test::reading_for_angles(0.0, 0.0, 0.1));  // one side 7 mm up
+  EXPECT_GT(edge.update(on_edge, kDt).d_roll_rad[kR], 0.0);
+}
+
 TEST(AnkleOrientationController, NoSettleWithoutTheOtherFootsLoadOrForAFootThatHasNotLanded) {
   // The other foot in the air: the landing foot carries the body, turning it would turn the body.
   AnkleOrientationController alone(with_settle());

@@ -56,9 +56,8 @@ std::optional<int> parse_own(Argv own, std::size_t layers, std::string& name) {
       "walk_layer_container -- walk_force_layer --name force_layer --config FILE -- walk_bump_layer ... "
       "(layers: walk_force_layer walk_bump_layer walk_ankle_orientation walk_zmp_admittance). walk_launch "
       "writes it from a launch file's `container:` key. The container's own node (--name) starts and stops one "
-      "layer on the launcher's request (walkctl start/stop NODE). Exit 2 if a layer refused its configuration, else 1 "
-      "if "
-      "one failed, else 0.",
+      "layer on the launcher's request (walkctl start/stop NODE). Exit 2 if a layer refused its configuration, "
+      "else 1 if one failed, else 0.",
       "walk_layer_container");
   walk::runtime::set_up_command_line(app);
   app.add_option("--name", name, "the container's name (its nodes have their own)")->type_name("NAME");

@@ -60,6 +60,7 @@ struct AnkleOrientationParams {
   double settle_gain = 0.0;
   double settle_deadband_m = 0.03;
   double settle_below_n = 200.0;
+  double settle_gap_m = 0.0;  ///< only while a bump corner is farther than this from the ground (0: always)
 
   static const ParamTable<AnkleOrientationParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,9 @@ class ContainerForwarder {
   bool stopped(const std::string& name, pid_t container_pid) const;
 
  private:
-  runtime::Writer<walk::msg::Request> writer_;
+  // Only when the launch has a container (made at the start, so that it is matched before a request): a
+  // launch without one writes no node requests (config/security/permissions.yaml).
+  std::unique_ptr<runtime::Writer<walk::msg::Request>> writer_;
   const LaunchSpec& spec_;
   std::map<std::string, pid_t> stopped_;  // node -> the container's pid when it was stopped
   std::uint64_t sent_ = 0;
