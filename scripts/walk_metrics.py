@@ -66,15 +66,20 @@ def touchdowns(truth, foot, weight):
     """[(time_s, peak over weight, impulse N s)] of each ground-truth first contact after a swing."""
     t = [float(r["stamp.time_s"]) for r in truth]
     fz = [float(r["contact_wrench[%d].force.z" % foot]) for r in truth]
+    # The impact's peak is the largest force over the tick's physics steps: it lasts a few milliseconds, so
+    # the tick's last step (contact_wrench) samples it at whatever phase it happens to be in. Recordings from
+    # before the simulator published the peak fall back to that sample.
+    peak_key = "contact_force_peak_n[%d]" % foot
+    peak = [float(r[peak_key]) for r in truth] if truth and peak_key in truth[0] else fz
     events, airborne_since = [], None
-    for i, f in enumerate(fz):
+    for i, f in enumerate(peak):
         if f <= CONTACT_N:
             airborne_since = t[i] if airborne_since is None else airborne_since
             continue
         if airborne_since is not None and t[i] - airborne_since >= AIRBORNE_S:
-            window = [(t[j], fz[j]) for j in range(i, len(fz)) if t[j] - t[i] < WINDOW_S]
-            impulse = sum(f_j for _, f_j in window) * (t[1] - t[0] if len(t) > 1 else 0.0)
-            events.append((t[i], max(f_j for _, f_j in window) / weight, impulse))
+            window = [j for j in range(i, len(fz)) if t[j] - t[i] < WINDOW_S]
+            impulse = sum(fz[j] for j in window) * (t[1] - t[0] if len(t) > 1 else 0.0)
+            events.append((t[i], max(peak[j] for j in window) / weight, impulse))
         airborne_since = None
     return events
 

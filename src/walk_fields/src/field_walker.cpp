@@ -89,6 +89,7 @@ void flatten(FlatRow& row, const std::string& path, const msg::GroundTruth& m) {
   flatten(row, join(path, "foot_pose"), m.foot_pose());
   flatten(row, join(path, "joint_deflection"), m.joint_deflection());
   flatten(row, join(path, "joint_position"), m.joint_position());
+  flatten(row, join(path, "contact_force_peak_n"), m.contact_force_peak_n());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::GaitReference& m) {
   flatten(row, join(path, "stamp"), m.stamp());

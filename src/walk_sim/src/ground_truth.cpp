@@ -82,6 +82,7 @@ void Simulation::read_ground_truth(GroundTruth& out) const {
   }
   for (std::size_t j = 0; j < kJointCount; ++j) out.joint_position_rad[j] = d->qpos[joint_qpos_adr_[j]];
   out.contact_wrench_world = contact_wrench_world_;
+  out.contact_force_peak_n = contact_force_peak_n_;
   out.in_contact = in_contact_;
   static constexpr double kBackoffM = 1.0;
   const double down[3] = {0, 0, -1};

@@ -114,6 +114,7 @@ void Simulation::reset(const std::array<double, kJointCount>& standing_pose_rad,
   readout_->reseed();
   faults_.reset();
   contact_wrench_world_ = {};
+  contact_force_peak_n_ = {};
   in_contact_ = {};
 }
 
@@ -193,10 +194,14 @@ StepStatus Simulation::step(int n) {
     // No new setpoint this tick: hold the last one with zero velocity target.
     for (std::size_t j = 0; j < kJointCount; ++j) data_->ctrl[actuator_id_[j]] = setpoint_to_rad_[j];
   }
+  contact_force_peak_n_ = {};
   for (int i = 0; i < n; ++i) {
     if (ramp) apply_servo_setpoint(i, n);
     mj_step2(model_, data_);
     record_contact_wrenches();  // contacts and efc_force of the same (pre-integration) state
+    for (std::size_t f = 0; f < kFootCount; ++f) {
+      contact_force_peak_n_[f] = std::max(contact_force_peak_n_[f], contact_wrench_world_[f].force_n[2]);
+    }
     mj_step1(model_, data_);
     ++tick_;
   }

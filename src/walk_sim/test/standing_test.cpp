@@ -2,6 +2,8 @@
 // weight, and the finite joint stiffness shows as deflection.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "test_support.hpp"
@@ -48,6 +50,39 @@ TEST(Standing, StaysUpTenSecondsAndFeetCarryTheWeight) {
     EXPECT_NEAR(truth.sole_height_m[f], 0.0, 0.001);
   }
   EXPECT_NEAR(sample.imu_linear_acceleration_m_s2[2], kGravity, 0.01);
+}
+
+// The peak of a tick is the largest vertical contact force over its physics steps: the same simulation
+// stepped one step at a time shows which step it was. The reset's drop onto the floor rings for tens of
+// milliseconds, so the tick's last step alone misses the peak on some ticks.
+TEST(Standing, TheContactPeakIsTheLargestForceOverTheTicksSteps) {
+  constexpr int kStepsPerTick = 5;
+  SimConfig config;
+  Simulation by_tick(test::urdf_path(), config);
+  Simulation by_step(test::urdf_path(), config);
+  by_tick.reset(test::bent_knee_pose(0.5));
+  by_step.reset(test::bent_knee_pose(0.5));
+  GroundTruth tick_truth;
+  GroundTruth step_truth;
+  int ticks_where_the_last_step_misses_the_peak = 0;
+  for (int tick = 0; tick < 100; ++tick) {
+    ASSERT_EQ(by_tick.step(kStepsPerTick), StepStatus::kOk);
+    by_tick.read_ground_truth(tick_truth);
+    std::array<double, kFootCount> largest{};
+    for (int i = 0; i < kStepsPerTick; ++i) {
+      ASSERT_EQ(by_step.step(1), StepStatus::kOk);
+      by_step.read_ground_truth(step_truth);
+      for (std::size_t f = 0; f < kFootCount; ++f) {
+        largest[f] = std::max(largest[f], step_truth.contact_wrench_world[f].force_n[2]);
+      }
+    }
+    for (std::size_t f = 0; f < kFootCount; ++f) {
+      ASSERT_DOUBLE_EQ(tick_truth.contact_force_peak_n[f], largest[f]) << "tick " << tick << ", foot " << f;
+      const double last = tick_truth.contact_wrench_world[f].force_n[2];
+      if (largest[f] > 1.1 * last + 1.0) ++ticks_where_the_last_step_misses_the_peak;
+    }
+  }
+  EXPECT_GT(ticks_where_the_last_step_misses_the_peak, 0);
 }
 
 /// Left-knee sag (target - true) after 2 s of standing with the given knee stiffness.

@@ -65,7 +65,7 @@ TEST(FieldWalker, NamesNestedFieldsAndArrayItems) {
 TEST(FieldWalker, ColumnCountsOfTheFixedSizeTypes) {
   // Counted by hand from walk_msgs.idl: a field missing from the walker changes these.
   EXPECT_EQ(flatten_message(bench::sensor_state(1)).cells.size(), 2u + 12 + 12 + 2 * (6 + 4 + 4) + 10);
-  EXPECT_EQ(flatten_message(bench::ground_truth(1)).cells.size(), 2u + 7 + 3 + 3 + 3 + 12 + 2 + 14 + 12 + 12);
+  EXPECT_EQ(flatten_message(bench::ground_truth(1)).cells.size(), 2u + 7 + 3 + 3 + 3 + 12 + 2 + 14 + 12 + 12 + 2);
   EXPECT_EQ(flatten_message(bench::gait_reference(1)).cells.size(), 2u + 4 + 1 + 12 + 14 + 2);
   EXPECT_EQ(flatten_message(bench::correction(1, 0)).cells.size(), 2u + 1 + 10 + 3);
   EXPECT_EQ(flatten_message(bench::joint_command(1)).cells.size(), 2u + 12);

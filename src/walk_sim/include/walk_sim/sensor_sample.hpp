@@ -47,6 +47,9 @@ struct GroundTruth {
   std::array<double, kJointCount> joint_position_rad{};  ///< true joint angles
   /// Sum of the contact forces on each foot, world axes, torque about that foot's ankle origin.
   std::array<Wrench, kFootCount> contact_wrench_world{};
+  /// Largest world-z contact force on each foot over the tick's physics steps: an impact lasts a few
+  /// milliseconds, so the tick's last step (contact_wrench_world) can miss its peak.
+  std::array<double, kFootCount> contact_force_peak_n{};
   std::array<bool, kFootCount> in_contact{};
   /// Height of the sole centre above the terrain straight below it (negative when pressed in).
   std::array<double, kFootCount> sole_height_m{};

@@ -97,6 +97,7 @@ class Simulation {
   int pelvis_body_ = -1;
   std::uint64_t tick_ = 0;
   std::array<Wrench, kFootCount> contact_wrench_world_{};
+  std::array<double, kFootCount> contact_force_peak_n_{};  ///< over the last step() call
   std::array<bool, kFootCount> in_contact_{};
 };
 

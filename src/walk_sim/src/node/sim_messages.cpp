@@ -83,6 +83,7 @@ void to_message(const GroundTruth& truth, const walk::msg::TickStamp& stamp, con
   }
   out.joint_deflection(truth.joint_deflection_rad);
   out.joint_position(truth.joint_position_rad);
+  out.contact_force_peak_n(truth.contact_force_peak_n);
 }
 
 }  // namespace walk_sim::node
