@@ -235,7 +235,8 @@ def main(run_dir):
             n, mean_peak, mean_imp, max_peak = touchdown_stats(run)
             lines.append("| %s | %s | %.0f | %.0f | %.2f |" % (run.name, n, mean_peak, max_peak, mean_imp))
         m_off, m_on = write_metrics(run_dir, off.name), write_metrics(run_dir, on.name)
-        lines += ["", "Ground truth (contact force in the 50 ms after first contact, over the weight %.0f N):" % WEIGHT_N,
+        lines += ["", ("Ground truth (largest contact force in the 50 ms after first contact, at the 1 kHz physics rate, "
+                         "over the weight %.0f N):" % WEIGHT_N),
                   "- bump off: " + run_summary(m_off), "- bump on: " + run_summary(m_on),
                   "- " + bump_verdict(m_off, m_on),
                   "", "![sole forces](fig7_sole_forces.png)", "", "![foot distance](fig8_foot_distance.png)", ""]
