@@ -40,12 +40,14 @@ balance_deadband: 0.02  # m
 # Landing settle (not in the paper; docs/decisions.md, "A landing sole that settles in roll"): from touchdown
 # until the landing foot carries settle_below, while the other foot carries the body, its ankle roll yields
 # to its F/T centre of pressure beyond settle_deadband, so a sole landing across an edge or on an unmeasured
-# slope settles without turning the body. 0 = off.
-settle_gain: 0.0        # rad/(s m)
+# slope settles without turning the body. 0 = off. On since 2026-12-25, gated by settle_gap (ungated it
+# hardens flat landings: ratio 0.82); docs/decisions.md, "The landing settle, gated and bounded: on".
+settle_gain: 40.0       # rad/(s m)
 settle_deadband: 0.03   # m
 settle_below: 200.0     # N
-settle_gap: 0.0         # m; > 0: only while a corner is farther than this from the ground (a sole held off
+settle_gap: 0.003       # m; > 0: only while a corner is farther than this from the ground (a sole held off
                         # by an edge), not for a sole landing within a degree of flat on flat ground
+settle_max_rate: 1.6     # rad/s; bound of the settle's rate (an impact swings the F/T's CoP off the sole)
 # Bump estimate: a corner counts as inside the travel above this compression (3 counts: above the
 # sensor's noise and one-count quantisation, so a foot in the air does not trigger the layer).
 in_travel_threshold_m: 0.001

@@ -8,7 +8,8 @@
 # it back: docs/decisions.md.) Both walks run with the ZMP layer's foothold keeper off (keep_gain 0, as when
 # the keeper was measured): with it on, this walk falls on the wedge either way, and the comparison is of
 # the heading. Likewise the ankle layer's stance law is off (stance_above 0, the hold alone, as when the
-# keeper was measured): with it (the default since 2026-12-24) both walks fall on this course.
+# keeper was measured): with it (the default since 2026-12-24) both walks fall on this course; so is its
+# landing settle (settle_gain 0; on by default since 2026-12-25, with which both walks fall too).
 # Judged from the simulator's ground truth; the controllers never see it.
 # (Runs in domains WALK_DOMAIN_ID and WALK_DOMAIN_ID + 1.)
 source "$(dirname "$0")/lib.sh"
@@ -16,10 +17,10 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 domain=${WALK_DOMAIN_ID:-69}
 WALK_DOMAIN_ID=$domain python3 scripts/courses.py --courses 1 --first-seed 8 --configs all_on --keep \
-  --set sim.seed=2 --set zmp_admittance.keep_gain=0 --set ankle_orientation.stance_above=0 --out "$dir/on" >"$dir/on.log" 2>&1 &
+  --set sim.seed=2 --set zmp_admittance.keep_gain=0 --set ankle_orientation.stance_above=0 --set ankle_orientation.settle_gain=0 --out "$dir/on" >"$dir/on.log" 2>&1 &
 on=$!
 WALK_DOMAIN_ID=$((domain + 1)) python3 scripts/courses.py --courses 1 --first-seed 8 --configs all_on --keep \
-  --set sim.seed=2 --set zmp_admittance.keep_gain=0 --set ankle_orientation.stance_above=0 --set commander.heading_keeper=false --out "$dir/off" >"$dir/off.log" 2>&1 || { cat "$dir/off.log"; fail "courses.py without the keeper"; }
+  --set sim.seed=2 --set zmp_admittance.keep_gain=0 --set ankle_orientation.stance_above=0 --set ankle_orientation.settle_gain=0 --set commander.heading_keeper=false --out "$dir/off" >"$dir/off.log" 2>&1 || { cat "$dir/off.log"; fail "courses.py without the keeper"; }
 wait $on || { cat "$dir/on.log"; fail "courses.py with the keeper"; }
 cat "$dir/on.log" "$dir/off.log" | grep '^course'
 # run DIR -> "fell final_feet_error_m final_yaw_deg" of its one run

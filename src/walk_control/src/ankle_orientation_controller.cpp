@@ -64,6 +64,8 @@ const ParamTable<AnkleOrientationParams>& AnkleOrientationParams::describe() {
        "landing settle: acts from touchdown until the landing foot carries this"},
       {"settle_gap", "m", &AnkleOrientationParams::settle_gap_m, 0.0, 0.02, true,
        "landing settle: only while a corner is farther than this from the ground"},
+      {"settle_max_rate", "rad/s", &AnkleOrientationParams::settle_max_rate_rad_s, 0.0, 20.0, true,
+       "landing settle: bound of its roll rate (an impact swings the F/T's CoP off the sole)"},
   };
   return table;
 }
@@ -191,8 +193,9 @@ AnkleOrientationOutput AnkleOrientationController::update(const AnkleOrientation
     bool stepped = pitch_[i].step(pitch_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk;
     if (settle && stepped) {
       // The loaded edge up: a CoP to the left (+y) turns the left edge up (roll +).
-      integrate(roll_[i],
-                params_.settle_gain * without_deadband(input.cop_in_ankle_m[i].y(), params_.settle_deadband_m), dt_s);
+      const double rate =
+          params_.settle_gain * without_deadband(input.cop_in_ankle_m[i].y(), params_.settle_deadband_m);
+      integrate(roll_[i], std::clamp(rate, -params_.settle_max_rate_rad_s, params_.settle_max_rate_rad_s), dt_s);
       out.active[i] = true;
     } else {
       stepped = stepped && roll_[i].step(roll_error, dt_s, leak) == LeakyIntegrator::StepStatus::kOk;

@@ -330,6 +330,17 @@ TEST(AnkleOrientationController, WithASettleGapOnlyASoleTheGroundHoldsOffSettles
   EXPECT_GT(edge.update(on_edge, kDt).d_roll_rad[kR], 0.0);
 }
 
+TEST(AnkleOrientationController, TheSettleRateIsBoundedWhereAnImpactSwingsTheCopOffTheSole) {
+  const AnkleOrientationParams p = with_settle();
+  AnkleOrientationController c(p);
+  c.update(right_landing(0.0, 0.0), kDt);
+  // An F/T CoP 30 cm off the ankle at a 40 N touch: the impact's transient, not a pressure centre.
+  const double turned = c.update(right_landing(40.0, 0.30), kDt).d_roll_rad[kR];
+  EXPECT_GT(turned, 0.0);
+  EXPECT_NEAR(turned, p.settle_max_rate_rad_s * kDt, 1e-12);
+  EXPECT_LT(turned, p.settle_gain * (0.30 - p.settle_deadband_m) * kDt);
+}
+
 TEST(AnkleOrientationController, NoSettleWithoutTheOtherFootsLoadOrForAFootThatHasNotLanded) {
   // The other foot in the air: the landing foot carries the body, turning it would turn the body.
   AnkleOrientationController alone(with_settle());

@@ -61,6 +61,10 @@ struct AnkleOrientationParams {
   double settle_deadband_m = 0.03;
   double settle_below_n = 200.0;
   double settle_gap_m = 0.0;  ///< only while a bump corner is farther than this from the ground (0: always)
+  /// Bound of the settle's roll rate: during an impact the F/T's centre of pressure swings off the sole (the
+  /// foot's own inertia below the sensor), which is no pressure centre. 1.6 = the gain of 40 at the sole's
+  /// edge, 7 cm, beyond the 3 cm deadband.
+  double settle_max_rate_rad_s = 1.6;
 
   static const ParamTable<AnkleOrientationParams>& describe();
   ErrorMessage set_param(std::string_view name, double value) {
