@@ -1,80 +1,197 @@
 #include "walk_record/record_codec.hpp"
 
+#include <type_traits>
+
 #include "walk_record/crc32.hpp"
 
 namespace walk_record::mcap {
 namespace {
 
-void encode_u16_u64_map(ByteWriter& out, const std::map<std::uint16_t, std::uint64_t>& map) {
-  const std::size_t length = out.begin_u32_length();
-  for (const auto& [key, value] : map) {
-    out.u16(key);
-    out.u64(value);
+// Each record's fields are listed once, in wire order, by a `fields(io, record)` overload; FieldWriter
+// encodes them and FieldReader decodes them, so a record's encoder and decoder cannot disagree.
+
+/// Writes each field given to it: integers little-endian, strings and byte arrays with a uint32 length
+/// prefix, maps as a uint32 byte length and then key, value, key, value...
+class FieldWriter {
+ public:
+  explicit FieldWriter(ByteWriter& out) : out_(out) {}
+
+  template <typename... Fields>
+  void operator()(const Fields&... fields) {
+    (field(fields), ...);
   }
-  out.end_u32_length(length);
+
+ private:
+  void field(std::uint8_t value) { out_.u8(value); }
+  void field(std::uint16_t value) { out_.u16(value); }
+  void field(std::uint32_t value) { out_.u32(value); }
+  void field(std::uint64_t value) { out_.u64(value); }
+  void field(Opcode value) { out_.u8(static_cast<std::uint8_t>(value)); }
+  void field(const std::string& value) { out_.string(value); }
+  void field(const std::vector<std::uint8_t>& bytes) {
+    out_.u32(static_cast<std::uint32_t>(bytes.size()));
+    out_.raw(bytes.data(), bytes.size());
+  }
+  template <typename Key, typename Value>
+  void field(const std::map<Key, Value>& map) {
+    const std::size_t length = out_.begin_u32_length();
+    for (const auto& [key, value] : map) {
+      field(key);
+      field(value);
+    }
+    out_.end_u32_length(length);
+  }
+
+  ByteWriter& out_;
+};
+
+/// Reads each field given to it, as FieldWriter writes it; ok() is false once any read ran short.
+class FieldReader {
+ public:
+  explicit FieldReader(ByteReader& in) : in_(in) {}
+
+  template <typename... Fields>
+  void operator()(Fields&... fields) {
+    (field(fields), ...);
+  }
+  bool ok() const { return maps_ok_ && in_.ok(); }
+
+ private:
+  void field(std::uint8_t& value) { value = in_.u8(); }
+  void field(std::uint16_t& value) { value = in_.u16(); }
+  void field(std::uint32_t& value) { value = in_.u32(); }
+  void field(std::uint64_t& value) { value = in_.u64(); }
+  void field(Opcode& value) { value = static_cast<Opcode>(in_.u8()); }
+  void field(std::string& value) { value = in_.string(); }
+  void field(std::vector<std::uint8_t>& bytes) { bytes = in_.u32_bytes(); }
+  template <typename Key, typename Value>
+  void field(std::map<Key, Value>& map) {
+    ByteReader entries = in_.sub_reader(in_.u32());
+    FieldReader entry(entries);
+    map.clear();
+    while (entries.ok() && entries.remaining() > 0) {
+      Key key{};
+      entry(key);
+      entry(map[key]);
+    }
+    maps_ok_ = maps_ok_ && entries.ok();
+  }
+
+  ByteReader& in_;
+  bool maps_ok_ = true;
+};
+
+/// A fields() overload for `Record` takes it const (to encode) or not (to decode).
+template <typename T, typename Record>
+using IfRecord = std::enable_if_t<std::is_same_v<std::remove_const_t<T>, Record>>;
+
+template <typename Io, typename T>
+IfRecord<T, HeaderRecord> fields(Io& io, T& header) {
+  io(header.profile, header.library);
 }
 
-bool decode_u16_u64_map(ByteReader& in, std::map<std::uint16_t, std::uint64_t>& map) {
-  ByteReader entries = in.sub_reader(in.u32());
-  map.clear();
-  while (entries.ok() && entries.remaining() > 0) {
-    const std::uint16_t key = entries.u16();
-    map[key] = entries.u64();
-  }
-  return in.ok() && entries.ok();
+template <typename Io, typename T>
+IfRecord<T, SchemaRecord> fields(Io& io, T& schema) {
+  io(schema.id, schema.name, schema.encoding, schema.data);
+}
+
+template <typename Io, typename T>
+IfRecord<T, ChannelRecord> fields(Io& io, T& channel) {
+  io(channel.id, channel.schema_id, channel.topic, channel.message_encoding, channel.metadata);
+}
+
+/// The fixed fields before the payload.
+template <typename Io, typename T>
+IfRecord<T, MessageView> fields(Io& io, T& message) {
+  io(message.channel_id, message.sequence, message.log_time_ns, message.publish_time_ns);
+}
+
+/// The fields before the records' size and bytes.
+template <typename Io, typename T>
+IfRecord<T, ChunkView> fields(Io& io, T& chunk) {
+  io(chunk.message_start_time_ns, chunk.message_end_time_ns, chunk.uncompressed_size, chunk.uncompressed_crc,
+     chunk.compression);
+}
+
+/// The fields before the data's size and bytes.
+template <typename Io, typename T>
+IfRecord<T, AttachmentRecord> fields(Io& io, T& attachment) {
+  io(attachment.log_time_ns, attachment.create_time_ns, attachment.name, attachment.media_type);
+}
+
+template <typename Io, typename T>
+IfRecord<T, AttachmentIndexRecord> fields(Io& io, T& index) {
+  io(index.offset, index.length, index.log_time_ns, index.create_time_ns, index.data_size, index.name,
+     index.media_type);
+}
+
+template <typename Io, typename T>
+IfRecord<T, MessageIndexEntry> fields(Io& io, T& entry) {
+  io(entry.log_time_ns, entry.offset);
+}
+
+template <typename Io, typename T>
+IfRecord<T, ChunkIndexRecord> fields(Io& io, T& index) {
+  io(index.message_start_time_ns, index.message_end_time_ns, index.chunk_start_offset, index.chunk_length,
+     index.message_index_offsets, index.message_index_length, index.compression, index.compressed_size,
+     index.uncompressed_size);
+}
+
+template <typename Io, typename T>
+IfRecord<T, StatisticsRecord> fields(Io& io, T& statistics) {
+  io(statistics.message_count, statistics.schema_count, statistics.channel_count, statistics.attachment_count,
+     statistics.metadata_count, statistics.chunk_count, statistics.message_start_time_ns,
+     statistics.message_end_time_ns, statistics.channel_message_counts);
+}
+
+template <typename Io, typename T>
+IfRecord<T, SummaryOffsetRecord> fields(Io& io, T& offset) {
+  io(offset.group_opcode, offset.group_start, offset.group_length);
+}
+
+template <typename Io, typename T>
+IfRecord<T, FooterRecord> fields(Io& io, T& footer) {
+  io(footer.summary_start, footer.summary_offset_start, footer.summary_crc);
+}
+
+/// A whole record whose content is its fields().
+template <typename Record>
+void encode_fields(ByteWriter& out, Opcode opcode, const Record& record) {
+  const std::size_t start = out.begin_record(opcode);
+  FieldWriter io(out);
+  fields(io, record);
+  out.end_record(start);
+}
+
+/// A record's content that is its fields().
+template <typename Record>
+bool decode_fields(ByteReader& in, Record& record) {
+  FieldReader io(in);
+  fields(io, record);
+  return io.ok();
 }
 
 }  // namespace
 
-void encode_header(ByteWriter& out, const HeaderRecord& header) {
-  const std::size_t start = out.begin_record(Opcode::kHeader);
-  out.string(header.profile);
-  out.string(header.library);
-  out.end_record(start);
-}
+void encode_header(ByteWriter& out, const HeaderRecord& header) { encode_fields(out, Opcode::kHeader, header); }
 
-void encode_schema(ByteWriter& out, const SchemaRecord& schema) {
-  const std::size_t start = out.begin_record(Opcode::kSchema);
-  out.u16(schema.id);
-  out.string(schema.name);
-  out.string(schema.encoding);
-  out.u32(static_cast<std::uint32_t>(schema.data.size()));
-  out.raw(schema.data.data(), schema.data.size());
-  out.end_record(start);
-}
+void encode_schema(ByteWriter& out, const SchemaRecord& schema) { encode_fields(out, Opcode::kSchema, schema); }
 
-void encode_channel(ByteWriter& out, const ChannelRecord& channel) {
-  const std::size_t start = out.begin_record(Opcode::kChannel);
-  out.u16(channel.id);
-  out.u16(channel.schema_id);
-  out.string(channel.topic);
-  out.string(channel.message_encoding);
-  const std::size_t map_length = out.begin_u32_length();
-  for (const auto& [key, value] : channel.metadata) {
-    out.string(key);
-    out.string(value);
-  }
-  out.end_u32_length(map_length);
-  out.end_record(start);
-}
+void encode_channel(ByteWriter& out, const ChannelRecord& channel) { encode_fields(out, Opcode::kChannel, channel); }
 
 void encode_message(ByteWriter& out, const MessageView& message) {
   out.u8(static_cast<std::uint8_t>(Opcode::kMessage));
   out.u64(kMessageFieldsBytes + message.size);
-  out.u16(message.channel_id);
-  out.u32(message.sequence);
-  out.u64(message.log_time_ns);
-  out.u64(message.publish_time_ns);
+  FieldWriter io(out);
+  fields(io, message);
   out.raw(message.data, message.size);
 }
 
 void encode_attachment(ByteWriter& out, const AttachmentRecord& attachment) {
   const std::size_t start = out.begin_record(Opcode::kAttachment);
   const std::size_t content_start = out.size();
-  out.u64(attachment.log_time_ns);
-  out.u64(attachment.create_time_ns);
-  out.string(attachment.name);
-  out.string(attachment.media_type);
+  FieldWriter io(out);
+  fields(io, attachment);
   out.u64(attachment.data.size());
   out.raw(attachment.data.data(), attachment.data.size());
   out.u32(crc32(out.data() + content_start, out.size() - content_start));
@@ -82,25 +199,14 @@ void encode_attachment(ByteWriter& out, const AttachmentRecord& attachment) {
 }
 
 void encode_attachment_index(ByteWriter& out, const AttachmentIndexRecord& index) {
-  const std::size_t start = out.begin_record(Opcode::kAttachmentIndex);
-  out.u64(index.offset);
-  out.u64(index.length);
-  out.u64(index.log_time_ns);
-  out.u64(index.create_time_ns);
-  out.u64(index.data_size);
-  out.string(index.name);
-  out.string(index.media_type);
-  out.end_record(start);
+  encode_fields(out, Opcode::kAttachmentIndex, index);
 }
 
 void encode_chunk_header(ByteWriter& out, const ChunkView& chunk) {
   out.u8(static_cast<std::uint8_t>(Opcode::kChunk));
   out.u64(kChunkFixedFieldsBytes + chunk.compression.size() + chunk.records_size);
-  out.u64(chunk.message_start_time_ns);
-  out.u64(chunk.message_end_time_ns);
-  out.u64(chunk.uncompressed_size);
-  out.u32(chunk.uncompressed_crc);
-  out.string(chunk.compression);
+  FieldWriter io(out);
+  fields(io, chunk);
   out.u64(chunk.records_size);
 }
 
@@ -113,47 +219,21 @@ void encode_message_index(ByteWriter& out, std::uint16_t channel_id, const std::
   const std::size_t start = out.begin_record(Opcode::kMessageIndex);
   out.u16(channel_id);
   out.u32(static_cast<std::uint32_t>(entries.size() * 16));
-  for (const MessageIndexEntry& entry : entries) {
-    out.u64(entry.log_time_ns);
-    out.u64(entry.offset);
-  }
+  FieldWriter io(out);
+  for (const MessageIndexEntry& entry : entries) fields(io, entry);
   out.end_record(start);
 }
 
 void encode_chunk_index(ByteWriter& out, const ChunkIndexRecord& index) {
-  const std::size_t start = out.begin_record(Opcode::kChunkIndex);
-  out.u64(index.message_start_time_ns);
-  out.u64(index.message_end_time_ns);
-  out.u64(index.chunk_start_offset);
-  out.u64(index.chunk_length);
-  encode_u16_u64_map(out, index.message_index_offsets);
-  out.u64(index.message_index_length);
-  out.string(index.compression);
-  out.u64(index.compressed_size);
-  out.u64(index.uncompressed_size);
-  out.end_record(start);
+  encode_fields(out, Opcode::kChunkIndex, index);
 }
 
 void encode_statistics(ByteWriter& out, const StatisticsRecord& statistics) {
-  const std::size_t start = out.begin_record(Opcode::kStatistics);
-  out.u64(statistics.message_count);
-  out.u16(statistics.schema_count);
-  out.u32(statistics.channel_count);
-  out.u32(statistics.attachment_count);
-  out.u32(statistics.metadata_count);
-  out.u32(statistics.chunk_count);
-  out.u64(statistics.message_start_time_ns);
-  out.u64(statistics.message_end_time_ns);
-  encode_u16_u64_map(out, statistics.channel_message_counts);
-  out.end_record(start);
+  encode_fields(out, Opcode::kStatistics, statistics);
 }
 
 void encode_summary_offset(ByteWriter& out, const SummaryOffsetRecord& offset) {
-  const std::size_t start = out.begin_record(Opcode::kSummaryOffset);
-  out.u8(static_cast<std::uint8_t>(offset.group_opcode));
-  out.u64(offset.group_start);
-  out.u64(offset.group_length);
-  out.end_record(start);
+  encode_fields(out, Opcode::kSummaryOffset, offset);
 }
 
 void encode_data_end(ByteWriter& out, std::uint32_t data_section_crc) {
@@ -162,48 +242,18 @@ void encode_data_end(ByteWriter& out, std::uint32_t data_section_crc) {
   out.end_record(start);
 }
 
-void encode_footer(ByteWriter& out, const FooterRecord& footer) {
-  const std::size_t start = out.begin_record(Opcode::kFooter);
-  out.u64(footer.summary_start);
-  out.u64(footer.summary_offset_start);
-  out.u32(footer.summary_crc);
-  out.end_record(start);
-}
+void encode_footer(ByteWriter& out, const FooterRecord& footer) { encode_fields(out, Opcode::kFooter, footer); }
 
-bool decode_header(ByteReader in, HeaderRecord& header) {
-  header.profile = in.string();
-  header.library = in.string();
-  return in.ok();
-}
+bool decode_header(ByteReader in, HeaderRecord& header) { return decode_fields(in, header); }
 
-bool decode_schema(ByteReader in, SchemaRecord& schema) {
-  schema.id = in.u16();
-  schema.name = in.string();
-  schema.encoding = in.string();
-  schema.data = in.u32_bytes();
-  return in.ok();
-}
+bool decode_schema(ByteReader in, SchemaRecord& schema) { return decode_fields(in, schema); }
 
-bool decode_channel(ByteReader in, ChannelRecord& channel) {
-  channel.id = in.u16();
-  channel.schema_id = in.u16();
-  channel.topic = in.string();
-  channel.message_encoding = in.string();
-  ByteReader entries = in.sub_reader(in.u32());
-  channel.metadata.clear();
-  while (entries.ok() && entries.remaining() > 0) {
-    std::string key = entries.string();
-    channel.metadata[key] = entries.string();
-  }
-  return in.ok() && entries.ok();
-}
+bool decode_channel(ByteReader in, ChannelRecord& channel) { return decode_fields(in, channel); }
 
 bool decode_attachment(ByteReader in, AttachmentRecord& attachment) {
   const std::uint8_t* content = in.take(0);
-  attachment.log_time_ns = in.u64();
-  attachment.create_time_ns = in.u64();
-  attachment.name = in.string();
-  attachment.media_type = in.string();
+  FieldReader io(in);
+  fields(io, attachment);
   const std::uint64_t size = in.u64();
   const std::uint8_t* data = size <= in.remaining() ? in.take(static_cast<std::size_t>(size)) : nullptr;
   const std::size_t covered = in.position();
@@ -214,21 +264,16 @@ bool decode_attachment(ByteReader in, AttachmentRecord& attachment) {
 }
 
 bool decode_message(ByteReader in, MessageView& message) {
-  message.channel_id = in.u16();
-  message.sequence = in.u32();
-  message.log_time_ns = in.u64();
-  message.publish_time_ns = in.u64();
+  FieldReader io(in);
+  fields(io, message);
   message.size = in.remaining();
   message.data = in.take(message.size);
   return in.ok();
 }
 
 bool decode_chunk(ByteReader in, ChunkView& chunk) {
-  chunk.message_start_time_ns = in.u64();
-  chunk.message_end_time_ns = in.u64();
-  chunk.uncompressed_size = in.u64();
-  chunk.uncompressed_crc = in.u32();
-  chunk.compression = in.string();
+  FieldReader io(in);
+  fields(io, chunk);
   const std::uint64_t records_size = in.u64();
   if (!in.ok() || records_size > in.remaining()) {
     return false;
@@ -241,58 +286,27 @@ bool decode_chunk(ByteReader in, ChunkView& chunk) {
 bool decode_message_index(ByteReader in, std::uint16_t& channel_id, std::vector<MessageIndexEntry>& entries) {
   channel_id = in.u16();
   ByteReader array = in.sub_reader(in.u32());
+  FieldReader io(array);
   entries.clear();
   while (array.ok() && array.remaining() > 0) {
     MessageIndexEntry entry;
-    entry.log_time_ns = array.u64();
-    entry.offset = array.u64();
+    fields(io, entry);
     entries.push_back(entry);
   }
   return in.ok() && array.ok();
 }
 
-bool decode_chunk_index(ByteReader in, ChunkIndexRecord& index) {
-  index.message_start_time_ns = in.u64();
-  index.message_end_time_ns = in.u64();
-  index.chunk_start_offset = in.u64();
-  index.chunk_length = in.u64();
-  const bool map_ok = decode_u16_u64_map(in, index.message_index_offsets);
-  index.message_index_length = in.u64();
-  index.compression = in.string();
-  index.compressed_size = in.u64();
-  index.uncompressed_size = in.u64();
-  return map_ok && in.ok();
-}
+bool decode_chunk_index(ByteReader in, ChunkIndexRecord& index) { return decode_fields(in, index); }
 
-bool decode_statistics(ByteReader in, StatisticsRecord& statistics) {
-  statistics.message_count = in.u64();
-  statistics.schema_count = in.u16();
-  statistics.channel_count = in.u32();
-  statistics.attachment_count = in.u32();
-  statistics.metadata_count = in.u32();
-  statistics.chunk_count = in.u32();
-  statistics.message_start_time_ns = in.u64();
-  statistics.message_end_time_ns = in.u64();
-  return decode_u16_u64_map(in, statistics.channel_message_counts) && in.ok();
-}
+bool decode_statistics(ByteReader in, StatisticsRecord& statistics) { return decode_fields(in, statistics); }
 
-bool decode_summary_offset(ByteReader in, SummaryOffsetRecord& offset) {
-  offset.group_opcode = static_cast<Opcode>(in.u8());
-  offset.group_start = in.u64();
-  offset.group_length = in.u64();
-  return in.ok();
-}
+bool decode_summary_offset(ByteReader in, SummaryOffsetRecord& offset) { return decode_fields(in, offset); }
 
 bool decode_data_end(ByteReader in, std::uint32_t& data_section_crc) {
   data_section_crc = in.u32();
   return in.ok();
 }
 
-bool decode_footer(ByteReader in, FooterRecord& footer) {
-  footer.summary_start = in.u64();
-  footer.summary_offset_start = in.u64();
-  footer.summary_crc = in.u32();
-  return in.ok();
-}
+bool decode_footer(ByteReader in, FooterRecord& footer) { return decode_fields(in, footer); }
 
 }  // namespace walk_record::mcap
