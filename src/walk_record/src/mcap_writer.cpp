@@ -13,6 +13,22 @@ namespace {
 constexpr std::size_t kMinChunkBytes = std::size_t{1} << 10;
 constexpr std::size_t kMaxChunkBytes = std::size_t{256} << 20;
 
+/// Adds `record` with `add` under the id `next_id`, which then moves on; `call` names the call in the errors
+/// (e.g. "add_schema('walk::Sample')"), `kind` the ids: 0 is not an id, so after 65535 none is left.
+template <typename Record, typename Add>
+Result<std::uint16_t> add_with_next_id(std::uint16_t& next_id, Record record, const std::string& call,
+                                       const std::string& kind, const Add& add) {
+  if (next_id == 0) {
+    return Status::error(call + ": all 65535 " + kind + " ids are used");
+  }
+  record.id = next_id;
+  const Status added = add(record);
+  if (!added) {
+    return Status::error(call + ": " + added.message());
+  }
+  return next_id++;
+}
+
 }  // namespace
 
 McapWriter::McapWriter(WriterOptions options)
@@ -43,42 +59,25 @@ Status McapWriter::open(const std::string& path) {
 
 Result<std::uint16_t> McapWriter::add_schema(const std::string& name, const std::string& encoding,
                                              const std::string& data) {
-  if (next_schema_id_ == 0) {
-    return Status::error("add_schema('" + name + "'): all 65535 schema ids are used");
-  }
-  SchemaRecord schema;
-  schema.id = next_schema_id_;
-  schema.name = name;
-  schema.encoding = encoding;
-  schema.data.assign(data.begin(), data.end());
-  Status added = assembler_.add_schema(schema);
-  if (!added) {
-    return Status::error("add_schema('" + name + "'): " + added.message());
-  }
-  return next_schema_id_++;
+  const SchemaRecord schema{0, name, encoding, {data.begin(), data.end()}};
+  return add_with_next_id(next_schema_id_, schema, "add_schema('" + name + "')", "schema",
+                          [this](const SchemaRecord& record) { return assembler_.add_schema(record); });
 }
 
 Result<std::uint16_t> McapWriter::add_channel(std::uint16_t schema_id, const std::string& topic,
                                               const std::string& message_encoding,
                                               const std::map<std::string, std::string>& metadata) {
-  if (next_channel_id_ == 0) {
-    return Status::error("add_channel('" + topic + "'): all 65535 channel ids are used");
+  const ChannelRecord channel{0, schema_id, topic, message_encoding, metadata};
+  Result<std::uint16_t> id =
+      add_with_next_id(next_channel_id_, channel, "add_channel('" + topic + "')", "channel",
+                       [this](const ChannelRecord& record) { return assembler_.add_channel(record); });
+  if (id) {
+    if (channel_known_.size() <= id.value()) {
+      channel_known_.resize(static_cast<std::size_t>(id.value()) + 1, false);
+    }
+    channel_known_[id.value()] = true;
   }
-  ChannelRecord channel;
-  channel.id = next_channel_id_;
-  channel.schema_id = schema_id;
-  channel.topic = topic;
-  channel.message_encoding = message_encoding;
-  channel.metadata = metadata;
-  Status added = assembler_.add_channel(channel);
-  if (!added) {
-    return Status::error("add_channel('" + topic + "'): " + added.message());
-  }
-  if (channel_known_.size() <= channel.id) {
-    channel_known_.resize(static_cast<std::size_t>(channel.id) + 1, false);
-  }
-  channel_known_[channel.id] = true;
-  return next_channel_id_++;
+  return id;
 }
 
 Status McapWriter::add_attachment(const AttachmentRecord& attachment) {

@@ -10,16 +10,8 @@ double WedgeObstacle::slope_rad() const { return std::atan2(height_m, length_m);
 
 WedgeObstacle make_wedge(double centre_x_m, double centre_y_m, double yaw_rad, double width_m, double height_m,
                          double slope_rad, WedgeRise rise, double friction) {
-  WedgeObstacle wedge;
-  wedge.centre_x_m = centre_x_m;
-  wedge.centre_y_m = centre_y_m;
-  wedge.yaw_rad = yaw_rad;
-  wedge.width_m = width_m;
-  wedge.height_m = height_m;
-  wedge.length_m = height_m / std::tan(slope_rad);
-  wedge.rise = rise;
-  wedge.friction = friction;
-  return wedge;
+  const double length_m = height_m / std::tan(slope_rad);
+  return WedgeObstacle{centre_x_m, centre_y_m, yaw_rad, length_m, width_m, height_m, rise, friction};
 }
 
 double ground_z_at(const Terrain& terrain, double x_m) {
