@@ -12,11 +12,11 @@
 namespace walk_record::mcap {
 namespace {
 
-bool same_schema(const SchemaRecord& a, const SchemaRecord& b) {
+bool same_record(const SchemaRecord& a, const SchemaRecord& b) {
   return a.id == b.id && a.name == b.name && a.encoding == b.encoding && a.data == b.data;
 }
 
-bool same_channel(const ChannelRecord& a, const ChannelRecord& b) {
+bool same_record(const ChannelRecord& a, const ChannelRecord& b) {
   return a.id == b.id && a.schema_id == b.schema_id && a.topic == b.topic && a.message_encoding == b.message_encoding &&
          a.metadata == b.metadata;
 }
@@ -100,20 +100,26 @@ Status McapAssembler::write_to_file(const std::uint8_t* data, std::size_t size) 
   return Status::ok();
 }
 
+template <typename Record, typename Count>
+Status McapAssembler::add_once(std::map<std::uint16_t, Record>& table, Count& count, const Record& record,
+                               const std::string& kind, void (*encode)(ByteWriter&, const Record&)) {
+  const auto known = table.find(record.id);
+  if (known != table.end()) {
+    return same_record(known->second, record)
+               ? Status::ok()
+               : Status::error(kind + " id " + std::to_string(record.id) + " already used by a different " + kind);
+  }
+  table[record.id] = record;
+  count = static_cast<Count>(table.size());
+  encode(staging_, record);
+  return flush_staging();
+}
+
 Status McapAssembler::add_schema(const SchemaRecord& schema) {
   if (schema.id == 0) {
     return Status::error("schema '" + schema.name + "': id 0 is reserved for 'no schema'");
   }
-  const auto known = schemas_.find(schema.id);
-  if (known != schemas_.end()) {
-    return same_schema(known->second, schema)
-               ? Status::ok()
-               : Status::error("schema id " + std::to_string(schema.id) + " already used by a different schema");
-  }
-  schemas_[schema.id] = schema;
-  statistics_.schema_count = static_cast<std::uint16_t>(schemas_.size());
-  encode_schema(staging_, schema);
-  return flush_staging();
+  return add_once(schemas_, statistics_.schema_count, schema, "schema", encode_schema);
 }
 
 Status McapAssembler::add_channel(const ChannelRecord& channel) {
@@ -121,16 +127,7 @@ Status McapAssembler::add_channel(const ChannelRecord& channel) {
     return Status::error("channel '" + channel.topic + "' refers to unknown schema id " +
                          std::to_string(channel.schema_id));
   }
-  const auto known = channels_.find(channel.id);
-  if (known != channels_.end()) {
-    return same_channel(known->second, channel)
-               ? Status::ok()
-               : Status::error("channel id " + std::to_string(channel.id) + " already used by a different channel");
-  }
-  channels_[channel.id] = channel;
-  statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());
-  encode_channel(staging_, channel);
-  return flush_staging();
+  return add_once(channels_, statistics_.channel_count, channel, "channel", encode_channel);
 }
 
 Status McapAssembler::add_attachment(const AttachmentRecord& attachment) {

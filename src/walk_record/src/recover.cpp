@@ -76,17 +76,18 @@ class Recovery {
 
   Status keep_schema(const SchemaRecord& schema, std::uint64_t offset) {
     const bool known = output_.has_schema(schema.id);
-    Status added = output_.add_schema(schema);
-    if (!added) return skip(added.message(), offset);
-    report_.schemas_recovered += known ? 0 : 1;
-    return Status::ok();
+    return count_kept(output_.add_schema(schema), known, offset, report_.schemas_recovered);
   }
 
   Status keep_channel(const ChannelRecord& channel, std::uint64_t offset) {
     const bool known = output_.has_channel(channel.id);
-    Status added = output_.add_channel(channel);
+    return count_kept(output_.add_channel(channel), known, offset, report_.channels_recovered);
+  }
+
+  // A schema or channel the output took (`added`) counts in `recovered` unless it held it already (`known`).
+  Status count_kept(const Status& added, bool known, std::uint64_t offset, std::uint64_t& recovered) {
     if (!added) return skip(added.message(), offset);
-    report_.channels_recovered += known ? 0 : 1;
+    recovered += known ? 0 : 1;
     return Status::ok();
   }
 

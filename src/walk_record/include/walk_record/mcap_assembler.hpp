@@ -56,6 +56,11 @@ class McapAssembler {
 
  private:
   Status flush_staging();
+  /// Adds a schema or channel under its id to `table` (its size into `count`) and writes it with `encode`; the same
+  /// record again is fine and written once, a different one under its id an error naming it as a `kind`.
+  template <typename Record, typename Count>
+  Status add_once(std::map<std::uint16_t, Record>& table, Count& count, const Record& record, const std::string& kind,
+                  void (*encode)(ByteWriter&, const Record&));
   Status write_to_file(const std::uint8_t* data, std::size_t size);
   void stage_summary(std::vector<SummaryOffsetRecord>& offsets);
   void close_file();
