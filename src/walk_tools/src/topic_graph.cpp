@@ -77,26 +77,24 @@ void TopicGraph::on_participant_discovery(dds::DomainParticipant* participant, r
   NodeDirectory::on_participant_discovery(participant, std::move(info));
 }
 
-void TopicGraph::on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
-  const std::string guid = text_of(info.info.guid());
+template <class ProxyData>
+void TopicGraph::on_endpoint_discovery(const ProxyData& data, bool writer, bool removed) {
+  const std::string guid = text_of(data.guid());
   std::lock_guard<std::mutex> lock(graph_mutex_);
-  if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+  if (removed) {
     endpoints_.erase(guid);
   } else {
-    endpoints_[guid] = {info.info.topicName().to_string(), true, endpoint_of(info.info)};
+    endpoints_[guid] = {data.topicName().to_string(), writer, endpoint_of(data)};
   }
   ++changes_;
 }
 
+void TopicGraph::on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
+  on_endpoint_discovery(info.info, true, info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER);
+}
+
 void TopicGraph::on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) {
-  const std::string guid = text_of(info.info.guid());
-  std::lock_guard<std::mutex> lock(graph_mutex_);
-  if (info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER) {
-    endpoints_.erase(guid);
-  } else {
-    endpoints_[guid] = {info.info.topicName().to_string(), false, endpoint_of(info.info)};
-  }
-  ++changes_;
+  on_endpoint_discovery(info.info, false, info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER);
 }
 
 Endpoint TopicGraph::with_participant(Endpoint endpoint) const {

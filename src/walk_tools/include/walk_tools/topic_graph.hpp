@@ -54,6 +54,9 @@ class TopicGraph : public NodeDirectory {
     Endpoint endpoint;
   };
   Endpoint with_participant(Endpoint endpoint) const;  // with mutex_ held
+  // A writer (`writer`) or reader announced with `data`, or its removal (`removed`).
+  template <class ProxyData>
+  void on_endpoint_discovery(const ProxyData& data, bool writer, bool removed);
 
   mutable std::mutex graph_mutex_;
   std::map<std::string, ParticipantInfo> participants_;  // by GUID prefix
