@@ -12,6 +12,14 @@ std::string join(const std::string& path, const char* field) {
 }
 void put(FlatRow& row, const std::string& path, std::string text) { row.cells.emplace_back(path, std::move(text)); }
 
+// Flattens each (name, value) pair given as the field `name` below `path`, in order.
+void flatten_fields(FlatRow& /*row*/, const std::string& /*path*/) {}
+template <typename Value, typename... Rest>
+void flatten_fields(FlatRow& row, const std::string& path, const char* name, const Value& value, const Rest&... rest) {
+  flatten(row, join(path, name), value);
+  flatten_fields(row, path, rest...);
+}
+
 }  // namespace
 
 // The shortest of 15, 16 or 17 significant digits that reads back as the same double.
@@ -39,146 +47,89 @@ void flatten(FlatRow& row, const std::string& path, msg::WalkCommandKind value) 
 }
 
 void flatten(FlatRow& row, const std::string& path, const msg::Vector3& m) {
-  flatten(row, join(path, "x"), m.x());
-  flatten(row, join(path, "y"), m.y());
-  flatten(row, join(path, "z"), m.z());
+  flatten_fields(row, path, "x", m.x(), "y", m.y(), "z", m.z());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::Quaternion& m) {
-  flatten(row, join(path, "w"), m.w());
-  flatten(row, join(path, "x"), m.x());
-  flatten(row, join(path, "y"), m.y());
-  flatten(row, join(path, "z"), m.z());
+  flatten_fields(row, path, "w", m.w(), "x", m.x(), "y", m.y(), "z", m.z());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::Pose& m) {
-  flatten(row, join(path, "position"), m.position());
-  flatten(row, join(path, "orientation"), m.orientation());
+  flatten_fields(row, path, "position", m.position(), "orientation", m.orientation());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::Wrench& m) {
-  flatten(row, join(path, "force"), m.force());
-  flatten(row, join(path, "torque"), m.torque());
+  flatten_fields(row, path, "force", m.force(), "torque", m.torque());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::TickStamp& m) {
-  flatten(row, join(path, "tick"), static_cast<std::uint64_t>(m.tick()));
-  flatten(row, join(path, "time_s"), m.time_s());
+  flatten_fields(row, path, "tick", static_cast<std::uint64_t>(m.tick()), "time_s", m.time_s());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::FootSensors& m) {
-  flatten(row, join(path, "ankle_wrench"), m.ankle_wrench());
-  flatten(row, join(path, "bump_compression_m"), m.bump_compression_m());
-  flatten(row, join(path, "bump_valid"), m.bump_valid());
+  flatten_fields(row, path, "ankle_wrench", m.ankle_wrench(), "bump_compression_m", m.bump_compression_m(),
+                 "bump_valid", m.bump_valid());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::ImuReading& m) {
-  flatten(row, join(path, "orientation"), m.orientation());
-  flatten(row, join(path, "angular_velocity"), m.angular_velocity());
-  flatten(row, join(path, "linear_acceleration"), m.linear_acceleration());
+  flatten_fields(row, path, "orientation", m.orientation(), "angular_velocity", m.angular_velocity(),
+                 "linear_acceleration", m.linear_acceleration());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::SensorState& m) {
-  flatten(row, join(path, "stamp"), m.stamp());
-  flatten(row, join(path, "joint_position"), m.joint_position());
-  flatten(row, join(path, "joint_velocity"), m.joint_velocity());
-  flatten(row, join(path, "feet"), m.feet());
-  flatten(row, join(path, "imu"), m.imu());
+  flatten_fields(row, path, "stamp", m.stamp(), "joint_position", m.joint_position(), "joint_velocity",
+                 m.joint_velocity(), "feet", m.feet(), "imu", m.imu());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::GroundTruth& m) {
-  flatten(row, join(path, "stamp"), m.stamp());
-  flatten(row, join(path, "base_pose"), m.base_pose());
-  flatten(row, join(path, "base_linear_velocity"), m.base_linear_velocity());
-  flatten(row, join(path, "base_angular_velocity"), m.base_angular_velocity());
-  flatten(row, join(path, "com"), m.com());
-  flatten(row, join(path, "contact_wrench"), m.contact_wrench());
-  flatten(row, join(path, "sole_height_m"), m.sole_height_m());
-  flatten(row, join(path, "foot_pose"), m.foot_pose());
-  flatten(row, join(path, "joint_deflection"), m.joint_deflection());
-  flatten(row, join(path, "joint_position"), m.joint_position());
-  flatten(row, join(path, "contact_force_peak_n"), m.contact_force_peak_n());
+  flatten_fields(row, path, "stamp", m.stamp(), "base_pose", m.base_pose(), "base_linear_velocity",
+                 m.base_linear_velocity(), "base_angular_velocity", m.base_angular_velocity(), "com", m.com(),
+                 "contact_wrench", m.contact_wrench(), "sole_height_m", m.sole_height_m(), "foot_pose", m.foot_pose(),
+                 "joint_deflection", m.joint_deflection(), "joint_position", m.joint_position(), "contact_force_peak_n",
+                 m.contact_force_peak_n());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::GaitReference& m) {
-  flatten(row, join(path, "stamp"), m.stamp());
-  flatten(row, join(path, "phase"), static_cast<std::uint32_t>(m.phase()));
-  flatten(row, join(path, "support"), static_cast<std::uint32_t>(m.support()));
-  flatten(row, join(path, "step_index"), static_cast<std::uint32_t>(m.step_index()));
-  flatten(row, join(path, "swing_descending"), static_cast<std::uint32_t>(m.swing_descending()));
-  flatten(row, join(path, "phase_progress"), m.phase_progress());
-  flatten(row, join(path, "com"), m.com());
-  flatten(row, join(path, "com_velocity"), m.com_velocity());
-  flatten(row, join(path, "dcm"), m.dcm());
-  flatten(row, join(path, "zmp"), m.zmp());
-  flatten(row, join(path, "ankle_pose"), m.ankle_pose());
-  flatten(row, join(path, "desired_force_z"), m.desired_force_z());
+  flatten_fields(row, path, "stamp", m.stamp(), "phase", static_cast<std::uint32_t>(m.phase()), "support",
+                 static_cast<std::uint32_t>(m.support()), "step_index", static_cast<std::uint32_t>(m.step_index()),
+                 "swing_descending", static_cast<std::uint32_t>(m.swing_descending()), "phase_progress",
+                 m.phase_progress(), "com", m.com(), "com_velocity", m.com_velocity(), "dcm", m.dcm(), "zmp", m.zmp(),
+                 "ankle_pose", m.ankle_pose(), "desired_force_z", m.desired_force_z());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::FootCorrection& m) {
-  flatten(row, join(path, "ankle_dz"), m.ankle_dz());
-  flatten(row, join(path, "ankle_dpitch"), m.ankle_dpitch());
-  flatten(row, join(path, "ankle_droll"), m.ankle_droll());
-  flatten(row, join(path, "ankle_dx"), m.ankle_dx());
-  flatten(row, join(path, "ankle_dy"), m.ankle_dy());
+  flatten_fields(row, path, "ankle_dz", m.ankle_dz(), "ankle_dpitch", m.ankle_dpitch(), "ankle_droll", m.ankle_droll(),
+                 "ankle_dx", m.ankle_dx(), "ankle_dy", m.ankle_dy());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::Correction& m) {
-  flatten(row, join(path, "stamp"), m.stamp());
-  flatten(row, join(path, "source"), m.source());
-  flatten(row, join(path, "feet"), m.feet());
-  flatten(row, join(path, "com_offset"), m.com_offset());
+  flatten_fields(row, path, "stamp", m.stamp(), "source", m.source(), "feet", m.feet(), "com_offset", m.com_offset());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::JointCommand& m) {
-  flatten(row, join(path, "stamp"), m.stamp());
-  flatten(row, join(path, "position"), m.position());
+  flatten_fields(row, path, "stamp", m.stamp(), "position", m.position());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::ParameterValue& m) {
-  flatten(row, join(path, "name"), m.name());
-  flatten(row, join(path, "value"), m.value());
-  flatten(row, join(path, "min"), m.min());
-  flatten(row, join(path, "max"), m.max());
-  flatten(row, join(path, "live"), m.live());
-  flatten(row, join(path, "unit"), m.unit());
-  flatten(row, join(path, "description"), m.description());
+  flatten_fields(row, path, "name", m.name(), "value", m.value(), "min", m.min(), "max", m.max(), "live", m.live(),
+                 "unit", m.unit(), "description", m.description());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::NodeStatus& m) {
-  flatten(row, join(path, "name"), m.name());
-  flatten(row, join(path, "state"), m.state());
-  flatten(row, join(path, "role"), static_cast<std::uint32_t>(m.role()));
-  flatten(row, join(path, "last_tick"), static_cast<std::uint64_t>(m.last_tick()));
-  flatten(row, join(path, "rate_hz"), m.rate_hz());
-  flatten(row, join(path, "rejected_inputs"), static_cast<std::uint32_t>(m.rejected_inputs()));
-  flatten(row, join(path, "missed_deadlines"), static_cast<std::uint32_t>(m.missed_deadlines()));
-  flatten(row, join(path, "faults"), static_cast<std::uint32_t>(m.faults()));
-  flatten(row, join(path, "parameters"), m.parameters());
-  flatten(row, join(path, "message"), m.message());
+  flatten_fields(row, path, "name", m.name(), "state", m.state(), "role", static_cast<std::uint32_t>(m.role()),
+                 "last_tick", static_cast<std::uint64_t>(m.last_tick()), "rate_hz", m.rate_hz(), "rejected_inputs",
+                 static_cast<std::uint32_t>(m.rejected_inputs()), "missed_deadlines",
+                 static_cast<std::uint32_t>(m.missed_deadlines()), "faults", static_cast<std::uint32_t>(m.faults()),
+                 "parameters", m.parameters(), "message", m.message());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::Request& m) {
-  flatten(row, join(path, "id"), static_cast<std::uint64_t>(m.id()));
-  flatten(row, join(path, "client"), m.client());
-  flatten(row, join(path, "target"), m.target());
-  flatten(row, join(path, "kind"), m.kind());
-  flatten(row, join(path, "parameter"), m.parameter());
-  flatten(row, join(path, "value"), m.value());
+  flatten_fields(row, path, "id", static_cast<std::uint64_t>(m.id()), "client", m.client(), "target", m.target(),
+                 "kind", m.kind(), "parameter", m.parameter(), "value", m.value());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::Reply& m) {
-  flatten(row, join(path, "id"), static_cast<std::uint64_t>(m.id()));
-  flatten(row, join(path, "client"), m.client());
-  flatten(row, join(path, "target"), m.target());
-  flatten(row, join(path, "ok"), m.ok());
-  flatten(row, join(path, "message"), m.message());
+  flatten_fields(row, path, "id", static_cast<std::uint64_t>(m.id()), "client", m.client(), "target", m.target(), "ok",
+                 m.ok(), "message", m.message());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::WalkCommand& m) {
-  flatten(row, join(path, "id"), static_cast<std::uint64_t>(m.id()));
-  flatten(row, join(path, "kind"), m.kind());
-  flatten(row, join(path, "step_length_m"), m.step_length_m());
+  flatten_fields(row, path, "id", static_cast<std::uint64_t>(m.id()), "kind", m.kind(), "step_length_m",
+                 m.step_length_m());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::ProcessInfo& m) {
-  flatten(row, join(path, "name"), m.name());
-  flatten(row, join(path, "running"), m.running());
-  flatten(row, join(path, "pid"), static_cast<std::int32_t>(m.pid()));
-  flatten(row, join(path, "restarts"), static_cast<std::uint32_t>(m.restarts()));
-  flatten(row, join(path, "last_exit_code"), static_cast<std::int32_t>(m.last_exit_code()));
+  flatten_fields(row, path, "name", m.name(), "running", m.running(), "pid", static_cast<std::int32_t>(m.pid()),
+                 "restarts", static_cast<std::uint32_t>(m.restarts()), "last_exit_code",
+                 static_cast<std::int32_t>(m.last_exit_code()));
 }
 void flatten(FlatRow& row, const std::string& path, const msg::TelemetryValue& m) {
-  flatten(row, join(path, "name"), m.name());
-  flatten(row, join(path, "value"), m.value());
+  flatten_fields(row, path, "name", m.name(), "value", m.value());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::LayerTelemetry& m) {
-  flatten(row, join(path, "stamp"), m.stamp());
-  flatten(row, join(path, "source"), m.source());
-  flatten(row, join(path, "enabled"), m.enabled());
-  flatten(row, join(path, "values"), m.values());
+  flatten_fields(row, path, "stamp", m.stamp(), "source", m.source(), "enabled", m.enabled(), "values", m.values());
 }
 void flatten(FlatRow& row, const std::string& path, const msg::RecordProgress& m) {
   flatten(row, join(path, "stamp"), m.stamp());
@@ -188,37 +139,24 @@ void flatten(FlatRow& row, const std::string& path, const msg::LauncherStatus& m
 }
 
 void flatten(FlatRow& row, const std::string& path, const foxglove::Time& m) {
-  flatten(row, join(path, "sec"), static_cast<std::uint32_t>(m.sec()));
-  flatten(row, join(path, "nsec"), static_cast<std::uint32_t>(m.nsec()));
+  flatten_fields(row, path, "sec", static_cast<std::uint32_t>(m.sec()), "nsec", static_cast<std::uint32_t>(m.nsec()));
 }
 void flatten(FlatRow& row, const std::string& path, const foxglove::Vector3& m) {
-  flatten(row, join(path, "x"), m.x());
-  flatten(row, join(path, "y"), m.y());
-  flatten(row, join(path, "z"), m.z());
+  flatten_fields(row, path, "x", m.x(), "y", m.y(), "z", m.z());
 }
 void flatten(FlatRow& row, const std::string& path, const foxglove::Quaternion& m) {
-  flatten(row, join(path, "x"), m.x());
-  flatten(row, join(path, "y"), m.y());
-  flatten(row, join(path, "z"), m.z());
-  flatten(row, join(path, "w"), m.w());
+  flatten_fields(row, path, "x", m.x(), "y", m.y(), "z", m.z(), "w", m.w());
 }
 void flatten(FlatRow& row, const std::string& path, const foxglove::FrameTransform& m) {
-  flatten(row, join(path, "timestamp"), m.timestamp());
-  flatten(row, join(path, "parent_frame_id"), m.parent_frame_id());
-  flatten(row, join(path, "child_frame_id"), m.child_frame_id());
-  flatten(row, join(path, "translation"), m.translation());
-  flatten(row, join(path, "rotation"), m.rotation());
+  flatten_fields(row, path, "timestamp", m.timestamp(), "parent_frame_id", m.parent_frame_id(), "child_frame_id",
+                 m.child_frame_id(), "translation", m.translation(), "rotation", m.rotation());
 }
 void flatten(FlatRow& row, const std::string& path, const foxglove::FrameTransforms& m) {
   flatten(row, join(path, "transforms"), m.transforms());
 }
 void flatten(FlatRow& row, const std::string& path, const foxglove::Log& m) {
-  flatten(row, join(path, "timestamp"), m.timestamp());
-  flatten(row, join(path, "level"), static_cast<std::uint32_t>(m.level()));
-  flatten(row, join(path, "message"), m.message());
-  flatten(row, join(path, "name"), m.name());
-  flatten(row, join(path, "file"), m.file());
-  flatten(row, join(path, "line"), static_cast<std::uint32_t>(m.line()));
+  flatten_fields(row, path, "timestamp", m.timestamp(), "level", static_cast<std::uint32_t>(m.level()), "message",
+                 m.message(), "name", m.name(), "file", m.file(), "line", static_cast<std::uint32_t>(m.line()));
 }
 
 }  // namespace walk::fields
