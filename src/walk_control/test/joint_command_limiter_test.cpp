@@ -21,6 +21,20 @@ JointLimits limits() {
   return l;
 }
 
+/// Every joint at 0 rad but `joint`, at `value_rad`.
+JointVector only(std::size_t joint, double value_rad) {
+  JointVector q{};
+  q[joint] = value_rad;
+  return q;
+}
+
+/// A limiter on limits() reset to `measured_rad`.
+JointCommandLimiter reset_to(const JointVector& measured_rad) {
+  JointCommandLimiter limiter(limits());
+  limiter.reset(measured_rad);
+  return limiter;
+}
+
 TEST(JointCommandLimiter, NeedsAResetBeforeCommanding) {
   JointCommandLimiter limiter(limits());
   const LimiterOutput out = limiter.limit(JointVector{}, kDt);
@@ -28,10 +42,8 @@ TEST(JointCommandLimiter, NeedsAResetBeforeCommanding) {
 }
 
 TEST(JointCommandLimiter, NanIsRejectedCountedAndThePreviousCommandHeld) {
-  JointCommandLimiter limiter(limits());
-  JointVector q{};
-  q[3] = 0.5;
-  limiter.reset(q);
+  const JointVector q = only(3, 0.5);
+  JointCommandLimiter limiter = reset_to(q);
   JointVector target = q;
   target[7] = std::numeric_limits<double>::quiet_NaN();
   target[0] = 0.005;
@@ -47,10 +59,8 @@ TEST(JointCommandLimiter, NanIsRejectedCountedAndThePreviousCommandHeld) {
 }
 
 TEST(JointCommandLimiter, ClampsToThePositionRange) {
-  JointCommandLimiter limiter(limits());
-  JointVector q{};
-  q[3] = 0.005;
-  limiter.reset(q);
+  const JointVector q = only(3, 0.005);
+  JointCommandLimiter limiter = reset_to(q);
   JointVector target = q;
   target[3] = -0.2;  // knee hyperextension
   const LimiterOutput out = limiter.limit(target, kDt);
@@ -62,8 +72,7 @@ TEST(JointCommandLimiter, ClampsToThePositionRange) {
 }
 
 TEST(JointCommandLimiter, RateLimitsTowardTheTarget) {
-  JointCommandLimiter limiter(limits());
-  limiter.reset(JointVector{});
+  JointCommandLimiter limiter = reset_to(JointVector{});
   JointVector target{};
   target[4] = 0.1;
   target[3] = 0.004;  // within one tick's travel: passes unchanged
@@ -81,10 +90,8 @@ TEST(JointCommandLimiter, RateLimitsTowardTheTarget) {
 }
 
 TEST(JointCommandLimiter, NoCommandStepExceedsTheVelocityLimit) {
-  JointCommandLimiter limiter(limits());
-  JointVector previous{};
-  previous[3] = 0.5;
-  limiter.reset(previous);
+  JointVector previous = only(3, 0.5);
+  JointCommandLimiter limiter = reset_to(previous);
   for (int k = 0; k < 200; ++k) {
     JointVector target;
     for (std::size_t j = 0; j < kJointCount; ++j) target[j] = 3.0 * std::sin(0.3 * k + static_cast<double>(j));
