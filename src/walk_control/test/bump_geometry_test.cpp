@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -169,25 +170,23 @@ TEST(BumpGeometry, AnEdgePairInTravelBoundsTheGroundTilt) {
 }
 
 TEST(BumpGeometry, RejectsBadConfiguration) {
-  BumpGeometry::Config c = test::geometry_config();
-  c.min_corners_for_plane = 2;
-  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  c = test::geometry_config();
-  c.travel_m = -0.02;
-  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  c = test::geometry_config();
-  c.in_travel_threshold_m = 0.03;
-  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  c = test::geometry_config();
-  c.edge_bound_above_rad = -0.1;
-  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  c = test::geometry_config();
-  c.min_corners_for_height = 0;
-  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
-  EXPECT_THROW(BumpGeometry{BumpGeometry::Config{}}, std::invalid_argument);  // no corners: the URDF's are needed
-  c = test::geometry_config();
-  std::swap(c.corner_in_ankle[0], c.corner_in_ankle[1]);  // A and B exchanged
-  EXPECT_THROW(BumpGeometry{c}, std::invalid_argument);
+  // Each a change that makes test::geometry_config() invalid.
+  using Config = BumpGeometry::Config;
+  using Break = void (*)(Config&);
+  const std::array<Break, 6> breaks = {
+      [](Config& c) { c.min_corners_for_plane = 2; },
+      [](Config& c) { c.travel_m = -0.02; },
+      [](Config& c) { c.in_travel_threshold_m = 0.03; },
+      [](Config& c) { c.edge_bound_above_rad = -0.1; },
+      [](Config& c) { c.min_corners_for_height = 0; },
+      [](Config& c) { std::swap(c.corner_in_ankle[0], c.corner_in_ankle[1]); },  // A and B exchanged
+  };
+  for (std::size_t k = 0; k < breaks.size(); ++k) {
+    Config c = test::geometry_config();
+    breaks[k](c);
+    EXPECT_THROW(BumpGeometry{c}, std::invalid_argument) << "change " << k;
+  }
+  EXPECT_THROW(BumpGeometry{Config{}}, std::invalid_argument);  // no corners: the URDF's are needed
 }
 
 }  // namespace

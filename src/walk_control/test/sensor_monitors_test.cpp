@@ -28,6 +28,18 @@ BumpReading cycle_reading(int tick) {
   return r;
 }
 
+/// Screens cycle_reading(k) for k in [0, ticks), each changed by `change` first; the last screen.
+template <typename Change>
+CornerScreen screen_cycles(BumpCornerMonitor& monitor, int ticks, const Change& change) {
+  CornerScreen s;
+  for (int k = 0; k < ticks; ++k) {
+    BumpReading r = cycle_reading(k);
+    change(r);
+    s = monitor.screen(r, kDt);
+  }
+  return s;
+}
+
 TEST(BumpCornerMonitor, HealthyStepsDistrustNothing) {
   BumpCornerMonitor monitor;
   for (int k = 0; k < 2000; ++k) {
@@ -62,11 +74,7 @@ TEST(BumpCornerMonitor, DeadOrStuckCornerIsFrozenOnceTheOthersMove) {
 
 TEST(BumpCornerMonitor, FrozenCornerIsTrustedAgainWhenItMoves) {
   BumpCornerMonitor monitor;
-  for (int k = 0; k < 400; ++k) {
-    BumpReading r = cycle_reading(k);
-    r.compression_m[1] = 0.0;
-    monitor.screen(r, kDt);
-  }
+  screen_cycles(monitor, 400, [](BumpReading& r) { r.compression_m[1] = 0.0; });
   BumpReading r = cycle_reading(400);
   r.compression_m[1] = 0.003;
   EXPECT_EQ(monitor.screen(r, kDt).fault[1], CornerFault::kNone);
@@ -76,12 +84,9 @@ TEST(BumpCornerMonitor, NoisyCornerIsDistrustedAndCleared) {
   BumpCornerMonitor monitor;
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0.0, 0.003);
-  CornerScreen s;
-  for (int k = 0; k < 400; ++k) {
-    BumpReading r = cycle_reading(k);
+  CornerScreen s = screen_cycles(monitor, 400, [&](BumpReading& r) {
     r.compression_m[3] = std::clamp(r.compression_m[3] + noise(rng), 0.0, 0.02);
-    s = monitor.screen(r, kDt);
-  }
+  });
   EXPECT_EQ(s.fault[3], CornerFault::kNoisy);
   for (int k = 400; k < 1200; ++k) s = monitor.screen(cycle_reading(k), kDt);
   EXPECT_EQ(s.fault[3], CornerFault::kNone);
@@ -91,28 +96,22 @@ TEST(BumpCornerMonitor, CornerDroppingOutTooOftenIsDistrusted) {
   BumpCornerMonitor monitor;
   std::mt19937 rng(5);
   std::bernoulli_distribution drop(0.3);
-  CornerScreen s;
-  for (int k = 0; k < 400; ++k) {
-    BumpReading r = cycle_reading(k);
+  const CornerScreen s = screen_cycles(monitor, 400, [&](BumpReading& r) {
     if (drop(rng)) {
       r.valid[0] = false;
       r.compression_m[0] = std::nan("");
     }
-    s = monitor.screen(r, kDt);
-  }
+  });
   EXPECT_EQ(s.fault[0], CornerFault::kDropping);
   EXPECT_FALSE(s.reading.valid[0]);
 }
 
 TEST(BumpCornerMonitor, TwoBadCornersLeaveNoEstimate) {
   BumpCornerMonitor monitor;
-  CornerScreen s;
-  for (int k = 0; k < 800; ++k) {
-    BumpReading r = cycle_reading(k);
+  const CornerScreen s = screen_cycles(monitor, 800, [](BumpReading& r) {
     r.compression_m[0] = 0.0;
     r.valid[1] = false;
-    s = monitor.screen(r, kDt);
-  }
+  });
   EXPECT_EQ(s.trusted, 2);
   EXPECT_FALSE(s.usable);
   const BumpEstimate e = screened_estimate(test::geometry(), s);
@@ -122,12 +121,7 @@ TEST(BumpCornerMonitor, TwoBadCornersLeaveNoEstimate) {
 
 TEST(BumpCornerMonitor, ThreeCornerPlaneIgnoresTheBadCorner) {
   BumpCornerMonitor monitor;
-  CornerScreen s;
-  for (int k = 0; k < 400; ++k) {
-    BumpReading r = cycle_reading(k);
-    r.compression_m[1] = 0.02;
-    s = monitor.screen(r, kDt);
-  }
+  CornerScreen s = screen_cycles(monitor, 400, [](BumpReading& r) { r.compression_m[1] = 0.02; });
   s.reading = test::reading_for_angles(0.008, 0.05, -0.03);
   s.reading.compression_m[1] = 0.02;  // the stuck corner's value, which the fit must not use
   s.reading.valid[1] = false;
