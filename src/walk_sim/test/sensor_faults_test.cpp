@@ -18,6 +18,17 @@ SensorSample sample_at(double time_s, double compression_m = 0.01) {
   return s;
 }
 
+/// Applies the faults of `config` to `count` samples 5 ms apart (each corner at 0.01 m) and hands each to `check`.
+template <typename Check>
+void apply_to_samples(const SensorFaultConfig& config, int count, const Check& check) {
+  SensorFaults faults(config);
+  for (int k = 0; k < count; ++k) {
+    SensorSample s = sample_at(0.005 * k);
+    faults.apply(s);
+    check(s);
+  }
+}
+
 TEST(SensorFaults, NoFaultChangesNothing) {
   SensorFaults faults;
   EXPECT_FALSE(faults.config().any());
@@ -71,17 +82,14 @@ TEST(SensorFaults, NoisyCornerStaysInTheTravel) {
   SensorFaultConfig config;
   config.bump_noisy[0][0] = true;
   config.bump_noise_m = 0.005;
-  SensorFaults faults(config);
   double spread = 0.0;
-  for (int k = 0; k < 200; ++k) {
-    SensorSample s = sample_at(0.005 * k);
-    faults.apply(s);
+  apply_to_samples(config, 200, [&](const SensorSample& s) {
     const double c = s.bump_compression_m[0][0];
     EXPECT_GE(c, 0.0);
     EXPECT_LE(c, 0.02);
     spread += std::abs(c - 0.01) / 200;
     EXPECT_EQ(s.bump_compression_m[0][1], 0.01);
-  }
+  });
   EXPECT_GT(spread, 0.002);
 }
 
@@ -89,17 +97,14 @@ TEST(SensorFaults, DroppingCornerIsInvalidAtItsRate) {
   SensorFaultConfig config;
   config.bump_dropping[1][0] = true;
   config.bump_dropout_rate = 0.25;
-  SensorFaults faults(config);
   int dropped = 0;
-  for (int k = 0; k < 2000; ++k) {
-    SensorSample s = sample_at(0.005 * k);
-    faults.apply(s);
+  apply_to_samples(config, 2000, [&](const SensorSample& s) {
     if (!s.bump_valid[1][0]) {
       ++dropped;
       EXPECT_TRUE(std::isnan(s.bump_compression_m[1][0]));
     }
     EXPECT_TRUE(s.bump_valid[1][1]);
-  }
+  });
   EXPECT_NEAR(dropped / 2000.0, 0.25, 0.03);
 }
 
@@ -108,18 +113,15 @@ TEST(SensorFaults, ForceSpikesAndBias) {
   config.ft_spike_rate[0] = 0.1;
   config.ft_spike_n = 400.0;
   config.ft_bias_n[1] = -60.0;
-  SensorFaults faults(config);
   int spikes = 0;
-  for (int k = 0; k < 1000; ++k) {
-    SensorSample s = sample_at(0.005 * k);
-    faults.apply(s);
+  apply_to_samples(config, 1000, [&](const SensorSample& s) {
     const double fz = s.ankle_wrench[0].force_n[2];
     if (fz != 200.0) {
       ++spikes;
       EXPECT_EQ(std::abs(fz - 200.0), 400.0);
     }
     EXPECT_EQ(s.ankle_wrench[1].force_n[2], 140.0);
-  }
+  });
   EXPECT_NEAR(spikes / 1000.0, 0.1, 0.03);
 }
 
