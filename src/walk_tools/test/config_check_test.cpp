@@ -40,23 +40,35 @@ echo "[args] configuration OK")"));
   EXPECT_EQ(check.output, "[args] configuration OK\n");
 }
 
-TEST(ConfigCheck, ARefusalGivesItsErrorLineAndExitCode) {
-  const auto check =
-      check_config(script("refuses",
-                          "echo '[refuses] starting' >&2\necho '[refuses] config/x.yaml: kp: expected a number in [0, "
-                          "1], got \"3\"' >&2\nexit 2"));
+// A process that refuses its configuration: the check fails with the error line it printed and its exit code.
+struct Refusal {
+  const char* test;
+  const char* process;
+  const char* script;
+  const char* reason;
+};
+
+class ConfigCheckRefusal : public testing::TestWithParam<Refusal> {};
+
+TEST_P(ConfigCheckRefusal, GivesItsErrorLineAndExitCode) {
+  const auto check = check_config(script(GetParam().process, GetParam().script));
   EXPECT_FALSE(check.ok);
-  EXPECT_EQ(check.reason, "[refuses] config/x.yaml: kp: expected a number in [0, 1], got \"3\" (exit code 2)");
+  EXPECT_EQ(check.reason, GetParam().reason);
 }
 
-TEST(ConfigCheck, AUsageErrorNamesTheErrorNotTheHelpHint) {
-  const auto check =
-      check_config(script("old",
-                          "echo 'old: error: --check-config: not an option' >&2\necho 'Run with --help for more "
-                          "information.' >&2\nexit 2"));
-  EXPECT_FALSE(check.ok);
-  EXPECT_EQ(check.reason, "old: error: --check-config: not an option (exit code 2)");
-}
+INSTANTIATE_TEST_SUITE_P(
+    ConfigCheck, ConfigCheckRefusal,
+    testing::Values(
+        Refusal{"ARefusal", "refuses",
+                "echo '[refuses] starting' >&2\necho '[refuses] config/x.yaml: kp: expected a number in [0, "
+                "1], got \"3\"' >&2\nexit 2",
+                "[refuses] config/x.yaml: kp: expected a number in [0, 1], got \"3\" (exit code 2)"},
+        // A usage error names the error, not the help hint.
+        Refusal{"AUsageError", "old",
+                "echo 'old: error: --check-config: not an option' >&2\necho 'Run with --help for more "
+                "information.' >&2\nexit 2",
+                "old: error: --check-config: not an option (exit code 2)"}),
+    [](const testing::TestParamInfo<Refusal>& info) { return std::string(info.param.test); });
 
 TEST(ConfigCheck, AProcessThatDoesNotEndIsKilledAtTheTimeOut) {
   const auto start = std::chrono::steady_clock::now();
