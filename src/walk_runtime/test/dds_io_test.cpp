@@ -2,10 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include "walk_runtime/dds_io.hpp"
@@ -15,13 +13,8 @@ using namespace walk::runtime;
 namespace {
 
 template <class Pred>
-bool eventually(Pred pred, double timeout_s = 5.0) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
+bool eventually(const Pred& pred) {
+  return poll_until(pred, 5.0);
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
 #pragma once
 // Helpers for the recorder/player tests: serialize with the generated type, wait for a condition.
-#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "walk_interfaces/topics.hpp"
+#include "walk_runtime/poll.hpp"
 
 namespace walk_record::node::test {
 
@@ -32,13 +31,8 @@ T deserialized(const std::uint8_t* data, std::size_t size) {
 }
 
 template <class Pred>
-bool eventually(Pred pred, double timeout_s = 10.0) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
+bool eventually(const Pred& pred, double timeout_s = 10.0) {
+  return walk::runtime::poll_until(pred, timeout_s);
 }
 
 std::string temp_dir(const std::string& name);

@@ -5,12 +5,10 @@
 // one writer per instance only (Writers::kOnePerInstance, writer_binding.hpp): samples from any other writer are
 // dropped and counted before they reach the callback.
 #include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <mutex>
 #include <string>
-#include <thread>
 
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -18,6 +16,7 @@
 
 #include "walk_interfaces/topics.hpp"
 #include "walk_runtime/participant.hpp"
+#include "walk_runtime/poll.hpp"
 #include "walk_runtime/writer_binding.hpp"
 #include "walk_runtime/writer_presence.hpp"
 
@@ -53,12 +52,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   int matched() const { return matched_.load(); }
   // Waits until at least `count` readers matched; false on timeout.
   bool wait_for_readers(int count, double timeout_s) const {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (matched_.load() < count) {
-      if (std::chrono::steady_clock::now() > until) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return poll_until([&] { return matched_.load() >= count; }, timeout_s);
   }
   // Waits until every matched reader acknowledged what was written (before a tool exits).
   bool wait_for_acks(double timeout_s) {
