@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #ifndef WALK_VERSION
 #define WALK_VERSION "unknown"
@@ -55,17 +56,21 @@ CLI::Validator finite_number() { return number_check(-std::numeric_limits<double
 
 CLI::Validator number_above(double min) { return number_check(min, false); }
 
-CLI::Validator config_override() {
+CLI::Validator parse_check(std::function<void(const std::string&)> parse) {
   return CLI::Validator(
-      [](const std::string& text) {
+      [parse = std::move(parse)](const std::string& text) {
         try {
-          config::parse_override(text);
+          parse(text);
           return std::string();
         } catch (const std::exception& e) {
           return std::string(e.what());
         }
       },
-      "");  // the option's type name already says KEY=VALUE
+      "");
+}
+
+CLI::Validator config_override() {
+  return parse_check([](const std::string& text) { config::parse_override(text); });
 }
 
 CLI::Option* add_overrides_option(CLI::App& app, std::vector<config::Override>& out, const std::string& help) {

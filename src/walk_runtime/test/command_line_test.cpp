@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "walk_runtime/command_line.hpp"
 
 namespace {
@@ -31,6 +33,14 @@ TEST(CommandLine, FiniteNumbersAndOverridesAreChecked) {
   EXPECT_EQ(walk::runtime::finite_number()("-3.5"), "");
   EXPECT_EQ(walk::runtime::config_override()("gains.kp=1"), "");
   EXPECT_FALSE(walk::runtime::config_override()("no_equals_sign").empty());
+}
+
+TEST(CommandLine, AParseCheckRefusesWithWhatTheParserThrows) {
+  const CLI::Validator check = walk::runtime::parse_check([](const std::string& text) {
+    if (text != "ok") throw std::invalid_argument("not ok: " + text);
+  });
+  EXPECT_EQ(check("ok"), "");
+  EXPECT_EQ(check("bad"), "not ok: bad");
 }
 
 TEST(CommandLine, ErrorsNameTheProgramAndTheOption) {

@@ -33,16 +33,7 @@ struct LaunchArgs {
 };
 
 CLI::Validator launch_arg() {
-  return CLI::Validator(
-      [](const std::string& text) {
-        try {
-          tools::parse_launch_arg(text);
-          return std::string();
-        } catch (const std::exception& e) {
-          return std::string(e.what());
-        }
-      },
-      "");
+  return runtime::parse_check([](const std::string& text) { tools::parse_launch_arg(text); });
 }
 
 // Parses the command line; nullopt: main returns `exit_code` (--help, --version, a usage error).

@@ -5,6 +5,7 @@
 //   an error    "PROGRAM: error: MESSAGE" and "Run with --help for more information." on stderr, exit 2
 // Numbers are checked by their option's type and range (CLI11 names the option in the error).
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const
 CLI::Validator number_at_least(double min);
 CLI::Validator number_above(double min);
 CLI::Validator finite_number();
+/// Text that `parse` reads: accepted when it returns, refused with the message of what it throws. No
+/// description of its own: the option's type name says the syntax (KEY=VALUE, NAME=VALUE).
+CLI::Validator parse_check(std::function<void(const std::string&)> parse);
 /// A `--set KEY=VALUE` item (config::parse_override's syntax), refused with its message.
 CLI::Validator config_override();
 
