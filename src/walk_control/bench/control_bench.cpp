@@ -17,7 +17,7 @@
 namespace walk_control {
 namespace {
 
-constexpr double kDt = 0.005;
+using test::kDt;
 
 BumpReading tilted_reading(int k) {
   BumpReading r;

@@ -10,9 +10,9 @@ namespace walk_control {
 namespace {
 
 using bump_layout::Corner;
-constexpr double kDt = 0.005;
-constexpr std::size_t kR = index(Foot::kRight);
-constexpr std::size_t kL = index(Foot::kLeft);
+using test::kDt;
+using test::kL;
+using test::kR;
 
 double distance(const BumpEstimate& e, Corner c) { return e.corner_distance_m[static_cast<std::size_t>(c)]; }
 

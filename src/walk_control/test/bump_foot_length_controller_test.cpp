@@ -9,9 +9,9 @@
 namespace walk_control {
 namespace {
 
-constexpr double kDt = 0.005;
-constexpr std::size_t kR = index(Foot::kRight);
-constexpr std::size_t kL = index(Foot::kLeft);
+using test::kDt;
+using test::kL;
+using test::kR;
 
 /// Right foot in stance, left swinging down, commanded left sole height and measured left distance.
 BumpFootLengthInput left_swing_descending(double commanded_m, double measured_m) {

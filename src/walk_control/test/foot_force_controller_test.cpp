@@ -6,12 +6,14 @@
 #include <limits>
 #include <stdexcept>
 
+#include "test_helpers.hpp"
+
 namespace walk_control {
 namespace {
 
-constexpr double kDt = 0.005;
-constexpr std::size_t kR = index(Foot::kRight);
-constexpr std::size_t kL = index(Foot::kLeft);
+using test::kDt;
+using test::kL;
+using test::kR;
 
 FootForceInput split(double desired_right, double desired_left, double measured_right, double measured_left) {
   FootForceInput in;

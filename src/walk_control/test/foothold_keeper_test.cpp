@@ -4,12 +4,14 @@
 
 #include <cmath>
 
+#include "test_helpers.hpp"
+
 namespace walk_control {
 namespace {
 
-constexpr std::size_t kR = 0;
-constexpr std::size_t kL = 1;
-constexpr double kDt = 0.005;
+using test::kDt;
+using test::kL;
+using test::kR;
 
 FootholdKeeperParams on() {
   FootholdKeeperParams params;

@@ -12,7 +12,7 @@
 namespace walk_control {
 namespace {
 
-constexpr double kDt = 0.005;
+using test::kDt;
 constexpr double kCount = 1.0 / 2800.0;
 
 /// A foot stepping: free (0) for 0.9 s, then landing over 0.05 s and standing (0.02) for 0.9 s.

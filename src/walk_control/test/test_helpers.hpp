@@ -3,13 +3,20 @@
 // layer processes do, and bump readings for a known ground plane under the sole.
 
 #include <cmath>
+#include <cstddef>
 
 #include "walk_control/bump_geometry.hpp"
+#include "walk_control/foot.hpp"
 #include "walk_control/joint_command_limiter.hpp"
 #include "walk_control/zmp_estimator.hpp"
 #include "walk_kinematics/project_robot.hpp"
 
 namespace walk_control::test {
+
+/// The layers' control period (200 Hz) and the feet's indices (0 = right, 1 = left), as the tests use them.
+inline constexpr double kDt = 0.005;
+inline constexpr std::size_t kR = index(Foot::kRight);
+inline constexpr std::size_t kL = index(Foot::kLeft);
 
 inline const walk_kinematics::RobotDescription& surena() { return walk_kinematics::project_robot(); }
 

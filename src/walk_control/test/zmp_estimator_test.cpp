@@ -11,8 +11,8 @@ namespace walk_control {
 namespace {
 
 constexpr double kTol = 1e-12;
-constexpr std::size_t kR = index(Foot::kRight);
-constexpr std::size_t kL = index(Foot::kLeft);
+using test::kL;
+using test::kR;
 
 Eigen::Isometry3d at(double x, double y, double z) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
