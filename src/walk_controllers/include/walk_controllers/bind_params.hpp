@@ -4,6 +4,8 @@
 // DDS, routed through the controller's own set_param so its validation is the one that applies. The
 // node's table has already refused a row without the live flag while the layer is active, so what reaches
 // the controller is an edit of a layer at rest or a live row: it is applied as a configure-time edit.
+#include <type_traits>
+
 #include "walk_config/param_table.hpp"
 #include "walk_runtime/parameters.hpp"
 
@@ -29,6 +31,16 @@ void declare_params(walk::runtime::ParameterTable& table, Controller& controller
           return error ? *error : std::string();
         });
   }
+}
+
+/// A layer's configure step for its controller: `controller` made anew from its Params rows in `cfg`, and
+/// those rows declared as the node's parameters.
+template <class Controller>
+void configure_controller(Controller& controller, const walk::config::ConfigReader& cfg,
+                          walk::runtime::ParameterTable& table) {
+  using Params = std::decay_t<decltype(controller.params())>;
+  controller = Controller(params_from_config<Params>(cfg));
+  declare_params(table, controller);
 }
 
 }  // namespace walk_controllers

@@ -20,9 +20,7 @@ namespace {
 class AnkleOrientation : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
-    controller_ = walk_control::AnkleOrientationController(
-        walk_controllers::params_from_config<walk_control::AnkleOrientationParams>(cfg));
-    walk_controllers::declare_params(parameters, controller_);
+    walk_controllers::configure_controller(controller_, cfg, parameters);
     // The stance law's sole tilt sees the loaded legs' deflection when their stiffness is given.
     feet_.emplace(cfg);
   }

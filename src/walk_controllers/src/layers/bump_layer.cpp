@@ -18,9 +18,7 @@ namespace {
 class BumpLayer : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
-    controller_ = walk_control::BumpFootLengthController(
-        walk_controllers::params_from_config<walk_control::BumpFootLengthParams>(cfg));
-    walk_controllers::declare_params(parameters, controller_);
+    walk_controllers::configure_controller(controller_, cfg, parameters);
     feet_.emplace(cfg);
     if (controller_.params().level_height && controller_.params().nearest_corner) {
       throw walk::config::ConfigError(cfg.file() +

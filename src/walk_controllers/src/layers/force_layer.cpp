@@ -13,9 +13,7 @@ namespace {
 class ForceLayer : public walk::runtime::ControllerAdapter {
  public:
   void configure(const walk::config::ConfigReader& cfg, walk::runtime::ParameterTable& parameters) override {
-    controller_ =
-        walk_control::FootForceController(walk_controllers::params_from_config<walk_control::FootForceParams>(cfg));
-    walk_controllers::declare_params(parameters, controller_);
+    walk_controllers::configure_controller(controller_, cfg, parameters);
     // The robot's mass for the spike check (sum of Fz against the accelerometer), from `urdf`: the
     // description's, the mass the planner splits between the feet.
     const auto robot = walk_kinematics::describe_robot(walk_controllers::robot_model_from(cfg));

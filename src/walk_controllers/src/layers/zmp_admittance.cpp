@@ -38,15 +38,10 @@ class ZmpAdmittance : public walk::runtime::ControllerAdapter {
     zmp.sole_depth_m = walk_kinematics::describe_robot(*model_).sole_depth_m;
     sole_depth_m_ = zmp.sole_depth_m;
     zmp_estimator_.emplace(zmp);
-    controller_ = walk_control::ZmpComAdmittance(walk_controllers::params_from_config<walk_control::ZmpComParams>(cfg));
+    walk_controllers::configure_controller(controller_, cfg, parameters);
     touchdown_hold_ = walk_control::TouchdownHold({controller_.params().touchdown_hold});
-    walk_controllers::declare_params(parameters, controller_);
-    step_adjuster_ =
-        walk_control::StepAdjuster(walk_controllers::params_from_config<walk_control::StepAdjusterParams>(cfg));
-    walk_controllers::declare_params(parameters, step_adjuster_);
-    foothold_keeper_ =
-        walk_control::FootholdKeeper(walk_controllers::params_from_config<walk_control::FootholdKeeperParams>(cfg));
-    walk_controllers::declare_params(parameters, foothold_keeper_);
+    walk_controllers::configure_controller(step_adjuster_, cfg, parameters);
+    walk_controllers::configure_controller(foothold_keeper_, cfg, parameters);
   }
   void reset(const walk::msg::SensorState&, const walk::msg::GaitReference&) override {
     controller_.reset();
