@@ -29,6 +29,14 @@ void apply_to_samples(const SensorFaultConfig& config, int count, const Check& c
   }
 }
 
+/// The share of those samples for which `event` (which may check the sample too) says true.
+template <typename Event>
+double share_of(const SensorFaultConfig& config, int count, const Event& event) {
+  int events = 0;
+  apply_to_samples(config, count, [&](const SensorSample& s) { events += event(s) ? 1 : 0; });
+  return static_cast<double>(events) / count;
+}
+
 TEST(SensorFaults, NoFaultChangesNothing) {
   SensorFaults faults;
   EXPECT_FALSE(faults.config().any());
@@ -97,15 +105,13 @@ TEST(SensorFaults, DroppingCornerIsInvalidAtItsRate) {
   SensorFaultConfig config;
   config.bump_dropping[1][0] = true;
   config.bump_dropout_rate = 0.25;
-  int dropped = 0;
-  apply_to_samples(config, 2000, [&](const SensorSample& s) {
-    if (!s.bump_valid[1][0]) {
-      ++dropped;
-      EXPECT_TRUE(std::isnan(s.bump_compression_m[1][0]));
-    }
+  const double dropped = share_of(config, 2000, [](const SensorSample& s) {
     EXPECT_TRUE(s.bump_valid[1][1]);
+    if (s.bump_valid[1][0]) return false;
+    EXPECT_TRUE(std::isnan(s.bump_compression_m[1][0]));
+    return true;
   });
-  EXPECT_NEAR(dropped / 2000.0, 0.25, 0.03);
+  EXPECT_NEAR(dropped, 0.25, 0.03);
 }
 
 TEST(SensorFaults, ForceSpikesAndBias) {
@@ -113,16 +119,14 @@ TEST(SensorFaults, ForceSpikesAndBias) {
   config.ft_spike_rate[0] = 0.1;
   config.ft_spike_n = 400.0;
   config.ft_bias_n[1] = -60.0;
-  int spikes = 0;
-  apply_to_samples(config, 1000, [&](const SensorSample& s) {
-    const double fz = s.ankle_wrench[0].force_n[2];
-    if (fz != 200.0) {
-      ++spikes;
-      EXPECT_EQ(std::abs(fz - 200.0), 400.0);
-    }
+  const double spikes = share_of(config, 1000, [](const SensorSample& s) {
     EXPECT_EQ(s.ankle_wrench[1].force_n[2], 140.0);
+    const double fz = s.ankle_wrench[0].force_n[2];
+    if (fz == 200.0) return false;
+    EXPECT_EQ(std::abs(fz - 200.0), 400.0);
+    return true;
   });
-  EXPECT_NEAR(spikes / 1000.0, 0.1, 0.03);
+  EXPECT_NEAR(spikes, 0.1, 0.03);
 }
 
 TEST(SensorFaults, ImuDriftGrowsAboutItsAxisAndRepairs) {
