@@ -132,9 +132,12 @@ bool AnkleOrientationController::settling(std::size_t foot, const AnkleOrientati
   const bool other_carries = input.fz_n[1 - foot] > std::max(params_.stance_above_n, kContact_n);
   // Only a sole the ground holds off somewhere (a corner over settle_gap_m from it: an edge, a slope the
   // corners saw late); one on flat ground lands within a degree of flat, and turning it slaps its edge down.
-  const auto& corners = input.bump[foot].corner_distance_m;
-  const bool held_off =
-      params_.settle_gap_m <= 0.0 || *std::max_element(corners.begin(), corners.end()) > params_.settle_gap_m;
+  // An excluded corner reads the full travel: it is no evidence of a gap.
+  const BumpEstimate& bump = input.bump[foot];
+  bool held_off = params_.settle_gap_m <= 0.0;
+  for (std::size_t c = 0; c < bump_layout::kCornerCount; ++c) {
+    held_off = held_off || (bump.corner_usable[c] && bump.corner_distance_m[c] > params_.settle_gap_m);
+  }
   return params_.settle_gain > 0.0 && input.enabled && landing_[foot] && fz >= kContact_n && other_carries &&
          held_off && input.cop_valid[foot] && std::isfinite(input.cop_in_ankle_m[foot].y());
 }

@@ -73,6 +73,7 @@ BumpEstimate BumpGeometry::estimate(const BumpReading& reading) const {
     const bool usable = reading.valid[i] && std::isfinite(compression);
     const double distance = usable ? std::max(0.0, config_.travel_m - compression) : config_.travel_m;
     out.corner_distance_m[i] = distance;
+    out.corner_usable[i] = usable;
     out.corner_in_travel[i] = usable && compression > config_.in_travel_threshold_m;
     if (out.corner_in_travel[i]) {
       ++out.corners_in_travel;

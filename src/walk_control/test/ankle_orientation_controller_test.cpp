@@ -328,6 +328,14 @@ TEST(AnkleOrientationController, WithASettleGapOnlyASoleTheGroundHoldsOffSettles
   auto on_edge = right_landing(80.0, 0.06);
   on_edge.bump[kR] = test::geometry().estimate(test::reading_for_angles(0.0, 0.0, 0.1));  // one side 7 mm up
   EXPECT_GT(edge.update(on_edge, kDt).d_roll_rad[kR], 0.0);
+  // A corner the monitor excluded (a frozen plunger) reads the full travel: no evidence of a gap.
+  AnkleOrientationController excluded(p);
+  excluded.update(right_landing(0.0, 0.0), kDt);
+  auto one_excluded = right_landing(80.0, 0.06);
+  BumpReading flat_but_one = test::reading_for_angles(0.0, 0.0, 0.0);
+  flat_but_one.valid[1] = false;
+  one_excluded.bump[kR] = test::geometry().estimate(flat_but_one);
+  EXPECT_DOUBLE_EQ(excluded.update(one_excluded, kDt).d_roll_rad[kR], 0.0);
 }
 
 TEST(AnkleOrientationController, TheSettleRateIsBoundedWhereAnImpactSwingsTheCopOffTheSole) {

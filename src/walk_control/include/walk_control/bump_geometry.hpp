@@ -18,6 +18,9 @@ struct BumpEstimate {
   bump_layout::PerCorner<double> corner_distance_m{};
   /// Valid reading strictly inside the travel (compression > threshold): only then is the distance known.
   bump_layout::PerCorner<bool> corner_in_travel{};
+  /// Valid and finite reading: the corner is free or in travel as it says. An unusable corner (a fault the
+  /// monitor excluded) reads the full travel above and tells nothing about the ground.
+  bump_layout::PerCorner<bool> corner_usable{};
   int corners_in_travel = 0;
 
   /// Eq. (4): mean distance over the corners in travel [m]; smallest of them.
