@@ -3,8 +3,9 @@
 # the full stack in lockstep (deterministic), recorded and judged from the recording:
 #  A: r_B dead, l_C stuck, spikes on both F/T;  B: r_A noisy, l_B dropping out, a left F/T bias, IMU drift.
 # Each set walks on flat ground (no fall, 10 steps) and on a wedge course (tests/system/sensor_faults_wedge.yaml:
-# the healthy stack itself falls there about 5 s after the wedge, so the faulted one must not fall earlier
-# than the healthy one by more than 1 s; set B there without its IMU drift and F/T bias, see below). Each
+# the faulted stack must not fall earlier than the healthy one by more than 1 s, or than 11 s of the 12 s
+# walk where the healthy one does not fall, as since the landing settle (2026-12-25); set B there without
+# its IMU drift and F/T bias, see below). Each
 # layer must have reported what it can see: the bump and ankle layers the corners, the force layer spikes
 # and the bias, the ZMP and ankle layers the IMU drift. With no fault, until the healthy robot falls, no
 # layer reports one. Last, a live fault: walkctl set sim fault_bump_stuck 2 (r_B) mid-walk.
@@ -41,8 +42,8 @@ check "no fault, wedge: the bump, ankle and ZMP layers report no sensor fault" j
 # by itself (alone it falls at 7.8 s, the healthy stack at 9.6 s; 2026-12-22): so on the wedge set B runs
 # without it, the faults the layers work around, and the drift is judged on flat ground. So is the left F/T's
 # 100 N bias (reported, not removed): since the stance law (2026-12-24) the healthy stack crosses more of
-# this course (falls at 11.2 s) and the bias alone costs it (8.4-8.7 s); noisy and dropping corners alone
-# do not (no fall).
+# this course (falls at 11.2 s; no fall since the landing settle) and the bias alone costs it (8.4-8.7 s);
+# noisy and dropping corners alone do not (no fall).
 not_before=$(python3 -c "print($healthy_fall - 1.0)")
 walk flat_a "${A[@]}"
 check "A on flat ground: walks on, dead and stuck corners excluded, spikes held" judge flat_a "${BUMP_A[@]}" "${FORCE_A[@]}"
