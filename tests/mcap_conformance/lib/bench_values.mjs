@@ -26,7 +26,7 @@ export function benchExpected(topic, m) {
       stamp: stamp(m.stamp.tick), base_pose: pose(), base_linear_velocity: vector(),
       base_angular_velocity: vector(), com: vector(0, 0, 0.68), contact_wrench: [wrench(), wrench()],
       sole_height_m: [0, tickValue(m.stamp.tick, 1)], foot_pose: [pose(), pose()],
-      joint_deflection: new Array(12).fill(0), joint_position: new Array(12).fill(0),
+      joint_deflection: new Array(12).fill(0), joint_position: new Array(12).fill(0), contact_force_peak_n: [0, 0],
     };
     case "walk/planner/reference": {
       const ankle = [pose(), pose()];
